@@ -1,0 +1,30 @@
+set(OBSCURA_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
+obscura_embed_shaders(${OBSCURA_EMBEDDED_SHADERS})
+
+add_library(obscura_engine STATIC
+  util/log.cpp
+  vk/context.cpp
+  vk/resources.cpp
+  vk/commands.cpp
+  vk/pipelines.cpp
+  vk/shader_compiler.cpp
+  ${OBSCURA_EMBEDDED_SHADERS}
+  scene/accessor_reader.cpp
+  scene/geometry.cpp
+  scene/gltf_loader.cpp
+  scene/obscura_extensions.cpp
+  image/image_io.cpp
+  render/camera.cpp
+  render/render_plan.cpp
+  render/gpu_scene.cpp
+  render/render_target.cpp
+  render/renderer.cpp
+  render/maps/map_passes.cpp
+)
+add_dependencies(obscura_engine obscura_shader_check)
+target_include_directories(obscura_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(obscura_engine SYSTEM PUBLIC ${STB_INCLUDE_DIR})
+target_compile_options(obscura_engine PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+target_link_libraries(obscura_engine PUBLIC
+  Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm Threads::Threads)

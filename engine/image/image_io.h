@@ -1,0 +1,25 @@
+#pragma once
+// PNG and Radiance HDR files through stb_image / stb_image_write.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace obscura {
+
+struct Rgba8Image {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> pixels; // row 0 first, RGBA
+};
+
+struct RgbaFloatImage {
+    uint32_t width = 0, height = 0;
+    std::vector<float> pixels; // row 0 first, RGBA
+};
+
+// Throw InputError (reading) or std::runtime_error (writing) naming the file.
+void writePng(const std::filesystem::path& file, const Rgba8Image& image);
+void writeHdr(const std::filesystem::path& file, const RgbaFloatImage& image);
+Rgba8Image readPng(const std::filesystem::path& file);
+
+} // namespace obscura

@@ -1,0 +1,130 @@
+#include "render/gpu_scene.h"
+
+#include <cstring>
+
+#include "util/error.h"
+
+namespace obscura {
+
+GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene& scene, ColorMode color)
+    : ctx_(ctx), runner_(runner), scene_(scene), color_(color) {
+    // Every primitive of every mesh once; instances share them.
+    std::vector<scene::Vertex> vertices;
+    std::vector<uint32_t> indices;
+    struct Range { uint32_t firstIndex, indexCount; int32_t vertexOffset; };
+    std::vector<std::vector<Range>> ranges(scene.meshes.size());
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        for (const auto& prim : scene.meshes[m].primitives) {
+            ranges[m].push_back({uint32_t(indices.size()), uint32_t(prim.indices.size()), int32_t(vertices.size())});
+            vertices.insert(vertices.end(), prim.vertices.begin(), prim.vertices.end());
+            indices.insert(indices.end(), prim.indices.begin(), prim.indices.end());
+        }
+    for (size_t i = 0; i < scene.instances.size(); ++i) {
+        const auto& inst = scene.instances[i];
+        const auto& prims = scene.meshes[inst.mesh].primitives;
+        for (size_t p = 0; p < prims.size(); ++p) {
+            const Range& r = ranges[inst.mesh][p];
+            draws_.push_back({r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i),
+                              (prims[p].boundsMin + prims[p].boundsMax) * 0.5f});
+        }
+    }
+    const size_t vbytes = vertices.size() * sizeof(scene::Vertex), ibytes = indices.size() * sizeof(uint32_t);
+    vertices_ = createBuffer(ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    indices_ = createBuffer(ctx, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    uploadBuffer(runner, vertices_, vertices.data(), vbytes);
+    uploadBuffer(runner, indices_, indices.data(), ibytes);
+}
+
+const Image& GpuScene::texture2D(int imageIndex, bool colorData) {
+    const bool srgb = colorData && color_ == ColorMode::Srgb;
+    auto key = std::make_pair(imageIndex, srgb);
+    if (auto it = textures_.find(key); it != textures_.end()) return it->second;
+    const scene::Image& src = scene_.images.at(size_t(imageIndex));
+    ImageDesc desc;
+    desc.width = src.width;
+    desc.height = src.height;
+    desc.format = src.isHdr() ? VK_FORMAT_R32G32B32A32_SFLOAT : (srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
+    desc.mipLevels = mipLevelCount(src.width, src.height);
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    Image image = createImage(ctx_, desc);
+    if (src.isHdr()) uploadImage(runner_, image, src.rgba32f.data(), src.rgba32f.size() * sizeof(float));
+    else uploadImage(runner_, image, src.rgba8.data(), src.rgba8.size());
+    return textures_.emplace(key, std::move(image)).first->second;
+}
+
+const Image& GpuScene::cubeTexture(const std::array<int, 6>& faces, bool colorData, const std::string& where) {
+    const bool srgb = colorData && color_ == ColorMode::Srgb;
+    auto key = std::make_pair(faces, srgb);
+    if (auto it = cubes_.find(key); it != cubes_.end()) return it->second;
+    const scene::Image& first = scene_.images.at(size_t(faces[0]));
+    const uint32_t size = first.width;
+    std::vector<uint8_t> data;
+    for (int f = 0; f < 6; ++f) {
+        const scene::Image& img = scene_.images.at(size_t(faces[f]));
+        if (img.width != size || img.height != size || img.isHdr())
+            throw InputError(scene_.source.string() + ": " + where + ": cube face " + std::to_string(f) + " (images[" +
+                             std::to_string(faces[f]) + "], " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                             ") must be an 8-bit square image of the same size as face 0 (" + std::to_string(size) + ")");
+        data.insert(data.end(), img.rgba8.begin(), img.rgba8.end());
+    }
+    ImageDesc desc;
+    desc.width = desc.height = size;
+    desc.layers = 6;
+    desc.cube = true;
+    desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    desc.mipLevels = mipLevelCount(size, size);
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    Image image = createImage(ctx_, desc);
+    uploadImage(runner_, image, data.data(), data.size());
+    return cubes_.emplace(key, std::move(image)).first->second;
+}
+
+namespace {
+VkSamplerAddressMode wrapMode(int gl) {
+    switch (gl) {
+    case 33071: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case 33648: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+}
+} // namespace
+
+VkSampler GpuScene::sampler(int index) {
+    if (auto it = samplers_.find(index); it != samplers_.end()) return it->second;
+    SamplerDesc desc;
+    if (index >= 0) {
+        const scene::Sampler& s = scene_.samplers.at(size_t(index));
+        desc.magFilter = s.magFilter == 9728 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+        switch (s.minFilter) {
+        case 9728: desc.minFilter = VK_FILTER_NEAREST; desc.useMips = false; break;
+        case 9729: desc.minFilter = VK_FILTER_LINEAR; desc.useMips = false; break;
+        case 9984: desc.minFilter = VK_FILTER_NEAREST; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST; break;
+        case 9985: desc.minFilter = VK_FILTER_LINEAR; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST; break;
+        case 9986: desc.minFilter = VK_FILTER_NEAREST; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR; break;
+        default: desc.minFilter = VK_FILTER_LINEAR; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR; break;
+        }
+        desc.wrapU = wrapMode(s.wrapS);
+        desc.wrapV = wrapMode(s.wrapT);
+    }
+    return samplers_.emplace(index, createSampler(ctx_, desc)).first->second;
+}
+
+VkSampler GpuScene::cubeSampler() {
+    if (!cubeSampler_) {
+        SamplerDesc desc;
+        desc.wrapU = desc.wrapV = desc.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        cubeSampler_ = createSampler(ctx_, desc);
+    }
+    return cubeSampler_;
+}
+
+int64_t GpuScene::textureBytes() const {
+    int64_t total = 0;
+    for (const auto& [k, img] : textures_) total += int64_t(img.bytes);
+    for (const auto& [k, img] : cubes_) total += int64_t(img.bytes);
+    return total;
+}
+
+} // namespace obscura

@@ -1,0 +1,52 @@
+#pragma once
+// The scene's geometry and textures on the device: one vertex and one index buffer for all
+// primitives, textures uploaded with mips on first use, glTF samplers as VkSamplers.
+#include <array>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "render/render_plan.h"
+#include "scene/scene.h"
+#include "vk/commands.h"
+#include "vk/resources.h"
+
+namespace obscura {
+
+struct DrawItem {
+    uint32_t firstIndex = 0, indexCount = 0;
+    int32_t vertexOffset = 0;
+    int material = -1;
+    int instance = 0;
+    glm::vec3 localCenter{0}; // for back-to-front sorting of blended draws
+};
+
+class GpuScene {
+public:
+    GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene& scene, ColorMode color);
+
+    VkBuffer vertexBuffer() const { return vertices_.buffer; }
+    VkBuffer indexBuffer() const { return indices_.buffer; }
+    const std::vector<DrawItem>& draws() const { return draws_; }
+
+    // Colour data is sRGB-decoded by the sampler in sRGB mode; data textures never are.
+    const Image& texture2D(int imageIndex, bool colorData);
+    const Image& cubeTexture(const std::array<int, 6>& faces, bool colorData, const std::string& where);
+    VkSampler sampler(int glTFSampler); // -1: glTF's default (trilinear, repeat)
+    VkSampler cubeSampler();            // clamp-to-edge, trilinear
+    int64_t textureBytes() const;
+
+private:
+    VulkanContext& ctx_;
+    CommandRunner& runner_;
+    const scene::Scene& scene_;
+    ColorMode color_;
+    Buffer vertices_, indices_;
+    std::vector<DrawItem> draws_;
+    std::map<std::pair<int, bool>, Image> textures_;
+    std::map<std::pair<std::array<int, 6>, bool>, Image> cubes_;
+    std::map<int, Unique<VkSampler>> samplers_;
+    Unique<VkSampler> cubeSampler_;
+};
+
+} // namespace obscura

@@ -1,0 +1,288 @@
+#include "render/maps/map_passes.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+#include <nlohmann/json.hpp>
+
+#include "render/gpu_scene.h"
+#include "render/renderer.h"
+#include "util/error.h"
+#include "vk/pipelines.h"
+
+namespace obscura {
+using scene::GeneratedMap;
+using scene::MapFormat;
+
+namespace {
+
+struct MapPushConstants {
+    glm::mat4 eyeToWorld{1};
+    glm::vec4 sunDirection{0};
+    glm::vec4 lightDirection{0};
+    glm::vec4 specular{0};
+    glm::ivec4 sizes{0};
+    glm::vec4 extra{0};
+};
+
+VkFormat vulkanFormat(MapFormat f) {
+    switch (f) {
+    case MapFormat::RGBA8: return VK_FORMAT_R8G8B8A8_UNORM;
+    case MapFormat::RGBA16F: return VK_FORMAT_R16G16B16A16_SFLOAT;
+    case MapFormat::RGBA32F: return VK_FORMAT_R32G32B32A32_SFLOAT;
+    }
+    return VK_FORMAT_R16G16B16A16_SFLOAT;
+}
+
+const char* glslFormat(MapFormat f) {
+    switch (f) {
+    case MapFormat::RGBA8: return "rgba8";
+    case MapFormat::RGBA16F: return "rgba16f";
+    case MapFormat::RGBA32F: return "rgba32f";
+    }
+    return "rgba16f";
+}
+
+const char* shaderFile(GeneratedMap kind) {
+    switch (kind) {
+    case GeneratedMap::SphereMap: return "sphere_map.comp";
+    case GeneratedMap::CubeMap: return "cube_map.comp";
+    case GeneratedMap::PhongMap: return "phong_map.comp";
+    case GeneratedMap::Stripes: return "stripes.comp";
+    }
+    return "";
+}
+
+bool usesEnvironment(GeneratedMap kind) { return kind == GeneratedMap::SphereMap || kind == GeneratedMap::CubeMap; }
+
+// Unit direction from the eye to the first light, in eye space (headlight (0,0,1) without one).
+glm::vec3 eyeLightDirection(const ViewSetup& view, const std::vector<scene::Light>& lights) {
+    if (lights.empty()) return {0, 0, 1};
+    const scene::Light& l = lights.front();
+    glm::dvec3 d = l.type == scene::Light::Type::Directional
+                       ? glm::dmat3(view.view) * glm::dvec3(-l.direction)
+                       : glm::dvec3(view.view * glm::dvec4(glm::dvec3(l.position), 1.0));
+    const double len = glm::length(d);
+    return len > 0 ? glm::vec3(d / len) : glm::vec3(0, 0, 1);
+}
+
+float toSrgb(float linear) {
+    linear = std::clamp(linear, 0.0f, 1.0f);
+    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+} // namespace
+
+glm::vec3 skySunDirection(const scene::Scene& scene) {
+    for (const auto& l : scene.lights)
+        if (l.type == scene::Light::Type::Directional) return glm::normalize(-l.direction);
+    return glm::normalize(glm::vec3(0.4f, 0.6f, -0.7f));
+}
+
+struct MapPasses::BuiltMap {
+    PlannedMap plan;
+    Image image;
+    Unique<VkImageView> storageView;
+    Unique<VkSampler> sampler;
+    Unique<VkPipeline> pipeline;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    bool built = false;
+    glm::mat3 builtRotation{0};
+    glm::vec3 builtLight{0};
+    bool pendingTiming = false;
+    double lastMs = 0;
+    int builds = 0;
+};
+
+MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
+                     const scene::Scene& scene, const RenderPlan& plan)
+    : ctx_(ctx), runner_(runner), scene_(scene) {
+    const auto& env = *scene.environment;
+    sunDirection_ = skySunDirection(scene);
+    int envSource = 0;
+    bool needsEnvironment = false;
+    for (const auto& m : plan.maps) needsEnvironment |= usesEnvironment(m.kind);
+    if (needsEnvironment) {
+        switch (env.sourceKind) {
+        case scene::EnvironmentSourceKind::ProceduralSky: envSource = 0; break;
+        case scene::EnvironmentSourceKind::Equirect: {
+            envSource = 1;
+            environment_ = &gpuScene.texture2D(env.equirectImage, true);
+            SamplerDesc desc; // wrap around in longitude, clamp at the poles
+            desc.wrapV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+            equirectSampler_ = createSampler(ctx, desc);
+            environmentSampler_ = equirectSampler_;
+            break;
+        }
+        case scene::EnvironmentSourceKind::CubeFaces:
+            envSource = 2;
+            environment_ = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
+            environmentSampler_ = gpuScene.cubeSampler();
+            break;
+        case scene::EnvironmentSourceKind::SceneNode:
+            throw InputError(scene.source.string() +
+                             ": extensions.OBSCURA_environment.source.scene: the scene as environment is not supported yet");
+        }
+    }
+
+    setLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                                                 {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
+    pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, sizeof(MapPushConstants), VK_SHADER_STAGE_COMPUTE_BIT);
+    const uint32_t count = uint32_t(plan.maps.size());
+    pool_ = createDescriptorPool(ctx, count, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
+
+    for (const auto& planned : plan.maps) {
+        auto map = std::make_unique<BuiltMap>();
+        map->plan = planned;
+        const bool cube = planned.kind == GeneratedMap::CubeMap;
+        const bool stripes = planned.kind == GeneratedMap::Stripes;
+        ImageDesc desc;
+        desc.width = planned.size;
+        desc.height = stripes ? 1 : planned.size;
+        desc.format = vulkanFormat(planned.format);
+        desc.layers = cube ? 6 : 1;
+        desc.cube = cube;
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), desc.format, &props);
+        const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+        desc.mipLevels = (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
+        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                     VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        map->image = createImage(ctx, desc);
+        map->storageView = createImageView(ctx, map->image.image, cube ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
+                                           desc.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers);
+        SamplerDesc sd;
+        sd.wrapU = stripes ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        sd.wrapV = sd.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        map->sampler = createSampler(ctx, sd);
+
+        ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
+        if (usesEnvironment(planned.kind)) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
+        map->pipeline = createComputePipeline(ctx, pipelineLayout_, compiler.compile(ShaderStage::Compute, shaderFile(planned.kind), defines));
+        map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
+        writeImageDescriptor(ctx, map->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
+                             VK_IMAGE_LAYOUT_GENERAL);
+        if (usesEnvironment(planned.kind) && environment_)
+            writeImageDescriptor(ctx, map->set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, environment_->view,
+                                 environmentSampler_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        maps_.push_back(std::move(map));
+    }
+}
+
+MapPasses::~MapPasses() = default;
+
+void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights,
+                       GpuTimer& timer, uint32_t& interval, std::vector<PassTiming>& passes) {
+    const glm::mat3 eyeToWorld = glm::mat3(glm::transpose(glm::dmat3(view.view))); // inverse of a rotation
+    const glm::vec3 light = eyeLightDirection(view, lights);
+    for (auto& map : maps_) {
+        map->pendingTiming = false;
+        bool stale = !map->built;
+        if (map->plan.viewDependent && map->builtRotation != eyeToWorld) stale = true;
+        if (map->plan.kind == GeneratedMap::PhongMap && map->builtLight != light) stale = true;
+        if (!stale) continue;
+
+        MapPushConstants push;
+        push.eyeToWorld = glm::mat4(eyeToWorld);
+        push.sunDirection = glm::vec4(sunDirection_, 0);
+        push.lightDirection = glm::vec4(light, 0);
+        push.sizes = glm::ivec4(int(map->plan.size), map->plan.samples, 0, 0);
+        if (map->plan.kind == GeneratedMap::PhongMap && scene_.environment)
+            push.specular = glm::vec4(scene_.environment->phongSpecular, scene_.environment->phongShininess);
+        if (map->plan.kind == GeneratedMap::Stripes && scene_.environment)
+            push.extra.x = scene_.environment->stripesWidth;
+
+        timer.begin(cmd, interval);
+        const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+        transitionImage(cmd, map->image,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
+                         VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                        0, 1);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
+        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+        const uint32_t n = map->plan.size;
+        if (map->plan.kind == GeneratedMap::Stripes) vkCmdDispatch(cmd, (n + 63) / 64, 1, 1);
+        else vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, map->plan.kind == GeneratedMap::CubeMap ? 6 : 1);
+        recordMipGeneration(cmd, map->image, VK_IMAGE_LAYOUT_GENERAL);
+        timer.end(cmd, interval);
+        interval++;
+        passes.push_back({"build " + map->plan.name(), "compute", 0});
+        map->built = true;
+        map->builtRotation = eyeToWorld;
+        map->builtLight = light;
+        map->pendingTiming = true;
+        map->builds++;
+    }
+}
+
+void MapPasses::noteTimings(const std::vector<PassTiming>& passes) {
+    for (auto& map : maps_) {
+        if (!map->pendingTiming) continue;
+        for (const auto& p : passes)
+            if (p.name == "build " + map->plan.name()) map->lastMs = p.ms;
+        map->pendingTiming = false;
+    }
+}
+
+const Image& MapPasses::image(GeneratedMap kind) const {
+    for (const auto& m : maps_)
+        if (m->plan.kind == kind) return m->image;
+    throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
+}
+
+VkSampler MapPasses::sampler(GeneratedMap kind) const {
+    for (const auto& m : maps_)
+        if (m->plan.kind == kind) return m->sampler;
+    throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
+}
+
+nlohmann::json MapPasses::toJson() const {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& m : maps_)
+        j.push_back({{"name", m->plan.name()}, {"size", m->plan.size}, {"format", scene::toString(m->plan.format)},
+                     {"samples", m->plan.samples}, {"ms", m->lastMs}, {"builds", m->builds},
+                     {"bytes", m->image.bytes}, {"mipLevels", m->image.desc.mipLevels}});
+    return j;
+}
+
+void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    static const char* faceNames[6] = {"_px", "_nx", "_py", "_ny", "_pz", "_nz"};
+    for (const auto& m : maps_) {
+        const uint32_t layers = m->image.desc.layers;
+        for (uint32_t layer = 0; layer < layers; ++layer) {
+            const auto bytes = readImage(runner_, m->image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, layer, 0);
+            const uint32_t w = m->image.desc.width, h = m->image.desc.height;
+            RgbaFloatImage linear{w, h, std::vector<float>(size_t(w) * h * 4)};
+            for (size_t i = 0; i < linear.pixels.size(); ++i) {
+                switch (m->plan.format) {
+                case MapFormat::RGBA8: linear.pixels[i] = float(bytes[i]) / 255.0f; break;
+                case MapFormat::RGBA16F: {
+                    uint16_t half;
+                    std::memcpy(&half, bytes.data() + i * 2, 2);
+                    linear.pixels[i] = glm::unpackHalf1x16(half);
+                    break;
+                }
+                case MapFormat::RGBA32F: std::memcpy(&linear.pixels[i], bytes.data() + i * 4, 4); break;
+                }
+            }
+            // A colour texture is sRGB-decoded when sampled in sRGB mode, so encode it here.
+            Rgba8Image png{w, h, std::vector<uint8_t>(linear.pixels.size())};
+            for (size_t i = 0; i < linear.pixels.size(); ++i) {
+                const float v = (i % 4 != 3 && color == ColorMode::Srgb) ? toSrgb(linear.pixels[i])
+                                                                         : std::clamp(linear.pixels[i], 0.0f, 1.0f);
+                png.pixels[i] = uint8_t(std::lround(v * 255.0f));
+            }
+            const std::string base = m->plan.name() + (layers == 6 ? faceNames[layer] : "");
+            writePng(dir / (base + ".png"), png);
+            if (m->plan.format != MapFormat::RGBA8) writeHdr(dir / (base + ".hdr"), linear);
+        }
+    }
+}
+
+} // namespace obscura

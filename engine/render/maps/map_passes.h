@@ -1,0 +1,61 @@
+#pragma once
+// The compute passes that build the generated maps a render plan asks for (sphere map,
+// cube map, Phong map, stripes), each only when some material samples it, rebuilt only
+// when its inputs (view rotation, first light) change.
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "render/camera.h"
+#include "render/render_plan.h"
+#include "scene/scene.h"
+#include "vk/commands.h"
+#include "vk/resources.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura {
+
+class GpuScene;
+struct PassTiming;
+
+class MapPasses {
+public:
+    MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
+              const scene::Scene& scene, const RenderPlan& plan);
+    ~MapPasses();
+
+    // Records the builds of every map whose inputs changed since it was last built; each
+    // build is one timed pass appended to `passes` (timer interval `interval`++).
+    void record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights,
+                GpuTimer& timer, uint32_t& interval, std::vector<PassTiming>& passes);
+    void noteTimings(const std::vector<PassTiming>& passes);
+
+    const Image& image(scene::GeneratedMap kind) const;
+    VkSampler sampler(scene::GeneratedMap kind) const;
+    nlohmann::json toJson() const;
+    // Writes every map as DIR/<name>.png (cube maps as <name>_px.png ... _nz.png; float maps
+    // also as .hdr), in the texel layout they are sampled in.
+    void dump(const std::filesystem::path& dir, ColorMode color);
+
+private:
+    struct BuiltMap;
+    VulkanContext& ctx_;
+    CommandRunner& runner_;
+    const scene::Scene& scene_;
+    std::vector<std::unique_ptr<BuiltMap>> maps_;
+    Unique<VkDescriptorSetLayout> setLayout_;
+    Unique<VkPipelineLayout> pipelineLayout_;
+    Unique<VkDescriptorPool> pool_;
+    const Image* environment_ = nullptr; // source image (equirect or cube faces), if any
+    VkSampler environmentSampler_ = VK_NULL_HANDLE;
+    Unique<VkSampler> equirectSampler_;
+    glm::vec3 sunDirection_{0};
+};
+
+// The direction of the analytic sky's sun: the reverse of the first directional light's
+// direction, else normalize(0.4, 0.6, -0.7) (docs/scene-format.md).
+glm::vec3 skySunDirection(const scene::Scene& scene);
+
+} // namespace obscura

@@ -1,0 +1,110 @@
+#pragma once
+// Executes a render plan: creates the pipelines, descriptor sets and maps it names, and
+// renders frames of the scene into an offscreen target. Everything expensive happens in
+// the constructor; steady-state frames allocate and create nothing.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "image/image_io.h"
+#include "render/camera.h"
+#include "render/gpu_scene.h"
+#include "render/gpu_types.h"
+#include "render/render_plan.h"
+#include "render/render_target.h"
+#include "scene/scene.h"
+#include "vk/commands.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura {
+
+class MapPasses;
+
+struct RenderOptions {
+    uint32_t width = 1024, height = 1024;
+    int camera = -1;            // -1: the scene's first camera (or a framing of the bounds)
+    bool floatTarget = false;   // RGBA32F target (for NaN/Inf scans); otherwise 8-bit
+    glm::vec4 background{0.05f, 0.05f, 0.05f, 1.0f}; // linear
+};
+
+struct PassTiming {
+    std::string name;
+    std::string kind; // "compute" or "graphics"
+    double ms = 0;    // device time where timestamps exist, wall time otherwise
+};
+
+struct RendererCounters {
+    uint32_t pipelinesCreated = 0;
+    uint32_t descriptorSetsAllocated = 0;
+    uint32_t frames = 0;
+    uint32_t steadyStateAllocations = 0; // device allocations made by frames after the first
+};
+
+class Renderer {
+public:
+    Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
+             const RenderOptions& options);
+    ~Renderer();
+
+    void setView(const ViewSetup& view);
+    const ViewSetup& view() const { return view_; }
+    void setLights(const std::vector<scene::Light>& worldLights); // default: the scene's
+    const std::vector<scene::Light>& lights() const { return lights_; }
+
+    // Records, submits and waits for one frame; maps whose inputs (view rotation, first light)
+    // changed are rebuilt first.
+    void renderFrame();
+    Rgba8Image readRgba8();
+    RgbaFloatImage readFloat();
+
+    const std::vector<PassTiming>& lastPasses() const { return lastPasses_; }
+    const RendererCounters& counters() const { return counters_; }
+    double pipelineCreateMs() const { return pipelineCreateMs_; }
+    double uploadMs() const { return uploadMs_; }
+    RenderTarget& target() { return target_; }
+    const RenderPlan& plan() const { return plan_; }
+    CommandRunner& runner() { return runner_; }
+    MapPasses* maps() { return maps_.get(); }
+    nlohmann::json mapsJson() const;
+    nlohmann::json memoryJson() const;
+
+private:
+    void createLayouts();
+    void createPipelines();
+    void createDescriptorSets();
+    void updateFrameData();
+    void updateMaterialData();
+    void recordScene(VkCommandBuffer cmd);
+
+    VulkanContext& ctx_;
+    ShaderCompiler& compiler_;
+    const scene::Scene& scene_;
+    RenderPlan plan_;
+    RenderOptions options_;
+    CommandRunner runner_;
+    std::unique_ptr<GpuScene> gpuScene_;
+    std::unique_ptr<MapPasses> maps_;
+    RenderTarget target_;
+    ViewSetup view_;
+    std::vector<scene::Light> lights_;
+
+    Unique<VkDescriptorSetLayout> frameLayout_, materialLayout_;
+    Unique<VkPipelineLayout> pipelineLayout_;
+    std::vector<Unique<VkPipeline>> pipelines_;
+    Unique<VkDescriptorPool> descriptorPool_;
+    VkDescriptorSet frameSet_ = VK_NULL_HANDLE;
+    std::vector<VkDescriptorSet> materialSets_; // indexed by material + 1
+    Buffer frameBuffer_, materialBuffer_;
+    Image placeholder_;
+    Unique<VkSampler> placeholderSampler_;
+    VkDeviceSize materialStride_ = 0;
+    GpuTimer timer_;
+
+    std::vector<PassTiming> lastPasses_;
+    RendererCounters counters_;
+    double pipelineCreateMs_ = 0, uploadMs_ = 0;
+};
+
+} // namespace obscura

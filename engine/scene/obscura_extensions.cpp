@@ -1,0 +1,296 @@
+#include "scene/obscura_extensions.h"
+
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "util/error.h"
+
+namespace obscura::scene {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path + ": " + what); }
+
+void rejectUnknownFields(const json& j, const std::string& path, const std::set<std::string>& known) {
+    if (!j.is_object()) fail(path, "expected an object");
+    for (const auto& [key, value] : j.items())
+        if (!known.count(key) && key != "extras" && key != "extensions") fail(path + "." + key, "unknown field");
+}
+
+double number(const json& j, const std::string& path) {
+    if (!j.is_number()) fail(path, "expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "expected a finite number");
+    return v;
+}
+
+int integer(const json& j, const std::string& path, int lo, int hi) {
+    if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
+        fail(path, "expected an integer");
+    const double v = j.get<double>();
+    if (v < lo || v > hi) fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                                         ", got " + j.dump());
+    return int(v);
+}
+
+std::string string(const json& j, const std::string& path) {
+    if (!j.is_string()) fail(path, "expected a string");
+    return j.get<std::string>();
+}
+
+glm::vec3 rgb(const json& j, const std::string& path) {
+    if (!j.is_array() || j.size() != 3) fail(path, "expected [r, g, b]");
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) {
+        c[i] = float(number(j[i], path + "[" + std::to_string(i) + "]"));
+        if (c[i] < 0) fail(path + "[" + std::to_string(i) + "]", "expected a colour component >= 0");
+    }
+    return c;
+}
+
+Combine parseCombine(const json& j, const std::string& path) {
+    const std::string s = string(j, path);
+    if (s == "MODULATE") return Combine::Modulate;
+    if (s == "REPLACE") return Combine::Replace;
+    if (s == "DECAL") return Combine::Decal;
+    if (s == "ADD") return Combine::Add;
+    fail(path, "expected MODULATE, REPLACE, DECAL or ADD, got \"" + s + "\"");
+}
+
+constexpr int kMaxMapSize = 16384;
+
+int mapSize(const json& parent, const std::string& path) {
+    if (!parent.contains("size")) return 256;
+    return integer(parent["size"], path + ".size", 1, kMaxMapSize);
+}
+
+} // namespace
+
+const char* toString(TexgenMode mode) {
+    switch (mode) {
+    case TexgenMode::None: return "NONE";
+    case TexgenMode::ObjectLinear: return "OBJECT_LINEAR";
+    case TexgenMode::EyeLinear: return "EYE_LINEAR";
+    case TexgenMode::SphereMap: return "SPHERE_MAP";
+    case TexgenMode::ReflectionMap: return "REFLECTION_MAP";
+    case TexgenMode::NormalMap: return "NORMAL_MAP";
+    }
+    return "?";
+}
+
+const char* toString(Combine combine) {
+    switch (combine) {
+    case Combine::Modulate: return "MODULATE";
+    case Combine::Replace: return "REPLACE";
+    case Combine::Decal: return "DECAL";
+    case Combine::Add: return "ADD";
+    }
+    return "?";
+}
+
+const char* toString(GeneratedMap map) {
+    switch (map) {
+    case GeneratedMap::SphereMap: return "sphereMap";
+    case GeneratedMap::CubeMap: return "cubeMap";
+    case GeneratedMap::PhongMap: return "phongMap";
+    case GeneratedMap::Stripes: return "stripes";
+    }
+    return "?";
+}
+
+const char* toString(MapFormat format) {
+    switch (format) {
+    case MapFormat::RGBA8: return "rgba8";
+    case MapFormat::RGBA16F: return "rgba16f";
+    case MapFormat::RGBA32F: return "rgba32f";
+    }
+    return "?";
+}
+
+std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
+    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes})
+        if (name == toString(m)) return m;
+    return std::nullopt;
+}
+
+TexgenExtension parseTexgen(const json& j, const std::string& path) {
+    rejectUnknownFields(j, path, {"s", "t", "r", "q", "eyePlaneSpace", "textureMatrix", "texture", "cubeTexture",
+                                  "generated", "combine"});
+    TexgenExtension ext;
+    const char* names[4] = {"s", "t", "r", "q"};
+    ext.coords[0].plane = {1, 0, 0, 0};
+    ext.coords[1].plane = {0, 1, 0, 0};
+    for (int c = 0; c < 4; ++c) {
+        if (!j.contains(names[c])) continue;
+        const std::string cpath = path + "." + names[c];
+        const json& cj = j[names[c]];
+        rejectUnknownFields(cj, cpath, {"mode", "plane"});
+        if (!cj.contains("mode")) fail(cpath, "missing \"mode\"");
+        const std::string mode = string(cj["mode"], cpath + ".mode");
+        TexgenMode m;
+        if (mode == "OBJECT_LINEAR") m = TexgenMode::ObjectLinear;
+        else if (mode == "EYE_LINEAR") m = TexgenMode::EyeLinear;
+        else if (mode == "SPHERE_MAP") m = TexgenMode::SphereMap;
+        else if (mode == "REFLECTION_MAP") m = TexgenMode::ReflectionMap;
+        else if (mode == "NORMAL_MAP") m = TexgenMode::NormalMap;
+        else fail(cpath + ".mode", "expected OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP, got \"" +
+                                       mode + "\"");
+        // GL 2.1, 2.12.4: SPHERE_MAP only for s and t; REFLECTION_MAP and NORMAL_MAP not for q.
+        if (m == TexgenMode::SphereMap && c >= 2) fail(cpath + ".mode", "SPHERE_MAP is allowed only for s and t");
+        if ((m == TexgenMode::ReflectionMap || m == TexgenMode::NormalMap) && c == 3)
+            fail(cpath + ".mode", std::string(toString(m)) + " is allowed only for s, t and r");
+        ext.coords[c].mode = m;
+        if (cj.contains("plane")) {
+            const json& p = cj["plane"];
+            if (!p.is_array() || p.size() != 4) fail(cpath + ".plane", "expected [a, b, c, d]");
+            for (int i = 0; i < 4; ++i) ext.coords[c].plane[i] = number(p[i], cpath + ".plane[" + std::to_string(i) + "]");
+        }
+    }
+    if (j.contains("eyePlaneSpace")) {
+        const std::string s = string(j["eyePlaneSpace"], path + ".eyePlaneSpace");
+        if (s == "eye") ext.eyePlaneSpace = EyePlaneSpace::Eye;
+        else if (s == "world") ext.eyePlaneSpace = EyePlaneSpace::World;
+        else fail(path + ".eyePlaneSpace", "expected \"eye\" or \"world\", got \"" + s + "\"");
+    }
+    if (j.contains("textureMatrix")) {
+        const json& m = j["textureMatrix"];
+        if (!m.is_array() || m.size() != 16) fail(path + ".textureMatrix", "expected 16 numbers (column-major)");
+        for (int i = 0; i < 16; ++i)
+            ext.textureMatrix[i / 4][i % 4] = number(m[i], path + ".textureMatrix[" + std::to_string(i) + "]");
+    }
+    const int sources = int(j.contains("texture")) + int(j.contains("cubeTexture")) + int(j.contains("generated"));
+    if (sources != 1)
+        fail(path, "expected exactly one of \"texture\", \"cubeTexture\", \"generated\", got " + std::to_string(sources));
+    if (j.contains("texture")) {
+        const json& t = j["texture"];
+        if (!t.is_object() || !t.contains("index")) fail(path + ".texture", "expected { \"index\": N }");
+        ext.source.kind = TextureSourceKind::Texture2D;
+        ext.source.texture = integer(t["index"], path + ".texture.index", 0, 1 << 30);
+    } else if (j.contains("cubeTexture")) {
+        const json& t = j["cubeTexture"];
+        rejectUnknownFields(t, path + ".cubeTexture", {"faces", "sampler"});
+        if (!t.contains("faces") || !t["faces"].is_array() || t["faces"].size() != 6)
+            fail(path + ".cubeTexture.faces", "expected six image indices (+X, -X, +Y, -Y, +Z, -Z)");
+        ext.source.kind = TextureSourceKind::Cube;
+        for (int i = 0; i < 6; ++i)
+            ext.source.faces[i] = integer(t["faces"][i], path + ".cubeTexture.faces[" + std::to_string(i) + "]", 0, 1 << 30);
+        if (t.contains("sampler")) ext.source.cubeSampler = integer(t["sampler"], path + ".cubeTexture.sampler", 0, 1 << 30);
+    } else {
+        const std::string name = string(j["generated"], path + ".generated");
+        auto map = generatedMapFromString(name);
+        if (!map) fail(path + ".generated", "expected \"sphereMap\", \"cubeMap\", \"phongMap\" or \"stripes\", got \"" + name + "\"");
+        ext.source.kind = TextureSourceKind::Generated;
+        ext.source.generated = *map;
+    }
+    if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
+    return ext;
+}
+
+BumpExtension parseBump(const json& j, const std::string& path) {
+    rejectUnknownFields(j, path, {"heightTexture", "scale"});
+    BumpExtension ext;
+    if (!j.contains("heightTexture") || !j["heightTexture"].is_object() || !j["heightTexture"].contains("index"))
+        fail(path + ".heightTexture", "expected { \"index\": N }");
+    ext.heightTexture = integer(j["heightTexture"]["index"], path + ".heightTexture.index", 0, 1 << 30);
+    if (j.contains("scale")) ext.scale = float(number(j["scale"], path + ".scale"));
+    return ext;
+}
+
+TextureShadingExtension parseTextureShading(const json& j, const std::string& path) {
+    rejectUnknownFields(j, path, {"model", "lutSize", "evaluate", "ambient", "diffuse", "specular", "shininess", "combine"});
+    TextureShadingExtension ext;
+    if (j.contains("model")) {
+        const std::string m = string(j["model"], path + ".model");
+        if (m == "phong") ext.model = ShadingModel::Phong;
+        else if (m == "seeliger") ext.model = ShadingModel::Seeliger;
+        else fail(path + ".model", "expected \"phong\" or \"seeliger\", got \"" + m + "\"");
+    }
+    if (j.contains("lutSize")) ext.lutSize = integer(j["lutSize"], path + ".lutSize", 2, kMaxMapSize);
+    if (j.contains("evaluate")) {
+        const std::string e = string(j["evaluate"], path + ".evaluate");
+        if (e == "vertex") ext.evaluate = Evaluate::Vertex;
+        else if (e == "fragment") ext.evaluate = Evaluate::Fragment;
+        else fail(path + ".evaluate", "expected \"vertex\" or \"fragment\", got \"" + e + "\"");
+    }
+    if (j.contains("ambient")) ext.ambient = rgb(j["ambient"], path + ".ambient");
+    if (j.contains("diffuse")) ext.diffuse = rgb(j["diffuse"], path + ".diffuse");
+    if (j.contains("specular")) ext.specular = rgb(j["specular"], path + ".specular");
+    if (j.contains("shininess")) {
+        ext.shininess = float(number(j["shininess"], path + ".shininess"));
+        if (ext.shininess < 0 || ext.shininess > 1e4f) fail(path + ".shininess", "expected a number in 0..10000");
+    }
+    if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
+    return ext;
+}
+
+EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
+    rejectUnknownFields(j, path, {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format"});
+    EnvironmentExtension env;
+    if (!j.contains("source")) fail(path + ".source", "missing (equirect, cubeFaces, procedural or scene)");
+    const json& src = j["source"];
+    const std::string spath = path + ".source";
+    if (!src.is_object() || src.size() != 1) fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
+    if (src.contains("equirect")) {
+        const json& e = src["equirect"];
+        if (!e.is_object() || !e.contains("image")) fail(spath + ".equirect", "expected { \"image\": N }");
+        env.sourceKind = EnvironmentSourceKind::Equirect;
+        env.equirectImage = integer(e["image"], spath + ".equirect.image", 0, 1 << 30);
+    } else if (src.contains("cubeFaces")) {
+        const json& f = src["cubeFaces"];
+        if (!f.is_array() || f.size() != 6) fail(spath + ".cubeFaces", "expected six image indices (+X, -X, +Y, -Y, +Z, -Z)");
+        env.sourceKind = EnvironmentSourceKind::CubeFaces;
+        for (int i = 0; i < 6; ++i) env.cubeFaces[i] = integer(f[i], spath + ".cubeFaces[" + std::to_string(i) + "]", 0, 1 << 30);
+    } else if (src.contains("procedural")) {
+        const std::string p = string(src["procedural"], spath + ".procedural");
+        if (p != "sky") fail(spath + ".procedural", "expected \"sky\", got \"" + p + "\"");
+        env.sourceKind = EnvironmentSourceKind::ProceduralSky;
+    } else if (src.contains("scene")) {
+        const json& s = src["scene"];
+        if (!s.is_object() || !s.contains("node")) fail(spath + ".scene", "expected { \"node\": N }");
+        env.sourceKind = EnvironmentSourceKind::SceneNode;
+        env.sceneNode = integer(s["node"], spath + ".scene.node", 0, 1 << 30);
+    } else {
+        fail(spath, "expected one of equirect, cubeFaces, procedural, scene");
+    }
+    if (j.contains("sphereMap")) {
+        rejectUnknownFields(j["sphereMap"], path + ".sphereMap", {"size"});
+        env.sphereMapSize = mapSize(j["sphereMap"], path + ".sphereMap");
+    }
+    if (j.contains("cubeMap")) {
+        rejectUnknownFields(j["cubeMap"], path + ".cubeMap", {"size"});
+        env.cubeMapSize = mapSize(j["cubeMap"], path + ".cubeMap");
+    }
+    if (j.contains("phongMap")) {
+        const json& p = j["phongMap"];
+        rejectUnknownFields(p, path + ".phongMap", {"size", "shininess", "specular"});
+        env.phongMapSize = mapSize(p, path + ".phongMap");
+        if (p.contains("shininess")) {
+            env.phongShininess = float(number(p["shininess"], path + ".phongMap.shininess"));
+            if (env.phongShininess < 0 || env.phongShininess > 1e4f) fail(path + ".phongMap.shininess", "expected a number in 0..10000");
+        }
+        if (p.contains("specular")) env.phongSpecular = rgb(p["specular"], path + ".phongMap.specular");
+    }
+    if (j.contains("stripes")) {
+        const json& s = j["stripes"];
+        rejectUnknownFields(s, path + ".stripes", {"size", "width"});
+        env.stripesSize = mapSize(s, path + ".stripes");
+        if (s.contains("width")) {
+            env.stripesWidth = float(number(s["width"], path + ".stripes.width"));
+            if (env.stripesWidth < 0 || env.stripesWidth > 1) fail(path + ".stripes.width", "expected a number in 0..1");
+        }
+    }
+    if (j.contains("samples")) env.samples = integer(j["samples"], path + ".samples", 1, 64);
+    if (j.contains("format")) {
+        const std::string f = string(j["format"], path + ".format");
+        if (f == "rgba8") env.format = MapFormat::RGBA8;
+        else if (f == "rgba16f") env.format = MapFormat::RGBA16F;
+        else if (f == "rgba32f") env.format = MapFormat::RGBA32F;
+        else fail(path + ".format", "expected \"rgba8\", \"rgba16f\" or \"rgba32f\", got \"" + f + "\"");
+    }
+    return env;
+}
+
+} // namespace obscura::scene

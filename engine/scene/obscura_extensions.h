@@ -1,0 +1,95 @@
+#pragma once
+// The OBSCURA_* glTF extensions (shared/scene-format.md, docs/scene-format.md), as typed
+// structs, and their parsers. Every parse error names the JSON path and what was expected.
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+namespace obscura::scene {
+
+enum class TexgenMode { None, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+const char* toString(TexgenMode mode);
+
+enum class EyePlaneSpace { Eye, World };
+enum class Combine { Modulate, Replace, Decal, Add };
+const char* toString(Combine combine);
+
+struct TexgenCoordinate {
+    TexgenMode mode = TexgenMode::None;
+    glm::dvec4 plane{0}; // GL's defaults: s (1,0,0,0), t (0,1,0,0), r and q (0,0,0,0)
+};
+
+enum class TextureSourceKind { Texture2D, Cube, Generated };
+
+// The names of the maps the compute passes build (OBSCURA_environment).
+enum class GeneratedMap { SphereMap, CubeMap, PhongMap, Stripes };
+const char* toString(GeneratedMap map);
+std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
+
+struct TextureSource {
+    TextureSourceKind kind = TextureSourceKind::Texture2D;
+    int texture = -1;             // Texture2D: glTF texture index
+    std::array<int, 6> faces{};   // Cube: glTF image indices +X -X +Y -Y +Z -Z
+    int cubeSampler = -1;         // Cube: optional glTF sampler
+    GeneratedMap generated = GeneratedMap::SphereMap;
+};
+
+struct TexgenExtension {
+    std::array<TexgenCoordinate, 4> coords; // s, t, r, q
+    EyePlaneSpace eyePlaneSpace = EyePlaneSpace::Eye;
+    glm::dmat4 textureMatrix{1};
+    TextureSource source;
+    Combine combine = Combine::Modulate;
+};
+
+struct BumpExtension {
+    int heightTexture = -1;
+    float scale = 1.0f;
+};
+
+enum class ShadingModel { Phong, Seeliger };
+enum class Evaluate { Vertex, Fragment };
+
+struct TextureShadingExtension {
+    ShadingModel model = ShadingModel::Phong;
+    int lutSize = 256;
+    Evaluate evaluate = Evaluate::Vertex;
+    glm::vec3 ambient{0.1f}, diffuse{0.7f}, specular{0.5f};
+    float shininess = 32.0f;
+    Combine combine = Combine::Modulate;
+};
+
+enum class EnvironmentSourceKind { Equirect, CubeFaces, ProceduralSky, SceneNode };
+
+// Texel formats of generated maps (an accuracy knob).
+enum class MapFormat { RGBA8, RGBA16F, RGBA32F };
+const char* toString(MapFormat format);
+
+struct EnvironmentExtension {
+    EnvironmentSourceKind sourceKind = EnvironmentSourceKind::ProceduralSky;
+    int equirectImage = -1;
+    std::array<int, 6> cubeFaces{};
+    int sceneNode = -1;
+    // Present only when the scene asks for the map; 0 otherwise.
+    int sphereMapSize = 0;
+    int cubeMapSize = 0;
+    int phongMapSize = 0;
+    float phongShininess = 32.0f;
+    glm::vec3 phongSpecular{1.0f};
+    int stripesSize = 0;
+    float stripesWidth = 0.5f;
+    int samples = 1; // k: k*k supersamples per texel
+    MapFormat format = MapFormat::RGBA16F;
+};
+
+// Parsers. `path` is the JSON path of the object, e.g. "materials[2].extensions.OBSCURA_texgen",
+// used in error messages; they throw InputError.
+TexgenExtension parseTexgen(const nlohmann::json& j, const std::string& path);
+BumpExtension parseBump(const nlohmann::json& j, const std::string& path);
+TextureShadingExtension parseTextureShading(const nlohmann::json& j, const std::string& path);
+EnvironmentExtension parseEnvironment(const nlohmann::json& j, const std::string& path);
+
+} // namespace obscura::scene

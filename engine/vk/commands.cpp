@@ -1,0 +1,201 @@
+#include "vk/commands.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "vk/check.h"
+
+namespace obscura {
+
+CommandRunner::CommandRunner(VulkanContext& ctx) : ctx_(ctx) {
+    VkDevice device = ctx.device();
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = ctx.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    pool_ = Unique<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
+
+    VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    allocInfo.commandPool = pool;
+    allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocInfo.commandBufferCount = 1;
+    VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &cmd_));
+
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+    fence_ = Unique<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+}
+
+void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
+    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    work(cmd_);
+    VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    VkFence fence = fence_;
+    VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+    VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submit, fence));
+    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+}
+
+void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip,
+                     uint32_t mipCount) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = t.srcStage;
+    barrier.srcAccessMask = t.srcAccess;
+    barrier.dstStageMask = t.dstStage;
+    barrier.dstAccessMask = t.dstAccess;
+    barrier.oldLayout = t.from;
+    barrier.newLayout = t.to;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image.image;
+    barrier.subresourceRange = {image.aspect, baseMip, mipCount, 0, VK_REMAINING_ARRAY_LAYERS};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = srcStage;
+    barrier.srcAccessMask = srcAccess;
+    barrier.dstStageMask = dstStage;
+    barrier.dstAccessMask = dstAccess;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0Layout) {
+    const uint32_t levels = image.desc.mipLevels;
+    const VkPipelineStageFlags2 transfer = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    const VkPipelineStageFlags2 allCommands = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    // Level 0 becomes a blit source; the other levels start undefined.
+    transitionImage(cmd, image,
+                    {level0Layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, allCommands, transfer,
+                     VK_ACCESS_2_MEMORY_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
+                    0, 1);
+    if (levels > 1)
+        transitionImage(cmd, image,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, allCommands, transfer, 0,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                        1, levels - 1);
+    int32_t w = int32_t(image.desc.width), h = int32_t(image.desc.height);
+    for (uint32_t level = 1; level < levels; ++level) {
+        const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, image.desc.layers};
+        blit.srcOffsets[1] = {w, h, 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, image.desc.layers};
+        blit.dstOffsets[1] = {nw, nh, 1};
+        vkCmdBlitImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+        transitionImage(cmd, image,
+                        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, transfer, transfer,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
+                        level, 1);
+        w = nw;
+        h = nh;
+    }
+    transitionImage(cmd, image,
+                    {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer,
+                     allCommands, VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_SHADER_READ_BIT});
+}
+
+void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes) {
+    VulkanContext& ctx = runner.context();
+    Buffer staging = createBuffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    std::memcpy(staging.mapped, data, bytes);
+    runner.run([&](VkCommandBuffer cmd) {
+        transitionImage(cmd, image,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                        0, 1);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, image.desc.layers};
+        region.imageExtent = {image.desc.width, image.desc.height, 1};
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        recordMipGeneration(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    });
+}
+
+void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t bytes) {
+    if (bytes == 0) return;
+    if (dst.mapped) {
+        std::memcpy(dst.mapped, data, bytes);
+        return;
+    }
+    Buffer staging = createBuffer(runner.context(), bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    std::memcpy(staging.mapped, data, bytes);
+    runner.run([&](VkCommandBuffer cmd) {
+        VkBufferCopy copy{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, staging.buffer, dst.buffer, 1, &copy);
+    });
+}
+
+std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer,
+                               uint32_t mip) {
+    const uint32_t w = std::max(1u, image.desc.width >> mip), h = std::max(1u, image.desc.height >> mip);
+    const size_t bytes = size_t(w) * h * bytesPerTexel(image.desc.format);
+    Buffer staging = createBuffer(runner.context(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+    runner.run([&](VkCommandBuffer cmd) {
+        const VkPipelineStageFlags2 all = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        transitionImage(cmd, image,
+                        {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, all, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                         VK_ACCESS_2_MEMORY_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+        VkBufferImageCopy region{};
+        region.imageSubresource = {image.aspect, mip, layer, 1};
+        region.imageExtent = {w, h, 1};
+        vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
+        transitionImage(cmd, image,
+                        {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_TRANSFER_BIT, all,
+                         VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT});
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    });
+    const auto* p = static_cast<const uint8_t*>(staging.mapped);
+    return std::vector<uint8_t>(p, p + bytes);
+}
+
+GpuTimer::GpuTimer(VulkanContext& ctx, uint32_t maxIntervals) : ctx_(ctx), count_(maxIntervals * 2) {
+    supported_ = ctx.timestampsSupported();
+    if (!supported_) return;
+    VkDevice device = ctx.device();
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = count_;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateQueryPool(device, &info, nullptr, &pool));
+    pool_ = Unique<VkQueryPool>(pool, [device](VkQueryPool p) { vkDestroyQueryPool(device, p, nullptr); });
+}
+
+void GpuTimer::reset(VkCommandBuffer cmd) {
+    if (supported_) vkCmdResetQueryPool(cmd, pool_, 0, count_);
+}
+void GpuTimer::begin(VkCommandBuffer cmd, uint32_t interval) {
+    if (supported_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_, interval * 2);
+}
+void GpuTimer::end(VkCommandBuffer cmd, uint32_t interval) {
+    if (supported_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool_, interval * 2 + 1);
+}
+double GpuTimer::ms(uint32_t interval) {
+    if (!supported_) return -1.0;
+    uint64_t t[2] = {0, 0};
+    VkResult r = vkGetQueryPoolResults(ctx_.device(), pool_, interval * 2, 2, sizeof(t), t, sizeof(uint64_t),
+                                       VK_QUERY_RESULT_64_BIT);
+    if (r != VK_SUCCESS) return -1.0;
+    return double(t[1] - t[0]) * ctx_.limits().timestampPeriod * 1e-6;
+}
+
+} // namespace obscura

@@ -1,0 +1,72 @@
+#pragma once
+// Recording and submitting work: one-shot submissions that wait for completion, layout
+// barriers, uploads, mip generation and readback.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/context.h"
+#include "vk/handle.h"
+#include "vk/resources.h"
+
+namespace obscura {
+
+class CommandRunner {
+public:
+    explicit CommandRunner(VulkanContext& ctx);
+    // Records `work` into a fresh command buffer, submits it and waits for it to finish.
+    void run(const std::function<void(VkCommandBuffer)>& work);
+    VulkanContext& context() { return ctx_; }
+
+private:
+    VulkanContext& ctx_;
+    Unique<VkCommandPool> pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    Unique<VkFence> fence_;
+};
+
+struct LayoutTransition {
+    VkImageLayout from, to;
+    VkPipelineStageFlags2 srcStage, dstStage;
+    VkAccessFlags2 srcAccess, dstAccess;
+};
+void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip = 0,
+                     uint32_t mipCount = VK_REMAINING_MIP_LEVELS);
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+// Copies `data` (every layer's mip 0, tightly packed, layer after layer) into the image,
+// generates the remaining mips by linear blits, and leaves it SHADER_READ_ONLY_OPTIMAL.
+void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes);
+// Fills the mips below level 0 by blits and leaves the whole image SHADER_READ_ONLY_OPTIMAL;
+// expects level 0 in TRANSFER_DST_OPTIMAL (or GENERAL, when fromGeneral).
+void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0Layout);
+
+void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t bytes);
+
+// Reads mip `mip` of layer `layer` back to host memory, tightly packed; the image must be in
+// `layout` and is returned to it.
+std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer = 0,
+                               uint32_t mip = 0);
+
+// Device-time measurement with timestamp queries; falls back to nothing (ms() < 0) when the
+// queue has no timestamps.
+class GpuTimer {
+public:
+    GpuTimer(VulkanContext& ctx, uint32_t maxIntervals);
+    void reset(VkCommandBuffer cmd);
+    void begin(VkCommandBuffer cmd, uint32_t interval);
+    void end(VkCommandBuffer cmd, uint32_t interval);
+    double ms(uint32_t interval); // call after the work completed
+    bool supported() const { return supported_; }
+
+private:
+    VulkanContext& ctx_;
+    Unique<VkQueryPool> pool_;
+    uint32_t count_ = 0;
+    bool supported_ = false;
+};
+
+} // namespace obscura

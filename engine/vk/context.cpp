@@ -1,0 +1,253 @@
+#include "vk/context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+
+#include "util/log.h"
+#include "vk/check.h"
+
+namespace obscura {
+namespace {
+
+const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool hasLayer(const char* name) {
+    uint32_t count = 0;
+    vkEnumerateInstanceLayerProperties(&count, nullptr);
+    std::vector<VkLayerProperties> layers(count);
+    vkEnumerateInstanceLayerProperties(&count, layers.data());
+    return std::any_of(layers.begin(), layers.end(),
+                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+int deviceTypeRank(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+    }
+}
+
+VkInstance createInstance(const ContextOptions& options, bool validation) {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "obscura";
+    app.apiVersion = VK_API_VERSION_1_3;
+
+    std::vector<const char*> extensions;
+    for (const auto& e : options.instanceExtensions) extensions.push_back(e.c_str());
+    if (validation) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    std::vector<const char*> layers;
+    if (validation) layers.push_back(kValidationLayer);
+
+    VkValidationFeatureEnableEXT syncValidation = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = &syncValidation;
+
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    info.enabledLayerCount = uint32_t(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    if (validation && options.synchronizationValidation) info.pNext = &features;
+
+    VkInstance instance = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateInstance(&info, nullptr, &instance));
+    return instance;
+}
+
+} // namespace
+
+VulkanContext::VulkanContext(const ContextOptions& options) {
+    validation_ = options.validation;
+    if (validation_ && !hasLayer(kValidationLayer))
+        throw DeviceError("validation was requested but VK_LAYER_KHRONOS_validation is not installed "
+                          "(Debian package vulkan-validationlayers)");
+    instance_ = createInstance(options, validation_);
+
+    try {
+        if (validation_) {
+            VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+            info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+            info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+            info.pfnUserCallback = &VulkanContext::onValidationMessage;
+            info.pUserData = this;
+            auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+                vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+            if (!create) throw DeviceError("vkCreateDebugUtilsMessengerEXT is not available");
+            VK_CHECK(create(instance_, &info, nullptr, &messenger_));
+        }
+
+        choosePhysicalDevice(options.deviceFilter);
+
+        uint32_t familyCount = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, nullptr);
+        std::vector<VkQueueFamilyProperties> families(familyCount);
+        vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, families.data());
+        bool found = false;
+        for (uint32_t i = 0; i < familyCount; ++i) {
+            const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+            if ((families[i].queueFlags & need) == need) {
+                queueFamily_ = i;
+                timestampsSupported_ = families[i].timestampValidBits > 0 &&
+                                       properties_.limits.timestampComputeAndGraphics;
+                found = true;
+                break;
+            }
+        }
+        if (!found) throw DeviceError(std::string("device '") + properties_.deviceName +
+                                      "' has no queue family with graphics and compute");
+
+        float priority = 1.0f;
+        VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+        queueInfo.queueFamilyIndex = queueFamily_;
+        queueInfo.queueCount = 1;
+        queueInfo.pQueuePriorities = &priority;
+
+        VkPhysicalDeviceFeatures supported{};
+        vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
+        VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+        features13.dynamicRendering = VK_TRUE;
+        features13.synchronization2 = VK_TRUE;
+        // glslang's SPIR-V 1.6 compute shaders use LocalSizeId, which needs maintenance4.
+        features13.maintenance4 = VK_TRUE;
+        VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+        features.pNext = &features13;
+        features.features.samplerAnisotropy = supported.samplerAnisotropy;
+        features.features.fillModeNonSolid = supported.fillModeNonSolid;
+
+        std::vector<const char*> deviceExtensions;
+        if (options.swapchain) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+
+        VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+        info.pNext = &features;
+        info.queueCreateInfoCount = 1;
+        info.pQueueCreateInfos = &queueInfo;
+        info.enabledExtensionCount = uint32_t(deviceExtensions.size());
+        info.ppEnabledExtensionNames = deviceExtensions.data();
+        VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
+        vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+VulkanContext::~VulkanContext() { release(); }
+
+void VulkanContext::release() {
+    if (device_) {
+        vkDeviceWaitIdle(device_);
+        vkDestroyDevice(device_, nullptr);
+        device_ = VK_NULL_HANDLE;
+    }
+    if (messenger_) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(instance_, messenger_, nullptr);
+        messenger_ = VK_NULL_HANDLE;
+    }
+    if (instance_) {
+        vkDestroyInstance(instance_, nullptr);
+        instance_ = VK_NULL_HANDLE;
+    }
+}
+
+std::vector<std::string> VulkanContext::listDevices() {
+    std::vector<std::string> names;
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.apiVersion = VK_API_VERSION_1_3;
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    VkInstance instance = VK_NULL_HANDLE;
+    if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) return names;
+    uint32_t count = 0;
+    vkEnumeratePhysicalDevices(instance, &count, nullptr);
+    std::vector<VkPhysicalDevice> devices(count);
+    vkEnumeratePhysicalDevices(instance, &count, devices.data());
+    for (auto d : devices) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(d, &p);
+        names.push_back(p.deviceName);
+    }
+    vkDestroyInstance(instance, nullptr);
+    return names;
+}
+
+void VulkanContext::choosePhysicalDevice(const std::string& filter) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+    if (count == 0)
+        throw DeviceError("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
+    std::vector<VkPhysicalDevice> devices(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+
+    std::string names;
+    int bestRank = 1000;
+    for (auto d : devices) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(d, &p);
+        if (p.apiVersion < VK_API_VERSION_1_3) continue;
+        names += std::string(names.empty() ? "" : ", ") + "'" + p.deviceName + "'";
+        if (!filter.empty()) {
+            if (lower(p.deviceName).find(lower(filter)) == std::string::npos) continue;
+            if (bestRank < 1000) continue; // first match wins
+            bestRank = 0;
+            physicalDevice_ = d;
+            properties_ = p;
+        } else if (deviceTypeRank(p.deviceType) < bestRank) {
+            bestRank = deviceTypeRank(p.deviceType);
+            physicalDevice_ = d;
+            properties_ = p;
+        }
+    }
+    if (!physicalDevice_) {
+        if (!filter.empty())
+            throw DeviceError("no Vulkan 1.3 device matches '" + filter + "'; devices: " +
+                              (names.empty() ? "none" : names));
+        throw DeviceError("no Vulkan 1.3 device found; devices: " + (names.empty() ? "none" : names));
+    }
+    vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
+}
+
+uint32_t VulkanContext::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags wanted) const {
+    for (uint32_t i = 0; i < memoryProperties_.memoryTypeCount; ++i)
+        if ((typeBits & (1u << i)) && (memoryProperties_.memoryTypes[i].propertyFlags & wanted) == wanted)
+            return i;
+    throw DeviceError("no memory type with the wanted properties (flags " + std::to_string(wanted) + ")");
+}
+
+VkSampleCountFlagBits VulkanContext::supportedSampleCount(uint32_t requested) const {
+    VkSampleCountFlags counts =
+        properties_.limits.framebufferColorSampleCounts & properties_.limits.framebufferDepthSampleCounts;
+    for (uint32_t s = 64; s >= 1; s /= 2)
+        if (s <= requested && (counts & s)) return VkSampleCountFlagBits(s);
+    return VK_SAMPLE_COUNT_1_BIT;
+}
+
+VkBool32 VKAPI_PTR VulkanContext::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                      VkDebugUtilsMessageTypeFlagsEXT,
+                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                      void* self) {
+    auto* context = static_cast<VulkanContext*>(self);
+    context->validationMessages_++;
+    const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+    logMessage(LogLevel::Error, std::string("validation ") + level + ": " +
+                                    (data && data->pMessage ? data->pMessage : "(no message)"));
+    return VK_FALSE;
+}
+
+} // namespace obscura

@@ -1,0 +1,45 @@
+// The OpenGL lighting equation, per fragment in eye space:
+//   I = ke + ka La + sum_i att_i spot_i (kd Ld_i max(N.L_i, 0) + ks Ls_i max(V.R_i, 0)^n)
+// (OpenGL 2.1 section 2.14.1, with the specular term only where N.L > 0.)
+#ifndef OBSCURA_LIGHTING_GLSL
+#define OBSCURA_LIGHTING_GLSL
+
+// Unit vector from point P (eye space) to light i, and the light's attenuation at P.
+vec3 lightDirection(int i, vec3 P, out float attenuation) {
+    LightData light = frame.lights[i];
+    attenuation = 1.0;
+    if (light.position.w == 0.0) return light.position.xyz;
+    vec3 toLight = light.position.xyz - P;
+    float d2 = max(dot(toLight, toLight), 1e-12);
+    float d = sqrt(d2);
+    // KHR_lights_punctual: inverse square, windowed smoothly to zero at the range.
+    attenuation = 1.0 / d2;
+    if (light.params.y > 0.0) {
+        float ratio = d / light.params.y;
+        attenuation *= clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
+    }
+    vec3 L = toLight / d;
+    if (int(light.params.z) == LIGHT_SPOT) {
+        float cosOuter = light.spotDirection.w, cosInner = light.params.x;
+        float cd = dot(-L, light.spotDirection.xyz);
+        attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cd);
+    }
+    return L;
+}
+
+vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, vec3 ks, float shininess) {
+    vec3 V = safeNormalize(-P, vec3(0.0, 0.0, 1.0));
+    vec3 color = ka * frame.ambientLight.rgb;
+    for (int i = 0; i < frame.counts.x; ++i) {
+        float attenuation;
+        vec3 L = lightDirection(i, P, attenuation);
+        float NdotL = dot(N, L);
+        if (NdotL <= 0.0 || attenuation <= 0.0) continue;
+        vec3 R = 2.0 * NdotL * N - L;
+        vec3 Ld = frame.lights[i].color.rgb * attenuation;
+        color += kd * Ld * NdotL + ks * Ld * safePow(max(dot(V, R), 0.0), shininess);
+    }
+    return color;
+}
+
+#endif

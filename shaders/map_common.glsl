@@ -1,0 +1,38 @@
+// Shared by the map-building compute passes: the push constants, the output image and the
+// sphere-map texel geometry (docs/scene-format.md, "Texel layout of a sphere map").
+#ifndef OBSCURA_MAP_COMMON_GLSL
+#define OBSCURA_MAP_COMMON_GLSL
+
+#ifdef OBSCURA_CHECK_ALL_VARIANTS
+#define MAP_FORMAT rgba16f
+#endif
+#ifndef MAP_FORMAT
+#define MAP_FORMAT rgba16f
+#endif
+
+layout(push_constant, std430) uniform MapParams {
+    mat4 eyeToWorld;     // rotation part of the inverse view (sphere maps are view-dependent)
+    vec4 sunDirection;   // world, unit: the analytic sky's sun
+    vec4 lightDirection; // eye, unit: towards the first light (Phong map)
+    vec4 specular;       // rgb: Phong map specular colour; a: shininess
+    ivec4 sizes;         // x = map size N, y = k (k*k supersamples per texel)
+    vec4 extra;          // x = stripe width
+} params;
+
+// Reflection direction (eye space) stored at sphere-map disc point (x, y): n = (x, y,
+// sqrt(1 - x^2 - y^2)), r = reflect((0,0,-1), n). Outside the disc every point takes the rim's
+// value, r = (0, 0, -1), so filtering at the rim shows no dark ring.
+vec3 sphereMapReflection(vec2 disc) {
+    float rr = dot(disc, disc);
+    if (rr >= 1.0) return vec3(0.0, 0.0, -1.0);
+    vec3 n = vec3(disc, sqrt(1.0 - rr));
+    return reflect(vec3(0.0, 0.0, -1.0), n);
+}
+
+// Disc point of supersample (a, b) of texel (i, j): s = (i + (a + 1/2)/k) / N, x = 2s - 1.
+vec2 sphereMapDiscPoint(uvec2 texel, uvec2 sub, int k, int N) {
+    vec2 st = (vec2(texel) + (vec2(sub) + 0.5) / float(k)) / float(N);
+    return 2.0 * st - 1.0;
+}
+
+#endif

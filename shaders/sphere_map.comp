@@ -1,0 +1,23 @@
+#version 460
+// Sphere map from the environment: colour = environment(R_view^-1 r) per texel, averaged
+// over k*k supersamples (docs/scene-format.md, OBSCURA_environment.sphereMap).
+#extension GL_GOOGLE_include_directive : require
+#include "map_common.glsl"
+#include "environment.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, MAP_FORMAT) uniform writeonly image2D outputMap;
+
+void main() {
+    const int N = params.sizes.x, k = params.sizes.y;
+    uvec2 texel = gl_GlobalInvocationID.xy;
+    if (texel.x >= uint(N) || texel.y >= uint(N)) return;
+    vec3 sum = vec3(0.0);
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a) {
+            vec3 r = sphereMapReflection(sphereMapDiscPoint(texel, uvec2(a, b), k, N));
+            vec3 world = normalize(mat3(params.eyeToWorld) * r);
+            sum += environmentColor(world, params.sunDirection.xyz);
+        }
+    imageStore(outputMap, ivec2(texel), vec4(sum / float(k * k), 1.0));
+}

@@ -1,0 +1,24 @@
+// Feature defines of the mesh pipelines (set by the render plan, engine/render/render_plan.cpp).
+// OBSCURA_CHECK_ALL_VARIANTS turns most of them on at once for the build-time glslangValidator check.
+#ifndef OBSCURA_VARIANTS_GLSL
+#define OBSCURA_VARIANTS_GLSL
+#ifdef OBSCURA_CHECK_ALL_VARIANTS
+#define LIT 1
+#define HAS_BASE_COLOR_TEXTURE 1
+#define ALPHA_MASK 1
+#define TEXGEN 1
+#define TEXGEN_S 3
+#define TEXGEN_T 3
+#define TEXGEN_R 2
+#define TEXGEN_Q 1
+#define COMBINE 0
+#endif
+
+#define COMBINE_MODULATE 0
+#define COMBINE_REPLACE 1
+#define COMBINE_DECAL 2
+#define COMBINE_ADD 3
+#ifndef COMBINE
+#define COMBINE COMBINE_MODULATE
+#endif
+#endif
