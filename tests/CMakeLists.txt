@@ -1,1 +1,41 @@
-# filled in below
+# The test suite. Every test runs on lavapipe (the ICD is pinned) with
+# VK_LAYER_KHRONOS_validation on; a validation message fails the test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The environment (ICD, validation, caches) is set by support/test_main.cpp.
+
+add_library(obscura_test_support STATIC
+  support/image_compare.cpp
+  support/test_gpu.cpp
+  support/run_command.cpp)
+target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(obscura_test_support PUBLIC
+  OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(obscura_test_support PUBLIC obscura_engine GTest::gtest)
+
+# obscura_add_gtest(NAME SOURCES...): a GoogleTest executable (main in support/test_main.cpp);
+# each test is its own ctest entry.
+function(obscura_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/test_main.cpp)
+  target_link_libraries(${name} PRIVATE obscura_test_support)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endfunction()
+
+add_subdirectory(render)
+# Each area of the suite keeps its own CMakeLists.txt; optional ones are included if present.
+foreach(area loader plan texgen maps effects robustness viewer bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+# Every scene in scenes/ passes the Khronos glTF validator with no error. tools/run-tests.sh
+# installs it (npm gltf-validator) into build/node_modules.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME GltfValidator.ScenesHaveNoErrors
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
+            ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/scenes)
+endif()

@@ -1,0 +1,85 @@
+// obscura-render as a user runs it: exit codes, --stats keys, --plan, thread-count determinism.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "image/image_io.h"
+#include "support/image_compare.h"
+#include "support/run_command.h"
+
+namespace obscura::test {
+namespace {
+
+std::string render() { return binary("obscura-render"); }
+
+TEST(RenderCli, WritesPngAndStatsWithTheDocumentedKeys) {
+    const std::string out = outputDir() + "/cli_showcase.png", stats = outputDir() + "/cli_showcase.json";
+    auto r = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + out + " --width 320 --height 240 --stats " + stats);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const Rgba8Image image = readPng(out);
+    EXPECT_EQ(image.width, 320u);
+    EXPECT_EQ(image.height, 240u);
+    EXPECT_GT(nonBackgroundShare(image), 0.2);
+    std::ifstream in(stats);
+    const auto j = nlohmann::json::parse(in);
+    for (const char* key : {"device", "passes", "pipelines", "maps", "shaders", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* key : {"load", "compile", "upload", "render", "readback", "total"}) EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
+    EXPECT_TRUE(j["shaders"].contains("compiled") && j["shaders"].contains("cached"));
+    ASSERT_FALSE(j["passes"].empty());
+    EXPECT_EQ(j["passes"].back()["name"], "scene");
+    EXPECT_EQ(j["passes"].back()["kind"], "graphics");
+    EXPECT_TRUE(j["validation"]["enabled"].get<bool>()) << "the suite runs with OBSCURA_VALIDATION=1";
+    EXPECT_EQ(j["validation"]["messages"], 0);
+}
+
+TEST(RenderCli, SecondRunTakesShadersFromTheCache) {
+    const std::string cache = outputDir() + "/cli_cache";
+    runCommand("rm -rf " + cache);
+    const std::string cmd = "OBSCURA_CACHE_DIR=" + cache + " " + render() + " " + sourcePath("scenes/showcase.gltf") +
+                            " -o " + outputDir() + "/cli_cache.png --width 64 --height 64 --stats " + outputDir() + "/cli_cache.json";
+    ASSERT_EQ(runCommand(cmd).exitCode, 0);
+    auto first = nlohmann::json::parse(std::ifstream(outputDir() + "/cli_cache.json"));
+    ASSERT_EQ(runCommand(cmd).exitCode, 0);
+    auto second = nlohmann::json::parse(std::ifstream(outputDir() + "/cli_cache.json"));
+    EXPECT_GT(first["shaders"]["compiled"].get<int>(), 0);
+    EXPECT_EQ(first["shaders"]["cached"], 0);
+    EXPECT_EQ(second["shaders"]["compiled"], 0);
+    EXPECT_EQ(second["shaders"]["cached"], first["shaders"]["compiled"]);
+}
+
+TEST(RenderCli, ExitCodesForBadInputAndUsage) {
+    auto missing = runCommand(render() + " /nonexistent/scene.gltf -o " + outputDir() + "/x.png");
+    EXPECT_EQ(missing.exitCode, 1) << missing.output;
+    EXPECT_NE(missing.output.find("/nonexistent/scene.gltf"), std::string::npos) << missing.output;
+    auto usage = runCommand(render() + " --width banana");
+    EXPECT_EQ(usage.exitCode, 2) << usage.output;
+    auto noOutput = runCommand(render() + " " + sourcePath("scenes/showcase.gltf"));
+    EXPECT_EQ(noOutput.exitCode, 2) << noOutput.output;
+    auto badDevice = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + outputDir() + "/x.png --device no-such-gpu");
+    EXPECT_EQ(badDevice.exitCode, 3) << badDevice.output;
+    EXPECT_NE(badDevice.output.find("no-such-gpu"), std::string::npos) << badDevice.output;
+}
+
+TEST(RenderCli, PlanPrintsWithoutRendering) {
+    auto r = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " --plan");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("render plan:"), std::string::npos);
+    EXPECT_NE(r.output.find("scene (graphics)"), std::string::npos);
+}
+
+TEST(RenderCli, SamePixelsWithOneAndTwoRasterizerThreads) {
+    std::vector<Rgba8Image> images;
+    for (int threads : {1, 2}) {
+        const std::string out = outputDir() + "/cli_threads" + std::to_string(threads) + ".png";
+        auto r = runCommand("LP_NUM_THREADS=" + std::to_string(threads) + " " + render() + " " +
+                            sourcePath("scenes/showcase.gltf") + " -o " + out + " --width 256 --height 256");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        images.push_back(readPng(out));
+    }
+    // Measured bit-exact on lavapipe (Mesa 22.3): rasterization is tiled and per-pixel deterministic.
+    EXPECT_TRUE(images[0].pixels == images[1].pixels) << compareImages(images[0], images[1]).describe();
+}
+
+} // namespace
+} // namespace obscura::test

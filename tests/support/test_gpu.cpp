@@ -1,0 +1,54 @@
+#include "support/test_gpu.h"
+
+#include "support/image_compare.h"
+
+namespace obscura::test {
+
+VulkanContext& GpuTest::context() {
+    static std::unique_ptr<VulkanContext> ctx = [] {
+        ContextOptions options;
+        options.validation = true;
+        const char* sync = std::getenv("OBSCURA_SYNC_VALIDATION");
+        options.synchronizationValidation = sync && std::string(sync) == "1";
+        return std::make_unique<VulkanContext>(options);
+    }();
+    return *ctx;
+}
+
+ShaderCompiler& GpuTest::compiler() {
+    static ShaderCompiler c;
+    return c;
+}
+
+void GpuTest::SetUp() { messagesBefore_ = context().validationMessageCount(); }
+
+void GpuTest::TearDown() {
+    EXPECT_EQ(context().validationMessageCount(), messagesBefore_)
+        << "VK_LAYER_KHRONOS_validation reported messages during this test (see the log above)";
+}
+
+Rendered GpuTest::render(const std::string& scenePath, const RenderSettings& settings) {
+    return render(scene::loadScene(sourcePath(scenePath)), settings);
+}
+
+Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settings) {
+    Rendered out;
+    out.scene = scene;
+    PlanOptions planOptions;
+    planOptions.color = settings.color;
+    planOptions.samples = settings.samples;
+    out.plan = buildRenderPlan(out.scene, planOptions);
+    RenderOptions options;
+    options.width = settings.width;
+    options.height = settings.height;
+    options.camera = settings.camera;
+    options.floatTarget = settings.floatTarget;
+    Renderer renderer(context(), compiler(), out.scene, out.plan, options);
+    renderer.renderFrame();
+    if (settings.floatTarget) out.floatImage = renderer.readFloat();
+    else out.image = renderer.readRgba8();
+    out.passes = renderer.lastPasses();
+    return out;
+}
+
+} // namespace obscura::test

@@ -1,0 +1,49 @@
+#pragma once
+// A GoogleTest fixture with a lavapipe device under VK_LAYER_KHRONOS_validation: any
+// validation message during a test fails it. render() loads, plans and renders a scene.
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "image/image_io.h"
+#include "render/render_plan.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+#include "vk/context.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura::test {
+
+struct RenderSettings {
+    uint32_t width = 256, height = 256;
+    ColorMode color = ColorMode::Srgb;
+    uint32_t samples = 1;
+    int camera = -1;
+    bool floatTarget = false;
+};
+
+struct Rendered {
+    scene::Scene scene;
+    RenderPlan plan;
+    Rgba8Image image;
+    RgbaFloatImage floatImage;
+    std::vector<PassTiming> passes;
+};
+
+class GpuTest : public ::testing::Test {
+protected:
+    static VulkanContext& context();
+    static ShaderCompiler& compiler();
+    void SetUp() override;
+    void TearDown() override;
+
+    // Path relative to the source tree (e.g. "scenes/showcase.gltf").
+    Rendered render(const std::string& scenePath, const RenderSettings& settings = {});
+    Rendered render(const scene::Scene& scene, const RenderSettings& settings = {});
+
+private:
+    uint32_t messagesBefore_ = 0;
+};
+
+} // namespace obscura::test

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# README command 2 (and .ci/run): installs what is missing, builds, runs the whole suite.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/tools/install-packages.sh"
+bash "$root/tools/build.sh"
+# The Khronos glTF validator (npm gltf-validator) checks every scene in scenes/.
+if [ ! -d "$root/build/node_modules/gltf-validator" ]; then
+  npm install --silent --no-audit --no-fund --prefix "$root/build" gltf-validator@2.0.0-dev.3.10
+fi
+cd "$root/build"
+ctest --output-on-failure -j"$(nproc)" --timeout 600
