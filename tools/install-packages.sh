@@ -8,6 +8,10 @@ missing=()
 for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node and npm run the Khronos glTF validator; a machine may carry its own Node.js build that
+# conflicts with Debian's npm package, so they are installed only when the commands are absent.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-packages: all ${#wanted[@]} packages present"
   exit 0
