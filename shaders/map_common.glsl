@@ -11,7 +11,7 @@
 #endif
 
 layout(push_constant, std430) uniform MapParams {
-    mat4 eyeToWorld;     // rotation part of the inverse view (sphere maps are view-dependent)
+    vec4 eyeToWorld[3];  // columns of the inverse view's rotation (sphere maps are view-dependent)
     vec4 sunDirection;   // world, unit: the analytic sky's sun
     vec4 lightDirection; // eye, unit: towards the first light (Phong map)
     vec4 specular;       // rgb: Phong map specular colour; a: shininess

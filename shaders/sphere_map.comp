@@ -16,7 +16,8 @@ void main() {
     for (int b = 0; b < k; ++b)
         for (int a = 0; a < k; ++a) {
             vec3 r = sphereMapReflection(sphereMapDiscPoint(texel, uvec2(a, b), k, N));
-            vec3 world = normalize(mat3(params.eyeToWorld) * r);
+            mat3 eyeToWorld = mat3(params.eyeToWorld[0].xyz, params.eyeToWorld[1].xyz, params.eyeToWorld[2].xyz);
+            vec3 world = normalize(eyeToWorld * r);
             sum += environmentColor(world, params.sunDirection.xyz);
         }
     imageStore(outputMap, ivec2(texel), vec4(sum / float(k * k), 1.0));

@@ -120,6 +120,17 @@ VkSampler GpuScene::cubeSampler() {
     return cubeSampler_;
 }
 
+const Image& GpuScene::placeholder() {
+    if (!placeholder_.image) {
+        ImageDesc desc;
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        placeholder_ = createImage(ctx_, desc);
+        const uint8_t white[4] = {255, 255, 255, 255};
+        uploadImage(runner_, placeholder_, white, sizeof(white));
+    }
+    return placeholder_;
+}
+
 int64_t GpuScene::textureBytes() const {
     int64_t total = 0;
     for (const auto& [k, img] : textures_) total += int64_t(img.bytes);

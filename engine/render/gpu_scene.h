@@ -34,6 +34,10 @@ public:
     const Image& cubeTexture(const std::array<int, 6>& faces, bool colorData, const std::string& where);
     VkSampler sampler(int glTFSampler); // -1: glTF's default (trilinear, repeat)
     VkSampler cubeSampler();            // clamp-to-edge, trilinear
+    // A 1x1 white texture for bindings a variant does not sample: lavapipe reads every
+    // descriptor of a set, written or not, so none may be left empty.
+    const Image& placeholder();
+    VkSampler placeholderSampler() { return sampler(-1); }
     int64_t textureBytes() const;
 
 private:
@@ -47,6 +51,7 @@ private:
     std::map<std::pair<std::array<int, 6>, bool>, Image> cubes_;
     std::map<int, Unique<VkSampler>> samplers_;
     Unique<VkSampler> cubeSampler_;
+    Image placeholder_;
 };
 
 } // namespace obscura

@@ -193,14 +193,6 @@ void Renderer::createDescriptorSets() {
     materialSets_.assign(materialSlots, VK_NULL_HANDLE);
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    // Lavapipe reads every descriptor of a set, written or not, so the bindings a variant does
-    // not sample get a 1x1 placeholder instead of being left empty.
-    ImageDesc placeholderDesc;
-    placeholderDesc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    placeholder_ = createImage(ctx_, placeholderDesc);
-    const uint8_t white[4] = {255, 255, 255, 255};
-    uploadImage(runner_, placeholder_, white, sizeof(white));
-    placeholderSampler_ = createSampler(ctx_, SamplerDesc{});
     for (int material = -1; material < int(scene_.materials.size()); ++material) {
         if (plan_.pipelineOf(material) < 0) continue; // not drawn: no descriptor set
         const scene::Material& m = scene::materialOf(scene_, material);
@@ -208,7 +200,8 @@ void Renderer::createDescriptorSets() {
         counters_.descriptorSetsAllocated++;
         materialSets_[size_t(material + 1)] = set;
         for (uint32_t binding : {kBaseColorTexture, kEffectTexture, kDetailTexture, kLookupTable})
-            writeImageDescriptor(ctx_, set, binding, sampled, placeholder_.view, placeholderSampler_, readOnly);
+            writeImageDescriptor(ctx_, set, binding, sampled, gpuScene_->placeholder().view,
+                                 gpuScene_->placeholderSampler(), readOnly);
         writeBufferDescriptor(ctx_, set, kMaterialUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialBuffer_.buffer,
                               materialStride_ * VkDeviceSize(material + 1), sizeof(GpuMaterialData));
         if (m.baseColorTexture) {

@@ -97,8 +97,6 @@ private:
     VkDescriptorSet frameSet_ = VK_NULL_HANDLE;
     std::vector<VkDescriptorSet> materialSets_; // indexed by material + 1
     Buffer frameBuffer_, materialBuffer_;
-    Image placeholder_;
-    Unique<VkSampler> placeholderSampler_;
     VkDeviceSize materialStride_ = 0;
     GpuTimer timer_;
 

@@ -14,6 +14,9 @@ struct GoldenCase {
     ColorMode color = ColorMode::Srgb;
 };
 
+// Readable test names in ctest's list instead of the parameter's bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.golden; }
+
 class GoldenScene : public GpuTest, public ::testing::WithParamInterface<GoldenCase> {};
 
 TEST_P(GoldenScene, MatchesGolden) {
@@ -25,7 +28,15 @@ TEST_P(GoldenScene, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
-                         ::testing::Values(GoldenCase{"showcase.gltf", "showcase"}),
+                         ::testing::Values(GoldenCase{"showcase.gltf", "showcase"},
+                                           GoldenCase{"texgen_object_linear_contours.gltf", "texgen_object_linear_contours"},
+                                           GoldenCase{"texgen_eye_linear_world.gltf", "texgen_eye_linear_world"},
+                                           GoldenCase{"texgen_sphere_map_chrome.gltf", "texgen_sphere_map_chrome"},
+                                           GoldenCase{"texgen_cube_reflection_normal.gltf", "texgen_cube_reflection_normal"},
+                                           GoldenCase{"texgen_projective.gltf", "texgen_projective"},
+                                           GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment"},
+                                           GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment_legacy",
+                                                      ColorMode::Legacy}),
                          [](const auto& info) { return std::string(info.param.golden); });
 
 } // namespace

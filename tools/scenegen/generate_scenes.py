@@ -67,10 +67,150 @@ def showcase():
     b.save(os.path.join(SCENES, "showcase.gltf"))
 
 
+def room_faces():
+    """Six 128x128 cube faces of a coloured room, so reflections show their orientation:
+    +X red, -X cyan, +Y pale sky, -Y dark checker floor, +Z green, -Z blue, grid lines every 16."""
+    colors = {"px": (200, 50, 40), "nx": (40, 190, 200), "py": (200, 220, 250), "ny": (60, 50, 40),
+              "pz": (50, 170, 60), "nz": (40, 70, 200)}
+    names = []
+    for face, c in colors.items():
+        def pixel(x, y, c=c, face=face):
+            if x % 16 == 0 or y % 16 == 0:
+                return (250, 250, 250, 255)
+            if face == "ny" and ((x // 16) + (y // 16)) % 2:
+                return (120, 110, 100, 255)
+            # a marker in the face's top-left quarter shows which way is up
+            if 16 < x < 48 and 16 < y < 48:
+                return (20, 20, 20, 255)
+            return c + (255,)
+        name = "room_%s.png" % face
+        with open(os.path.join(TEXTURES, name), "wb") as out:
+            out.write(png_bytes(128, 128, pixel))
+        names.append("textures/" + name)
+    return names
+
+
+def texgen(mode_s=None, mode_t=None, mode_r=None, mode_q=None, **fields):
+    ext = dict(fields)
+    for name, mode in (("s", mode_s), ("t", mode_t), ("r", mode_r), ("q", mode_q)):
+        if mode is not None:
+            ext[name] = mode if isinstance(mode, dict) else {"mode": mode}
+    return {"OBSCURA_texgen": ext}
+
+
+def contour_torus():
+    """Contouring (Haeberli-Segal): object-linear s = distance from the plane y = 0, in stripes."""
+    b = GltfBuilder()
+    b.environment({"source": {"procedural": "sky"}, "stripes": {"size": 256, "width": 0.25}})
+    ext = texgen({"mode": "OBJECT_LINEAR", "plane": [0, 6, 0, 0]}, {"mode": "OBJECT_LINEAR", "plane": [0, 0, 0, 0.5]},
+                 generated="stripes", combine="MODULATE")
+    m = b.material("contoured", (0.9, 0.75, 0.5, 1), roughness=0.4, extensions=ext)
+    b.node("torus", b.mesh("torus", shapes.torus(1.0, 0.4, 128, 64), m), rotation=quat_axis_angle((1, 0, 0), 0.5))
+    b.node("teapot", b.mesh("teapot", shapes.teapot_body(), m), translation=(0, 0.0, 0), scale=(0.45, 0.45, 0.45))
+    b.light("directional", (1, 1, 1), 2.0, rotation=quat_axis_angle((1, -0.6, 0), 0.8))
+    b.perspective_camera((0, 1.8, 3.6), (0, 0, 0), yfov=0.75)
+    b.save(os.path.join(SCENES, "texgen_object_linear_contours.gltf"))
+
+
+def eye_linear_projection():
+    """Eye-linear texgen with world-fixed planes: the brick texture stays put in the world while the
+    objects move through it (planes given as if glTexGen ran with the camera's view matrix loaded)."""
+    b = GltfBuilder()
+    brick = b.texture(b.image_uri("textures/brick.png"), b.sampler())
+    ext = texgen({"mode": "EYE_LINEAR", "plane": [0.5, 0, 0, 0.5]}, {"mode": "EYE_LINEAR", "plane": [0, -0.5, 0, 0.5]},
+                 eyePlaneSpace="world", texture={"index": brick})
+    m = b.material("projected brick", (1, 1, 1, 1), roughness=0.6, extensions=ext)
+    b.node("teapot", b.mesh("teapot", shapes.teapot_body(), m), translation=(-0.9, 0.75, 0))
+    b.node("sphere", b.mesh("sphere", shapes.sphere(0.6), m), translation=(1.0, 0.6, 0.2))
+    b.node("floor", b.mesh("floor", shapes.plane(5, 1), m))
+    b.light("directional", (1, 1, 1), 2.0, rotation=quat_axis_angle((1, -0.5, 0), 0.9))
+    b.perspective_camera((0.3, 2.2, 4.2), (0, 0.5, 0), yfov=0.7)
+    b.save(os.path.join(SCENES, "texgen_eye_linear_world.gltf"))
+
+
+def sphere_map_teapot():
+    """SPHERE_MAP chrome: the generated sphere map of the analytic sky on a teapot-like body."""
+    b = GltfBuilder()
+    b.environment({"source": {"procedural": "sky"}, "sphereMap": {"size": 512}, "samples": 2})
+    ext = texgen("SPHERE_MAP", "SPHERE_MAP", generated="sphereMap", combine="REPLACE")
+    chrome = b.material("chrome", (1, 1, 1, 1), metallic=1.0, roughness=0.1, extensions=ext)
+    b.node("teapot", b.mesh("teapot", shapes.teapot_body(), chrome))
+    b.perspective_camera((0, 0.9, 3.0), (0, 0.05, 0), yfov=0.7)
+    b.save(os.path.join(SCENES, "texgen_sphere_map_chrome.gltf"))
+
+
+def cube_map_sphere():
+    """REFLECTION_MAP (s,t,r) into a cube texture from six images: a mirror ball in a coloured room."""
+    b = GltfBuilder()
+    faces = [b.image_uri(uri) for uri in room_faces()]
+    ext = texgen("REFLECTION_MAP", "REFLECTION_MAP", "REFLECTION_MAP", cubeTexture={"faces": faces}, combine="REPLACE")
+    mirror = b.material("mirror", (1, 1, 1, 1), metallic=1.0, roughness=0.05, extensions=ext)
+    ext_n = texgen("NORMAL_MAP", "NORMAL_MAP", "NORMAL_MAP", cubeTexture={"faces": faces}, combine="REPLACE")
+    normals = b.material("normal-mapped", (1, 1, 1, 1), extensions=ext_n)
+    b.node("mirror ball", b.mesh("sphere", shapes.sphere(0.8), mirror), translation=(-0.9, 0, 0))
+    b.node("normal ball", b.mesh("sphere", shapes.sphere(0.8), normals), translation=(0.9, 0, 0))
+    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7)
+    b.save(os.path.join(SCENES, "texgen_cube_reflection_normal.gltf"))
+
+
+def projective_texture():
+    """Projective texturing: s,t,r,q = the object position (object-linear identity planes), then the
+    texture matrix = bias * projector projection * projector view; the divide by q does the rest."""
+    b = GltfBuilder()
+    slide = b.texture(b.image_uri("textures/projector.png"), b.sampler(9729, 9729, 33071, 33071))
+    # Projector at (2, 3, 2) looking at the origin, 40-degree frustum: matrix computed here (column-major).
+    eye, target = (2.0, 3.0, 2.0), (0.0, 0.3, 0.0)
+    f = [t - e for t, e in zip(target, eye)]
+    fl = math.sqrt(sum(c * c for c in f)); f = [c / fl for c in f]
+    up = (0, 1, 0)
+    sx = [f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]]
+    sl = math.sqrt(sum(c * c for c in sx)); sx = [c / sl for c in sx]
+    ux = [sx[1] * f[2] - sx[2] * f[1], sx[2] * f[0] - sx[0] * f[2], sx[0] * f[1] - sx[1] * f[0]]
+    view = [[sx[0], ux[0], -f[0], 0], [sx[1], ux[1], -f[1], 0], [sx[2], ux[2], -f[2], 0],
+            [-sum(a * b_ for a, b_ in zip(sx, eye)), -sum(a * b_ for a, b_ in zip(ux, eye)), sum(a * b_ for a, b_ in zip(f, eye)), 1]]
+    fov = math.radians(40); cot = 1 / math.tan(fov / 2); n, fr = 0.5, 20.0
+    proj = [[cot, 0, 0, 0], [0, cot, 0, 0], [0, 0, (fr + n) / (n - fr), -1], [0, 0, 2 * fr * n / (n - fr), 0]]
+    bias = [[0.5, 0, 0, 0], [0, -0.5, 0, 0], [0, 0, 0.5, 0], [0.5, 0.5, 0.5, 1]]  # t flipped: image row 0 at the top
+    def mul(a, bm):  # column-major 4x4: (a*b)[c][r] = sum_k a[k][r] * b[c][k]
+        return [[sum(a[k][r] * bm[c][k] for k in range(4)) for r in range(4)] for c in range(4)]
+    tm = mul(bias, mul(proj, view))
+    ext = texgen({"mode": "OBJECT_LINEAR", "plane": [1, 0, 0, 0]}, {"mode": "OBJECT_LINEAR", "plane": [0, 1, 0, 0]},
+                 {"mode": "OBJECT_LINEAR", "plane": [0, 0, 1, 0]}, {"mode": "OBJECT_LINEAR", "plane": [0, 0, 0, 1]},
+                 textureMatrix=[v for col in tm for v in col], texture={"index": slide}, combine="MODULATE")
+    m = b.material("projected", (0.9, 0.9, 0.9, 1), roughness=0.7, extensions=ext)
+    b.node("floor", b.mesh("floor", shapes.plane(6, 8), m))
+    b.node("box", b.mesh("box", shapes.box(1.0), m), translation=(0, 0.5, 0))
+    b.node("sphere", b.mesh("sphere", shapes.sphere(0.45), m), translation=(-1.2, 0.45, 0.6))
+    b.light("directional", (1, 1, 1), 2.0, rotation=quat_axis_angle((1, 0.3, 0), -0.9))
+    b.perspective_camera((-2.5, 3.2, 4.0), (0, 0.3, 0), yfov=0.7)
+    b.save(os.path.join(SCENES, "texgen_projective.gltf"))
+
+
+def texture_environment_modes():
+    """GL texture environment: MODULATE, REPLACE, DECAL, ADD of the same texture over a lit red material."""
+    b = GltfBuilder()
+    grid = b.texture(b.image_uri("textures/uvgrid.png"), b.sampler())
+    for i, mode in enumerate(["MODULATE", "REPLACE", "DECAL", "ADD"]):
+        ext = texgen({"mode": "OBJECT_LINEAR", "plane": [0.5, 0, 0, 0.5]}, {"mode": "OBJECT_LINEAR", "plane": [0, -0.5, 0, 0.5]},
+                     texture={"index": grid}, combine=mode)
+        m = b.material(mode.lower(), (0.8, 0.2, 0.15, 1), roughness=0.4, extensions=ext)
+        b.node(mode.lower(), b.mesh("sphere " + mode, shapes.sphere(0.8, 48, 24), m),
+               translation=(-0.9 + 1.8 * (i % 2), 0.9 - 1.8 * (i // 2), 0))
+    b.light("directional", (1, 1, 1), 2.2, rotation=quat_axis_angle((1, -1, 0), 0.7))
+    b.perspective_camera((0, 0.3, 6.5), (0, 0, 0), yfov=0.65)
+    b.save(os.path.join(SCENES, "texgen_texture_environment.gltf"))
+
+
 def main():
     os.makedirs(SCENES, exist_ok=True)
     write_textures()
     showcase()
+    contour_torus()
+    eye_linear_projection()
+    sphere_map_teapot()
+    cube_map_sphere()
+    projective_texture()
+    texture_environment_modes()
 
 
 if __name__ == "__main__":

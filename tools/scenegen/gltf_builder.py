@@ -35,8 +35,8 @@ def fmt(v):
         return 0.0 if r == 0 else r
     if isinstance(v, list):
         return [fmt(x) for x in v]
-    if isinstance(v, dict):
-        return {k: fmt(x) for k, x in v.items()}
+    if isinstance(v, dict):  # accessor bounds must stay exact
+        return {k: (x if k in ("min", "max") else fmt(x)) for k, x in v.items()}
     return v
 
 
@@ -77,8 +77,9 @@ class GltfBuilder:
         acc = {"bufferView": view, "componentType": component, "count": len(values), "type": type_}
         if normalized:
             acc["normalized"] = True
-        if minmax:
-            cols = list(zip(*values)) if n > 1 else [values]
+        if minmax:  # from the stored float32 values, as the validator checks them
+            stored = struct.unpack("<%d%s" % (len(flat), COMPONENT_FORMAT[component]), data)
+            cols = [stored[k::n] for k in range(n)]
             acc["min"] = [min(c) for c in cols]
             acc["max"] = [max(c) for c in cols]
         self._list("accessors").append(acc)

@@ -18,7 +18,7 @@ using scene::MapFormat;
 namespace {
 
 struct MapPushConstants {
-    glm::mat4 eyeToWorld{1};
+    glm::vec4 eyeToWorld[3]{}; // columns
     glm::vec4 sunDirection{0};
     glm::vec4 lightDirection{0};
     glm::vec4 specular{0};
@@ -71,6 +71,8 @@ float toSrgb(float linear) {
     linear = std::clamp(linear, 0.0f, 1.0f);
     return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
+
+static_assert(sizeof(MapPushConstants) <= 128, "push constants must fit the 128-byte minimum");
 
 } // namespace
 
@@ -164,9 +166,11 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
         writeImageDescriptor(ctx, map->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
-        if (usesEnvironment(planned.kind) && environment_)
-            writeImageDescriptor(ctx, map->set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, environment_->view,
-                                 environmentSampler_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        const bool sampled = usesEnvironment(planned.kind) && environment_;
+        writeImageDescriptor(ctx, map->set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                             sampled ? environment_->view : gpuScene.placeholder().view,
+                             sampled ? environmentSampler_ : gpuScene.placeholderSampler(),
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         maps_.push_back(std::move(map));
     }
 }
@@ -185,7 +189,7 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         if (!stale) continue;
 
         MapPushConstants push;
-        push.eyeToWorld = glm::mat4(eyeToWorld);
+        for (int c = 0; c < 3; ++c) push.eyeToWorld[c] = glm::vec4(eyeToWorld[c], 0.0f);
         push.sunDirection = glm::vec4(sunDirection_, 0);
         push.lightDirection = glm::vec4(light, 0);
         push.sizes = glm::ivec4(int(map->plan.size), map->plan.samples, 0, 0);
