@@ -1,1 +1,4 @@
 add_subdirectory(render)
+if(OBSCURA_BUILD_VIEWER)
+  add_subdirectory(view)
+endif()

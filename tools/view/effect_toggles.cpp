@@ -1,0 +1,105 @@
+#include "effect_toggles.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace obscura::view {
+namespace {
+
+using scene::GeneratedMap;
+using scene::TexgenMode;
+using scene::TextureSourceKind;
+
+bool anyMaterial(const scene::Scene& s, bool (*test)(const scene::Material&)) {
+    return std::any_of(s.materials.begin(), s.materials.end(), test);
+}
+
+bool usesGeneratedEnvironment(const scene::Material& m) {
+    return m.texgen && m.texgen->source.kind == TextureSourceKind::Generated &&
+           (m.texgen->source.generated == GeneratedMap::SphereMap || m.texgen->source.generated == GeneratedMap::CubeMap);
+}
+
+// Sphere map <-> cube map for one material: the texgen modes change with the map, as a GL
+// program changes glTexGen when it switches GL_SPHERE_MAP for GL_REFLECTION_MAP.
+void switchEnvironmentMap(scene::TexgenExtension& tg) {
+    if (tg.source.generated == GeneratedMap::SphereMap) {
+        tg.source.generated = GeneratedMap::CubeMap;
+        for (int c = 0; c < 3; ++c) tg.coords[c].mode = TexgenMode::ReflectionMap;
+        tg.coords[3].mode = TexgenMode::None;
+    } else {
+        tg.source.generated = GeneratedMap::SphereMap;
+        tg.coords[0].mode = tg.coords[1].mode = TexgenMode::SphereMap;
+        tg.coords[2].mode = tg.coords[3].mode = TexgenMode::None;
+    }
+}
+
+} // namespace
+
+EffectToggles::EffectToggles(const scene::Scene& s) {
+    if (anyMaterial(s, [](const scene::Material& m) { return bool(m.baseColorTexture); }))
+        toggles_.push_back({Effect::BaseColorTextures, 'T', "base colour textures"});
+    if (anyMaterial(s, [](const scene::Material& m) { return m.texgen.has_value(); }))
+        toggles_.push_back({Effect::Texgen, 'G', "texgen (OBSCURA_texgen)"});
+    if (anyMaterial(s, [](const scene::Material& m) { return m.bump.has_value(); }))
+        toggles_.push_back({Effect::Bump, 'B', "bump mapping (OBSCURA_bump)"});
+    if (anyMaterial(s, [](const scene::Material& m) { return m.textureShading.has_value(); })) {
+        toggles_.push_back({Effect::TextureShading, 'X', "texture shading (OBSCURA_texture_shading)"});
+        toggles_.push_back({Effect::ShadingEvaluation, 'V', "texture shading evaluated per vertex/pixel"});
+    }
+    if (s.environment && s.environment->sphereMapSize > 0 && s.environment->cubeMapSize > 0 &&
+        anyMaterial(s, usesGeneratedEnvironment))
+        toggles_.push_back({Effect::EnvironmentMap, 'E', "environment: sphere map <-> cube map"});
+    toggles_.push_back({Effect::Msaa, 'M', "MSAA 4x"});
+}
+
+bool EffectToggles::flip(char key) {
+    for (auto& t : toggles_)
+        if (t.key == key) {
+            t.flipped = !t.flipped;
+            return true;
+        }
+    return false;
+}
+
+bool EffectToggles::isFlipped(Effect e) const {
+    for (const auto& t : toggles_)
+        if (t.effect == e) return t.flipped;
+    return false;
+}
+
+scene::Scene EffectToggles::apply(const scene::Scene& original) const {
+    scene::Scene s = original;
+    for (auto& m : s.materials) {
+        if (isFlipped(Effect::BaseColorTextures)) m.baseColorTexture = {};
+        if (isFlipped(Effect::EnvironmentMap) && usesGeneratedEnvironment(m)) switchEnvironmentMap(*m.texgen);
+        if (isFlipped(Effect::Texgen)) m.texgen.reset();
+        if (isFlipped(Effect::Bump)) m.bump.reset();
+        if (m.textureShading && isFlipped(Effect::ShadingEvaluation))
+            m.textureShading->evaluate = m.textureShading->evaluate == scene::Evaluate::Vertex ? scene::Evaluate::Fragment
+                                                                                              : scene::Evaluate::Vertex;
+        if (isFlipped(Effect::TextureShading)) m.textureShading.reset();
+    }
+    return s;
+}
+
+PlanOptions EffectToggles::planOptions(PlanOptions base) const {
+    if (isFlipped(Effect::Msaa)) base.samples = base.samples > 1 ? 1 : 4;
+    return base;
+}
+
+std::string EffectToggles::describe() const {
+    std::ostringstream out;
+    for (const auto& t : toggles_) {
+        const char* state = "";
+        switch (t.effect) {
+        case Effect::ShadingEvaluation: state = t.flipped ? "flipped" : "as in the scene"; break;
+        case Effect::EnvironmentMap: state = t.flipped ? "swapped" : "as in the scene"; break;
+        case Effect::Msaa: state = t.flipped ? "toggled" : "as given"; break;
+        default: state = t.flipped ? "off" : "on"; break;
+        }
+        out << t.key << "  " << t.name << ": " << state << "\n";
+    }
+    return out.str();
+}
+
+} // namespace obscura::view

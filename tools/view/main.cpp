@@ -1,0 +1,98 @@
+// obscura-view: an interactive window on the same engine and render plan as obscura-render.
+//   obscura-view SCENE [--width W --height H] [--device NAME] [--camera N] [--samples N]
+//                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy]
+//                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--validation]
+// Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
+// validation message included).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "render/render_plan.h"
+#include "scene/gltf_loader.h"
+#include "script.h"
+#include "util/error.h"
+#include "viewer.h"
+
+namespace {
+
+bool envFlag(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v && std::string(v) != "0";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace obscura;
+    CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
+    view::ViewerOptions options;
+    std::string color = "srgb", present = "fifo";
+    bool noOverlay = false;
+    app.add_option("scene", options.scene, "glTF scene (.gltf or .glb)")->required();
+    app.add_option("--width", options.width, "window width")->check(CLI::Range(1u, 16384u));
+    app.add_option("--height", options.height, "window height")->check(CLI::Range(1u, 16384u));
+    app.add_option("--device", options.device, "Vulkan device name substring (also OBSCURA_DEVICE)");
+    app.add_option("--camera", options.camera, "the scene camera to start from (in node order)")->check(CLI::NonNegativeNumber);
+    app.add_option("--samples", options.samples, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1u, 2u, 4u, 8u}));
+    app.add_option("--frames", options.frames, "render N frames (after the script), then exit")->check(CLI::PositiveNumber);
+    app.add_option("--screenshot", options.screenshot, "with --frames or --script: write the last frame as PNG");
+    app.add_option("--script", options.script, "commands to run (camera path, keys, resizes); see README");
+    app.add_option("--color", color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
+        ->check(CLI::IsMember({"srgb", "legacy"}));
+    app.add_option("--present", present, "present mode: fifo (default), mailbox or immediate")
+        ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
+    app.add_flag("--no-overlay", noOverlay, "start with the overlay hidden (H shows it)");
+    app.add_flag("--print-fps", options.printFps, "print the measured frame rate at exit");
+    app.add_option("--spin", options.spinDegrees, "orbit the camera this many degrees per frame (benchmarks)");
+    app.add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation (also OBSCURA_VALIDATION=1)");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+    if (!options.screenshot.empty() && options.frames == 0 && options.script.empty()) {
+        std::fprintf(stderr, "obscura-view: --screenshot needs --frames N or --script FILE\n");
+        return 2;
+    }
+    options.color = color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+    options.overlay = !noOverlay;
+    options.validation = options.validation || envFlag("OBSCURA_VALIDATION");
+    if (options.device.empty() && std::getenv("OBSCURA_DEVICE")) options.device = std::getenv("OBSCURA_DEVICE");
+
+    try {
+        options.presentMode = view::presentModeFromString(present);
+        // Everything about the input is checked before a window opens.
+        scene::Scene scene = scene::loadScene(options.scene);
+        PlanOptions planOptions;
+        planOptions.color = options.color;
+        planOptions.samples = options.samples;
+        (void)buildRenderPlan(scene, planOptions);
+        std::vector<view::ScriptCommand> script;
+        if (!options.script.empty()) script = view::loadScript(options.script);
+
+        view::ViewerResult result;
+        {
+            view::Viewer viewer(options, std::move(scene), std::move(script));
+            result = viewer.run();
+        }
+        if (options.validation) std::printf("obscura-view: validation messages: %u\n", result.validationMessages);
+        if (result.validationMessages > 0) {
+            std::fprintf(stderr, "obscura-view: %u validation message(s)\n", result.validationMessages);
+            return 3;
+        }
+        return 0;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "obscura-view: error: %s\n", e.what());
+        return 1;
+    } catch (const DeviceError& e) {
+        std::fprintf(stderr, "obscura-view: device error: %s\n", e.what());
+        return 3;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "obscura-view: error: %s\n", e.what());
+        return 3;
+    }
+}

@@ -1,0 +1,56 @@
+#pragma once
+// The on-screen overlay: Dear ImGui (Debian's libimgui-dev, with its GLFW and Vulkan
+// backends) drawn in the presenter's overlay pass. It shows the frame time, the render plan
+// and the knobs; H hides it.
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/context.h"
+#include "vk/handle.h"
+
+struct GLFWwindow;
+
+namespace obscura {
+class CommandRunner;
+}
+
+namespace obscura::view {
+
+struct OverlayContent {
+    double frameMs = 0, fps = 0;
+    std::string device;
+    std::string status; // window size, present mode, camera, light
+    std::string plan;   // RenderPlan::describe()
+    std::string toggles;
+    std::string help;
+};
+
+class Overlay {
+public:
+    // Installs ImGui's GLFW callbacks after the viewer's own (ImGui chains to them).
+    Overlay(VulkanContext& ctx, CommandRunner& runner, GLFWwindow* window, VkRenderPass pass, uint32_t minImageCount,
+            uint32_t imageCount);
+    ~Overlay();
+    Overlay(const Overlay&) = delete;
+    Overlay& operator=(const Overlay&) = delete;
+
+    void setMinImageCount(uint32_t count);
+    bool visible() const { return visible_; }
+    void setVisible(bool v) { visible_ = v; }
+    // True while ImGui wants the mouse / keyboard (dragging its window, say).
+    bool wantsMouse() const;
+    bool wantsKeyboard() const;
+
+    // Builds this frame's UI; call once per frame before draw().
+    void build(const OverlayContent& content);
+    // Records the draw commands into the overlay pass.
+    void draw(VkCommandBuffer cmd);
+
+private:
+    Unique<VkDescriptorPool> pool_;
+    bool visible_ = true;
+    bool built_ = false;
+};
+
+} // namespace obscura::view

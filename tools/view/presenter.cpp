@@ -1,0 +1,270 @@
+#include "presenter.h"
+
+#include <cstring>
+
+#include "util/error.h"
+#include "vk/check.h"
+
+namespace obscura::view {
+namespace {
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 srcStage,
+                  VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = srcStage;
+    b.srcAccessMask = srcAccess;
+    b.dstStageMask = dstStage;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+bool isBgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM; }
+
+} // namespace
+
+Presenter::Presenter(VulkanContext& ctx, VkSurfaceKHR surface, bool srgb, PresentModeChoice mode, VkExtent2D wanted)
+    : ctx_(ctx), surface_(surface), mode_(mode) {
+    VkDevice device = ctx.device();
+    VkBool32 supported = VK_FALSE;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice(), ctx.queueFamily(), surface, &supported));
+    if (!supported)
+        throw DeviceError("device '" + ctx.deviceName() + "' cannot present to this window from queue family " +
+                          std::to_string(ctx.queueFamily()));
+    format_ = chooseSurfaceFormat(ctx.physicalDevice(), surface, srgb);
+
+    // The overlay pass: the blitted image is loaded, drawn over and stored; layouts change
+    // by explicit barriers outside the pass.
+    VkAttachmentDescription attachment{};
+    attachment.format = format_.format;
+    attachment.samples = VK_SAMPLE_COUNT_1_BIT;
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachment.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    attachment.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &colorRef;
+    VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    rp.attachmentCount = 1;
+    rp.pAttachments = &attachment;
+    rp.subpassCount = 1;
+    rp.pSubpasses = &subpass;
+    VkRenderPass pass = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateRenderPass(device, &rp, nullptr, &pass));
+    renderPass_ = Unique<VkRenderPass>(pass, [device](VkRenderPass p) { vkDestroyRenderPass(device, p, nullptr); });
+
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = ctx.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    pool_ = Unique<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd_));
+
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+    frameDone_ = Unique<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+    VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore sem = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSemaphore(device, &semInfo, nullptr, &sem));
+    imageAcquired_ = Unique<VkSemaphore>(sem, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
+
+    swapchain_ = std::make_unique<Swapchain>(ctx, surface, format_, mode, wanted);
+    createFramebuffers();
+}
+
+Presenter::~Presenter() {
+    vkDeviceWaitIdle(ctx_.device());
+    framebuffers_.clear();
+    swapchain_.reset();
+}
+
+void Presenter::createFramebuffers() {
+    VkDevice device = ctx_.device();
+    framebuffers_.clear();
+    renderDone_.clear();
+    for (uint32_t i = 0; i < swapchain_->imageCount(); ++i) {
+        VkImageView view = swapchain_->view(i);
+        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        info.renderPass = renderPass_;
+        info.attachmentCount = 1;
+        info.pAttachments = &view;
+        info.width = swapchain_->extent().width;
+        info.height = swapchain_->extent().height;
+        info.layers = 1;
+        VkFramebuffer fb = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &fb));
+        framebuffers_.emplace_back(fb, [device](VkFramebuffer f) { vkDestroyFramebuffer(device, f, nullptr); });
+        VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore sem = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateSemaphore(device, &semInfo, nullptr, &sem));
+        renderDone_.emplace_back(sem, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
+    }
+}
+
+void Presenter::waitForFrame() {
+    if (!frameInFlight_) return;
+    VkFence fence = frameDone_;
+    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+    frameInFlight_ = false;
+}
+
+void Presenter::recreate(VkExtent2D wanted) {
+    waitForFrame();
+    VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+    framebuffers_.clear();
+    auto next = std::make_unique<Swapchain>(ctx_, surface_, format_, mode_, wanted, swapchain_->handle());
+    swapchain_ = std::move(next); // destroys the old one, now retired
+    createFramebuffers();
+    recreations_++;
+}
+
+Presenter::Result Presenter::present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay,
+                                     bool capture) {
+    waitForFrame();
+    VkDevice device = ctx_.device();
+    uint32_t index = 0;
+    const VkResult acquired =
+        vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, imageAcquired_, VK_NULL_HANDLE, &index);
+    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return Result::NotPresented;
+    if (acquired != VK_SUBOPTIMAL_KHR) VK_CHECK(acquired);
+    const VkImage image = swapchain_->image(index);
+    const VkExtent2D extent = swapchain_->extent();
+
+    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+
+    // The acquire semaphore is waited at the blit stage; the layout change chains after it.
+    imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
+                 VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    VkImageBlit region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.srcOffsets[1] = {int32_t(source.desc.width), int32_t(source.desc.height), 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
+    // Same size (the viewer keeps the renderer at the swapchain's size): NEAREST copies texels.
+    vkCmdBlitImage(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &region, VK_FILTER_NEAREST);
+    imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+
+    VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    pass.renderPass = renderPass_;
+    pass.framebuffer = framebuffers_[index];
+    pass.renderArea = {{0, 0}, extent};
+    vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    if (drawOverlay) drawOverlay(cmd_);
+    vkCmdEndRenderPass(cmd_);
+
+    captureReady_ = false;
+    if (capture) {
+        const bool fromSwapchain = swapchain_->canReadBack();
+        captureWidth_ = fromSwapchain ? extent.width : source.desc.width;
+        captureHeight_ = fromSwapchain ? extent.height : source.desc.height;
+        captureBgra_ = fromSwapchain && isBgra(swapchain_->format());
+        const VkDeviceSize bytes = VkDeviceSize(captureWidth_) * captureHeight_ * 4;
+        if (captureBuffer_.size < bytes)
+            captureBuffer_ = createBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageExtent = {captureWidth_, captureHeight_, 1};
+        if (fromSwapchain) {
+            imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            vkCmdCopyImageToBuffer(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, captureBuffer_.buffer, 1, &copy);
+            imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                         VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_NONE, 0);
+        } else {
+            vkCmdCopyImageToBuffer(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, captureBuffer_.buffer, 1, &copy);
+        }
+        VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &toHost;
+        vkCmdPipelineBarrier2(cmd_, &dep);
+        if (!fromSwapchain)
+            imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_NONE, 0);
+    } else {
+        imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_NONE, 0);
+    }
+    VK_CHECK(vkEndCommandBuffer(cmd_));
+
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = imageAcquired_;
+    wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = renderDone_[index];
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = cmd_;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = 1;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.signalSemaphoreInfoCount = 1;
+    submit.pSignalSemaphoreInfos = &signal;
+    VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &submit, frameDone_));
+    frameInFlight_ = true;
+    captureReady_ = capture;
+
+    VkSemaphore renderDone = renderDone_[index];
+    VkSwapchainKHR swapchain = swapchain_->handle();
+    VkPresentInfoKHR presentInfo{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+    presentInfo.waitSemaphoreCount = 1;
+    presentInfo.pWaitSemaphores = &renderDone;
+    presentInfo.swapchainCount = 1;
+    presentInfo.pSwapchains = &swapchain;
+    presentInfo.pImageIndices = &index;
+    const VkResult presented = vkQueuePresentKHR(ctx_.queue(), &presentInfo);
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
+        return Result::PresentedStale; // drawn and submitted; the window system may have dropped it
+    VK_CHECK(presented);
+    return Result::Presented;
+}
+
+Rgba8Image Presenter::takeCapture() {
+    if (!captureReady_) throw DeviceError("takeCapture: no frame was captured");
+    waitForFrame();
+    Rgba8Image out;
+    out.width = captureWidth_;
+    out.height = captureHeight_;
+    out.pixels.resize(size_t(captureWidth_) * captureHeight_ * 4);
+    std::memcpy(out.pixels.data(), captureBuffer_.mapped, out.pixels.size());
+    if (captureBgra_)
+        for (size_t p = 0; p < out.pixels.size(); p += 4) std::swap(out.pixels[p], out.pixels[p + 2]);
+    captureReady_ = false;
+    return out;
+}
+
+} // namespace obscura::view

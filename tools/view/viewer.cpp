@@ -1,0 +1,348 @@
+#include "viewer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+
+#include <GLFW/glfw3.h>
+
+#include "image/image_io.h"
+#include "util/error.h"
+#include "util/log.h"
+#include "vk/commands.h"
+
+namespace obscura::view {
+namespace {
+
+constexpr uint64_t kWarmupFrames = 5; // frames after a (re)build that JIT shaders and fault in memory
+constexpr double kOrbitDegreesPerPixel = 0.3;
+constexpr double kLightStepDegrees = 15.0;
+
+ContextOptions contextOptions(const ViewerOptions& options, const GlfwLibrary& glfw) {
+    ContextOptions c;
+    c.validation = options.validation;
+    c.deviceFilter = options.device;
+    c.instanceExtensions = glfw.requiredInstanceExtensions();
+    c.swapchain = true;
+    return c;
+}
+
+VkExtent2D framebufferExtent(const Window& window) {
+    int w = 0, h = 0;
+    window.framebufferSize(w, h);
+    return {uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+}
+
+Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
+
+const char* presentModeName(VkPresentModeKHR m) {
+    switch (m) {
+    case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
+    case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
+    case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
+    case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo relaxed";
+    default: return "other";
+    }
+}
+
+const char* kHelp =
+    "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
+    "1-9: the scene's cameras    0 or R: back to the start camera\n"
+    "L / shift+L: turn the first light    H: overlay    P or F12: screenshot\n"
+    "letters listed under effects: toggle them    Esc: quit";
+
+} // namespace
+
+Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<ScriptCommand> script)
+    : options_(options),
+      original_(std::move(scene)),
+      script_(std::move(script)),
+      window_(int(options.width), int(options.height), "obscura-view: " + options.scene),
+      ctx_(contextOptions(options_, glfw_)),
+      surface_(ctx_.instance(), window_),
+      presenter_(std::make_unique<Presenter>(ctx_, surface_.get(), options.color == ColorMode::Srgb, options.presentMode,
+                                             VkExtent2D{options.width, options.height})),
+      toggles_(original_) {
+    lights_ = original_.lights;
+    camera_.reset(original_, options.camera);
+
+    // The viewer's callbacks first: ImGui's GLFW backend chains to them.
+    glfwSetWindowUserPointer(window_.handle(), this);
+    glfwSetKeyCallback(window_.handle(), [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (action == GLFW_PRESS || action == GLFW_REPEAT) viewerOf(w)->onKey(key, mods);
+    });
+    glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int mods) {
+        viewerOf(w)->onMouseButton(button, action, mods);
+    });
+    glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) { viewerOf(w)->onCursor(x, y); });
+    glfwSetScrollCallback(window_.handle(), [](GLFWwindow* w, double, double dy) { viewerOf(w)->onScroll(dy); });
+
+    overlayRunner_ = std::make_unique<CommandRunner>(ctx_);
+    overlay_ = std::make_unique<Overlay>(ctx_, *overlayRunner_, window_.handle(), presenter_->overlayPass(),
+                                         presenter_->swapchain().minImageCount(), presenter_->swapchain().imageCount());
+    overlay_->setVisible(options.overlay);
+    rebuildRenderer();
+}
+
+Viewer::~Viewer() {
+    vkDeviceWaitIdle(ctx_.device());
+    overlay_.reset();
+    renderer_.reset();
+}
+
+float Viewer::aspect() const {
+    const VkExtent2D e = presenter_->extent();
+    return float(e.width) / float(std::max(e.height, 1u));
+}
+
+void Viewer::rebuildRenderer() {
+    renderer_.reset(); // waits for the device: the presenter's last blit read its target
+    working_ = toggles_.apply(original_);
+    PlanOptions planOptions;
+    planOptions.color = options_.color;
+    planOptions.samples = options_.samples;
+    plan_ = buildRenderPlan(working_, toggles_.planOptions(planOptions));
+    RenderOptions renderOptions;
+    renderOptions.width = presenter_->extent().width;
+    renderOptions.height = presenter_->extent().height;
+    renderOptions.camera = camera_.cameraIndex();
+    renderer_ = std::make_unique<Renderer>(ctx_, compiler_, working_, plan_, renderOptions);
+    framesSinceRebuild_ = 0;
+}
+
+void Viewer::followWindowSize() {
+    VkExtent2D fb = framebufferExtent(window_);
+    // Minimised: nothing to present to until the window comes back.
+    while ((fb.width == 0 || fb.height == 0) && !window_.shouldClose()) {
+        glfwWaitEvents();
+        fb = framebufferExtent(window_);
+    }
+    if (window_.shouldClose()) return;
+    if (fb.width != presenter_->extent().width || fb.height != presenter_->extent().height) {
+        presenter_->recreate(fb);
+        overlay_->setMinImageCount(presenter_->swapchain().minImageCount());
+    }
+    const VkExtent2D e = presenter_->extent();
+    if (renderer_->target().width != e.width || renderer_->target().height != e.height) rebuildRenderer();
+}
+
+void Viewer::rotateFirstLight(double degrees) {
+    if (lights_.empty()) return;
+    scene::Light& light = lights_[0];
+    const double a = degrees * 3.14159265358979323846 / 180.0;
+    const double c = std::cos(a), s = std::sin(a);
+    auto aboutY = [&](glm::vec3 v) { return glm::vec3(float(c * v.x + s * v.z), v.y, float(-s * v.x + c * v.z)); };
+    light.direction = aboutY(light.direction);
+    if (light.type != scene::Light::Type::Directional) {
+        const glm::vec3 center = (original_.boundsMin + original_.boundsMax) * 0.5f;
+        light.position = center + aboutY(light.position - center);
+    }
+}
+
+void Viewer::onKey(int key, int mods) {
+    if (overlay_ && overlay_->wantsKeyboard()) return;
+    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    if (key == GLFW_KEY_ESCAPE) {
+        window_.requestClose();
+    } else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
+        const int index = key - GLFW_KEY_1;
+        if (index < int(original_.cameras.size())) camera_.reset(original_, index);
+        else logMessage(LogLevel::Warn, "the scene has no camera " + std::to_string(index));
+    } else if (key == GLFW_KEY_0 || key == GLFW_KEY_R) {
+        camera_.reset(original_, options_.camera);
+    } else if (key == GLFW_KEY_L) {
+        rotateFirstLight(shift ? -kLightStepDegrees : kLightStepDegrees);
+    } else if (key == GLFW_KEY_H) {
+        overlay_->setVisible(!overlay_->visible());
+    } else if (key == GLFW_KEY_P || key == GLFW_KEY_F12) {
+        pendingScreenshot_ = "obscura-view-" + std::to_string(frames_) + ".png";
+    } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+        const char letter = char('A' + (key - GLFW_KEY_A));
+        if (!toggles_.flip(letter)) return;
+        try {
+            rebuildRenderer();
+        } catch (const InputError& e) {
+            logMessage(LogLevel::Warn, std::string("toggle ") + letter + " left the scene unrenderable, undone: " + e.what());
+            toggles_.flip(letter);
+            rebuildRenderer();
+        }
+    }
+}
+
+void Viewer::onMouseButton(int button, int action, int mods) {
+    if (action == GLFW_PRESS && overlay_->wantsMouse()) return;
+    const bool pressed = action == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+        orbiting_ = pressed && !shift;
+        panning_ = pressed && shift;
+    } else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) {
+        panning_ = pressed;
+        orbiting_ = false;
+    }
+    glfwGetCursorPos(window_.handle(), &lastX_, &lastY_);
+}
+
+void Viewer::onCursor(double x, double y) {
+    const double dx = x - lastX_, dy = y - lastY_;
+    lastX_ = x;
+    lastY_ = y;
+    if (orbiting_) camera_.orbit(-dx * kOrbitDegreesPerPixel, -dy * kOrbitDegreesPerPixel);
+    if (panning_) camera_.pan(dx, dy, double(presenter_->extent().height));
+}
+
+void Viewer::onScroll(double dy) {
+    if (overlay_->wantsMouse()) return;
+    camera_.zoom(std::pow(0.9, dy));
+}
+
+OverlayContent Viewer::overlayContent() const {
+    OverlayContent c;
+    c.frameMs = smoothedMs_;
+    c.fps = smoothedMs_ > 0 ? 1000.0 / smoothedMs_ : 0;
+    c.device = ctx_.deviceName();
+    std::ostringstream status;
+    status << presenter_->extent().width << "x" << presenter_->extent().height << ", present "
+           << presentModeName(presenter_->swapchain().presentMode()) << ", swapchain recreated " << presenter_->recreations()
+           << "x\ncamera: "
+           << (original_.cameras.empty() ? std::string("framing of the bounds")
+                                         : "scene camera " + std::to_string(std::max(camera_.cameraIndex(), 0)))
+           << (camera_.moved() ? " (orbited)" : "") << "\n";
+    if (lights_.empty()) status << "light: headlight (the scene has none)";
+    else {
+        const auto& l = lights_[0];
+        char text[160];
+        if (l.type == scene::Light::Type::Directional)
+            std::snprintf(text, sizeof(text), "first light: directional, towards (%.2f %.2f %.2f)", l.direction.x,
+                          l.direction.y, l.direction.z);
+        else
+            std::snprintf(text, sizeof(text), "first light: %s at (%.2f %.2f %.2f)",
+                          l.type == scene::Light::Type::Point ? "point" : "spot", l.position.x, l.position.y, l.position.z);
+        status << text;
+    }
+    c.status = status.str();
+    c.plan = plan_.describe();
+    c.toggles = toggles_.describe() + "samples: " + std::to_string(renderer_->target().samples) + "x";
+    c.help = kHelp;
+    return c;
+}
+
+void Viewer::noteFrameTime(double ms) {
+    smoothedMs_ = smoothedMs_ == 0 ? ms : smoothedMs_ * 0.9 + ms * 0.1;
+    if (framesSinceRebuild_ > kWarmupFrames) frameMs_.push_back(ms);
+    const auto now = Clock::now();
+    if (now - lastTitle_ > std::chrono::milliseconds(500)) {
+        char title[256];
+        std::snprintf(title, sizeof(title), "obscura-view: %s - %.2f ms (%.1f fps)", options_.scene.c_str(), smoothedMs_,
+                      smoothedMs_ > 0 ? 1000.0 / smoothedMs_ : 0.0);
+        window_.setTitle(title);
+        lastTitle_ = now;
+    }
+}
+
+void Viewer::renderAndPresent(const std::string& captureFile) {
+    glfwPollEvents();
+    if (options_.spinDegrees != 0) camera_.orbit(options_.spinDegrees, 0);
+    for (int attempt = 0; attempt < 4 && !window_.shouldClose(); ++attempt) {
+        followWindowSize();
+        if (window_.shouldClose()) return;
+        renderer_->setView(camera_.view(aspect()));
+        renderer_->setLights(lights_);
+        renderer_->renderFrame();
+        overlay_->build(overlayContent());
+        const bool capture = !captureFile.empty();
+        const auto result = presenter_->present(renderer_->target().color, [&](VkCommandBuffer cmd) { overlay_->draw(cmd); },
+                                               capture);
+        if (result == Presenter::Result::NotPresented) {
+            presenter_->recreate(framebufferExtent(window_));
+            continue;
+        }
+        if (capture) {
+            writePng(captureFile, presenter_->takeCapture());
+            std::printf("obscura-view: wrote %s\n", captureFile.c_str());
+        }
+        if (result == Presenter::Result::PresentedStale) presenter_->recreate(framebufferExtent(window_));
+        break;
+    }
+    frames_++;
+    framesSinceRebuild_++;
+    const auto now = Clock::now();
+    if (frames_ > 1) noteFrameTime(std::chrono::duration<double, std::milli>(now - lastFrame_).count());
+    lastFrame_ = now;
+}
+
+bool Viewer::runScriptUntilFrame() {
+    while (scriptCursor_ < script_.size()) {
+        const ScriptCommand& c = script_[scriptCursor_++];
+        if (c.name == "frame") {
+            const int n = c.numbers.empty() ? 1 : int(c.numbers[0]);
+            for (int i = 0; i < n && !window_.shouldClose(); ++i) {
+                renderAndPresent(pendingScreenshot_);
+                pendingScreenshot_.clear();
+            }
+            return true;
+        }
+        if (c.name == "orbit") camera_.orbit(c.numbers[0], c.numbers[1]);
+        else if (c.name == "pan") camera_.pan(c.numbers[0], c.numbers[1], double(presenter_->extent().height));
+        else if (c.name == "zoom") camera_.zoom(c.numbers[0]);
+        else if (c.name == "key") {
+            int key = 0, mods = 0;
+            parseKeyName(c.args[0], key, mods);
+            onKey(key, mods);
+        } else if (c.name == "camera") onKey(GLFW_KEY_1 + int(c.numbers[0]), 0);
+        else if (c.name == "light") rotateFirstLight(c.numbers[0]);
+        else if (c.name == "resize") window_.resize(int(c.numbers[0]), int(c.numbers[1]));
+        else if (c.name == "screenshot") pendingScreenshot_ = c.args[0];
+    }
+    return false;
+}
+
+ViewerResult Viewer::run() {
+    const bool scripted = !script_.empty() || options_.frames > 0;
+    lastFrame_ = Clock::now();
+    if (scripted) {
+        while (!window_.shouldClose() && runScriptUntilFrame()) {}
+        const int n = options_.frames > 0 ? options_.frames : 1;
+        for (int i = 0; i < n && !window_.shouldClose(); ++i) {
+            const bool last = i == n - 1;
+            renderAndPresent(!pendingScreenshot_.empty() ? pendingScreenshot_ : last ? options_.screenshot : "");
+            pendingScreenshot_.clear();
+        }
+    } else {
+        while (!window_.shouldClose()) {
+            const std::string capture = std::move(pendingScreenshot_);
+            pendingScreenshot_.clear();
+            renderAndPresent(capture);
+        }
+    }
+    vkDeviceWaitIdle(ctx_.device());
+    const VkExtent2D extent = presenter_->extent();
+    const char* presentMode = presentModeName(presenter_->swapchain().presentMode());
+    // Release every Vulkan object now, so messages about their destruction are counted.
+    overlay_.reset();
+    overlayRunner_.reset();
+    renderer_.reset();
+    presenter_.reset();
+
+    if (options_.printFps) {
+        if (frameMs_.empty()) {
+            std::printf("obscura-view: fps: not measured (%llu frames, fewer than the %llu warm-up frames)\n",
+                        (unsigned long long)frames_, (unsigned long long)kWarmupFrames + 2);
+        } else {
+            std::vector<double> sorted = frameMs_;
+            std::sort(sorted.begin(), sorted.end());
+            const double mean = std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / double(frameMs_.size());
+            std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; %ux%u, %s, %s)\n",
+                        1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), extent.width, extent.height,
+                        ctx_.deviceName().c_str(), presentMode);
+        }
+    }
+    ViewerResult r;
+    r.frames = frames_;
+    r.validationMessages = ctx_.validationMessageCount();
+    return r;
+}
+
+} // namespace obscura::view

@@ -1,0 +1,104 @@
+#pragma once
+// The viewer: the window, the presenter, the overlay and the renderer of an edited copy of
+// the scene, driven by mouse and keys or by a script. One frame: poll input, follow the
+// window's size, renderFrame() into the offscreen target, present it with the overlay.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "effect_toggles.h"
+#include "orbit_camera.h"
+#include "overlay.h"
+#include "presenter.h"
+#include "script.h"
+#include "window.h"
+
+#include "render/render_plan.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+#include "vk/context.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura::view {
+
+struct ViewerOptions {
+    std::string scene;
+    uint32_t width = 1280, height = 720;
+    int camera = -1;
+    uint32_t samples = 1;
+    std::string device;
+    ColorMode color = ColorMode::Srgb;
+    PresentModeChoice presentMode = PresentModeChoice::Fifo;
+    bool validation = false;
+    bool overlay = true;
+    int frames = 0;          // > 0: render this many frames (after the script), then exit
+    std::string screenshot;  // with frames or a script: the last frame's PNG
+    std::string script;
+    bool printFps = false;
+    double spinDegrees = 0;  // orbit this much per frame (benchmarks)
+};
+
+struct ViewerResult {
+    uint32_t validationMessages = 0;
+    uint64_t frames = 0;
+};
+
+class Viewer {
+public:
+    Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<ScriptCommand> script);
+    ~Viewer();
+    ViewerResult run();
+
+    // Input, from GLFW callbacks or the script.
+    void onKey(int key, int mods);
+    void onMouseButton(int button, int action, int mods);
+    void onCursor(double x, double y);
+    void onScroll(double dy);
+
+private:
+    void rebuildRenderer();
+    void followWindowSize();
+    bool runScriptUntilFrame(); // false once the script is done
+    void renderAndPresent(const std::string& captureFile);
+    void rotateFirstLight(double degrees);
+    OverlayContent overlayContent() const;
+    void noteFrameTime(double ms);
+    float aspect() const;
+
+    ViewerOptions options_;
+    const scene::Scene original_;
+    scene::Scene working_;
+    std::vector<ScriptCommand> script_;
+    size_t scriptCursor_ = 0;
+
+    GlfwLibrary glfw_;
+    Window window_;
+    VulkanContext ctx_;
+    Surface surface_;
+    ShaderCompiler compiler_;
+    std::unique_ptr<Presenter> presenter_;
+    EffectToggles toggles_;
+    OrbitCamera camera_;
+    std::vector<scene::Light> lights_;
+    RenderPlan plan_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<CommandRunner> overlayRunner_;
+    std::unique_ptr<Overlay> overlay_;
+
+    // Mouse drag state.
+    bool orbiting_ = false, panning_ = false;
+    double lastX_ = 0, lastY_ = 0;
+
+    // Frame timing: a running mean for the overlay, and every frame after the warm-up for --print-fps.
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point lastFrame_{};
+    double smoothedMs_ = 0;
+    std::vector<double> frameMs_;
+    uint64_t frames_ = 0;
+    uint64_t framesSinceRebuild_ = 0;
+    std::string pendingScreenshot_;
+    Clock::time_point lastTitle_{};
+};
+
+} // namespace obscura::view
