@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
     options.color = color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
     options.overlay = !noOverlay;
     options.validation = options.validation || envFlag("OBSCURA_VALIDATION");
+    options.synchronizationValidation = envFlag("OBSCURA_SYNC_VALIDATION");
     if (options.device.empty() && std::getenv("OBSCURA_DEVICE")) options.device = std::getenv("OBSCURA_DEVICE");
 
     try {

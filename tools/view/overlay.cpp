@@ -76,6 +76,7 @@ void Overlay::build(const OverlayContent& c) {
         ImGui::SetNextWindowBgAlpha(0.75f);
         ImGui::Begin("obscura-view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
         ImGui::Text("%.2f ms/frame  %.1f fps", c.frameMs, c.fps);
+        ImGui::Text("renderFrame %.2f ms, overlay + blit + present %.2f ms", c.renderMs, c.presentMs);
         ImGui::TextUnformatted(c.device.c_str());
         ImGui::TextUnformatted(c.status.c_str());
         if (ImGui::CollapsingHeader("render plan", ImGuiTreeNodeFlags_DefaultOpen)) ImGui::TextUnformatted(c.plan.c_str());

@@ -19,6 +19,7 @@ namespace obscura::view {
 
 struct OverlayContent {
     double frameMs = 0, fps = 0;
+    double renderMs = 0, presentMs = 0; // the last frame's renderFrame() and overlay + blit + present
     std::string device;
     std::string status; // window size, present mode, camera, light
     std::string plan;   // RenderPlan::describe()

@@ -23,6 +23,7 @@ constexpr double kLightStepDegrees = 15.0;
 ContextOptions contextOptions(const ViewerOptions& options, const GlfwLibrary& glfw) {
     ContextOptions c;
     c.validation = options.validation;
+    c.synchronizationValidation = options.synchronizationValidation;
     c.deviceFilter = options.device;
     c.instanceExtensions = glfw.requiredInstanceExtensions();
     c.swapchain = true;
@@ -201,6 +202,8 @@ void Viewer::onScroll(double dy) {
 OverlayContent Viewer::overlayContent() const {
     OverlayContent c;
     c.frameMs = smoothedMs_;
+    c.renderMs = lastRenderMs_;
+    c.presentMs = lastPresentMs_;
     c.fps = smoothedMs_ > 0 ? 1000.0 / smoothedMs_ : 0;
     c.device = ctx_.deviceName();
     std::ostringstream status;
@@ -231,7 +234,11 @@ OverlayContent Viewer::overlayContent() const {
 
 void Viewer::noteFrameTime(double ms) {
     smoothedMs_ = smoothedMs_ == 0 ? ms : smoothedMs_ * 0.9 + ms * 0.1;
-    if (framesSinceRebuild_ > kWarmupFrames) frameMs_.push_back(ms);
+    if (framesSinceRebuild_ > kWarmupFrames) {
+        frameMs_.push_back(ms);
+        renderMsSum_ += lastRenderMs_;
+        presentMsSum_ += lastPresentMs_;
+    }
     const auto now = Clock::now();
     if (now - lastTitle_ > std::chrono::milliseconds(500)) {
         char title[256];
@@ -250,11 +257,15 @@ void Viewer::renderAndPresent(const std::string& captureFile) {
         if (window_.shouldClose()) return;
         renderer_->setView(camera_.view(aspect()));
         renderer_->setLights(lights_);
+        const auto renderStart = Clock::now();
         renderer_->renderFrame();
+        const auto presentStart = Clock::now();
+        lastRenderMs_ = std::chrono::duration<double, std::milli>(presentStart - renderStart).count();
         overlay_->build(overlayContent());
         const bool capture = !captureFile.empty();
         const auto result = presenter_->present(renderer_->target().color, [&](VkCommandBuffer cmd) { overlay_->draw(cmd); },
                                                capture);
+        lastPresentMs_ = std::chrono::duration<double, std::milli>(Clock::now() - presentStart).count();
         if (result == Presenter::Result::NotPresented) {
             presenter_->recreate(framebufferExtent(window_));
             continue;
@@ -334,9 +345,11 @@ ViewerResult Viewer::run() {
             std::vector<double> sorted = frameMs_;
             std::sort(sorted.begin(), sorted.end());
             const double mean = std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / double(frameMs_.size());
-            std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; %ux%u, %s, %s)\n",
-                        1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), extent.width, extent.height,
-                        ctx_.deviceName().c_str(), presentMode);
+            const double n = double(frameMs_.size());
+            std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; of which "
+                        "renderFrame %.2f ms, overlay + blit + present %.2f ms; %ux%u, %s, %s)\n",
+                        1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), renderMsSum_ / n, presentMsSum_ / n,
+                        extent.width, extent.height, ctx_.deviceName().c_str(), presentMode);
         }
     }
     ViewerResult r;

@@ -31,6 +31,7 @@ struct ViewerOptions {
     ColorMode color = ColorMode::Srgb;
     PresentModeChoice presentMode = PresentModeChoice::Fifo;
     bool validation = false;
+    bool synchronizationValidation = false; // OBSCURA_SYNC_VALIDATION=1
     bool overlay = true;
     int frames = 0;          // > 0: render this many frames (after the script), then exit
     std::string screenshot;  // with frames or a script: the last frame's PNG
@@ -95,6 +96,8 @@ private:
     Clock::time_point lastFrame_{};
     double smoothedMs_ = 0;
     std::vector<double> frameMs_;
+    double renderMsSum_ = 0, presentMsSum_ = 0; // over the frames in frameMs_
+    double lastRenderMs_ = 0, lastPresentMs_ = 0;
     uint64_t frames_ = 0;
     uint64_t framesSinceRebuild_ = 0;
     std::string pendingScreenshot_;
