@@ -9,10 +9,25 @@
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
-layout(location = 2) in vec2 inTexcoord;
+layout(location = 2) in vec4 inTexcoord; // xy: base colour UV, zw: TEXCOORD_0
 layout(location = 3) in vec4 inColor;
 #ifdef TEXGEN
 layout(location = 4) in vec4 inEffectCoord;
+#endif
+#ifdef NORMAL_TEXTURE
+layout(location = 5) in vec4 inEyeTangent;
+#endif
+#if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
+layout(location = 6) in vec2 inShadingCoord;
+#endif
+#if defined(BUMP) || defined(NORMAL_TEXTURE)
+layout(set = 1, binding = 3) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
+#endif
+#ifdef TEXTURE_SHADING
+layout(set = 1, binding = 4) uniform sampler2D shadingTable;
+#endif
+#ifdef BUMP
+#include "bump.glsl"
 #endif
 
 #ifdef HAS_BASE_COLOR_TEXTURE
@@ -40,26 +55,54 @@ vec4 combine(vec4 Cf, vec4 Ct) {
 #endif
 }
 
+// The normal lighting and texture shading use: the interpolated normal, flipped on back faces
+// (glTF double-sided), then perturbed by the normal texture or Blinn's bump mapping.
+vec3 shadingNormal() {
+    vec3 N = safeNormalize(inEyeNormal, vec3(0.0, 0.0, 1.0));
+    if (!gl_FrontFacing) N = -N;
+#ifdef NORMAL_TEXTURE
+    vec3 T = safeNormalize(inEyeTangent.xyz - N * dot(N, inEyeTangent.xyz), vec3(1.0, 0.0, 0.0));
+    vec3 B = cross(N, T) * (inEyeTangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 tn = texture(detailTexture, inTexcoord.zw).xyz * 2.0 - 1.0;
+    tn.xy *= material.bumpParams.y;
+    N = safeNormalize(mat3(T, B, N) * tn, N);
+#endif
+#ifdef BUMP
+    N = blinnBumpNormal(N, inEyePosition, inTexcoord.zw, detailTexture, material.bumpParams.x);
+#endif
+    return N;
+}
+
 void main() {
     vec4 base = material.baseColorFactor * inColor;
 #ifdef HAS_BASE_COLOR_TEXTURE
-    base *= texture(baseColorTexture, inTexcoord);
+    vec4 baseTexel = texture(baseColorTexture, inTexcoord.xy);
+    base *= baseTexel;
 #endif
 #ifdef ALPHA_MASK
     if (base.a < material.emissiveAlphaCutoff.a) discard;
 #endif
     vec4 color = base;
-#ifdef LIT
-    // Lighting flips the normal on back faces (glTF double-sided); texgen does not.
-    vec3 N = safeNormalize(inEyeNormal, vec3(0.0, 0.0, 1.0));
-    if (!gl_FrontFacing) N = -N;
+#if defined(LIT) || defined(TEXTURE_SHADING) || defined(DEBUG_EYE_NORMAL)
+    vec3 N = shadingNormal(); // texgen, in the vertex shader, uses the normal as given (GL)
+#endif
+#if defined(LIT) && !defined(TEXTURE_SHADING)
     vec3 kd = material.diffuseMetallic.rgb * inColor.rgb;
 #ifdef HAS_BASE_COLOR_TEXTURE
-    kd *= texture(baseColorTexture, inTexcoord).rgb;
+    kd *= baseTexel.rgb;
 #endif
     color.rgb = material.emissiveAlphaCutoff.rgb +
                 evaluateLighting(inEyePosition, N, base.rgb, kd, material.specularShininess.rgb,
                                  material.specularShininess.a);
+#endif
+#ifdef TEXTURE_SHADING
+    // The table's colour replaces lighting; it is combined with the unlit material colour.
+#ifdef SHADING_PER_VERTEX
+    vec2 st = inShadingCoord; // Gouraud-interpolated, as in the original technique
+#else
+    vec2 st = textureShadingCoordinates(inEyePosition, N, TEXTURE_SHADING);
+#endif
+    color = combine(base, vec4(texture(shadingTable, st).rgb, 1.0));
 #endif
 #ifdef TEXGEN
 #ifdef EFFECT_CUBE
@@ -68,6 +111,9 @@ void main() {
     vec4 texel = texture(effectTexture, texgenProject(inEffectCoord));
 #endif
     color = combine(color, texel);
+#endif
+#ifdef DEBUG_EYE_NORMAL
+    color = vec4(N * 0.5 + 0.5, 1.0);
 #endif
     outColor = color;
 }

@@ -4,6 +4,9 @@
 #include "variants.glsl"
 #include "common.glsl"
 #include "texgen.glsl"
+#ifdef TEXTURE_SHADING
+#include "lighting.glsl"
+#endif
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -13,10 +16,16 @@ layout(location = 4) in vec4 inTangent;
 
 layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
-layout(location = 2) out vec2 outTexcoord;
+layout(location = 2) out vec4 outTexcoord; // xy: base colour UV (KHR_texture_transform), zw: TEXCOORD_0
 layout(location = 3) out vec4 outColor;
 #ifdef TEXGEN
 layout(location = 4) out vec4 outEffectCoord; // (s, t, r, q) after the texture matrix
+#endif
+#ifdef NORMAL_TEXTURE
+layout(location = 5) out vec4 outEyeTangent;
+#endif
+#if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
+layout(location = 6) out vec2 outShadingCoord; // (s, t) per vertex, as glTexCoord would receive them
 #endif
 
 void main() {
@@ -26,7 +35,14 @@ void main() {
     gl_Position = frame.projection * eyePosition;
     outEyePosition = eyePosition.xyz;
     outEyeNormal = eyeNormal;
-    outTexcoord = (material.baseColorUvTransform * vec4(inTexcoord, 1.0, 0.0)).xy;
+    outTexcoord = vec4((material.baseColorUvTransform * vec4(inTexcoord, 1.0, 0.0)).xy, inTexcoord);
+#ifdef NORMAL_TEXTURE
+    outEyeTangent = vec4(mat3(draw.modelView) * inTangent.xyz, inTangent.w);
+#endif
+#if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
+    outShadingCoord = textureShadingCoordinates(eyePosition.xyz, safeNormalize(eyeNormal, vec3(0.0, 0.0, 1.0)),
+                                                TEXTURE_SHADING);
+#endif
     outColor = inColor;
 #ifdef TEXGEN
     TexgenInput tin;

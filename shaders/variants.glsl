@@ -12,6 +12,9 @@
 #define TEXGEN_R 2
 #define TEXGEN_Q 1
 #define COMBINE 0
+#define BUMP 1
+#define TEXTURE_SHADING 1
+#define SHADING_PER_VERTEX 1
 #endif
 
 #define COMBINE_MODULATE 0

@@ -24,8 +24,10 @@ function(obscura_add_gtest name)
 endfunction()
 
 add_subdirectory(render)
-# Each area of the suite keeps its own CMakeLists.txt; optional ones are included if present.
-foreach(area loader plan texgen maps effects robustness viewer bench)
+# Each area of the suite keeps its own CMakeLists.txt; those present are included.
+# OBSCURA_TEST_AREAS narrows a developer's build to some of them.
+set(OBSCURA_TEST_AREAS "loader;plan;texgen;maps;effects;robustness;viewer;bench" CACHE STRING "test areas to build")
+foreach(area ${OBSCURA_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -24,8 +24,15 @@ ShaderDefines MaterialFeatures::defines() const {
         for (int c = 0; c < 4; ++c)
             if (texgenModes[c] != TexgenMode::None) d.push_back({names[c], std::to_string(int(texgenModes[c]))});
         if (effectCube) d.push_back({"EFFECT_CUBE"});
-        d.push_back({"COMBINE", std::to_string(int(combine))});
     }
+    if (bump) d.push_back({"BUMP"});
+    if (normalTexture) d.push_back({"NORMAL_TEXTURE"});
+    if (shading != ShadingFeature::None) {
+        d.push_back({"TEXTURE_SHADING", shading == ShadingFeature::Phong ? "1" : "2"});
+        if (shadingPerVertex) d.push_back({"SHADING_PER_VERTEX"});
+    }
+    if (texgen || shading != ShadingFeature::None) d.push_back({"COMBINE", std::to_string(int(combine))});
+    if (debug == DebugOutput::EyeNormal) d.push_back({"DEBUG_EYE_NORMAL"});
     return d;
 }
 
@@ -45,6 +52,12 @@ std::string MaterialFeatures::name() const {
         }
         n += std::string(")") + (effectCube ? "+cube" : "+2d") + "+" + scene::toString(combine);
     }
+    if (bump) n += "+bump";
+    if (normalTexture) n += "+normalTexture";
+    if (shading != ShadingFeature::None)
+        n += std::string("+textureShading(") + (shading == ShadingFeature::Phong ? "phong" : "seeliger") + "," +
+             (shadingPerVertex ? "vertex" : "fragment") + ")+" + scene::toString(combine);
+    if (debug == DebugOutput::EyeNormal) n += "+debugEyeNormal";
     return n;
 }
 
@@ -56,8 +69,16 @@ const PlannedMap* RenderPlan::findMap(GeneratedMap kind) const {
 
 namespace {
 
-MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m) {
+MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options) {
     MaterialFeatures f;
+    f.debug = options.debug;
+    f.bump = m.bump.has_value();
+    f.normalTexture = bool(m.normalTexture) && !f.bump;
+    if (m.textureShading) {
+        f.shading = m.textureShading->model == scene::ShadingModel::Phong ? ShadingFeature::Phong : ShadingFeature::Seeliger;
+        f.shadingPerVertex = m.textureShading->evaluate == scene::Evaluate::Vertex;
+        f.combine = m.textureShading->combine;
+    }
     f.lit = !m.unlit;
     f.baseColorTexture = bool(m.baseColorTexture);
     f.alphaMode = m.alphaMode;
@@ -117,12 +138,35 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
     plan.maps.push_back(map);
 }
 
+void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::TextureShadingExtension& ts, int material) {
+    PlannedLut lut;
+    lut.model = ts.model;
+    lut.size = uint32_t(ts.lutSize);
+    lut.ambient = ts.ambient;
+    lut.diffuse = ts.diffuse;
+    lut.specular = ts.specular;
+    lut.shininess = ts.shininess;
+    if (scene.environment) lut.format = scene.environment->format;
+    for (size_t i = 0; i < plan.luts.size(); ++i)
+        if (plan.luts[i].sameTable(lut)) {
+            plan.luts[i].materials.push_back(material);
+            plan.materialLut[size_t(material + 1)] = int(i);
+            return;
+        }
+    lut.name = std::string(ts.model == scene::ShadingModel::Phong ? "phongTable" : "seeligerTable") +
+               std::to_string(plan.luts.size());
+    lut.materials.push_back(material);
+    plan.materialLut[size_t(material + 1)] = int(plan.luts.size());
+    plan.luts.push_back(lut);
+}
+
 } // namespace
 
 RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options) {
     RenderPlan plan;
     plan.options = options;
     plan.materialPipeline.assign(scene.materials.size() + 1, -1);
+    plan.materialLut.assign(scene.materials.size() + 1, -1);
     std::map<MaterialFeatures, int> byFeatures;
 
     // Only materials that some drawn primitive uses are planned.
@@ -133,7 +177,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     for (int material = -1; material < int(scene.materials.size()); ++material) {
         if (!used[size_t(material + 1)]) continue;
         const scene::Material& m = scene::materialOf(scene, material);
-        const MaterialFeatures features = featuresOf(scene, m);
+        const MaterialFeatures features = featuresOf(scene, m, options);
         auto [it, inserted] = byFeatures.emplace(features, int(plan.pipelines.size()));
         if (inserted) plan.pipelines.push_back({features.name(), features, features.defines(), {}});
         plan.pipelines[size_t(it->second)].materials.push_back(material);
@@ -142,16 +186,18 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         const std::string where = "materials[" + std::to_string(material) + "]";
         if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");
+        if (m.textureShading) requestLut(plan, scene, *m.textureShading, material);
     }
 
     for (const auto& map : plan.maps) plan.passes.push_back({"build " + map.name(), "compute"});
+    for (const auto& lut : plan.luts) plan.passes.push_back({"build " + lut.name, "compute"});
     plan.passes.push_back({"scene", "graphics"});
     return plan;
 }
 
 std::string RenderPlan::describe() const {
     std::ostringstream out;
-    out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() << " generated map(s), "
+    out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + luts.size() << " generated map(s), "
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy")
         << ", " << options.samples << "x MSAA\n";
     out << "passes:\n";
@@ -162,12 +208,15 @@ std::string RenderPlan::describe() const {
         for (int m : p.materials) out << " " << (m < 0 ? std::string("default") : std::to_string(m));
         out << "\n";
     }
-    if (!maps.empty()) out << "maps:\n";
+    if (!maps.empty() || !luts.empty()) out << "maps:\n";
     for (const auto& m : maps) {
         out << "  " << m.name() << "  " << m.size << (m.kind == GeneratedMap::Stripes ? "x1" : "") << " "
             << scene::toString(m.format) << ", " << m.samples << "x" << m.samples << " samples"
             << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "") << "\n";
     }
+    for (const auto& l : luts)
+        out << "  " << l.name << "  " << l.size << "x" << l.size << " " << scene::toString(l.format) << ", "
+            << (l.model == scene::ShadingModel::Phong ? "phong" : "seeliger") << " lookup table, light-independent\n";
     return out.str();
 }
 
@@ -186,6 +235,9 @@ nlohmann::json RenderPlan::toJson() const {
         j["maps"].push_back({{"name", m.name()}, {"size", m.size}, {"format", scene::toString(m.format)},
                              {"samples", m.samples}, {"viewDependent", m.viewDependent},
                              {"lightDependent", m.lightDependent}, {"materials", m.materials}});
+    for (const auto& l : luts)
+        j["maps"].push_back({{"name", l.name}, {"size", l.size}, {"format", scene::toString(l.format)}, {"samples", 1},
+                             {"viewDependent", false}, {"lightDependent", false}, {"materials", l.materials}});
     return j;
 }
 

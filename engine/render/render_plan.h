@@ -16,10 +16,16 @@ namespace obscura {
 
 enum class ColorMode { Srgb, Legacy };
 
+// Debug outputs replace the fragment colour in every pipeline (tests and the bench use them).
+enum class DebugOutput { None, EyeNormal };
+
 struct PlanOptions {
     ColorMode color = ColorMode::Srgb;
     uint32_t samples = 1; // MSAA
+    DebugOutput debug = DebugOutput::None;
 };
+
+enum class ShadingFeature { None, Phong, Seeliger };
 
 // What one material needs. Two materials with equal features share one pipeline.
 struct MaterialFeatures {
@@ -30,6 +36,11 @@ struct MaterialFeatures {
     std::array<scene::TexgenMode, 4> texgenModes{};
     bool effectCube = false;
     scene::Combine combine = scene::Combine::Modulate;
+    bool bump = false;          // OBSCURA_bump: Blinn's perturbed normal from a height texture
+    bool normalTexture = false; // glTF normalTexture (tangent space)
+    ShadingFeature shading = ShadingFeature::None; // OBSCURA_texture_shading
+    bool shadingPerVertex = false;
+    DebugOutput debug = DebugOutput::None;
 
     auto operator<=>(const MaterialFeatures&) const = default;
     ShaderDefines defines() const;
@@ -54,6 +65,21 @@ struct PlannedMap {
     std::string name() const { return scene::toString(kind); }
 };
 
+// A texture-shading lookup table (OBSCURA_texture_shading); materials with equal tables share one.
+struct PlannedLut {
+    scene::ShadingModel model = scene::ShadingModel::Phong;
+    uint32_t size = 256;
+    glm::vec3 ambient{0}, diffuse{0}, specular{0};
+    float shininess = 0;
+    scene::MapFormat format = scene::MapFormat::RGBA16F;
+    std::vector<int> materials;
+    std::string name;
+    bool sameTable(const PlannedLut& o) const {
+        return model == o.model && size == o.size && ambient == o.ambient && diffuse == o.diffuse &&
+               specular == o.specular && shininess == o.shininess && format == o.format;
+    }
+};
+
 struct PlannedPass {
     std::string name;
     std::string kind; // "compute" or "graphics"
@@ -64,9 +90,12 @@ struct RenderPlan {
     std::vector<PlannedPipeline> pipelines;
     std::vector<int> materialPipeline; // indexed by material + 1 (slot 0: the default material); -1 unused
     std::vector<PlannedMap> maps;
+    std::vector<PlannedLut> luts;
+    std::vector<int> materialLut; // indexed by material + 1; -1: none
     std::vector<PlannedPass> passes;
 
     int pipelineOf(int material) const { return materialPipeline[size_t(material + 1)]; }
+    int lutOf(int material) const { return materialLut[size_t(material + 1)]; }
     const PlannedMap* findMap(scene::GeneratedMap kind) const;
     std::string describe() const;
     nlohmann::json toJson() const;

@@ -47,6 +47,7 @@ void convertMaterial(const scene::Material& m, GpuMaterialData& out) {
     if (m.texgen)
         for (int c = 0; c < 4; ++c) out.texgenPlanes[c] = glm::vec4(m.texgen->coords[c].plane);
     out.bumpParams.y = m.normalScale;
+    if (m.bump) out.bumpParams.x = m.bump->scale;
 }
 
 } // namespace
@@ -67,7 +68,7 @@ Renderer::Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Sc
     start = Clock::now();
     createPipelines();
     pipelineCreateMs_ = msSince(start);
-    if (!plan.maps.empty()) maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan);
+    if (!plan.maps.empty() || !plan.luts.empty()) maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan);
     start = Clock::now();
     createDescriptorSets();
     uploadMs_ += msSince(start);
@@ -209,6 +210,17 @@ void Renderer::createDescriptorSets() {
             writeImageDescriptor(ctx_, set, kBaseColorTexture, sampled, gpuScene_->texture2D(t.image, true).view,
                                  gpuScene_->sampler(t.sampler), readOnly);
         }
+        if (m.bump) {
+            const scene::Texture& t = scene_.textures[size_t(m.bump->heightTexture)];
+            writeImageDescriptor(ctx_, set, kDetailTexture, sampled, gpuScene_->texture2D(t.image, false).view,
+                                 gpuScene_->sampler(t.sampler), readOnly);
+        } else if (m.normalTexture) {
+            const scene::Texture& t = scene_.textures[size_t(m.normalTexture.texture)];
+            writeImageDescriptor(ctx_, set, kDetailTexture, sampled, gpuScene_->texture2D(t.image, false).view,
+                                 gpuScene_->sampler(t.sampler), readOnly);
+        }
+        if (const int lut = plan_.lutOf(material); lut >= 0)
+            writeImageDescriptor(ctx_, set, kLookupTable, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut), readOnly);
         if (m.texgen) {
             const auto& src = m.texgen->source;
             const std::string where = "materials[" + std::to_string(material) + "].extensions.OBSCURA_texgen";

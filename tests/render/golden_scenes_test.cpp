@@ -36,7 +36,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
                                            GoldenCase{"texgen_projective.gltf", "texgen_projective"},
                                            GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment"},
                                            GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment_legacy",
-                                                      ColorMode::Legacy}),
+                                                      ColorMode::Legacy},
+                                           GoldenCase{"effect_bump_mapping.gltf", "effect_bump_mapping"},
+                                           GoldenCase{"effect_texture_shading.gltf", "effect_texture_shading"},
+                                           GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
+                                           GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
+                                           GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"}),
                          [](const auto& info) { return std::string(info.param.golden); });
 
 } // namespace

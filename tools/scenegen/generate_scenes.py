@@ -201,6 +201,99 @@ def texture_environment_modes():
     b.save(os.path.join(SCENES, "texgen_texture_environment.gltf"))
 
 
+def height_textures():
+    """Grey height maps (linear data): raised round studs, and a sinusoidal ripple."""
+    def studs(x, y):
+        cx, cy = (x % 32) - 15.5, (y % 32) - 15.5
+        r = math.hypot(cx, cy) / 12.0
+        h = math.sqrt(max(0.0, 1 - r * r))  # hemispherical stud, raised
+        v = int(round(255 * h))
+        return (v, v, v, 255)
+    def ripple(x, y):
+        v = int(round(127.5 + 127.5 * math.sin(2 * math.pi * x / 64) * math.sin(2 * math.pi * y / 64)))
+        return (v, v, v, 255)
+    for name, f in [("height_studs.png", studs), ("height_ripple.png", ripple)]:
+        with open(os.path.join(TEXTURES, name), "wb") as out:
+            out.write(png_bytes(256, 256, f))
+
+
+def bump_mapping():
+    """Blinn bump mapping: studs raised out of a plane and a sphere, lit from the upper left at a
+    low angle so that raised bumps are bright on the light's side and shadowed on the other."""
+    b = GltfBuilder()
+    studs = b.texture(b.image_uri("textures/height_studs.png"), b.sampler())
+    bumped = b.material("studded", (0.75, 0.7, 0.65, 1), roughness=0.45,
+                        extensions={"OBSCURA_bump": {"heightTexture": {"index": studs}, "scale": 0.02}})
+    b.node("plate", b.mesh("plate", shapes.plane(2.4, 1, uv_scale=2), bumped), translation=(-1.3, 0, 0),
+           rotation=quat_axis_angle((1, 0, 0), 1.2))
+    b.node("ball", b.mesh("ball", shapes.sphere(0.9, 96, 48), bumped), translation=(1.2, 0, 0))
+    b.light("directional", (1, 1, 1), 2.5, rotation=quat_axis_angle((-0.3, -1, 0.0), 1.1))
+    b.perspective_camera((0, 0.6, 4.2), (0, 0, 0), yfov=0.75)
+    b.save(os.path.join(SCENES, "effect_bump_mapping.gltf"))
+
+
+def texture_shading():
+    """Texture shading (s = N.L, t = V.R looked up in a Phong table): a coarse sphere per vertex
+    (Gouraud-interpolated texture coordinates, as in the original) beside the same per pixel."""
+    b = GltfBuilder()
+    coarse = shapes.sphere(0.9, 16, 8)
+    for i, evaluate in enumerate(["vertex", "fragment"]):
+        ext = {"OBSCURA_texture_shading": {"model": "phong", "evaluate": evaluate, "lutSize": 256,
+                                           "ambient": [0.08, 0.06, 0.06], "diffuse": [0.75, 0.3, 0.25],
+                                           "specular": [0.9, 0.9, 0.9], "shininess": 40}}
+        m = b.material("texture shading " + evaluate, extensions=ext)
+        b.node(evaluate, b.mesh("coarse sphere " + evaluate, coarse, m), translation=(-1.0 + 2.0 * i, 0, 0))
+    b.light("point", (1, 1, 1), 30.0, translation=(1.5, 2.5, 3.0))
+    b.perspective_camera((0, 0, 4.5), (0, 0, 0), yfov=0.6)
+    b.save(os.path.join(SCENES, "effect_texture_shading.gltf"))
+
+
+def skin_shading():
+    """Seeliger skin, C = s / (s + t) with s = N.L, t = N.V, beside a Lambertian sphere."""
+    b = GltfBuilder()
+    seeliger = b.material("seeliger skin", extensions={"OBSCURA_texture_shading": {
+        "model": "seeliger", "evaluate": "fragment", "ambient": [0.05, 0.03, 0.03], "diffuse": [0.9, 0.6, 0.5]}})
+    lambert = b.material("lambertian", (0.9, 0.6, 0.5, 1), roughness=1.0)
+    body = shapes.teapot_body()
+    b.node("seeliger", b.mesh("body seeliger", body, seeliger), translation=(-1.05, 0, 0))
+    b.node("lambert", b.mesh("body lambert", body, lambert), translation=(1.05, 0, 0))
+    b.light("directional", (1, 1, 1), 1.0, rotation=quat_axis_angle((-0.2, 1, 0), 0.9))
+    b.perspective_camera((0, 0.5, 4.6), (0, 0, 0), yfov=0.6)
+    b.save(os.path.join(SCENES, "effect_skin_seeliger.gltf"))
+
+
+def phong_map():
+    """Phong map: the highlight of the light pre-rendered into a sphere map (compute), looked up
+    with sphere-map texgen per vertex and added to the diffuse colour: the highlight is
+    interpolated through face interiors, not limited to vertices."""
+    b = GltfBuilder()
+    b.environment({"source": {"procedural": "sky"}, "phongMap": {"size": 256, "shininess": 60, "specular": [1, 1, 1]}})
+    ext = texgen("SPHERE_MAP", "SPHERE_MAP", generated="phongMap", combine="ADD")
+    m = b.material("phong-mapped", (0.2, 0.35, 0.8, 1), roughness=1.0, extensions=ext)
+    b.node("teapot", b.mesh("teapot", shapes.teapot_body(), m), translation=(-1.05, 0, 0))
+    b.node("coarse ball", b.mesh("coarse ball", shapes.sphere(0.8, 12, 6), m), translation=(1.05, 0, 0))
+    b.light("directional", (1, 1, 1), 1.2, rotation=quat_axis_angle((1, -1, 0), 0.5))
+    b.perspective_camera((0, 0.4, 4.6), (0, 0, 0), yfov=0.6)
+    b.save(os.path.join(SCENES, "effect_phong_map.gltf"))
+
+
+def environment_maps():
+    """Sphere-map and cube-map reflection of the same analytic sky on the same object, side by
+    side: the sphere map's distortion and sampling loss near its rim show on the left one's edges."""
+    b = GltfBuilder()
+    b.environment({"source": {"procedural": "sky"}, "sphereMap": {"size": 512}, "cubeMap": {"size": 256},
+                   "samples": 2, "format": "rgba16f"})
+    sphere_ext = texgen("SPHERE_MAP", "SPHERE_MAP", generated="sphereMap", combine="REPLACE")
+    cube_ext = texgen("REFLECTION_MAP", "REFLECTION_MAP", "REFLECTION_MAP", generated="cubeMap", combine="REPLACE")
+    sm = b.material("sphere-mapped", extensions=sphere_ext)
+    cm = b.material("cube-mapped", extensions=cube_ext)
+    body = shapes.teapot_body()
+    b.node("sphere-mapped teapot", b.mesh("teapot sphere map", body, sm), translation=(-1.05, 0, 0))
+    b.node("cube-mapped teapot", b.mesh("teapot cube map", body, cm), translation=(1.05, 0, 0))
+    b.perspective_camera((0, 0.7, 4.6), (0, 0, 0), yfov=0.6)
+    b.save(os.path.join(SCENES, "effect_environment_maps.gltf"))
+
+
 def main():
     os.makedirs(SCENES, exist_ok=True)
     write_textures()
@@ -211,6 +304,12 @@ def main():
     cube_map_sphere()
     projective_texture()
     texture_environment_modes()
+    height_textures()
+    bump_mapping()
+    texture_shading()
+    skin_shading()
+    phong_map()
+    environment_maps()
 
 
 if __name__ == "__main__":

@@ -84,6 +84,8 @@ glm::vec3 skySunDirection(const scene::Scene& scene) {
 
 struct MapPasses::BuiltMap {
     PlannedMap plan;
+    int lutIndex = -1; // >= 0: a texture-shading table (plan.size/format/samples filled from it)
+    std::string name;
     Image image;
     Unique<VkImageView> storageView;
     Unique<VkSampler> sampler;
@@ -93,6 +95,7 @@ struct MapPasses::BuiltMap {
     glm::mat3 builtRotation{0};
     glm::vec3 builtLight{0};
     bool pendingTiming = false;
+    PlannedLut lutParams;
     double lastMs = 0;
     int builds = 0;
 };
@@ -131,14 +134,25 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
     setLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, sizeof(MapPushConstants), VK_SHADER_STAGE_COMPUTE_BIT);
-    const uint32_t count = uint32_t(plan.maps.size());
+    const uint32_t count = uint32_t(plan.maps.size() + plan.luts.size());
     pool_ = createDescriptorPool(ctx, count, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
-    for (const auto& planned : plan.maps) {
+    std::vector<std::pair<PlannedMap, int>> builds;
+    for (const auto& planned : plan.maps) builds.push_back({planned, -1});
+    for (size_t i = 0; i < plan.luts.size(); ++i) {
+        PlannedMap asMap;
+        asMap.size = plan.luts[i].size;
+        asMap.format = plan.luts[i].format;
+        builds.push_back({asMap, int(i)});
+    }
+    for (const auto& [planned, lutIndex] : builds) {
         auto map = std::make_unique<BuiltMap>();
         map->plan = planned;
-        const bool cube = planned.kind == GeneratedMap::CubeMap;
-        const bool stripes = planned.kind == GeneratedMap::Stripes;
+        map->lutIndex = lutIndex;
+        map->name = lutIndex >= 0 ? plan.luts[size_t(lutIndex)].name : planned.name();
+        const bool lut = lutIndex >= 0;
+        const bool cube = !lut && planned.kind == GeneratedMap::CubeMap;
+        const bool stripes = !lut && planned.kind == GeneratedMap::Stripes;
         ImageDesc desc;
         desc.width = planned.size;
         desc.height = stripes ? 1 : planned.size;
@@ -149,7 +163,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), desc.format, &props);
         const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-        desc.mipLevels = (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
+        // Tables are looked up at exact (s, t): no mips.
+        desc.mipLevels = !lut && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         map->image = createImage(ctx, desc);
@@ -160,13 +175,20 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         sd.wrapV = sd.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         map->sampler = createSampler(ctx, sd);
 
+        if (lut) sd.useMips = false;
         ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
-        if (usesEnvironment(planned.kind)) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
-        map->pipeline = createComputePipeline(ctx, pipelineLayout_, compiler.compile(ShaderStage::Compute, shaderFile(planned.kind), defines));
+        const bool environmentInput = !lut && usesEnvironment(planned.kind);
+        if (environmentInput) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
+        if (lut)
+            defines.push_back({"TABLE_MODEL", plan.luts[size_t(lutIndex)].model == scene::ShadingModel::Phong ? "1" : "2"});
+        map->pipeline = createComputePipeline(
+            ctx, pipelineLayout_,
+            compiler.compile(ShaderStage::Compute, lut ? "shading_lut.comp" : shaderFile(planned.kind), defines));
+        if (lut) map->lutParams = plan.luts[size_t(lutIndex)];
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
         writeImageDescriptor(ctx, map->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
-        const bool sampled = usesEnvironment(planned.kind) && environment_;
+        const bool sampled = environmentInput && environment_;
         writeImageDescriptor(ctx, map->set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                              sampled ? environment_->view : gpuScene.placeholder().view,
                              sampled ? environmentSampler_ : gpuScene.placeholderSampler(),
@@ -183,9 +205,10 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
     const glm::vec3 light = eyeLightDirection(view, lights);
     for (auto& map : maps_) {
         map->pendingTiming = false;
+        const bool lut = map->lutIndex >= 0;
         bool stale = !map->built;
-        if (map->plan.viewDependent && map->builtRotation != eyeToWorld) stale = true;
-        if (map->plan.kind == GeneratedMap::PhongMap && map->builtLight != light) stale = true;
+        if (!lut && map->plan.viewDependent && map->builtRotation != eyeToWorld) stale = true;
+        if (!lut && map->plan.kind == GeneratedMap::PhongMap && map->builtLight != light) stale = true;
         if (!stale) continue;
 
         MapPushConstants push;
@@ -193,9 +216,14 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         push.sunDirection = glm::vec4(sunDirection_, 0);
         push.lightDirection = glm::vec4(light, 0);
         push.sizes = glm::ivec4(int(map->plan.size), map->plan.samples, 0, 0);
-        if (map->plan.kind == GeneratedMap::PhongMap && scene_.environment)
+        if (lut) { // the table's parameters travel in the generic slots (shading_lut.comp)
+            push.sunDirection = glm::vec4(map->lutParams.ambient, 0);
+            push.lightDirection = glm::vec4(map->lutParams.diffuse, 0);
+            push.specular = glm::vec4(map->lutParams.specular, map->lutParams.shininess);
+        }
+        if (!lut && map->plan.kind == GeneratedMap::PhongMap && scene_.environment)
             push.specular = glm::vec4(scene_.environment->phongSpecular, scene_.environment->phongShininess);
-        if (map->plan.kind == GeneratedMap::Stripes && scene_.environment)
+        if (!lut && map->plan.kind == GeneratedMap::Stripes && scene_.environment)
             push.extra.x = scene_.environment->stripesWidth;
 
         timer.begin(cmd, interval);
@@ -208,12 +236,12 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         const uint32_t n = map->plan.size;
-        if (map->plan.kind == GeneratedMap::Stripes) vkCmdDispatch(cmd, (n + 63) / 64, 1, 1);
-        else vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, map->plan.kind == GeneratedMap::CubeMap ? 6 : 1);
+        if (!lut && map->plan.kind == GeneratedMap::Stripes) vkCmdDispatch(cmd, (n + 63) / 64, 1, 1);
+        else vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, !lut && map->plan.kind == GeneratedMap::CubeMap ? 6 : 1);
         recordMipGeneration(cmd, map->image, VK_IMAGE_LAYOUT_GENERAL);
         timer.end(cmd, interval);
         interval++;
-        passes.push_back({"build " + map->plan.name(), "compute", 0});
+        passes.push_back({"build " + map->name, "compute", 0});
         map->built = true;
         map->builtRotation = eyeToWorld;
         map->builtLight = light;
@@ -226,30 +254,61 @@ void MapPasses::noteTimings(const std::vector<PassTiming>& passes) {
     for (auto& map : maps_) {
         if (!map->pendingTiming) continue;
         for (const auto& p : passes)
-            if (p.name == "build " + map->plan.name()) map->lastMs = p.ms;
+            if (p.name == "build " + map->name) map->lastMs = p.ms;
         map->pendingTiming = false;
     }
 }
 
 const Image& MapPasses::image(GeneratedMap kind) const {
     for (const auto& m : maps_)
-        if (m->plan.kind == kind) return m->image;
+        if (m->lutIndex < 0 && m->plan.kind == kind) return m->image;
     throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
 }
 
 VkSampler MapPasses::sampler(GeneratedMap kind) const {
     for (const auto& m : maps_)
-        if (m->plan.kind == kind) return m->sampler;
+        if (m->lutIndex < 0 && m->plan.kind == kind) return m->sampler;
     throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
+}
+
+const Image& MapPasses::lutImage(int index) const {
+    for (const auto& m : maps_)
+        if (m->lutIndex == index) return m->image;
+    throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");
+}
+
+VkSampler MapPasses::lutSampler(int index) const {
+    for (const auto& m : maps_)
+        if (m->lutIndex == index) return m->sampler;
+    throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");
 }
 
 nlohmann::json MapPasses::toJson() const {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& m : maps_)
-        j.push_back({{"name", m->plan.name()}, {"size", m->plan.size}, {"format", scene::toString(m->plan.format)},
+        j.push_back({{"name", m->name}, {"size", m->plan.size}, {"format", scene::toString(m->plan.format)},
                      {"samples", m->plan.samples}, {"ms", m->lastMs}, {"builds", m->builds},
                      {"bytes", m->image.bytes}, {"mipLevels", m->image.desc.mipLevels}});
     return j;
+}
+
+std::vector<float> MapPasses::readTexels(const Image& image, uint32_t layer) {
+    const auto bytes = readImage(runner_, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, layer, 0);
+    std::vector<float> out(size_t(image.desc.width) * image.desc.height * 4);
+    for (size_t i = 0; i < out.size(); ++i) {
+        switch (image.desc.format) {
+        case VK_FORMAT_R8G8B8A8_UNORM: out[i] = float(bytes[i]) / 255.0f; break;
+        case VK_FORMAT_R16G16B16A16_SFLOAT: {
+            uint16_t half;
+            std::memcpy(&half, bytes.data() + i * 2, 2);
+            out[i] = glm::unpackHalf1x16(half);
+            break;
+        }
+        case VK_FORMAT_R32G32B32A32_SFLOAT: std::memcpy(&out[i], bytes.data() + i * 4, 4); break;
+        default: throw DeviceError("readTexels: unsupported map format");
+        }
+    }
+    return out;
 }
 
 void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
@@ -260,21 +319,8 @@ void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
     for (const auto& m : maps_) {
         const uint32_t layers = m->image.desc.layers;
         for (uint32_t layer = 0; layer < layers; ++layer) {
-            const auto bytes = readImage(runner_, m->image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, layer, 0);
             const uint32_t w = m->image.desc.width, h = m->image.desc.height;
-            RgbaFloatImage linear{w, h, std::vector<float>(size_t(w) * h * 4)};
-            for (size_t i = 0; i < linear.pixels.size(); ++i) {
-                switch (m->plan.format) {
-                case MapFormat::RGBA8: linear.pixels[i] = float(bytes[i]) / 255.0f; break;
-                case MapFormat::RGBA16F: {
-                    uint16_t half;
-                    std::memcpy(&half, bytes.data() + i * 2, 2);
-                    linear.pixels[i] = glm::unpackHalf1x16(half);
-                    break;
-                }
-                case MapFormat::RGBA32F: std::memcpy(&linear.pixels[i], bytes.data() + i * 4, 4); break;
-                }
-            }
+            RgbaFloatImage linear{w, h, readTexels(m->image, layer)};
             // A colour texture is sRGB-decoded when sampled in sRGB mode, so encode it here.
             Rgba8Image png{w, h, std::vector<uint8_t>(linear.pixels.size())};
             for (size_t i = 0; i < linear.pixels.size(); ++i) {
@@ -282,7 +328,7 @@ void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
                                                                          : std::clamp(linear.pixels[i], 0.0f, 1.0f);
                 png.pixels[i] = uint8_t(std::lround(v * 255.0f));
             }
-            const std::string base = m->plan.name() + (layers == 6 ? faceNames[layer] : "");
+            const std::string base = m->name + (layers == 6 ? faceNames[layer] : "");
             writePng(dir / (base + ".png"), png);
             if (m->plan.format != MapFormat::RGBA8) writeHdr(dir / (base + ".hdr"), linear);
         }

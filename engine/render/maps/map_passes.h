@@ -1,7 +1,7 @@
 #pragma once
 // The compute passes that build the generated maps a render plan asks for (sphere map,
-// cube map, Phong map, stripes), each only when some material samples it, rebuilt only
-// when its inputs (view rotation, first light) change.
+// cube map, Phong map, stripes, texture-shading tables), each only when some material samples
+// it, rebuilt only when its inputs (view rotation, first light) change.
 #include <filesystem>
 #include <map>
 #include <vector>
@@ -34,7 +34,12 @@ public:
 
     const Image& image(scene::GeneratedMap kind) const;
     VkSampler sampler(scene::GeneratedMap kind) const;
+    // The texture-shading table plan.luts[index] (clamp-to-edge, linear).
+    const Image& lutImage(int index) const;
+    VkSampler lutSampler(int index) const;
     nlohmann::json toJson() const;
+    // Texels of mip 0 of one layer of a map image, as linear floats (row 0 first, RGBA).
+    std::vector<float> readTexels(const Image& image, uint32_t layer);
     // Writes every map as DIR/<name>.png (cube maps as <name>_px.png ... _nz.png; float maps
     // also as .hdr), in the texel layout they are sampled in.
     void dump(const std::filesystem::path& dir, ColorMode color);

@@ -1,0 +1,86 @@
+#include "render/maps/map_reference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace obscura::reference {
+
+glm::dvec3 skyColor(glm::dvec3 d, glm::dvec3 sun) {
+    const glm::dvec3 zenith(0.10, 0.30, 0.80), horizon(0.70, 0.80, 0.95), ground(0.30, 0.25, 0.20);
+    if (glm::dot(d, sun) >= std::cos(2.0 * M_PI / 180.0)) return {10.0, 9.5, 8.0};
+    if (d.y >= 0.0) return horizon + (zenith - horizon) * std::sqrt(d.y);
+    return horizon + (ground - horizon) * std::min(1.0, -8.0 * d.y);
+}
+
+glm::dvec3 sphereMapReflection(glm::dvec2 disc) {
+    const double rr = glm::dot(disc, disc);
+    if (rr >= 1.0) return {0, 0, -1};
+    const glm::dvec3 n(disc, std::sqrt(1.0 - rr));
+    const glm::dvec3 i(0, 0, -1);
+    return i - 2.0 * glm::dot(n, i) * n;
+}
+
+namespace {
+glm::dvec2 discPoint(int i, int j, int a, int b, int N, int k) {
+    const glm::dvec2 st((i + (a + 0.5) / k) / N, (j + (b + 0.5) / k) / N);
+    return 2.0 * st - 1.0;
+}
+} // namespace
+
+glm::dvec3 sphereMapTexel(int i, int j, int N, int k, const glm::dmat3& eyeToWorld, glm::dvec3 sun) {
+    glm::dvec3 sum(0);
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a)
+            sum += skyColor(glm::normalize(eyeToWorld * sphereMapReflection(discPoint(i, j, a, b, N, k))), sun);
+    return sum / double(k * k);
+}
+
+glm::dvec3 cubeDirection(int face, glm::dvec2 c) {
+    switch (face) {
+    case 0: return {1.0, -c.y, -c.x};
+    case 1: return {-1.0, -c.y, c.x};
+    case 2: return {c.x, 1.0, c.y};
+    case 3: return {c.x, -1.0, -c.y};
+    case 4: return {c.x, -c.y, 1.0};
+    default: return {-c.x, -c.y, -1.0};
+    }
+}
+
+glm::dvec3 cubeMapTexel(int face, int i, int j, int N, int k, glm::dvec3 sun) {
+    glm::dvec3 sum(0);
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a)
+            sum += skyColor(glm::normalize(cubeDirection(face, discPoint(i, j, a, b, N, k))), sun);
+    return sum / double(k * k);
+}
+
+double safePow(double x, double n) {
+    if (n <= 0.0) return 1.0;
+    if (x <= 0.0) return 0.0;
+    return std::pow(x, n);
+}
+
+glm::dvec3 phongMapTexel(int i, int j, int N, int k, glm::dvec3 L, glm::dvec3 specular, double shininess) {
+    glm::dvec3 sum(0);
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a)
+            sum += specular * safePow(std::max(glm::dot(sphereMapReflection(discPoint(i, j, a, b, N, k)), L), 0.0), shininess);
+    return sum / double(k * k);
+}
+
+double stripesTexel(int i, int N, int k, double width) {
+    double white = 0;
+    for (int a = 0; a < k; ++a) white += ((i + (a + 0.5) / k) / N < width) ? 0.0 : 1.0;
+    return white / k;
+}
+
+glm::dvec3 phongTable(double s, double t, glm::dvec3 ambient, glm::dvec3 diffuse, glm::dvec3 specular, double n) {
+    return ambient + diffuse * s + specular * safePow(t, n);
+}
+
+glm::dvec3 seeligerTable(double s, double t, glm::dvec3 ambient, glm::dvec3 diffuse) {
+    const double sum = s + t;
+    return sum > 0.0 ? ambient + diffuse * (s / sum) : ambient;
+}
+
+} // namespace obscura::reference

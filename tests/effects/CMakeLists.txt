@@ -1,0 +1,1 @@
+obscura_add_gtest(effect_tests bump_mapping_test.cpp texture_shading_test.cpp hard_cases_test.cpp)

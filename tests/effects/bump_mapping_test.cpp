@@ -1,0 +1,121 @@
+// Blinn bump mapping against the surface actually displaced: the bump-mapped normals of a flat
+// grid must match the normals of a finely tessellated grid displaced by the same height field.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "effects/effect_scenes.h"
+#include "support/test_gpu.h"
+
+namespace obscura::test {
+namespace {
+
+constexpr float kAmplitude = 0.02f; // height units (scale 1, texel value = height)
+constexpr float kPi = 3.14159265358979f;
+
+float height(float u, float v) { return kAmplitude * (0.5f + 0.5f * std::sin(2 * kPi * 2 * u) * std::sin(2 * kPi * 2 * v)); }
+
+// d(height)/du, d(height)/dv, then the displaced surface (u - 1/2, 1/2 - v, h): S_u = (1, 0, h_u),
+// S_v = (0, -1, h_v), n = S_u x S_v oriented to +Z.
+glm::vec3 displacedNormal(float u, float v) {
+    const float hu = kAmplitude * 0.5f * 2 * kPi * 2 * std::cos(2 * kPi * 2 * u) * std::sin(2 * kPi * 2 * v);
+    const float hv = kAmplitude * 0.5f * 2 * kPi * 2 * std::sin(2 * kPi * 2 * u) * std::cos(2 * kPi * 2 * v);
+    const glm::vec3 su(1, 0, hu), sv(0, -1, hv);
+    glm::vec3 n = glm::cross(su, sv);
+    if (n.z < 0) n = -n;
+    return glm::normalize(n);
+}
+
+scene::Image heightImage(int size, float sign) {
+    scene::Image img;
+    img.width = img.height = uint32_t(size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float h = sign * height((x + 0.5f) / size, (y + 0.5f) / size);
+            img.rgba32f.insert(img.rgba32f.end(), {h, h, h, 1.0f});
+        }
+    return img;
+}
+
+class BumpMapping : public GpuTest {
+protected:
+    RenderSettings settings() {
+        RenderSettings s;
+        s.width = s.height = 128;
+        s.floatTarget = true;
+        return s;
+    }
+    Rendered renderDebugNormals(const scene::Scene& scene) {
+        // The debug output writes the shading normal, so both scenes are compared as normals.
+        Rendered r;
+        r.scene = scene;
+        PlanOptions options;
+        options.debug = DebugOutput::EyeNormal;
+        r.plan = buildRenderPlan(r.scene, options);
+        RenderOptions ro;
+        ro.width = ro.height = 128;
+        ro.floatTarget = true;
+        Renderer renderer(context(), compiler(), r.scene, r.plan, ro);
+        renderer.renderFrame();
+        r.floatImage = renderer.readFloat();
+        return r;
+    }
+    scene::Scene bumped(float sign) {
+        scene::Material m;
+        m.unlit = true;
+        scene::Scene s = singlePrimitiveScene(grid(8), m);
+        s.images.push_back(heightImage(256, sign));
+        s.samplers.push_back({9729, 9729, 10497, 10497});
+        s.textures.push_back({0, 0});
+        s.materials[0].bump = scene::BumpExtension{0, 1.0f};
+        return s;
+    }
+    // Mean angle in degrees between the normals of two renders over interior pixels.
+    double meanAngle(const RgbaFloatImage& a, const RgbaFloatImage& b) {
+        double sum = 0;
+        int n = 0;
+        for (uint32_t y = 8; y < a.height - 8; ++y)
+            for (uint32_t x = 8; x < a.width - 8; ++x) {
+                const float* p = &a.pixels[(size_t(y) * a.width + x) * 4];
+                const float* q = &b.pixels[(size_t(y) * b.width + x) * 4];
+                const glm::vec3 na = glm::normalize(glm::vec3(p[0], p[1], p[2]) * 2.0f - 1.0f);
+                const glm::vec3 nb = glm::normalize(glm::vec3(q[0], q[1], q[2]) * 2.0f - 1.0f);
+                sum += std::acos(std::clamp(double(glm::dot(na, nb)), -1.0, 1.0)) * 180.0 / M_PI;
+                ++n;
+            }
+        return sum / n;
+    }
+};
+
+TEST_F(BumpMapping, RaisedHeightMatchesTheDisplacedSurfacesNormals) {
+    scene::Material plain;
+    plain.unlit = true;
+    Rendered truth = renderDebugNormals(singlePrimitiveScene(grid(256, height, displacedNormal), plain));
+    Rendered bump = renderDebugNormals(bumped(1.0f));
+    Rendered inverted = renderDebugNormals(bumped(-1.0f));
+    Rendered flat = renderDebugNormals(singlePrimitiveScene(grid(8), plain));
+    const double error = meanAngle(bump.floatImage, truth.floatImage);
+    const double invertedError = meanAngle(inverted.floatImage, truth.floatImage);
+    const double flatError = meanAngle(flat.floatImage, truth.floatImage);
+    std::printf("mean normal error: bump %.5f deg, inverted height %.3f deg, no bump %.3f deg\n", error, invertedError, flatError);
+    EXPECT_LT(error, 0.5) << "bump-mapped normals should match the displaced surface";
+    EXPECT_GT(flatError, 3.0) << "the height field must tilt normals noticeably for this test to mean anything";
+    EXPECT_GT(invertedError, 1.8 * flatError) << "an inverted height must tilt the normal the other way";
+}
+
+TEST_F(BumpMapping, DegenerateUvsAndHugeGradientsStayFinite) {
+    scene::Scene s = bumped(1.0f);
+    for (auto& v : s.meshes[0].primitives[0].vertices) v.uv0 = {0.3f, 0.3f}; // zero UV area everywhere
+    Rendered degenerate = renderDebugNormals(s);
+    scene::Scene steep = bumped(1.0f);
+    steep.materials[0].bump->scale = 1e6f; // gradients of ~1e5 per UV unit
+    Rendered huge = renderDebugNormals(steep);
+    for (const Rendered* r : {&degenerate, &huge})
+        for (float v : r->floatImage.pixels) ASSERT_TRUE(std::isfinite(v));
+    // Degenerate UVs leave the normal unperturbed: (0,0,1) encodes to (0.5, 0.5, 1).
+    const float* centre = &degenerate.floatImage.pixels[(64 * 128 + 64) * 4];
+    EXPECT_NEAR(centre[2], 1.0f, 1e-4f);
+}
+
+} // namespace
+} // namespace obscura::test

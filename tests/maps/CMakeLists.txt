@@ -1,0 +1,1 @@
+obscura_add_gtest(map_tests map_reference_test.cpp)

@@ -1,0 +1,170 @@
+// The compute-built maps against their double-precision CPU references
+// (engine/render/maps/map_reference.h), plus the singular rim and cube seams.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "render/maps/map_passes.h"
+#include "render/maps/map_reference.h"
+#include "support/test_gpu.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+namespace obscura::test {
+namespace {
+
+scene::Scene environmentScene(const std::string& extensionJson, const std::string& generated, bool cube) {
+    // A tiny sphere sampling the map, so the plan builds it.
+    scene::Scene s;
+    s.source = "in-memory map scene";
+    scene::Mesh mesh;
+    scene::Primitive p;
+    p.vertices = {{{-1, -1, 0}, {0, 0, 1}}, {{1, -1, 0}, {0, 0, 1}}, {{0, 1, 0}, {0, 0, 1}}};
+    p.indices = {0, 1, 2};
+    p.material = 0;
+    p.boundsMin = {-1, -1, 0};
+    p.boundsMax = {1, 1, 0};
+    mesh.primitives.push_back(p);
+    s.meshes.push_back(mesh);
+    s.instances.push_back({0, 0, glm::mat4(1)});
+    s.boundsMin = {-1, -1, 0};
+    s.boundsMax = {1, 1, 0};
+    scene::Material m;
+    scene::TexgenExtension tg;
+    const scene::TexgenMode mode = cube ? scene::TexgenMode::ReflectionMap : scene::TexgenMode::SphereMap;
+    tg.coords[0].mode = tg.coords[1].mode = mode;
+    if (cube) tg.coords[2].mode = mode;
+    tg.source.kind = scene::TextureSourceKind::Generated;
+    tg.source.generated = *scene::generatedMapFromString(generated);
+    m.texgen = tg;
+    s.materials.push_back(m);
+    s.environment = scene::parseEnvironment(nlohmann::json::parse(extensionJson), "test");
+    return s;
+}
+
+struct Built {
+    scene::Scene scene;
+    RenderPlan plan;
+    std::unique_ptr<Renderer> renderer;
+};
+
+class MapTest : public GpuTest {
+protected:
+    Built build(const scene::Scene& s) {
+        Built b;
+        b.scene = s;
+        b.plan = buildRenderPlan(b.scene, {});
+        RenderOptions options;
+        options.width = options.height = 32;
+        b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, options);
+        b.renderer->renderFrame();
+        return b;
+    }
+};
+
+const glm::dvec3 kSun = glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
+
+TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
+    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "samples": 2, "format": "rgba32f"})",
+                                     "sphereMap", false));
+    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::SphereMap);
+    const auto texels = b.renderer->maps()->readTexels(map, 0);
+    const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
+    double worst = 0;
+    int sunTexels = 0;
+    for (int j = 0; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) {
+            const glm::dvec3 expected = reference::sphereMapTexel(i, j, 64, 2, eyeToWorld, kSun);
+            for (int c = 0; c < 3; ++c) {
+                const double got = texels[(size_t(j) * 64 + i) * 4 + c];
+                ASSERT_TRUE(std::isfinite(got));
+                // The sun disc's hard edge flips single supersamples; allow those texels 1/4 of the sun's value.
+                const double tolerance = expected[c] > 1.0 || got > 1.0 ? 10.0 / 4 + 1e-3 : 2e-4;
+                worst = std::max(worst, std::fabs(got - expected[c]) > tolerance ? 1.0 : std::fabs(got - expected[c]));
+            }
+            sunTexels += expected.r > 1.0;
+        }
+    EXPECT_LT(worst, 2e-4) << "largest absolute error outside the sun disc (RGBA32F)";
+    // Outside the disc every texel takes the rim's colour, r = (0,0,-1): no dark ring.
+    const glm::dvec3 rim = reference::skyColor(glm::normalize(eyeToWorld * glm::dvec3(0, 0, -1)), kSun);
+    EXPECT_NEAR(texels[0], rim.r, 1e-4);
+    EXPECT_NEAR(texels[(63 * 64 + 63) * 4 + 1], rim.g, 1e-4);
+}
+
+TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
+    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})",
+                                     "cubeMap", true));
+    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::CubeMap);
+    std::vector<std::vector<float>> faces;
+    for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.renderer->maps()->readTexels(map, f));
+    for (int f = 0; f < 6; ++f)
+        for (int j = 0; j < 32; ++j)
+            for (int i = 0; i < 32; ++i) {
+                const glm::dvec3 expected = reference::cubeMapTexel(f, i, j, 32, 1, kSun);
+                if (expected.r > 1.0) continue; // the sun disc: exact membership is a coin toss at its edge
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(faces[f][(size_t(j) * 32 + i) * 4 + c], expected[c], 2e-5) << "face " << f << " texel " << i << "," << j;
+            }
+    // Seam: the last column of +Z (face 4) and the first column of +X (face 0) look at directions
+    // one texel apart across the shared edge; away from the sun their colours differ only by the
+    // sky's gradient over one texel.
+    double worstSeam = 0;
+    for (int j = 0; j < 32; ++j)
+        for (int c = 0; c < 3; ++c)
+            worstSeam = std::max(worstSeam, double(std::fabs(faces[4][(size_t(j) * 32 + 31) * 4 + c] - faces[0][(size_t(j) * 32 + 0) * 4 + c])));
+    EXPECT_LT(worstSeam, 0.05);
+    // Corners are finite and continuous too: the three texels meeting at (+1,+1,+1).
+    const float a = faces[0][(0 * 32 + 0) * 4], bb = faces[2][(31 * 32 + 31) * 4], c = faces[4][(0 * 32 + 31) * 4];
+    EXPECT_TRUE(std::isfinite(a) && std::isfinite(bb) && std::isfinite(c));
+    EXPECT_LT(std::max({std::fabs(a - bb), std::fabs(bb - c), std::fabs(a - c)}), 0.05f);
+}
+
+TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
+    scene::Scene s = environmentScene(
+        R"({"source": {"procedural": "sky"}, "phongMap": {"size": 32, "shininess": 20, "specular": [1, 0.5, 0.25]}, "stripes": {"size": 64, "width": 0.3}, "samples": 3, "format": "rgba32f"})",
+        "phongMap", false);
+    scene::Material stripes = s.materials[0];
+    stripes.texgen->source.generated = scene::GeneratedMap::Stripes;
+    s.materials.push_back(stripes);
+    s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
+    s.meshes[0].primitives[1].material = 1;
+    s.meshes[0].primitives[0].material = 0;
+    Built b = build(s);
+    const auto phong = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::PhongMap), 0);
+    const glm::dvec3 L(0, 0, 1); // no light in the scene: the headlight
+    for (int j = 0; j < 32; ++j)
+        for (int i = 0; i < 32; ++i) {
+            const glm::dvec3 e = reference::phongMapTexel(i, j, 32, 3, L, {1, 0.5, 0.25}, 20);
+            for (int c = 0; c < 3; ++c) ASSERT_NEAR(phong[(size_t(j) * 32 + i) * 4 + c], e[c], 1e-5);
+        }
+    const auto stripeTexels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::Stripes), 0);
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
+}
+
+TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
+    Rendered r = render("scenes/showcase.gltf");
+    EXPECT_TRUE(r.plan.maps.empty());
+    for (const auto& p : r.passes) EXPECT_NE(p.kind, "compute") << p.name;
+}
+
+TEST_F(MapTest, ViewDependentMapsAreRebuiltOnlyWhenTheCameraTurns) {
+    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 16}})", "sphereMap", false));
+    auto builds = [&] { return b.renderer->mapsJson()[0]["builds"].get<int>(); };
+    EXPECT_EQ(builds(), 1);
+    b.renderer->renderFrame();
+    EXPECT_EQ(builds(), 1) << "same view: the sphere map is reused";
+    ViewSetup moved = b.renderer->view();
+    moved.view = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 0, 0)) * moved.view;
+    b.renderer->setView(moved);
+    b.renderer->renderFrame();
+    EXPECT_EQ(builds(), 1) << "a translation does not change a sphere map";
+    ViewSetup turned = b.renderer->view();
+    turned.view = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 1, 0)) * turned.view;
+    b.renderer->setView(turned);
+    b.renderer->renderFrame();
+    EXPECT_EQ(builds(), 2) << "a rotation rebuilds it";
+}
+
+} // namespace
+} // namespace obscura::test

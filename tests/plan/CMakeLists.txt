@@ -1,0 +1,1 @@
+obscura_add_gtest(plan_tests render_plan_test.cpp)

@@ -1,0 +1,117 @@
+// The render plan decides the work: variants, maps and passes follow from the scene alone.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "render/render_plan.h"
+#include "scene/gltf_loader.h"
+#include "support/image_compare.h"
+#include "support/run_command.h"
+
+namespace obscura::test {
+namespace {
+
+scene::Scene load(const std::string& name) { return scene::loadScene(sourcePath("scenes/" + name)); }
+
+bool hasDefine(const PlannedPipeline& p, const std::string& name) {
+    for (const auto& d : p.defines)
+        if (d.name == name) return true;
+    return false;
+}
+
+TEST(RenderPlan, PlainGltfSceneHasNoComputePassAndNoEffectCode) {
+    const RenderPlan plan = buildRenderPlan(load("showcase.gltf"), {});
+    EXPECT_TRUE(plan.maps.empty());
+    EXPECT_TRUE(plan.luts.empty());
+    ASSERT_EQ(plan.passes.size(), 1u);
+    EXPECT_EQ(plan.passes[0].kind, "graphics");
+    for (const auto& p : plan.pipelines)
+        for (const char* effect : {"TEXGEN", "BUMP", "TEXTURE_SHADING", "NORMAL_TEXTURE"})
+            EXPECT_FALSE(hasDefine(p, effect)) << p.name << " compiles " << effect;
+}
+
+TEST(RenderPlan, SphereMapSceneBuildsExactlyOneSphereMap) {
+    const RenderPlan plan = buildRenderPlan(load("texgen_sphere_map_chrome.gltf"), {});
+    ASSERT_EQ(plan.maps.size(), 1u);
+    EXPECT_EQ(plan.maps[0].kind, scene::GeneratedMap::SphereMap);
+    EXPECT_TRUE(plan.maps[0].viewDependent);
+    EXPECT_EQ(plan.passes.front().name, "build sphereMap");
+    EXPECT_EQ(plan.passes.front().kind, "compute");
+}
+
+TEST(RenderPlan, MaterialsWithTheSameFeaturesShareOnePipeline) {
+    // Showcase: red plastic and gold have the same features (lit, no texture): one pipeline.
+    const scene::Scene s = load("showcase.gltf");
+    const RenderPlan plan = buildRenderPlan(s, {});
+    EXPECT_EQ(plan.pipelines.size(), 2u) << plan.describe(); // textured and untextured
+    EXPECT_EQ(plan.pipelineOf(1), plan.pipelineOf(2));
+    EXPECT_NE(plan.pipelineOf(0), plan.pipelineOf(1));
+}
+
+TEST(RenderPlan, AMapSampledByThreeMaterialsIsBuiltOnce) {
+    scene::Scene s = load("texgen_sphere_map_chrome.gltf");
+    s.materials.push_back(s.materials[0]);
+    s.materials.push_back(s.materials[0]);
+    s.materials[1].baseColorFactor = {1, 0, 0, 1};
+    s.materials[2].baseColorFactor = {0, 1, 0, 1};
+    scene::Mesh mesh = s.meshes[0];
+    for (int m = 1; m <= 2; ++m) {
+        mesh.primitives[0].material = m;
+        s.meshes.push_back(mesh);
+        s.instances.push_back({int(s.meshes.size() - 1), 0, glm::mat4(1)});
+    }
+    const RenderPlan plan = buildRenderPlan(s, {});
+    ASSERT_EQ(plan.maps.size(), 1u);
+    EXPECT_EQ(plan.maps[0].materials.size(), 3u);
+    EXPECT_EQ(plan.pipelines.size(), 1u) << "colour factors are data, not features";
+}
+
+TEST(RenderPlan, EachEffectDeclaresItsVariantAndMaps) {
+    const RenderPlan shading = buildRenderPlan(load("effect_texture_shading.gltf"), {});
+    EXPECT_EQ(shading.pipelines.size(), 2u) << "per vertex and per fragment are two variants";
+    EXPECT_EQ(shading.luts.size(), 1u) << "both materials use the same table";
+    const RenderPlan bump = buildRenderPlan(load("effect_bump_mapping.gltf"), {});
+    ASSERT_EQ(bump.pipelines.size(), 1u);
+    EXPECT_TRUE(hasDefine(bump.pipelines[0], "BUMP"));
+    EXPECT_TRUE(bump.maps.empty());
+    const RenderPlan env = buildRenderPlan(load("effect_environment_maps.gltf"), {});
+    EXPECT_EQ(env.maps.size(), 2u);
+    EXPECT_NE(env.findMap(scene::GeneratedMap::SphereMap), nullptr);
+    EXPECT_NE(env.findMap(scene::GeneratedMap::CubeMap), nullptr);
+}
+
+TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
+    scene::Scene s = load("showcase.gltf");
+    scene::Material unused = s.materials[0];
+    scene::TexgenExtension tg;
+    tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
+    tg.source.kind = scene::TextureSourceKind::Generated;
+    tg.source.generated = scene::GeneratedMap::SphereMap;
+    unused.texgen = tg;
+    s.materials.push_back(unused); // referenced by no primitive
+    s.environment = scene::EnvironmentExtension{};
+    s.environment->sphereMapSize = 64;
+    const RenderPlan plan = buildRenderPlan(s, {});
+    EXPECT_TRUE(plan.maps.empty());
+    EXPECT_EQ(plan.pipelineOf(int(s.materials.size()) - 1), -1);
+}
+
+TEST(RenderPlan, StatsRecordThePlanThatRan) {
+    const std::string stats = outputDir() + "/plan_stats.json";
+    auto r = runCommand(binary("obscura-render") + " " + sourcePath("scenes/effect_environment_maps.gltf") + " -o " +
+                        outputDir() + "/plan_stats.png --width 64 --height 64 --stats " + stats);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    auto plan = runCommand(binary("obscura-render") + " " + sourcePath("scenes/effect_environment_maps.gltf") + " --plan");
+    EXPECT_NE(plan.output.find("build sphereMap (compute)"), std::string::npos) << plan.output;
+    EXPECT_NE(plan.output.find("build cubeMap (compute)"), std::string::npos) << plan.output;
+    const auto j = nlohmann::json::parse(std::ifstream(stats));
+    int cubePasses = 0;
+    for (const auto& p : j["passes"]) cubePasses += p["name"] == "build cubeMap";
+    EXPECT_EQ(cubePasses, 1) << "the cube map pass ran once";
+    EXPECT_EQ(j["plan"]["maps"].size(), 2u);
+    EXPECT_EQ(j["maps"].size(), 2u);
+}
+
+} // namespace
+} // namespace obscura::test
