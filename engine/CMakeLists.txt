@@ -21,6 +21,7 @@ add_library(obscura_engine STATIC
   render/renderer.cpp
   render/maps/map_passes.cpp
   render/maps/map_reference.cpp
+  texgen/texgen_reference.cpp
 )
 add_dependencies(obscura_engine obscura_shader_check)
 target_include_directories(obscura_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

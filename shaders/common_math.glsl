@@ -4,9 +4,11 @@
 
 // Normalize with a stated fallback: zero, denormal or non-finite vectors return `fallback`.
 // Scaling by the largest component first keeps tiny but non-zero vectors normalisable.
+// Denormal-only vectors are compared against FLT_MIN explicitly: whether a device flushes
+// denormals is not fixed by Vulkan (lavapipe keeps them), so `m > 0` alone would differ.
 vec3 safeNormalize(vec3 v, vec3 fallback) {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (!(m > 0.0) || isinf(m) || isnan(m)) return fallback;
+    if (!(m >= 1.17549435e-38) || isinf(m) || isnan(m)) return fallback;
     v /= m;
     return v * inversesqrt(dot(v, v));
 }

@@ -1,0 +1,18 @@
+# Texgen verification: the GLSL include against the CPU reference (texgen_probe.comp on the
+# test device), the hard cases, and a differential test against Mesa's own fixed-function
+# texgen through OSMesa (a test-only dependency: the engine never links GL).
+obscura_add_gtest(texgen_tests
+  texgen_probe.cpp
+  texgen_accuracy_test.cpp)
+
+# Mesa's fixed-function pipeline through OSMesa (Debian libosmesa6-dev, tools/packages.txt).
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_FOUND)
+  obscura_add_gtest(texgen_osmesa_tests texgen_osmesa_test.cpp)
+  target_link_libraries(texgen_osmesa_tests PRIVATE PkgConfig::OSMESA)
+else()
+  message(WARNING "OSMesa not found (apt-get install libosmesa6-dev): the texgen differential test is not built")
+endif()

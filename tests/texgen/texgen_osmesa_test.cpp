@@ -1,0 +1,502 @@
+// Differential test against Mesa's real fixed-function texgen: each case is one scene built
+// in code, rendered by Obscura's Renderer (ColorMode::Legacy, unlit) and by legacy OpenGL
+// through OSMesa (glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
+// matrices and texture, then compared pixel by pixel (tests/support/image_compare.h).
+//
+// Bound (README, "Texgen accuracy"): per-channel |d| in 0..255; every case must reach
+// mean(d) <= 0.1, at most 0.1 % of pixels with a channel d > 8, and PSNR >= 40 dB.
+// Both sides sample only level 0 (LINEAR filters, no mips), so no mip-generation difference
+// enters; what is left is float rounding of texture coordinates and edge pixels.
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/camera.h"
+#include "support/image_compare.h"
+#include "support/test_gpu.h"
+
+namespace obscura::test {
+namespace {
+
+using scene::TexgenMode;
+
+constexpr uint32_t kSize = 256;
+constexpr double kMeanBound = 0.1;
+constexpr double kOutlierBound = 0.001;
+constexpr double kPsnrBound = 40.0;
+
+// ---- meshes, counter-clockwise fronts ----
+
+scene::Primitive finish(scene::Primitive p) {
+    p.material = 0;
+    p.boundsMin = glm::vec3(1e30f);
+    p.boundsMax = glm::vec3(-1e30f);
+    for (const auto& v : p.vertices) {
+        p.boundsMin = glm::min(p.boundsMin, v.position);
+        p.boundsMax = glm::max(p.boundsMax, v.position);
+    }
+    p.hasTexcoords = true;
+    return p;
+}
+
+scene::Primitive sphere(float radius, int slices, int stacks) {
+    scene::Primitive p;
+    for (int j = 0; j <= stacks; ++j)
+        for (int i = 0; i <= slices; ++i) {
+            const float theta = float(M_PI) * float(j) / float(stacks); // from +y down
+            const float phi = 2.0f * float(M_PI) * float(i) / float(slices);
+            const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            p.vertices.push_back({n * radius, n, {float(i) / float(slices), float(j) / float(stacks)}});
+        }
+    for (int j = 0; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            const uint32_t a = uint32_t(j * (slices + 1) + i), b = a + 1, c = a + uint32_t(slices + 1), d = c + 1;
+            p.indices.insert(p.indices.end(), {a, c, b, b, c, d});
+        }
+    return finish(p);
+}
+
+scene::Primitive torus(float major, float minor, int segments, int sides) {
+    scene::Primitive p;
+    for (int j = 0; j <= sides; ++j)
+        for (int i = 0; i <= segments; ++i) {
+            const float u = 2.0f * float(M_PI) * float(i) / float(segments);
+            const float v = 2.0f * float(M_PI) * float(j) / float(sides);
+            const glm::vec3 center(major * std::cos(u), 0, -major * std::sin(u));
+            const glm::vec3 n(std::cos(v) * std::cos(u), std::sin(v), -std::cos(v) * std::sin(u));
+            p.vertices.push_back({center + minor * n, n, {float(i) / float(segments), float(j) / float(sides)}});
+        }
+    for (int j = 0; j < sides; ++j)
+        for (int i = 0; i < segments; ++i) {
+            const uint32_t a = uint32_t(j * (segments + 1) + i), b = a + 1, c = a + uint32_t(segments + 1), d = c + 1;
+            p.indices.insert(p.indices.end(), {a, b, c, b, d, c});
+        }
+    return finish(p);
+}
+
+// ---- textures: smooth colour with a few sharp lines, so coordinate errors show ----
+
+scene::Image patternImage(uint32_t size) {
+    scene::Image img;
+    img.width = img.height = size;
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            const bool line = x % 16 == 0 || y % 16 == 0;
+            const bool mark = x < size / 4 && y < size / 8; // top-left marker: shows orientation
+            uint8_t r = uint8_t(40 + 200 * x / size), g = uint8_t(40 + 200 * y / size), b = uint8_t(((x / 8 + y / 8) % 2) ? 200 : 90);
+            if (line) r = g = b = 20;
+            if (mark) r = 255, g = 255, b = 255;
+            img.rgba8.insert(img.rgba8.end(), {r, g, b, uint8_t(line ? 128 : 255)});
+        }
+    return img;
+}
+
+// A sphere map picture: concentric rings and a hue by angle, rim colour outside the disc.
+scene::Image sphereMapImage(uint32_t size) {
+    scene::Image img;
+    img.width = img.height = size;
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            const float sx = 2.0f * (float(x) + 0.5f) / float(size) - 1.0f, sy = 2.0f * (float(y) + 0.5f) / float(size) - 1.0f;
+            const float rad = std::sqrt(sx * sx + sy * sy), ang = std::atan2(sy, sx);
+            uint8_t r = uint8_t(127 + 120 * std::cos(ang)), g = uint8_t(127 + 120 * std::sin(ang)),
+                    b = uint8_t(std::fmod(rad * 6.0f, 1.0f) < 0.15f ? 30 : 220);
+            if (rad > 1.0f) r = g = b = 200;
+            img.rgba8.insert(img.rgba8.end(), {r, g, b, 255});
+        }
+    return img;
+}
+
+scene::Image cubeFaceImage(uint32_t size, int face) {
+    static const uint8_t colors[6][3] = {{230, 60, 60}, {60, 230, 230}, {60, 230, 60}, {230, 60, 230}, {60, 60, 230}, {230, 230, 60}};
+    scene::Image img;
+    img.width = img.height = size;
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            const bool line = x % 8 == 0 || y % 8 == 0;
+            const bool mark = x < size / 4 && y < size / 4; // row 0, column 0 corner of each face
+            const float shade = 0.5f + 0.5f * float(x + y) / float(2 * size);
+            uint8_t c[3];
+            for (int k = 0; k < 3; ++k) c[k] = uint8_t(float(colors[face][k]) * shade);
+            if (line) c[0] = c[1] = c[2] = 30;
+            if (mark) c[0] = c[1] = c[2] = 250;
+            img.rgba8.insert(img.rgba8.end(), {c[0], c[1], c[2], 255});
+        }
+    return img;
+}
+
+// ---- the cases ----
+
+struct DiffCase {
+    std::string name;
+    std::function<scene::Primitive()> mesh;
+    glm::mat4 model{1};
+    scene::TexgenExtension texgen;
+    glm::vec4 baseColor{1};
+    enum class Texture { Pattern, SphereMap, Cube } texture = Texture::Pattern;
+    int wrap = 10497; // glTF sampler wrap for 2D textures
+};
+
+void PrintTo(const DiffCase& c, std::ostream* os) { *os << c.name; }
+
+scene::TexgenExtension texgenOf(std::array<TexgenMode, 4> modes, std::array<glm::dvec4, 4> planes,
+                                scene::EyePlaneSpace space = scene::EyePlaneSpace::Eye,
+                                scene::Combine combine = scene::Combine::Modulate, glm::dmat4 textureMatrix = glm::dmat4(1)) {
+    scene::TexgenExtension t;
+    for (int c = 0; c < 4; ++c) t.coords[size_t(c)] = {modes[size_t(c)], planes[size_t(c)]};
+    t.eyePlaneSpace = space;
+    t.combine = combine;
+    t.textureMatrix = textureMatrix;
+    return t;
+}
+
+std::vector<DiffCase> cases() {
+    using M = TexgenMode;
+    using scene::Combine;
+    using scene::EyePlaneSpace;
+    const glm::dvec4 none(0);
+    std::vector<DiffCase> out;
+    const glm::mat4 tilt = glm::rotate(glm::mat4(1), 0.6f, glm::vec3(1, 0, 0.3f));
+    {
+        DiffCase c{"ObjectLinearStripes", [] { return torus(1.0f, 0.45f, 64, 32); }, tilt};
+        c.texgen = texgenOf({M::ObjectLinear, M::ObjectLinear, M::None, M::None},
+                            {glm::dvec4(1.5, 0, 0.4, 0.1), glm::dvec4(0, 1.5, 0.7, 0.5), none, none});
+        c.baseColor = {1.0f, 0.9f, 0.7f, 1.0f};
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"EyeLinearEyeSpace", [] { return sphere(1.2f, 48, 32); },
+                   glm::rotate(glm::mat4(1), 0.8f, glm::vec3(0, 1, 0))};
+        c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
+                            {glm::dvec4(0.5, 0.1, 0, 0.5), glm::dvec4(-0.1, 0.5, 0.2, 0.5), none, none},
+                            EyePlaneSpace::Eye, Combine::Replace);
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"EyeLinearWorldSpace", [] { return torus(1.0f, 0.45f, 64, 32); },
+                   glm::translate(glm::mat4(1), glm::vec3(0.2f, -0.1f, 0.1f)) * tilt};
+        c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
+                            {glm::dvec4(0.8, 0, 0.3, 0.25), glm::dvec4(0, 0.2, 0.9, -0.1), none, none},
+                            EyePlaneSpace::World, Combine::Decal);
+        c.baseColor = {0.3f, 0.5f, 0.9f, 1.0f};
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"SphereMap", [] { return sphere(1.2f, 64, 48); }, tilt};
+        c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
+        c.texture = DiffCase::Texture::SphereMap;
+        c.wrap = 33071;
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"SphereMapOnTorusAdd", [] { return torus(1.0f, 0.45f, 96, 48); }, tilt};
+        c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none},
+                            EyePlaneSpace::Eye, Combine::Add);
+        c.baseColor = {0.2f, 0.1f, 0.0f, 1.0f};
+        c.texture = DiffCase::Texture::SphereMap;
+        c.wrap = 33071;
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"ReflectionMapCube", [] { return torus(1.0f, 0.5f, 96, 48); }, tilt};
+        c.texgen = texgenOf({M::ReflectionMap, M::ReflectionMap, M::ReflectionMap, M::None}, {none, none, none, none});
+        c.texture = DiffCase::Texture::Cube;
+        out.push_back(c);
+    }
+    {
+        // Non-uniform scale: the normal matrix must be the inverse transpose (GL's).
+        DiffCase c{"NormalMapCubeNonUniformScale", [] { return sphere(1.0f, 64, 48); },
+                   tilt * glm::scale(glm::mat4(1), glm::vec3(1.5f, 0.7f, 1.0f))};
+        c.texgen = texgenOf({M::NormalMap, M::NormalMap, M::NormalMap, M::None}, {none, none, none, none},
+                            EyePlaneSpace::Eye, Combine::Modulate,
+                            glm::rotate(glm::dmat4(1), 0.4, glm::dvec3(0, 0, 1)));
+        c.texture = DiffCase::Texture::Cube;
+        out.push_back(c);
+    }
+    {
+        // A projector: (s,t,r,q) = the world position (eye-linear, world planes), and the texture
+        // matrix bias * projection * projectorView makes q the projector's depth.
+        const glm::dmat4 bias = glm::translate(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5)) *
+                                glm::scale(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5));
+        const glm::dmat4 projector = bias * glm::perspectiveRH_NO(0.7, 1.0, 0.5, 20.0) *
+                                     glm::lookAtRH(glm::dvec3(2.5, 3.0, 2.0), glm::dvec3(0), glm::dvec3(0, 1, 0));
+        DiffCase c{"ProjectiveQ", [] { return torus(1.0f, 0.5f, 96, 48); }, tilt};
+        c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::EyeLinear, M::EyeLinear},
+                            {glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1)},
+                            EyePlaneSpace::World, Combine::Modulate, projector);
+        c.wrap = 33071;
+        out.push_back(c);
+    }
+    return out;
+}
+
+scene::Scene buildScene(const DiffCase& c) {
+    scene::Scene s;
+    s.source = "in-memory texgen case " + c.name;
+    scene::Mesh mesh;
+    mesh.primitives.push_back(c.mesh());
+    s.meshes.push_back(mesh);
+    s.instances.push_back({0, 0, c.model});
+    scene::Material m;
+    m.unlit = true;
+    m.baseColorFactor = c.baseColor;
+    m.texgen = c.texgen;
+    switch (c.texture) {
+    case DiffCase::Texture::Pattern:
+    case DiffCase::Texture::SphereMap:
+        s.images.push_back(c.texture == DiffCase::Texture::Pattern ? patternImage(64) : sphereMapImage(128));
+        s.samplers.push_back({9729, 9729, c.wrap, c.wrap}); // LINEAR, LINEAR: level 0 only
+        s.textures.push_back({0, 0});
+        m.texgen->source.kind = scene::TextureSourceKind::Texture2D;
+        m.texgen->source.texture = 0;
+        break;
+    case DiffCase::Texture::Cube:
+        for (int f = 0; f < 6; ++f) {
+            s.images.push_back(cubeFaceImage(32, f));
+            m.texgen->source.faces[size_t(f)] = f;
+        }
+        s.samplers.push_back({9729, 9729, 33071, 33071});
+        m.texgen->source.kind = scene::TextureSourceKind::Cube;
+        m.texgen->source.cubeSampler = 0;
+        break;
+    }
+    s.materials.push_back(m);
+    scene::Camera cam;
+    cam.yfov = 0.9f;
+    cam.znear = 0.5f;
+    cam.zfar = 20.0f;
+    cam.world = glm::inverse(glm::lookAt(glm::vec3(1.2f, 1.6f, 4.2f), glm::vec3(0), glm::vec3(0, 1, 0)));
+    s.cameras.push_back(cam);
+    s.boundsMin = glm::vec3(-2);
+    s.boundsMax = glm::vec3(2);
+    return s;
+}
+
+// ---- the OSMesa side ----
+
+GLenum glWrap(int gltf) { return gltf == 33071 ? GL_CLAMP_TO_EDGE : gltf == 33648 ? GL_MIRRORED_REPEAT : GL_REPEAT; }
+
+GLenum glTexEnvMode(scene::Combine c) {
+    switch (c) {
+    case scene::Combine::Modulate: return GL_MODULATE;
+    case scene::Combine::Replace: return GL_REPLACE;
+    case scene::Combine::Decal: return GL_DECAL;
+    case scene::Combine::Add: return GL_ADD;
+    }
+    return GL_MODULATE;
+}
+
+GLint glTexgenMode(TexgenMode m) {
+    switch (m) {
+    case TexgenMode::ObjectLinear: return GL_OBJECT_LINEAR;
+    case TexgenMode::EyeLinear: return GL_EYE_LINEAR;
+    case TexgenMode::SphereMap: return GL_SPHERE_MAP;
+    case TexgenMode::ReflectionMap: return GL_REFLECTION_MAP;
+    case TexgenMode::NormalMap: return GL_NORMAL_MAP;
+    case TexgenMode::None: break;
+    }
+    return 0;
+}
+
+class OsMesaContext {
+public:
+    OsMesaContext() : buffer_(size_t(kSize) * kSize * 4) {
+        ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+        if (ctx_ && !OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, GLsizei(kSize), GLsizei(kSize))) {
+            OSMesaDestroyContext(ctx_);
+            ctx_ = nullptr;
+        }
+    }
+    ~OsMesaContext() {
+        if (ctx_) OSMesaDestroyContext(ctx_);
+    }
+    explicit operator bool() const { return ctx_ != nullptr; }
+
+private:
+    OSMesaContext ctx_ = nullptr;
+    std::vector<uint8_t> buffer_;
+};
+
+// Renders the case with legacy GL texgen; returns the image row 0 = top, as Obscura's.
+// `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
+// to show the comparison catches a wrong eye-plane transform).
+Rgba8Image renderWithGl(const scene::Scene& s, const scene::Material& m, const ViewSetup& view, float aspect,
+                        bool swapEyePlaneSpace = false) {
+    const scene::TexgenExtension& tg = *m.texgen;
+    const scene::Camera& cam = s.cameras[0];
+    glViewport(0, 0, GLsizei(kSize), GLsizei(kSize));
+    glClearColor(0.05f, 0.05f, 0.05f, 1.0f); // RenderOptions' default background
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glEnable(GL_NORMALIZE);
+    glShadeModel(GL_SMOOTH);
+
+    // The texture, level 0 only, LINEAR filters.
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    const bool cube = tg.source.kind == scene::TextureSourceKind::Cube;
+    const GLenum target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    glBindTexture(target, tex);
+    const scene::Sampler& smp = s.samplers[0];
+    if (cube) {
+        for (int f = 0; f < 6; ++f) {
+            const scene::Image& img = s.images[size_t(tg.source.faces[size_t(f)])];
+            glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height),
+                         0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba8.data());
+        }
+        glTexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); // Vulkan cube sampling is always seamless
+    } else {
+        const scene::Image& img = s.images[size_t(s.textures[size_t(tg.source.texture)].image)];
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     img.rgba8.data()); // row 0 first: glTF UV (0,0) = texel row 0, as in Vulkan
+    }
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, GLint(glWrap(smp.wrapS)));
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, GLint(glWrap(smp.wrapT)));
+    glEnable(target);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glTexEnvMode(tg.combine)));
+
+    // Projection: GL's own clip conventions (Obscura's adds only the Vulkan Y flip and depth range).
+    glMatrixMode(GL_PROJECTION);
+    const glm::mat4 projection = glm::perspectiveRH_NO(cam.yfov, aspect, cam.znear, cam.zfar);
+    glLoadMatrixf(glm::value_ptr(projection));
+
+    // Texgen state, with the eye planes given under the modelview the scene says.
+    glMatrixMode(GL_MODELVIEW);
+    if ((tg.eyePlaneSpace == scene::EyePlaneSpace::World) != swapEyePlaneSpace) glLoadMatrixd(glm::value_ptr(view.view));
+    else glLoadIdentity();
+    const GLenum coords[4] = {GL_S, GL_T, GL_R, GL_Q};
+    const GLenum enables[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+    for (int c = 0; c < 4; ++c) {
+        const scene::TexgenCoordinate& tc = tg.coords[size_t(c)];
+        if (tc.mode == TexgenMode::None) {
+            glDisable(enables[c]);
+            continue;
+        }
+        glTexGeni(coords[c], GL_TEXTURE_GEN_MODE, glTexgenMode(tc.mode));
+        const GLdouble plane[4] = {tc.plane.x, tc.plane.y, tc.plane.z, tc.plane.w};
+        if (tc.mode == TexgenMode::ObjectLinear) glTexGendv(coords[c], GL_OBJECT_PLANE, plane);
+        if (tc.mode == TexgenMode::EyeLinear) glTexGendv(coords[c], GL_EYE_PLANE, plane);
+        glEnable(enables[c]);
+    }
+
+    // The texture matrix, with the eye-to-world rotation the renderer prepends for world cube maps.
+    glm::dmat4 textureMatrix = tg.textureMatrix;
+    if (cube) textureMatrix = textureMatrix * glm::dmat4(glm::dmat3(glm::inverse(view.view)));
+    glMatrixMode(GL_TEXTURE);
+    glLoadMatrixd(glm::value_ptr(textureMatrix));
+
+    glMatrixMode(GL_MODELVIEW);
+    const glm::dmat4 modelView = view.view * glm::dmat4(s.instances[0].world);
+    glLoadMatrixd(glm::value_ptr(modelView));
+    glColor4fv(glm::value_ptr(m.baseColorFactor));
+
+    const scene::Primitive& p = s.meshes[0].primitives[0];
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glVertexPointer(3, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].position);
+    glNormalPointer(GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].normal);
+    glTexCoordPointer(2, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].uv0);
+    glDrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glFinish();
+
+    Rgba8Image out;
+    out.width = out.height = kSize;
+    std::vector<uint8_t> bottomUp(size_t(kSize) * kSize * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, GLsizei(kSize), GLsizei(kSize), GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    out.pixels.resize(bottomUp.size());
+    const size_t row = size_t(kSize) * 4;
+    for (uint32_t y = 0; y < kSize; ++y) // GL's row 0 is the bottom
+        std::memcpy(&out.pixels[y * row], &bottomUp[(kSize - 1 - y) * row], row);
+
+    glDisable(target);
+    for (GLenum e : enables) glDisable(e);
+    glDeleteTextures(1, &tex);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    return out;
+}
+
+class TexgenMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<DiffCase> {};
+
+TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
+    const DiffCase& c = GetParam();
+    const scene::Scene s = buildScene(c);
+    RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.color = ColorMode::Legacy;
+    Rendered obscura = render(s, settings);
+
+    OsMesaContext gl;
+    ASSERT_TRUE(gl) << "OSMesa context creation failed";
+    const ViewSetup view = cameraView(s, -1, 1.0f);
+    const Rgba8Image reference = renderWithGl(s, s.materials[0], view, 1.0f);
+
+    CompareTolerance tol;
+    tol.meanTolerance = kMeanBound;
+    tol.outlierShare = kOutlierBound;
+    const CompareResult cmp = compareImages(obscura.image, reference, tol);
+    std::cout << "[texgen vs OSMesa] " << c.name << ": " << cmp.describe() << "\n";
+    const std::string base = outputDir() + "/texgen_osmesa_" + c.name;
+    writePng(base + "_obscura.png", obscura.image);
+    writePng(base + "_gl.png", reference);
+    writePng(base + "_diff.png", diffImage(obscura.image, reference));
+    EXPECT_GT(nonBackgroundShare(reference), 0.15) << "the GL render should show the object";
+    EXPECT_GT(nonBackgroundShare(obscura.image), 0.15) << "the Obscura render should show the object";
+    EXPECT_TRUE(cmp.passed) << cmp.describe() << " (bound: mean <= " << kMeanBound << ", outliers <= "
+                            << kOutlierBound * 100 << " %); images in " << base << "_*.png";
+    EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
+}
+
+class TexgenDifferentialTest : public GpuTest {};
+
+TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
+    // The same comparison must fail when GL's eye planes are specified under the other
+    // modelview (identity instead of the view, or the reverse): the test can see that mistake.
+    for (const DiffCase& c : cases()) {
+        if (c.name != "EyeLinearWorldSpace" && c.name != "EyeLinearEyeSpace") continue;
+        const scene::Scene s = buildScene(c);
+        RenderSettings settings;
+        settings.width = settings.height = kSize;
+        settings.color = ColorMode::Legacy;
+        Rendered obscura = render(s, settings);
+        OsMesaContext gl;
+        ASSERT_TRUE(gl);
+        const Rgba8Image wrong = renderWithGl(s, s.materials[0], cameraView(s, -1, 1.0f), 1.0f, true);
+        CompareTolerance tol;
+        tol.meanTolerance = kMeanBound;
+        tol.outlierShare = kOutlierBound;
+        const CompareResult cmp = compareImages(obscura.image, wrong, tol);
+        std::cout << "[texgen vs OSMesa] " << c.name << " with swapped eye-plane space: " << cmp.describe() << "\n";
+        EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
+        EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, TexgenMatchesFixedFunctionGl, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<DiffCase>& info) { return info.param.name; });
+
+} // namespace
+} // namespace obscura::test
