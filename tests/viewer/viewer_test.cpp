@@ -3,8 +3,11 @@
 // OBSCURA_VALIDATION=1, and the viewer exits 3 on any validation message).
 // Screenshots are compared with obscura-render by the render tests' metric
 // (tests/support/image_compare.h: mean |d| <= 0.5, <= 0.2 % of pixels with d > 8).
+#include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -129,6 +132,52 @@ TEST_F(Viewer, PrintsTheFrameRate) {
     const auto r = view("fps", "--width 160 --height 120 --frames 12 --print-fps --no-overlay");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("obscura-view: fps "), std::string::npos) << r.output;
+}
+
+// The screenshot is read back from the swapchain image; this checks that the same pixels
+// reach the X server's screen (Xvfb keeps it as an XWD file), i.e. that presenting works.
+TEST(ViewerOnScreen, PresentedPixelsReachTheXServer) {
+    const std::string fbdir = outputDir() + "/viewer_fb";
+    std::filesystem::create_directories(fbdir);
+    XvfbDisplay x(fbdir);
+    if (!x.running()) GTEST_SKIP() << "no X server for the viewer: " << x.error();
+    const std::string shot = outputDir() + "/viewer_onscreen.png", rc = outputDir() + "/viewer_onscreen.rc",
+                      script = outputDir() + "/viewer_onscreen.script", log = outputDir() + "/viewer_onscreen.log";
+    std::filesystem::remove(shot);
+    std::filesystem::remove(rc);
+    std::ofstream(script) << "frame 3\nscreenshot " << shot << "\nframe\nsleep 4000\n";
+    runCommand("(" + x.environment() + binary("obscura-view") + " " + sourcePath(kScene) +
+               " --width 320 --height 240 --camera 0 --no-overlay --script " + script + " > " + log + " 2>&1; echo $? > " + rc +
+               ") > /dev/null 2>&1 &");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    Rgba8Image presented;
+    while (presented.pixels.empty() && std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(rc)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        try {
+            if (std::filesystem::exists(shot)) presented = readPng(shot);
+        } catch (const std::exception&) { // still being written
+        }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500)); // the X server draws what was put
+    const Rgba8Image screen = x.screen();
+    while (!std::filesystem::exists(rc) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::ifstream logFile(log);
+    const std::string output((std::istreambuf_iterator<char>(logFile)), std::istreambuf_iterator<char>());
+    int exitCode = -1;
+    std::ifstream(rc) >> exitCode;
+    ASSERT_EQ(exitCode, 0) << output;
+    ASSERT_FALSE(presented.pixels.empty()) << output;
+    ASSERT_GE(screen.width, 320u) << "could not read the Xvfb screen from " << fbdir;
+    // Without a window manager the window sits at the screen's origin. X keeps no alpha.
+    Rgba8Image window{320, 240, std::vector<uint8_t>(320 * 240 * 4)};
+    for (uint32_t y = 0; y < 240; ++y)
+        std::copy_n(&screen.pixels[size_t(y) * screen.width * 4], 320 * 4, &window.pixels[size_t(y) * 320 * 4]);
+    for (size_t i = 3; i < presented.pixels.size(); i += 4) presented.pixels[i] = 255;
+    EXPECT_GT(nonBackgroundShare(window), 0.2) << "the window on the screen is (nearly) blank";
+    const CompareResult c = compareImages(window, presented, CompareTolerance{0.0, 0, 0.0});
+    if (!c.passed) writePng(outputDir() + "/viewer_onscreen.screen.png", window);
+    EXPECT_TRUE(c.passed) << "the X server shows something else than the presented image: " << c.describe();
 }
 
 // Bad input is reported before any window opens, so these run without a display.

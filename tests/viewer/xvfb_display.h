@@ -5,11 +5,14 @@
 
 #include <sys/types.h>
 
+#include "image/image_io.h"
+
 namespace obscura::test {
 
 class XvfbDisplay {
 public:
-    XvfbDisplay();
+    // framebufferDir: also keep the screen as an XWD file there (Xvfb -fbdir), for screen().
+    explicit XvfbDisplay(const std::string& framebufferDir = "");
     ~XvfbDisplay();
     XvfbDisplay(const XvfbDisplay&) = delete;
     XvfbDisplay& operator=(const XvfbDisplay&) = delete;
@@ -19,10 +22,12 @@ public:
     const std::string& error() const { return error_; }      // why it did not start
     // "DISPLAY=:N " to put in front of a command line.
     std::string environment() const { return "DISPLAY=" + display_ + " "; }
+    // What the X server shows now (RGB, alpha 255), read from the -fbdir file; empty on failure.
+    Rgba8Image screen() const;
 
 private:
     pid_t pid_ = -1;
-    std::string display_, error_;
+    std::string framebufferDir_, display_, error_;
 };
 
 } // namespace obscura::test

@@ -27,7 +27,7 @@ const std::map<std::string, Arity>& commands() {
     static const std::map<std::string, Arity> table = {
         {"frame", {0, 1, true}},  {"orbit", {2, 2, true}},  {"pan", {2, 2, true}},       {"zoom", {1, 1, true}},
         {"key", {1, 1, false}},   {"camera", {1, 1, true}}, {"light", {1, 1, true}},     {"resize", {2, 2, true}},
-        {"screenshot", {1, 1, false}},
+        {"screenshot", {1, 1, false}}, {"sleep", {1, 1, true}},
     };
     return table;
 }
@@ -66,7 +66,7 @@ std::vector<ScriptCommand> loadScript(const std::filesystem::path& file) {
         const auto it = commands().find(c.name);
         if (it == commands().end())
             throw InputError(where + "unknown command '" + c.name +
-                             "' (expected frame, orbit, pan, zoom, key, camera, light, resize or screenshot)");
+                             "' (expected frame, orbit, pan, zoom, key, camera, light, resize, screenshot or sleep)");
         if (c.args.size() < it->second.min || c.args.size() > it->second.max)
             throw InputError(where + "'" + c.name + "' takes " + std::to_string(it->second.min) +
                              (it->second.max != it->second.min ? "-" + std::to_string(it->second.max) : "") +
@@ -92,7 +92,7 @@ std::vector<ScriptCommand> loadScript(const std::filesystem::path& file) {
             }
         }
         if ((c.name == "resize" && (c.numbers[0] < 1 || c.numbers[1] < 1)) || (c.name == "frame" && !c.numbers.empty() && c.numbers[0] < 0) ||
-            (c.name == "zoom" && c.numbers[0] <= 0) || (c.name == "camera" && c.numbers[0] < 0))
+            (c.name == "zoom" && c.numbers[0] <= 0) || (c.name == "sleep" && c.numbers[0] < 0) || (c.name == "camera" && c.numbers[0] < 0))
             throw InputError(where + "'" + c.name + "': argument out of range");
         out.push_back(std::move(c));
     }

@@ -10,6 +10,7 @@
 //   light DEGREES      turn the first light about the vertical axis
 //   resize W H         resize the window (the swapchain and the renderer follow)
 //   screenshot FILE    write the next presented frame to FILE (PNG)
+//   sleep MS           wait, handling window events, without drawing
 #include <filesystem>
 #include <string>
 #include <vector>

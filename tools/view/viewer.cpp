@@ -306,6 +306,11 @@ bool Viewer::runScriptUntilFrame() {
         else if (c.name == "light") rotateFirstLight(c.numbers[0]);
         else if (c.name == "resize") window_.resize(int(c.numbers[0]), int(c.numbers[1]));
         else if (c.name == "screenshot") pendingScreenshot_ = c.args[0];
+        else if (c.name == "sleep") {
+            const auto until = Clock::now() + std::chrono::duration<double, std::milli>(c.numbers[0]);
+            while (Clock::now() < until && !window_.shouldClose())
+                glfwWaitEventsTimeout(std::chrono::duration<double>(until - Clock::now()).count());
+        }
     }
     return false;
 }
