@@ -2,4 +2,9 @@
 if(TARGET obscura-view)
   obscura_add_gtest(viewer_tests viewer_test.cpp xvfb_display.cpp)
   add_dependencies(viewer_tests obscura-view obscura-render)
+  # Sends a mouse drag to the viewer's window as X events (the mouse-input test).
+  find_package(X11 REQUIRED)
+  add_executable(obscura-x-send-drag x_send_drag.cpp)
+  target_link_libraries(obscura-x-send-drag PRIVATE X11::X11)
+  add_dependencies(viewer_tests obscura-x-send-drag)
 endif()

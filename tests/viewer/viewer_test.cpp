@@ -118,6 +118,35 @@ TEST_F(Viewer, OrbitMovesTheCameraAndTheCameraKeyRestoresIt) {
     EXPECT_TRUE(matches(restored, reference, "orbit_restored")) << "key 1 should select the scene's camera 0";
 }
 
+// The mouse path through GLFW: X button and motion events sent to the window while the
+// viewer waits in its script; the last frame must show the moved camera.
+TEST_F(Viewer, MouseDragOrbitsAndTheWheelZooms) {
+    const Rgba8Image reference = offscreen(320, 240);
+    for (const std::string& gesture : {std::string("1 100 120 180 120"), std::string("4 160 120 0 0")}) {
+        const std::string name = gesture[0] == '1' ? "mouse_drag" : "mouse_wheel";
+        const std::string rc = outputDir() + "/viewer_" + name + ".rc", log = outputDir() + "/viewer_" + name + ".log",
+                          script = outputDir() + "/viewer_" + name + ".script";
+        std::filesystem::remove(rc);
+        std::filesystem::remove(shot(name));
+        std::ofstream(script) << "frame 2\nsleep 3000\n";
+        runCommand("(" + xvfb_->environment() + binary("obscura-view") + " " + sourcePath(kScene) +
+                   " --width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot(name) + " --script " + script +
+                   " > " + log + " 2>&1; echo $? > " + rc + ") > /dev/null 2>&1 &");
+        const auto sent = runCommand(xvfb_->environment() + binary("obscura-x-send-drag") + " " + gesture);
+        EXPECT_EQ(sent.exitCode, 0) << sent.output;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (!std::filesystem::exists(rc) && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        int exitCode = -1;
+        std::ifstream(rc) >> exitCode;
+        std::ifstream logFile(log);
+        const std::string output((std::istreambuf_iterator<char>(logFile)), std::istreambuf_iterator<char>());
+        ASSERT_EQ(exitCode, 0) << output;
+        EXPECT_TRUE(differs(readPng(shot(name)), reference)) << name << ": the mouse did not move the camera";
+    }
+}
+
 TEST_F(Viewer, LightKeyTurnsTheFirstLight) {
     EXPECT_TRUE(differs(scripted("light", "key L\nkey L\nkey L\n"), offscreen(320, 240)));
 }

@@ -183,7 +183,8 @@ void Viewer::onMouseButton(int button, int action, int mods) {
         panning_ = pressed;
         orbiting_ = false;
     }
-    glfwGetCursorPos(window_.handle(), &lastX_, &lastY_);
+    // lastX_/lastY_ follow the cursor callback; asking the X server (glfwGetCursorPos) could
+    // disagree with the events already delivered.
 }
 
 void Viewer::onCursor(double x, double y) {
