@@ -11,8 +11,11 @@ layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
 layout(location = 2) in vec4 inTexcoord; // xy: base colour UV, zw: TEXCOORD_0
 layout(location = 3) in vec4 inColor;
-#ifdef TEXGEN
+#if defined(TEXGEN) && !defined(TEXGEN_PER_FRAGMENT)
 layout(location = 4) in vec4 inEffectCoord;
+#endif
+#ifdef TEXGEN_PER_FRAGMENT
+layout(location = 7) in vec4 inObjectPosition;
 #endif
 #ifdef NORMAL_TEXTURE
 layout(location = 5) in vec4 inEyeTangent;
@@ -83,7 +86,7 @@ void main() {
     if (base.a < material.emissiveAlphaCutoff.a) discard;
 #endif
     vec4 color = base;
-#if defined(LIT) || defined(TEXTURE_SHADING) || defined(DEBUG_EYE_NORMAL)
+#if defined(LIT) || defined(TEXTURE_SHADING) || defined(DEBUG_EYE_NORMAL) || defined(TEXGEN_PER_FRAGMENT)
     vec3 N = shadingNormal(); // texgen, in the vertex shader, uses the normal as given (GL)
 #endif
 #if defined(LIT) && !defined(TEXTURE_SHADING)
@@ -105,10 +108,20 @@ void main() {
     color = combine(base, vec4(texture(shadingTable, st).rgb, 1.0));
 #endif
 #ifdef TEXGEN
-#ifdef EFFECT_CUBE
-    vec4 texel = texture(effectTexture, inEffectCoord.xyz);
+#ifdef TEXGEN_PER_FRAGMENT
+    TexgenInput tin;
+    tin.objectPosition = inObjectPosition;
+    tin.eyePosition = vec4(inEyePosition, 1.0);
+    tin.eyeNormal = gl_FrontFacing ? N : -N; // the bumped normal, without lighting's back-face flip
+    tin.texcoord = inTexcoord.zw;
+    vec4 effectCoord = material.textureMatrix * texgenGenerate(tin, material.texgenPlanes);
 #else
-    vec4 texel = texture(effectTexture, texgenProject(inEffectCoord));
+    vec4 effectCoord = inEffectCoord;
+#endif
+#ifdef EFFECT_CUBE
+    vec4 texel = texture(effectTexture, effectCoord.xyz);
+#else
+    vec4 texel = texture(effectTexture, texgenProject(effectCoord));
 #endif
     color = combine(color, texel);
 #endif

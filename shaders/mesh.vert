@@ -18,8 +18,11 @@ layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
 layout(location = 2) out vec4 outTexcoord; // xy: base colour UV (KHR_texture_transform), zw: TEXCOORD_0
 layout(location = 3) out vec4 outColor;
-#ifdef TEXGEN
+#if defined(TEXGEN) && !defined(TEXGEN_PER_FRAGMENT)
 layout(location = 4) out vec4 outEffectCoord; // (s, t, r, q) after the texture matrix
+#endif
+#ifdef TEXGEN_PER_FRAGMENT
+layout(location = 7) out vec4 outObjectPosition;
 #endif
 #ifdef NORMAL_TEXTURE
 layout(location = 5) out vec4 outEyeTangent;
@@ -44,7 +47,9 @@ void main() {
                                                 TEXTURE_SHADING);
 #endif
     outColor = inColor;
-#ifdef TEXGEN
+#ifdef TEXGEN_PER_FRAGMENT
+    outObjectPosition = objectPosition;
+#elif defined(TEXGEN)
     TexgenInput tin;
     tin.objectPosition = objectPosition;
     tin.eyePosition = eyePosition;

@@ -24,4 +24,10 @@
 #ifndef COMBINE
 #define COMBINE COMBINE_MODULATE
 #endif
+
+// Bump mapping with texgen: the texture coordinates come from the perturbed normal, so texgen
+// runs per fragment (the reflection of a bumpy mirror); otherwise per vertex, as in GL.
+#if defined(BUMP) && defined(TEXGEN)
+#define TEXGEN_PER_FRAGMENT 1
+#endif
 #endif

@@ -69,11 +69,22 @@ const PlannedMap* RenderPlan::findMap(GeneratedMap kind) const {
 
 namespace {
 
+// Effect combinations the shaders do not implement are refused here, naming the material
+// (docs/techniques.md lists the supported ones).
+void checkCombination(const scene::Scene& scene, const scene::Material& m, int material) {
+    const std::string where = scene.source.string() + ": materials[" + std::to_string(material) + "]";
+    if (m.bump && m.normalTexture)
+        throw InputError(where + ": OBSCURA_bump and normalTexture together are not supported (both perturb the normal); keep one");
+    if (m.bump && m.textureShading && m.textureShading->evaluate == scene::Evaluate::Vertex)
+        throw InputError(where + ": OBSCURA_bump with OBSCURA_texture_shading evaluate \"vertex\" is not supported "
+                                 "(per-vertex s, t cannot see a per-pixel normal); use evaluate \"fragment\"");
+}
+
 MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options) {
     MaterialFeatures f;
     f.debug = options.debug;
     f.bump = m.bump.has_value();
-    f.normalTexture = bool(m.normalTexture) && !f.bump;
+    f.normalTexture = bool(m.normalTexture);
     if (m.textureShading) {
         f.shading = m.textureShading->model == scene::ShadingModel::Phong ? ShadingFeature::Phong : ShadingFeature::Seeliger;
         f.shadingPerVertex = m.textureShading->evaluate == scene::Evaluate::Vertex;
@@ -177,6 +188,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     for (int material = -1; material < int(scene.materials.size()); ++material) {
         if (!used[size_t(material + 1)]) continue;
         const scene::Material& m = scene::materialOf(scene, material);
+        checkCombination(scene, m, material);
         const MaterialFeatures features = featuresOf(scene, m, options);
         auto [it, inserted] = byFeatures.emplace(features, int(plan.pipelines.size()));
         if (inserted) plan.pipelines.push_back({features.name(), features, features.defines(), {}});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "effects/effect_scenes.h"
+#include "support/image_compare.h"
 #include "support/test_gpu.h"
 
 namespace obscura::test {
@@ -115,6 +116,24 @@ TEST_F(BumpMapping, DegenerateUvsAndHugeGradientsStayFinite) {
     // Degenerate UVs leave the normal unperturbed: (0,0,1) encodes to (0.5, 0.5, 1).
     const float* centre = &degenerate.floatImage.pixels[(64 * 128 + 64) * 4];
     EXPECT_NEAR(centre[2], 1.0f, 1e-4f);
+}
+
+TEST_F(BumpMapping, ABumpyMirrorReflectsItsBumps) {
+    // The same cube-mapped mirror with and without a height field: with bump + texgen the
+    // reflection vector comes from the perturbed normal per fragment, so the images differ.
+    scene::Scene mirror = scene::loadScene(sourcePath("scenes/effect_environment_maps.gltf"));
+    scene::Scene bumpy = mirror;
+    bumpy.images.push_back(heightImage(256, 1.0f));
+    bumpy.samplers.push_back({9729, 9987, 10497, 10497});
+    bumpy.textures.push_back({int(bumpy.images.size()) - 1, int(bumpy.samplers.size()) - 1});
+    for (auto& m : bumpy.materials) m.bump = scene::BumpExtension{int(bumpy.textures.size()) - 1, 0.2f};
+    RenderSettings settings;
+    settings.width = settings.height = 128;
+    Rendered plain = render(mirror, settings), bumped = render(bumpy, settings);
+    size_t changed = 0;
+    for (size_t i = 0; i < plain.image.pixels.size(); i += 4)
+        changed += std::abs(int(plain.image.pixels[i]) - int(bumped.image.pixels[i])) > 8;
+    EXPECT_GT(changed, 500u) << "the bumps should show in the reflection";
 }
 
 } // namespace

@@ -143,7 +143,7 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
 }
 
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
-    Rendered r = render("scenes/showcase.gltf");
+    Rendered r = render("scenes/gltf_plain.gltf");
     EXPECT_TRUE(r.plan.maps.empty());
     for (const auto& p : r.passes) EXPECT_NE(p.kind, "compute") << p.name;
 }

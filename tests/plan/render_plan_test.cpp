@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/render_plan.h"
+#include "util/error.h"
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"
 #include "support/run_command.h"
@@ -21,7 +22,7 @@ bool hasDefine(const PlannedPipeline& p, const std::string& name) {
 }
 
 TEST(RenderPlan, PlainGltfSceneHasNoComputePassAndNoEffectCode) {
-    const RenderPlan plan = buildRenderPlan(load("showcase.gltf"), {});
+    const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), {});
     EXPECT_TRUE(plan.maps.empty());
     EXPECT_TRUE(plan.luts.empty());
     ASSERT_EQ(plan.passes.size(), 1u);
@@ -41,8 +42,8 @@ TEST(RenderPlan, SphereMapSceneBuildsExactlyOneSphereMap) {
 }
 
 TEST(RenderPlan, MaterialsWithTheSameFeaturesShareOnePipeline) {
-    // Showcase: red plastic and gold have the same features (lit, no texture): one pipeline.
-    const scene::Scene s = load("showcase.gltf");
+    // The plain scene: red plastic and gold have the same features (lit, no texture): one pipeline.
+    const scene::Scene s = load("gltf_plain.gltf");
     const RenderPlan plan = buildRenderPlan(s, {});
     EXPECT_EQ(plan.pipelines.size(), 2u) << plan.describe(); // textured and untextured
     EXPECT_EQ(plan.pipelineOf(1), plan.pipelineOf(2));
@@ -82,7 +83,7 @@ TEST(RenderPlan, EachEffectDeclaresItsVariantAndMaps) {
 }
 
 TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
-    scene::Scene s = load("showcase.gltf");
+    scene::Scene s = load("gltf_plain.gltf");
     scene::Material unused = s.materials[0];
     scene::TexgenExtension tg;
     tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
@@ -95,6 +96,29 @@ TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
     const RenderPlan plan = buildRenderPlan(s, {});
     EXPECT_TRUE(plan.maps.empty());
     EXPECT_EQ(plan.pipelineOf(int(s.materials.size()) - 1), -1);
+}
+
+TEST(RenderPlan, UnsupportedEffectCombinationsAreRefusedNamingTheMaterial) {
+    scene::Scene s = load("effect_bump_mapping.gltf");
+    s.materials[0].normalTexture.texture = 0;
+    try {
+        buildRenderPlan(s, {});
+        FAIL() << "bump + normalTexture should be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("materials[0]: OBSCURA_bump and normalTexture"), std::string::npos) << e.what();
+    }
+    scene::Scene t = load("effect_bump_mapping.gltf");
+    t.materials[0].textureShading = scene::TextureShadingExtension{}; // evaluate defaults to "vertex"
+    EXPECT_THROW(buildRenderPlan(t, {}), InputError);
+    t.materials[0].textureShading->evaluate = scene::Evaluate::Fragment;
+    EXPECT_NO_THROW(buildRenderPlan(t, {}));
+}
+
+TEST(RenderPlan, BumpWithTexgenRunsTexgenPerFragment) {
+    const RenderPlan plan = buildRenderPlan(load("showcase.gltf"), {});
+    bool found = false;
+    for (const auto& p : plan.pipelines) found |= hasDefine(p, "BUMP") && hasDefine(p, "TEXGEN");
+    EXPECT_TRUE(found) << plan.describe(); // shaders/variants.glsl turns that into TEXGEN_PER_FRAGMENT
 }
 
 TEST(RenderPlan, StatsRecordThePlanThatRan) {

@@ -28,7 +28,7 @@ TEST_P(GoldenScene, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
-                         ::testing::Values(GoldenCase{"showcase.gltf", "showcase"},
+                         ::testing::Values(GoldenCase{"showcase.gltf", "showcase"}, GoldenCase{"gltf_plain.gltf", "gltf_plain"},
                                            GoldenCase{"texgen_object_linear_contours.gltf", "texgen_object_linear_contours"},
                                            GoldenCase{"texgen_eye_linear_world.gltf", "texgen_eye_linear_world"},
                                            GoldenCase{"texgen_sphere_map_chrome.gltf", "texgen_sphere_map_chrome"},

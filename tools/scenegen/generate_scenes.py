@@ -47,26 +47,6 @@ def write_textures():
             out.write(png_bytes(size, size, f))
 
 
-def showcase():
-    b = GltfBuilder()
-    checker = b.texture(b.image_uri("textures/checker.png"), b.sampler())
-    uvgrid = b.texture(b.image_uri("textures/uvgrid.png"), b.sampler())
-    ground = b.material("ground", (0.8, 0.8, 0.8, 1), roughness=0.9, base_texture=checker)
-    red = b.material("red plastic", (0.8, 0.1, 0.08, 1), roughness=0.3)
-    gold = b.material("gold", (1.0, 0.76, 0.33, 1), metallic=1.0, roughness=0.35)
-    grid = b.material("uv grid", roughness=0.6, base_texture=uvgrid)
-    b.node("ground", b.mesh("ground", shapes.plane(8, 1, uv_scale=4), ground))
-    b.node("sphere", b.mesh("sphere", shapes.sphere(0.7), red), translation=(-1.6, 0.7, 0))
-    b.node("torus", b.mesh("torus", shapes.torus(0.6, 0.22), gold), translation=(0.2, 0.6, 0.3),
-           rotation=quat_axis_angle((1, 0, 0), 1.1))
-    b.node("box", b.mesh("box", shapes.box(1.0), grid), translation=(1.8, 0.5, -0.2),
-           rotation=quat_axis_angle((0, 1, 0), 0.5))
-    b.light("directional", (1, 0.97, 0.9), 2.5, rotation=quat_axis_angle((1, -1, 0), 0.9))
-    b.light("point", (0.6, 0.7, 1.0), 6.0, translation=(-2, 2.5, 2.5))
-    b.perspective_camera((0.5, 3.2, 6.5), (0.1, 0.4, 0), yfov=0.65)
-    b.save(os.path.join(SCENES, "showcase.gltf"))
-
-
 def room_faces():
     """Six 128x128 cube faces of a coloured room, so reflections show their orientation:
     +X red, -X cyan, +Y pale sky, -Y dark checker floor, +Z green, -Z blue, grid lines every 16."""
@@ -294,10 +274,72 @@ def environment_maps():
     b.save(os.path.join(SCENES, "effect_environment_maps.gltf"))
 
 
+def plain_gltf():
+    """A plain glTF scene (no OBSCURA_* extension): it must render as any glTF viewer renders it,
+    and pay nothing for the effects it does not use."""
+    b = GltfBuilder()
+    checker = b.texture(b.image_uri("textures/checker.png"), b.sampler())
+    uvgrid = b.texture(b.image_uri("textures/uvgrid.png"), b.sampler())
+    ground = b.material("ground", (0.8, 0.8, 0.8, 1), roughness=0.9, base_texture=checker)
+    red = b.material("red plastic", (0.8, 0.1, 0.08, 1), roughness=0.3)
+    gold = b.material("gold", (1.0, 0.76, 0.33, 1), metallic=1.0, roughness=0.35)
+    grid = b.material("uv grid", roughness=0.6, base_texture=uvgrid)
+    b.node("ground", b.mesh("ground", shapes.plane(8, 1, uv_scale=4), ground))
+    b.node("sphere", b.mesh("sphere", shapes.sphere(0.7), red), translation=(-1.6, 0.7, 0))
+    b.node("torus", b.mesh("torus", shapes.torus(0.6, 0.22), gold), translation=(0.2, 0.6, 0.3),
+           rotation=quat_axis_angle((1, 0, 0), 1.1))
+    b.node("box", b.mesh("box", shapes.box(1.0), grid), translation=(1.8, 0.5, -0.2),
+           rotation=quat_axis_angle((0, 1, 0), 0.5))
+    b.light("directional", (1, 0.97, 0.9), 2.5, rotation=quat_axis_angle((1, -1, 0), 0.9))
+    b.light("point", (0.6, 0.7, 1.0), 6.0, translation=(-2, 2.5, 2.5))
+    b.perspective_camera((0.5, 4.0, 8.5), (0.1, 0.4, 0), yfov=0.65)
+    b.save(os.path.join(SCENES, "gltf_plain.gltf"))
+
+
+def showcase():
+    """Every technique in one picture: sphere-mapped chrome, a bumpy cube-mapped mirror
+    (bump + environment map), contour lines over a lit torus, texture shading, Seeliger skin and
+    a Phong-mapped ball, on a textured floor under the analytic sky."""
+    b = GltfBuilder()
+    b.environment({"source": {"procedural": "sky"}, "sphereMap": {"size": 512}, "cubeMap": {"size": 256},
+                   "phongMap": {"size": 256, "shininess": 80}, "stripes": {"size": 256, "width": 0.2}, "samples": 2})
+    checker = b.texture(b.image_uri("textures/checker.png"), b.sampler())
+    studs = b.texture(b.image_uri("textures/height_ripple.png"), b.sampler())
+    ground = b.material("floor", (0.8, 0.8, 0.8, 1), roughness=0.9, base_texture=checker)
+    chrome = b.material("sphere-mapped chrome", extensions=texgen("SPHERE_MAP", "SPHERE_MAP", generated="sphereMap",
+                                                                   combine="REPLACE"))
+    bumpy = b.material("bumpy cube-mapped mirror", extensions=dict(
+        texgen("REFLECTION_MAP", "REFLECTION_MAP", "REFLECTION_MAP", generated="cubeMap", combine="REPLACE"),
+        OBSCURA_bump={"heightTexture": {"index": studs}, "scale": 0.004}))
+    contours = b.material("contoured gold", (1.0, 0.76, 0.33, 1), metallic=0.6, roughness=0.4, extensions=texgen(
+        {"mode": "OBJECT_LINEAR", "plane": [0, 8, 0, 0]}, {"mode": "OBJECT_LINEAR", "plane": [0, 0, 0, 0.5]},
+        generated="stripes"))
+    shaded = b.material("texture-shaded", extensions={"OBSCURA_texture_shading": {
+        "model": "phong", "evaluate": "fragment", "ambient": [0.05, 0.08, 0.05], "diffuse": [0.3, 0.7, 0.35],
+        "specular": [0.8, 0.8, 0.8], "shininess": 50}})
+    skin = b.material("seeliger skin", extensions={"OBSCURA_texture_shading": {
+        "model": "seeliger", "evaluate": "fragment", "ambient": [0.05, 0.03, 0.03], "diffuse": [0.95, 0.62, 0.52]}})
+    phong = b.material("phong-mapped", (0.15, 0.25, 0.7, 1), roughness=1.0,
+                       extensions=texgen("SPHERE_MAP", "SPHERE_MAP", generated="phongMap", combine="ADD"))
+    b.node("floor", b.mesh("floor", shapes.plane(24, 1, uv_scale=12), ground))
+    b.node("chrome teapot", b.mesh("teapot", shapes.teapot_body(), chrome), translation=(-2.6, 0.75, 0.4))
+    b.node("bumpy mirror", b.mesh("mirror ball", shapes.sphere(0.75, 96, 48), bumpy), translation=(2.6, 0.75, 0.4))
+    b.node("contoured torus", b.mesh("torus", shapes.torus(0.7, 0.28), contours), translation=(0.0, 0.5, 0.9),
+           rotation=quat_axis_angle((1, 0, 0), 0.35))
+    b.node("texture-shaded ball", b.mesh("shaded ball", shapes.sphere(0.55), shaded), translation=(-1.5, 0.55, -1.9))
+    b.node("skin", b.mesh("skin teapot", shapes.teapot_body(), skin), translation=(1.5, 0.6, -2.0),
+           scale=(0.8, 0.8, 0.8))
+    b.node("phong-mapped ball", b.mesh("phong ball", shapes.sphere(0.45, 24, 12), phong), translation=(0.0, 0.45, -3.2))
+    b.light("directional", (1, 0.97, 0.9), 2.5, rotation=quat_axis_angle((1, -0.4, 0), 0.8))
+    b.perspective_camera((0.0, 4.2, 9.0), (0.0, 0.3, -0.9), yfov=0.55)
+    b.save(os.path.join(SCENES, "showcase.gltf"))
+
+
 def main():
     os.makedirs(SCENES, exist_ok=True)
     write_textures()
     showcase()
+    plain_gltf()
     contour_torus()
     eye_linear_projection()
     sphere_map_teapot()
