@@ -13,8 +13,20 @@ option(OBSCURA_BUILD_TESTS "Build the test suite" ON)
 option(OBSCURA_BUILD_VIEWER "Build the GLFW viewer" ON)
 option(OBSCURA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+option(OBSCURA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tools/fuzz.sh)" OFF)
+
+# -fno-sanitize=vptr: glslang is built without RTTI, so UBSan's vptr check cannot link against it.
 if(OBSCURA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OBSCURA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OBSCURA_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -34,4 +46,7 @@ add_subdirectory(tools)
 if(OBSCURA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OBSCURA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -12,12 +12,14 @@ add_library(obscura_engine STATIC
   scene/accessor_reader.cpp
   scene/geometry.cpp
   scene/gltf_loader.cpp
+  scene/input_guard.cpp
   scene/obscura_extensions.cpp
   image/image_io.cpp
   render/camera.cpp
   render/render_plan.cpp
   render/gpu_scene.cpp
   render/render_target.cpp
+  render/resource_limits.cpp
   render/renderer.cpp
   render/maps/map_passes.cpp
   render/maps/map_reference.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +16,7 @@
 
 #include "scene/accessor_reader.h"
 #include "scene/geometry.h"
+#include "scene/input_guard.h"
 #include "util/error.h"
 #include "util/log.h"
 
@@ -36,51 +38,47 @@ const Material& materialOf(const Scene& scene, int index) {
 
 namespace {
 
-struct FileAccess {
-    std::vector<fs::path> allowed; // canonical folders
-    std::string lastError;
-};
-
-bool isInside(const fs::path& file, const fs::path& folder) {
-    auto f = file.begin(), d = folder.begin();
-    for (; d != folder.end(); ++d, ++f) {
-        if (d->empty()) continue;
-        if (f == file.end() || *f != *d) return false;
-    }
-    return true;
+// tinygltf's file system callbacks: URIs were already checked by InputGuard::checkDocument;
+// the read callback checks again (resolving symlinks), so no path tinygltf builds itself can
+// escape. No shell expansion anywhere.
+// tinygltf joins the base folder and a URI with a '/', so an absolute URI arrives as
+// "FOLDER//abs/path": undo that, so absolute URIs inside --allow-outside folders work.
+fs::path untangle(const std::string& path, const InputGuard& guard) {
+    const std::string prefix = guard.folder.string() + "//";
+    return path.rfind(prefix, 0) == 0 ? fs::path(path.substr(prefix.size() - 1)) : fs::path(path);
 }
 
-// URIs may only reach files inside the scene's folder (or --allow-outside folders); symlinks
-// are resolved first, so a link out of the folder is refused too. No shell expansion.
 bool readConfined(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-    auto* access = static_cast<FileAccess*>(user);
+    const auto* guard = static_cast<const InputGuard*>(user);
     std::error_code ec;
-    const fs::path real = fs::weakly_canonical(fs::path(path), ec);
+    const fs::path real = fs::weakly_canonical(untangle(path, *guard), ec);
     if (ec) {
         *err = "cannot resolve '" + path + "': " + ec.message();
-        access->lastError = *err;
         return false;
     }
-    const bool ok = std::any_of(access->allowed.begin(), access->allowed.end(),
-                                [&](const fs::path& folder) { return isInside(real, folder); });
+    const bool ok = std::any_of(guard->allowed.begin(), guard->allowed.end(),
+                                [&](const fs::path& folder) { return isInsideFolder(real, folder); });
     if (!ok) {
         *err = "'" + path + "' is outside the scene's folder (pass --allow-outside FOLDER to permit it)";
-        access->lastError = *err;
+        return false;
+    }
+    const uint64_t size = fs::is_regular_file(real, ec) ? fs::file_size(real, ec) : 0;
+    if (ec || size > guard->maxFileBytes) {
+        *err = "cannot read '" + path + "' (not a regular file, or larger than " + std::to_string(guard->maxFileBytes) + " bytes)";
         return false;
     }
     std::ifstream in(real, std::ios::binary);
     if (!in) {
         *err = "cannot read '" + path + "'";
-        access->lastError = *err;
         return false;
     }
     out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     return true;
 }
 
-bool fileExists(const std::string& path, void*) {
+bool fileExists(const std::string& path, void* user) {
     std::error_code ec;
-    return fs::is_regular_file(path, ec);
+    return fs::is_regular_file(untangle(path, *static_cast<const InputGuard*>(user)), ec);
 }
 std::string expandNothing(const std::string& path, void*) { return path; }
 bool writeNothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
@@ -91,14 +89,31 @@ bool writeNothing(std::string* err, const std::string&, const std::vector<unsign
 struct ImageLimits {
     uint32_t maxDimension;
     uint64_t maxPixels;
+    uint64_t budget; // bytes left for decoded images
 };
 
 // Decodes PNG/JPEG to RGBA8 and Radiance .hdr to RGBA32F, after checking the declared size.
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                  const unsigned char* bytes, int size, void* user) {
-    const auto* limits = static_cast<const ImageLimits*>(user);
+    auto* limits = static_cast<ImageLimits*>(user);
     const std::string name = "images[" + std::to_string(index) + "]";
     int w = 0, h = 0, comp = 0;
+    // Only the formats glTF allows (and .hdr for environments): stb's other decoders (GIF,
+    // BMP, PSD, TGA, PIC, PNM) are not exposed to input files.
+    const char* format = imageFormatOf(bytes, size_t(std::max(size, 0)));
+    if (!format) {
+        *err = name + ": not a PNG, JPEG or Radiance HDR image (by its first bytes)";
+        return false;
+    }
+    // PNG: the header's size first (stb refuses very large ones with a vaguer message).
+    uint32_t declaredW = 0, declaredH = 0;
+    if (pngDeclaredSize(bytes, size_t(size), &declaredW, &declaredH) &&
+        (declaredW > limits->maxDimension || declaredH > limits->maxDimension ||
+         uint64_t(declaredW) * declaredH > limits->maxPixels)) {
+        *err = name + ": declared size " + std::to_string(declaredW) + "x" + std::to_string(declaredH) + " exceeds the limit (" +
+               std::to_string(limits->maxDimension) + " per side, " + std::to_string(limits->maxPixels) + " pixels)";
+        return false;
+    }
     if (!stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
         *err = name + ": cannot decode (" + std::string(stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + ")";
         return false;
@@ -109,7 +124,15 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
                std::to_string(limits->maxDimension) + " per side, " + std::to_string(limits->maxPixels) + " pixels)";
         return false;
     }
-    if (stbi_is_hdr_from_memory(bytes, size)) {
+    const bool hdr = stbi_is_hdr_from_memory(bytes, size);
+    const uint64_t decodedBytes = uint64_t(w) * uint64_t(h) * (hdr ? 16 : 4);
+    if (decodedBytes > limits->budget) {
+        *err = name + ": " + std::to_string(w) + "x" + std::to_string(h) + " decodes to " + std::to_string(decodedBytes >> 20) +
+               " MiB, beyond the memory budget left (" + std::to_string(limits->budget >> 20) + " MiB; --memory-budget)";
+        return false;
+    }
+    limits->budget -= decodedBytes;
+    if (hdr) {
         float* data = stbi_loadf_from_memory(bytes, size, &w, &h, &comp, 4);
         if (!data) {
             *err = name + ": cannot decode HDR image (" + std::string(stbi_failure_reason()) + ")";
@@ -140,6 +163,22 @@ struct Loader {
     const tinygltf::Model& model;
     std::string file;
     Scene& scene;
+    uint64_t budgetLeft; // bytes the decoded geometry may still take
+
+    // Charged before each allocation whose size the file controls.
+    void charge(uint64_t bytes, const std::string& where) {
+        if (bytes > budgetLeft)
+            fail(where, "needs " + std::to_string(bytes >> 20) + " MiB, beyond the memory budget left (" +
+                            std::to_string(budgetLeft >> 20) + " MiB; --memory-budget)");
+        budgetLeft -= bytes;
+    }
+    // An accessor decodes to count x components floats (or indices).
+    void chargeAccessor(int index, const std::string& where) {
+        if (index < 0 || size_t(index) >= model.accessors.size()) return; // the reader reports it
+        const int components = accessorComponents(model, index, file + ": " + where);
+        if (model.accessors[index].count > budgetLeft) charge(model.accessors[index].count, where); // fails, no overflow
+        charge(uint64_t(model.accessors[index].count) * uint64_t(components) * 4, where);
+    }
 
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
         throw InputError(file + ": " + where + ": " + what);
@@ -183,17 +222,26 @@ struct Loader {
         return textureRef(t, where);
     }
 
-    // KHR_texture_transform: uv' = T * R * S * uv (the extension's matrix order).
+    // KHR_texture_transform: uv' = T * R * S * uv (the extension's matrix order). R turns
+    // (1,0) to (cos, -sin): the rotation that makes the extension's example ("offset [0, 1],
+    // rotation pi/2, scale [0.5, 0.5] uses the lower left quadrant") come out right.
     glm::mat3 textureTransform(const json& t, const std::string& where) const {
-        glm::vec2 offset(0), scale(1);
-        float rotation = 0;
+        const std::string path = where + ".extensions.KHR_texture_transform";
+        if (!t.is_object()) fail(path, "expected an object");
         auto num = [&](const json& v, const std::string& w) {
-            if (!v.is_number() || !std::isfinite(v.get<double>())) fail(w, "expected a finite number");
+            if (!v.is_number() || !std::isfinite(v.get<double>()) ||
+                std::fabs(v.get<double>()) > double(std::numeric_limits<float>::max()))
+                fail(w, "expected a finite number (within the float range)");
             return v.get<float>();
         };
-        if (t.contains("offset")) offset = {num(t["offset"].at(0), where), num(t["offset"].at(1), where)};
-        if (t.contains("scale")) scale = {num(t["scale"].at(0), where), num(t["scale"].at(1), where)};
-        if (t.contains("rotation")) rotation = num(t["rotation"], where);
+        auto vec2 = [&](const char* key, glm::vec2 fallback) {
+            if (!t.contains(key)) return fallback;
+            const json& v = t[key];
+            if (!v.is_array() || v.size() != 2) fail(path + "." + key, "expected [x, y]");
+            return glm::vec2(num(v[0], path + "." + key + "[0]"), num(v[1], path + "." + key + "[1]"));
+        };
+        const glm::vec2 offset = vec2("offset", glm::vec2(0)), scale = vec2("scale", glm::vec2(1));
+        const float rotation = t.contains("rotation") ? num(t["rotation"], path + ".rotation") : 0.0f;
         if (t.contains("texCoord")) warnOnce("texcoord-override", file + ": KHR_texture_transform.texCoord is ignored");
         const float c = std::cos(rotation), s = std::sin(rotation);
         glm::mat3 T(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
@@ -301,6 +349,10 @@ struct Loader {
         const int position = attribute("POSITION");
         if (position < 0) fail(where, "has no POSITION attribute");
         const std::string apath = where + ".attributes.";
+        for (const auto& [attributeName, accessor] : p.attributes) chargeAccessor(accessor, apath + attributeName);
+        if (p.indices >= 0) chargeAccessor(p.indices, where + ".indices");
+        if (size_t(position) < model.accessors.size()) // the vertex array, before any accessor is read
+            charge(uint64_t(model.accessors[position].count) * sizeof(Vertex), apath + "POSITION");
         std::vector<float> pos = readAccessorFloats(model, position, 3, file + ": " + apath + "POSITION");
         checkFinite(pos.data(), pos.size(), apath + "POSITION");
         const size_t n = pos.size() / 3;
@@ -351,9 +403,12 @@ struct Loader {
             indices.resize(n);
             for (size_t i = 0; i < n; ++i) indices[i] = uint32_t(i);
         }
+        // A strip or fan of k indices becomes 3 (k - 2) list indices.
+        if (p.mode != 4) charge(uint64_t(indices.size()) * 3 * sizeof(uint32_t), where + ".indices");
         out.indices = triangulate(indices, p.mode);
 
         if (normal < 0) {
+            charge(uint64_t(out.indices.size()) * sizeof(Vertex), apath + "NORMAL (flat normals unshare the vertices)");
             makeFlatNormals(out);
         } else if (size_t fixed = repairZeroNormals(out)) {
             warnOnce(file + where + "zero-normals", file + ": " + apath + "NORMAL: " + std::to_string(fixed) +
@@ -408,21 +463,17 @@ struct Loader {
         return f;
     }
 
-    void visit(int index, const glm::mat4& parent, std::vector<char>& state, const std::string& where) {
-        checkIndex(index, model.nodes.size(), where, "node");
+    // One node of the default scene, its parent's world matrix already known.
+    void visitNode(int index, const glm::mat4& world) {
         const std::string nodePath = "nodes[" + std::to_string(index) + "]";
-        if (state[index] == 1) fail(nodePath, "is its own ancestor (cycle in the node graph)");
-        if (state[index] == 2) fail(nodePath, "has more than one parent (glTF nodes form disjoint trees)");
-        state[index] = 1;
         const auto& node = model.nodes[index];
-        const glm::mat4 world = parent * localMatrix(node, nodePath);
         if (node.mesh >= 0) {
             checkIndex(node.mesh, model.meshes.size(), nodePath + ".mesh", "mesh");
             scene.instances.push_back({node.mesh, index, world});
         }
         if (node.camera >= 0) {
             checkIndex(node.camera, model.cameras.size(), nodePath + ".camera", "camera");
-            scene.cameras.push_back(camera(model.cameras[node.camera], world, "cameras[" + std::to_string(node.camera) + "]"));
+            cameras.push_back({index, camera(model.cameras[node.camera], world, "cameras[" + std::to_string(node.camera) + "]")});
         }
         json ext = extensionsOf(node.extensions_json_string, nodePath);
         if (ext.contains("KHR_lights_punctual")) {
@@ -430,10 +481,91 @@ struct Loader {
             if (!l.contains("light") || !l["light"].is_number_integer())
                 fail(nodePath + ".extensions.KHR_lights_punctual", "expected { \"light\": N }");
             const int li = checkIndex(l["light"].get<int>(), model.lights.size(), nodePath + ".extensions.KHR_lights_punctual.light", "light");
-            scene.lights.push_back(light(model.lights[li], world, "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]"));
+            lights.push_back({index, light(model.lights[li], world, "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]")});
         }
-        for (int child : node.children) visit(child, world, state, nodePath + ".children");
-        state[index] = 2;
+    }
+    // "The camera" is the lowest-index node with a camera (docs/scene-format.md), whatever
+    // the traversal order; likewise "the first light".
+    std::vector<std::pair<int, Camera>> cameras;
+    std::vector<std::pair<int, Light>> lights;
+
+    // glTF 2.0, 3.5.3: the nodes form disjoint strict trees. Checked over every node, reached
+    // or not: children exist, nobody has two parents, and no parent chain loops.
+    std::vector<int> checkNodeGraph() const {
+        const size_t count = model.nodes.size();
+        std::vector<int> parent(count, -1);
+        for (size_t i = 0; i < count; ++i) {
+            const auto& children = model.nodes[i].children;
+            for (size_t k = 0; k < children.size(); ++k) {
+                const std::string where = "nodes[" + std::to_string(i) + "].children[" + std::to_string(k) + "]";
+                const int c = checkIndex(children[k], count, where, "node");
+                if (size_t(c) == i) fail(where, "nodes[" + std::to_string(i) + "] is its own child (cycle in the node graph)");
+                if (parent[c] >= 0)
+                    fail("nodes[" + std::to_string(c) + "]", "has two parents, nodes[" + std::to_string(parent[c]) + "] and nodes[" +
+                                                                  std::to_string(i) + "] (glTF nodes form disjoint trees)");
+                parent[c] = int(i);
+            }
+        }
+        // With one parent each, a cycle is a parent chain that comes back: walk each chain
+        // once (0 unseen, 1 on the current chain, 2 known to end at a root).
+        std::vector<char> state(count, 0);
+        for (size_t start = 0; start < count; ++start) {
+            std::vector<int> chain;
+            int n = int(start);
+            while (n >= 0 && state[n] == 0) {
+                state[n] = 1;
+                chain.push_back(n);
+                n = parent[n];
+            }
+            if (n >= 0 && state[n] == 1)
+                fail("nodes[" + std::to_string(n) + "]", "is its own ancestor (cycle in the node graph)");
+            for (int c : chain) state[c] = 2;
+        }
+        return parent;
+    }
+
+    void loadNodes() {
+        const std::vector<int> parent = checkNodeGraph();
+        std::vector<int> roots;
+        std::string rootsPath = "nodes";
+        if (!model.scenes.empty()) {
+            const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+            checkIndex(sceneIndex, model.scenes.size(), "scene", "scene");
+            roots = model.scenes[sceneIndex].nodes;
+            rootsPath = "scenes[" + std::to_string(sceneIndex) + "].nodes";
+        } else { // no scene: every node that is nobody's child
+            for (size_t i = 0; i < model.nodes.size(); ++i)
+                if (parent[i] < 0) roots.push_back(int(i));
+        }
+        // Depth-first, with an explicit stack: a chain of a million nodes must not overflow
+        // the call stack.
+        std::vector<char> visited(model.nodes.size(), 0);
+        for (size_t r = 0; r < roots.size(); ++r) {
+            const std::string where = rootsPath + "[" + std::to_string(r) + "]";
+            const int root = checkIndex(roots[r], model.nodes.size(), where, "node");
+            if (parent[root] >= 0)
+                fail(where, "nodes[" + std::to_string(root) + "] is a child of nodes[" + std::to_string(parent[root]) +
+                                "], not a root (glTF nodes form disjoint trees)");
+            if (visited[root]) fail(where, "nodes[" + std::to_string(root) + "] is listed twice");
+            std::vector<std::pair<int, glm::mat4>> stack{{root, glm::mat4(1)}};
+            while (!stack.empty()) {
+                auto [index, parentWorld] = stack.back();
+                stack.pop_back();
+                visited[index] = 1;
+                const std::string nodePath = "nodes[" + std::to_string(index) + "]";
+                const glm::mat4 world = parentWorld * localMatrix(model.nodes[index], nodePath);
+                // Finite factors can still overflow in their product.
+                checkFinite(glm::value_ptr(world), 16, nodePath + " world matrix (its ancestors' product)");
+                visitNode(index, world);
+                const auto& children = model.nodes[index].children;
+                for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, world});
+            }
+        }
+        auto byNode = [](const auto& a, const auto& b) { return a.first < b.first; };
+        std::stable_sort(cameras.begin(), cameras.end(), byNode);
+        std::stable_sort(lights.begin(), lights.end(), byNode);
+        for (auto& c : cameras) scene.cameras.push_back(std::move(c.second));
+        for (auto& l : lights) scene.lights.push_back(std::move(l.second));
     }
 
     Camera camera(const tinygltf::Camera& c, const glm::mat4& world, const std::string& where) const {
@@ -484,24 +616,6 @@ struct Loader {
         return out;
     }
 
-    void loadNodes() {
-        std::vector<int> roots;
-        if (!model.scenes.empty()) {
-            const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
-            checkIndex(sceneIndex, model.scenes.size(), "scene", "scene");
-            roots = model.scenes[sceneIndex].nodes;
-        } else { // no scene: every node that is nobody's child
-            std::vector<char> isChild(model.nodes.size(), 0);
-            for (const auto& n : model.nodes)
-                for (int c : n.children)
-                    if (c >= 0 && size_t(c) < isChild.size()) isChild[c] = 1;
-            for (size_t i = 0; i < model.nodes.size(); ++i)
-                if (!isChild[i]) roots.push_back(int(i));
-        }
-        std::vector<char> state(model.nodes.size(), 0);
-        for (int root : roots) visit(root, glm::mat4(1), state, "scenes.nodes");
-    }
-
     void computeBounds() {
         scene.boundsMin = glm::vec3(INFINITY);
         scene.boundsMax = glm::vec3(-INFINITY);
@@ -541,30 +655,46 @@ struct Loader {
 
 Scene loadScene(const fs::path& file, const LoadOptions& options) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw InputError(file.string() + ": no such file");
-    if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": not a regular file");
     const std::string name = file.string();
-
-    FileAccess access;
-    access.allowed.push_back(fs::weakly_canonical(fs::absolute(file), ec).parent_path());
-    for (const auto& folder : options.allowedFolders) access.allowed.push_back(fs::weakly_canonical(fs::absolute(folder), ec));
-    ImageLimits limits{options.maxImageDimension, options.maxImagePixels};
-
-    tinygltf::TinyGLTF gltf;
-    gltf.SetStoreOriginalJSONForExtrasAndExtensions(true);
-    gltf.SetFsCallbacks({&fileExists, &expandNothing, &readConfined, &writeNothing, &access});
-    gltf.SetImageLoader(&decodeImage, &limits);
-
+    if (!fs::exists(file, ec)) throw InputError(name + ": no such file");
+    if (!fs::is_regular_file(file, ec)) throw InputError(name + ": not a regular file");
+    const uint64_t size = fs::file_size(file, ec);
+    if (ec) throw InputError(name + ": cannot read: " + ec.message());
+    if (size > (uint64_t(1) << 31)) throw InputError(name + ": larger than 2 GiB");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(name + ": cannot open for reading");
     std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    if (in.bad()) throw InputError(name + ": cannot read");
+    Scene scene = loadSceneFromMemory(bytes, name, fs::absolute(file).parent_path(), options);
+    scene.source = file;
+    return scene;
+}
+
+Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::string& name, const fs::path& folder,
+                          const LoadOptions& options) {
     if (bytes.empty()) throw InputError(name + ": the file is empty");
     if (bytes.size() > (size_t(1) << 31)) throw InputError(name + ": larger than 2 GiB");
+    std::error_code ec;
+    InputGuard guard;
+    guard.name = name;
+    guard.folder = fs::weakly_canonical(fs::absolute(folder), ec);
+    guard.allowed.push_back(guard.folder);
+    for (const auto& f : options.allowedFolders) guard.allowed.push_back(fs::weakly_canonical(fs::absolute(f), ec));
+    guard.maxFileBytes = std::min<uint64_t>(options.memoryBudget, uint64_t(1) << 31);
+
+    const bool glbName = fs::path(name).extension() == ".glb";
+    const bool binary = glbName || (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0);
+    guard.checkDocument(guard.jsonText(bytes, binary));
+
+    ImageLimits limits{options.maxImageDimension, options.maxImagePixels, options.memoryBudget};
+    tinygltf::TinyGLTF gltf;
+    gltf.SetStoreOriginalJSONForExtrasAndExtensions(true);
+    gltf.SetFsCallbacks({&fileExists, &expandNothing, &readConfined, &writeNothing, &guard});
+    gltf.SetImageLoader(&decodeImage, &limits);
 
     tinygltf::Model model;
     std::string err, warn;
-    const std::string baseDir = fs::absolute(file).parent_path().string();
+    const std::string baseDir = guard.folder.string();
     bool ok;
     try {
         ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
@@ -581,16 +711,18 @@ Scene loadScene(const fs::path& file, const LoadOptions& options) {
     if (!warn.empty()) logMessage(LogLevel::Info, name + ": " + warn);
     if (model.asset.version.rfind("2.", 0) != 0)
         throw InputError(name + ": asset.version is \"" + model.asset.version + "\", expected 2.x");
-    for (const auto& required : model.extensionsRequired) {
+    for (size_t i = 0; i < model.extensionsRequired.size(); ++i) {
+        const auto& required = model.extensionsRequired[i];
         const auto& known = supportedExtensions();
         if (std::find(known.begin(), known.end(), required) == known.end())
-            throw InputError(name + ": extensionsRequired lists \"" + required + "\", which this renderer does not support");
+            throw InputError(name + ": extensionsRequired[" + std::to_string(i) + "]: \"" + required +
+                             "\" is not supported by this renderer");
     }
     if (!model.skins.empty()) warnOnce(name + "skins", name + ": skins are ignored (rendered in bind pose)");
 
     Scene scene;
-    scene.source = file;
-    Loader loader{model, name, scene};
+    scene.source = name;
+    Loader loader{model, name, scene, limits.budget};
     loader.loadTexturesAndImages();
     loader.loadMaterials();
     loader.loadMeshes();

@@ -1,6 +1,7 @@
 #include "scene/obscura_extensions.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,9 @@ double number(const json& j, const std::string& path) {
     if (!j.is_number()) fail(path, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(path, "expected a finite number");
+    // The renderer keeps floats: 1e300 is finite here and infinite there.
+    if (std::fabs(v) > double(std::numeric_limits<float>::max()))
+        fail(path, "expected a finite number (" + j.dump() + " is beyond the float range)");
     return v;
 }
 

@@ -1,6 +1,7 @@
 // obscura-render: renders glTF scenes offscreen to PNG.
 //   obscura-render SCENE -o OUT.png [--width W] [--height H] [--camera N] [--samples N]
 //                  [--stats OUT.json] [--device NAME] [--color srgb|legacy] [--plan] [--dump-maps DIR]
+//                  [--allow-outside DIR] [--memory-budget MB]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device or Vulkan failure.
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "render/maps/map_passes.h"
 #include "render/render_plan.h"
 #include "render/renderer.h"
+#include "render/resource_limits.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -39,6 +41,7 @@ struct Arguments {
     bool validation = false;
     std::vector<std::string> allowOutside;
     std::string floatOutput;
+    uint64_t memoryBudgetMb = 4096;
 };
 
 bool envFlag(const char* name) {
@@ -54,6 +57,7 @@ int run(const Arguments& args) {
     auto t = Clock::now();
     scene::LoadOptions loadOptions;
     for (const auto& p : args.allowOutside) loadOptions.allowedFolders.emplace_back(p);
+    loadOptions.memoryBudget = args.memoryBudgetMb << 20;
     const scene::Scene scene = scene::loadScene(args.scene, loadOptions);
     PlanOptions planOptions;
     planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
@@ -64,6 +68,9 @@ int run(const Arguments& args) {
         std::cout << plan.describe();
         return 0;
     }
+    // Refused before anything is allocated on the device.
+    checkMemoryBudget(estimateResources(scene, plan, args.width, args.height, args.samples, !args.floatOutput.empty()),
+                      args.memoryBudgetMb << 20, args.scene);
 
     ContextOptions contextOptions;
     contextOptions.validation = args.validation || envFlag("OBSCURA_VALIDATION");
@@ -71,6 +78,7 @@ int run(const Arguments& args) {
     contextOptions.deviceFilter = !args.device.empty() ? args.device : (std::getenv("OBSCURA_DEVICE") ? std::getenv("OBSCURA_DEVICE") : "");
     t = Clock::now();
     VulkanContext ctx(contextOptions);
+    checkDeviceLimits(ctx.limits(), scene, plan, args.width, args.height);
     const double initMs = msSince(t);
     ShaderCompiler compiler;
 
@@ -164,6 +172,9 @@ int main(int argc, char** argv) {
     app.add_option("--dump-maps", args.dumpMaps, "write every generated map into this folder");
     app.add_flag("--validation", args.validation, "enable VK_LAYER_KHRONOS_validation (also OBSCURA_VALIDATION=1)");
     app.add_option("--allow-outside", args.allowOutside, "folder outside the scene's own from which URIs may be read");
+    app.add_option("--memory-budget", args.memoryBudgetMb,
+                   "MiB the scene and the render may take (decoded geometry and images, device images); default 4096")
+        ->check(CLI::Range(uint64_t(1), uint64_t(1) << 20));
     app.add_option("--float-output", args.floatOutput, "render to an RGBA32F target, write it as .hdr and fail on NaN/Inf");
     try {
         app.parse(argc, argv);

@@ -1,0 +1,5 @@
+# glTF loader unit tests on tests/data (tools/scenegen/generate_test_data.py) and render
+# tests of the Box-like assets by pixel probes.
+obscura_add_gtest(loader_tests
+  loader_test.cpp
+  loader_render_test.cpp)
