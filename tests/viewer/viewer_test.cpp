@@ -121,6 +121,9 @@ TEST_F(Viewer, OrbitMovesTheCameraAndTheCameraKeyRestoresIt) {
 // The mouse path through GLFW: X button and motion events sent to the window while the
 // viewer waits in its script; the last frame must show the moved camera.
 TEST_F(Viewer, MouseDragOrbitsAndTheWheelZooms) {
+#ifndef OBSCURA_HAVE_X_SEND_DRAG
+    GTEST_SKIP() << "obscura-x-send-drag was not built (libx11-dev missing)";
+#endif
     const Rgba8Image reference = offscreen(320, 240);
     for (const std::string& gesture : {std::string("1 100 120 180 120"), std::string("4 160 120 0 0")}) {
         const std::string name = gesture[0] == '1' ? "mouse_drag" : "mouse_wheel";
