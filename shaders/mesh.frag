@@ -119,7 +119,7 @@ void main() {
     vec4 effectCoord = inEffectCoord;
 #endif
 #ifdef EFFECT_CUBE
-    vec4 texel = texture(effectTexture, effectCoord.xyz);
+    vec4 texel = texture(effectTexture, texgenCubeDirection(effectCoord));
 #else
     vec4 texel = texture(effectTexture, texgenProject(effectCoord));
 #endif

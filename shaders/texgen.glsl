@@ -104,4 +104,9 @@ vec2 texgenProject(vec4 tc) {
     return clamp(tc.xy / q, vec2(-1e6), vec2(1e6));
 }
 
+// Projective divide for cube lookups: the direction (s/q, t/q, r/q), as GL samples it. Only the
+// sign of q changes a direction, so (s,t,r) is negated for q < 0 and kept otherwise (q = 0
+// takes the limit q -> 0+); nothing is divided, so nothing overflows.
+vec3 texgenCubeDirection(vec4 tc) { return tc.w < 0.0 ? -tc.xyz : tc.xyz; }
+
 #endif

@@ -1,7 +1,7 @@
 #version 460
 // The texgen test harness (tests/texgen): runs shaders/texgen.glsl, the include every mesh
 // vertex shader variant uses, over a buffer of test vertices, then the texture matrix (as
-// mesh.vert) and the projective divide (as mesh.frag). The modes are the TEXGEN_S/T/R/Q
+// mesh.vert) and the projective divides for 2D and cube lookups (as mesh.frag). The modes are the TEXGEN_S/T/R/Q
 // defines, one compiled variant per mode set, as for the mesh pipelines.
 #extension GL_GOOGLE_include_directive : require
 #include "common_math.glsl"
@@ -22,6 +22,7 @@ struct ProbeResult {
     vec4 generated;   // texgenGenerate: (s, t, r, q) before the texture matrix
     vec4 transformed; // textureMatrix * generated
     vec4 projected;   // xy: texgenProject(transformed); zw: 0
+    vec4 cubeDirection; // xyz: texgenCubeDirection(transformed); w: 0
 };
 
 layout(set = 0, binding = 0, std430) readonly buffer Vertices { ProbeVertex vertices[]; };
@@ -42,5 +43,6 @@ void main() {
     r.generated = texgenGenerate(tin, planes);
     r.transformed = v.textureMatrix * r.generated;
     r.projected = vec4(texgenProject(r.transformed), 0.0, 0.0);
+    r.cubeDirection = vec4(texgenCubeDirection(r.transformed), 0.0);
     results[i] = r;
 }

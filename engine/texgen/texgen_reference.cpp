@@ -75,4 +75,6 @@ glm::dvec2 project(glm::dvec4 tc) {
     return glm::clamp(glm::dvec2(tc) / q, glm::dvec2(-kProjectClamp), glm::dvec2(kProjectClamp));
 }
 
+glm::dvec3 cubeDirection(glm::dvec4 tc) { return tc.w < 0.0 ? -glm::dvec3(tc) : glm::dvec3(tc); }
+
 } // namespace obscura::texgen

@@ -58,6 +58,9 @@ glm::dvec4 generate(const TexgenModes& modes, const TexgenPlanes& planes, const 
 // texgenProject: (s/q, t/q) with |q| < 1e-20 held at +-1e-20 (sign of q, +0 and -0 positive)
 // and the quotient clamped to +-1e6.
 glm::dvec2 project(glm::dvec4 tc);
+// texgenCubeDirection: the cube lookup direction (s,t,r)/q up to a positive factor: (s,t,r)
+// negated for q < 0, kept for q >= 0.
+glm::dvec3 cubeDirection(glm::dvec4 tc);
 
 // The float32 constants the shader compares against, as doubles.
 constexpr double kSphereMapM2Limit = double(1e-12f);

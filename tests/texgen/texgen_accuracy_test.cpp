@@ -11,6 +11,7 @@
 //   not generated                 exact (TEXCOORD_0, 0, 1)
 //   texture matrix                |T g - (T g)_ref| <= 4e-7 * sum_j |T_ij g_j|, on the shader's g
 //   projective divide             |p - p_ref| <= 1.2e-7 * |p_ref| (1 ulp), on the shader's (s,t,r,q)
+//   cube lookup direction         exact (a sign flip), on the shader's (s,t,r,q)
 // and no NaN or Inf in any output, for every input here (random and adversarial).
 #include <cfloat>
 #include <cmath>
@@ -114,7 +115,7 @@ Comparison compare(const TexgenModes& modes, const std::vector<Named>& inputs, c
         const texgen::TexgenPlanes planes = referencePlanes(pv);
         bool ok = true;
         std::string why;
-        for (glm::vec4 o : {r.generated, r.transformed, r.projected})
+        for (glm::vec4 o : {r.generated, r.transformed, r.projected, r.cubeDirection})
             for (int c = 0; c < 4; ++c)
                 if (!std::isfinite(o[c])) {
                     ok = false;
@@ -159,6 +160,10 @@ Comparison compare(const TexgenModes& modes, const std::vector<Named>& inputs, c
             }
         }
         if (r.projected.z != 0.0f || r.projected.w != 0.0f) ok = false;
+        if (glm::dvec3(r.cubeDirection) != texgen::cubeDirection(glm::dvec4(r.transformed)) || r.cubeDirection.w != 0.0f) {
+            ok = false;
+            why = "cube direction " + show(r.cubeDirection) + " is not the sign-corrected (s,t,r)";
+        }
         if (!ok) {
             if (cmp.failures == 0)
                 cmp.firstFailure = inputs[i].name + ": " + why + "; generated " + show(r.generated) + " transformed " +
@@ -505,6 +510,19 @@ TEST_F(TexgenHardCases, ProjectiveDivideStaysFiniteAsQGoesToZero) {
     EXPECT_EQ(glm::vec2(r.projected), glm::vec2(0.0f));
 }
 
+TEST_F(TexgenHardCases, CubeLookupDirectionFollowsTheSignOfQ) {
+    // GL samples a cube map in direction (s,t,r)/q: a negative q reverses it (Mesa's fixed
+    // function does; checked against OSMesa in ReflectionMapCubeNegativeQ). q = 0 keeps (s,t,r).
+    for (float q : {1.0f, 0.25f, 0.0f, -0.0f, -1e-30f, -3.0f}) {
+        ProbeVertex v = baseVertex();
+        v.textureMatrix[3][3] = q; // q = q33 * 1, (s,t,r) = TEXCOORD_0's (0.25, 0.75) and r = 0
+        v.textureMatrix[3][2] = 0.5f; // r = 0.5
+        const ProbeResult r = runOne(modes(TexgenMode::None, TexgenMode::None, TexgenMode::None, TexgenMode::None), v);
+        const glm::vec3 want = q < 0.0f ? -glm::vec3(0.25f, 0.75f, 0.5f) : glm::vec3(0.25f, 0.75f, 0.5f);
+        EXPECT_EQ(glm::vec3(r.cubeDirection), want) << "q " << q;
+    }
+}
+
 TEST_F(TexgenHardCases, HugePlaneCoefficientsStayFiniteAndRelativelyExact) {
     ProbeVertex v = baseVertex();
     v.objectPosition = {1e5f, -1e5f, 3e4f, 1};
@@ -581,6 +599,7 @@ TEST(TexgenComparison, FlagsResultsJustOutsideTheBoundAndPassesThoseInside) {
                 fake[i].generated = glm::vec4(moved);
                 fake[i].transformed = fake[i].generated;
                 fake[i].projected = glm::vec4(glm::vec2(texgen::project(glm::dvec4(fake[i].transformed))), 0, 0);
+                fake[i].cubeDirection = glm::vec4(glm::vec3(texgen::cubeDirection(glm::dvec4(fake[i].transformed))), 0);
             }
             const Comparison cmp = compare(mc.modes, inputs, fake);
             // (rounding the moved value to float changes it by under 0.15x the bound)

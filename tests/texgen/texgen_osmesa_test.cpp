@@ -2,6 +2,8 @@
 // in code, rendered by Obscura's Renderer (ColorMode::Legacy, unlit) and by legacy OpenGL
 // through OSMesa (glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
 // matrices and texture, then compared pixel by pixel (tests/support/image_compare.h).
+// The texgen scenes of scenes/ whose sources are image textures are compared the same way,
+// made unlit (generated maps exist only in Vulkan, so those scenes are skipped).
 //
 // Bound (README, "Texgen accuracy"): per-channel |d| in 0..255; every case must reach
 // mean(d) <= 0.1, at most 0.1 % of pixels with a channel d > 8, and PSNR >= 40 dB.
@@ -11,7 +13,10 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstring>
 #include <functional>
 #include <iostream>
@@ -22,6 +27,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/camera.h"
+#include "scene/gltf_loader.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
 
@@ -214,6 +220,16 @@ std::vector<DiffCase> cases() {
         out.push_back(c);
     }
     {
+        // q = -1 after the texture matrix: the cube lookup direction is (s,t,r)/q, reversed.
+        DiffCase c{"ReflectionMapCubeNegativeQ", [] { return torus(1.0f, 0.5f, 96, 48); }, tilt};
+        glm::dmat4 flipQ(1.0);
+        flipQ[3][3] = -1.0;
+        c.texgen = texgenOf({M::ReflectionMap, M::ReflectionMap, M::ReflectionMap, M::None}, {none, none, none, none},
+                            EyePlaneSpace::Eye, Combine::Modulate, flipQ);
+        c.texture = DiffCase::Texture::Cube;
+        out.push_back(c);
+    }
+    {
         // Non-uniform scale: the normal matrix must be the inverse transpose (GL's).
         DiffCase c{"NormalMapCubeNonUniformScale", [] { return sphere(1.0f, 64, 48); },
                    tilt * glm::scale(glm::mat4(1), glm::vec3(1.5f, 0.7f, 1.0f))};
@@ -327,57 +343,76 @@ private:
     std::vector<uint8_t> buffer_;
 };
 
-// Renders the case with legacy GL texgen; returns the image row 0 = top, as Obscura's.
-// `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
-// to show the comparison catches a wrong eye-plane transform).
-Rgba8Image renderWithGl(const scene::Scene& s, const scene::Material& m, const ViewSetup& view, float aspect,
-                        bool swapEyePlaneSpace = false) {
-    const scene::TexgenExtension& tg = *m.texgen;
+// GL's projection for the scene camera: camera.cpp's, without the Vulkan Y flip and depth range.
+glm::mat4 glProjection(const scene::Scene& s, float aspect) {
+    if (s.cameras.empty()) return glm::perspectiveRH_NO(0.8f, aspect, 0.1f, 100.0f);
     const scene::Camera& cam = s.cameras[0];
-    glViewport(0, 0, GLsizei(kSize), GLsizei(kSize));
-    glClearColor(0.05f, 0.05f, 0.05f, 1.0f); // RenderOptions' default background
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DITHER);
-    glEnable(GL_NORMALIZE);
-    glShadeModel(GL_SMOOTH);
+    if (cam.type == scene::Camera::Type::Orthographic)
+        return glm::orthoRH_NO(-cam.ymag * aspect, cam.ymag * aspect, -cam.ymag, cam.ymag, cam.znear, cam.zfar);
+    if (cam.zfar > 0) return glm::perspectiveRH_NO(cam.yfov, aspect, cam.znear, cam.zfar);
+    return glm::inverse(glToVulkanClip()) * vulkanPerspective(cam.yfov, aspect, cam.znear, 0.0f);
+}
 
-    // The texture, level 0 only, LINEAR filters.
+GLint glFilter(int gltf, bool mag) {
+    if (gltf < 0) return mag ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR; // glTF default: trilinear
+    return gltf;                                                        // glTF stores the GL enums
+}
+
+bool usesMips(GLint minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
+
+// Texture for one material's texgen source: 2D or cube, the scene's sampler (level 0 only for
+// LINEAR/NEAREST, mips made by glGenerateMipmap otherwise).
+GLuint makeTexture(const scene::Scene& s, const scene::TextureSource& src) {
     GLuint tex = 0;
     glGenTextures(1, &tex);
-    const bool cube = tg.source.kind == scene::TextureSourceKind::Cube;
+    const bool cube = src.kind == scene::TextureSourceKind::Cube;
     const GLenum target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
     glBindTexture(target, tex);
-    const scene::Sampler& smp = s.samplers[0];
+    scene::Sampler smp;
     if (cube) {
         for (int f = 0; f < 6; ++f) {
-            const scene::Image& img = s.images[size_t(tg.source.faces[size_t(f)])];
+            const scene::Image& img = s.images[size_t(src.faces[size_t(f)])];
             glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height),
                          0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba8.data());
         }
+        smp = src.cubeSampler >= 0 ? s.samplers[size_t(src.cubeSampler)] : scene::Sampler{9729, -1, 33071, 33071};
         glTexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); // Vulkan cube sampling is always seamless
     } else {
-        const scene::Image& img = s.images[size_t(s.textures[size_t(tg.source.texture)].image)];
+        const scene::Texture& t = s.textures[size_t(src.texture)];
+        const scene::Image& img = s.images[size_t(t.image)];
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      img.rgba8.data()); // row 0 first: glTF UV (0,0) = texel row 0, as in Vulkan
+        if (t.sampler >= 0) smp = s.samplers[size_t(t.sampler)];
     }
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(target, GL_TEXTURE_WRAP_S, GLint(glWrap(smp.wrapS)));
-    glTexParameteri(target, GL_TEXTURE_WRAP_T, GLint(glWrap(smp.wrapT)));
-    glEnable(target);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glTexEnvMode(tg.combine)));
+    const GLint minFilter = glFilter(smp.minFilter, false);
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, minFilter);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, glFilter(smp.magFilter, true));
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, GLint(cube ? GL_CLAMP_TO_EDGE : glWrap(smp.wrapS)));
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, GLint(cube ? GL_CLAMP_TO_EDGE : glWrap(smp.wrapT)));
+    if (usesMips(minFilter)) {
+        auto generateMipmap = reinterpret_cast<void (*)(GLenum)>(OSMesaGetProcAddress("glGenerateMipmap"));
+        if (generateMipmap) generateMipmap(target);
+    }
+    return tex;
+}
 
-    // Projection: GL's own clip conventions (Obscura's adds only the Vulkan Y flip and depth range).
-    glMatrixMode(GL_PROJECTION);
-    const glm::mat4 projection = glm::perspectiveRH_NO(cam.yfov, aspect, cam.znear, cam.zfar);
-    glLoadMatrixf(glm::value_ptr(projection));
+// One primitive with its material's texgen state, as a legacy GL program would draw it.
+void drawPrimitive(const scene::Scene& s, const scene::Primitive& p, const glm::mat4& world, const ViewSetup& view,
+                   bool swapEyePlaneSpace) {
+    const scene::Material& m = scene::materialOf(s, p.material);
+    static const scene::TexgenExtension kNoTexgen{};
+    const scene::TexgenExtension& tg = m.texgen ? *m.texgen : kNoTexgen; // no texgen: colour only
+    const bool cube = tg.source.kind == scene::TextureSourceKind::Cube;
+    const GLenum target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    GLuint tex = 0;
+    if (m.texgen) {
+        tex = makeTexture(s, tg.source);
+        glEnable(target);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glTexEnvMode(tg.combine)));
+    }
+    if (m.doubleSided) glDisable(GL_CULL_FACE);
+    else glEnable(GL_CULL_FACE);
 
     // Texgen state, with the eye planes given under the modelview the scene says.
     glMatrixMode(GL_MODELVIEW);
@@ -405,21 +440,51 @@ Rgba8Image renderWithGl(const scene::Scene& s, const scene::Material& m, const V
     glLoadMatrixd(glm::value_ptr(textureMatrix));
 
     glMatrixMode(GL_MODELVIEW);
-    const glm::dmat4 modelView = view.view * glm::dmat4(s.instances[0].world);
+    const glm::dmat4 modelView = view.view * glm::dmat4(world);
     glLoadMatrixd(glm::value_ptr(modelView));
-    glColor4fv(glm::value_ptr(m.baseColorFactor));
 
-    const scene::Primitive& p = s.meshes[0].primitives[0];
+    // The fragment colour texgen combines with: base colour factor x vertex colour (unlit).
+    std::vector<glm::vec4> colors;
+    for (const auto& v : p.vertices) colors.push_back(m.baseColorFactor * v.color);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].position);
     glNormalPointer(GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].normal);
     glTexCoordPointer(2, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].uv0);
+    glColorPointer(4, GL_FLOAT, 0, colors.data());
     glDrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+
+    glDisable(target);
+    for (GLenum e : enables) glDisable(e);
+    if (tex) glDeleteTextures(1, &tex);
+}
+
+// Renders the scene with legacy GL texgen; returns the image row 0 = top, as Obscura's.
+// `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
+// to show the comparison catches a wrong eye-plane transform).
+Rgba8Image renderWithGl(const scene::Scene& s, const ViewSetup& view, float aspect, bool swapEyePlaneSpace = false) {
+    glViewport(0, 0, GLsizei(kSize), GLsizei(kSize));
+    glClearColor(0.05f, 0.05f, 0.05f, 1.0f); // RenderOptions' default background
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glEnable(GL_NORMALIZE);
+    glShadeModel(GL_SMOOTH);
+    glMatrixMode(GL_PROJECTION);
+    const glm::mat4 projection = glProjection(s, aspect);
+    glLoadMatrixf(glm::value_ptr(projection));
+    for (const auto& inst : s.instances)
+        for (const auto& p : s.meshes[size_t(inst.mesh)].primitives) drawPrimitive(s, p, inst.world, view, swapEyePlaneSpace);
     glFinish();
 
     Rgba8Image out;
@@ -431,10 +496,6 @@ Rgba8Image renderWithGl(const scene::Scene& s, const scene::Material& m, const V
     const size_t row = size_t(kSize) * 4;
     for (uint32_t y = 0; y < kSize; ++y) // GL's row 0 is the bottom
         std::memcpy(&out.pixels[y * row], &bottomUp[(kSize - 1 - y) * row], row);
-
-    glDisable(target);
-    for (GLenum e : enables) glDisable(e);
-    glDeleteTextures(1, &tex);
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     return out;
 }
@@ -452,7 +513,7 @@ TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     OsMesaContext gl;
     ASSERT_TRUE(gl) << "OSMesa context creation failed";
     const ViewSetup view = cameraView(s, -1, 1.0f);
-    const Rgba8Image reference = renderWithGl(s, s.materials[0], view, 1.0f);
+    const Rgba8Image reference = renderWithGl(s, view, 1.0f);
 
     CompareTolerance tol;
     tol.meanTolerance = kMeanBound;
@@ -484,7 +545,7 @@ TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
         Rendered obscura = render(s, settings);
         OsMesaContext gl;
         ASSERT_TRUE(gl);
-        const Rgba8Image wrong = renderWithGl(s, s.materials[0], cameraView(s, -1, 1.0f), 1.0f, true);
+        const Rgba8Image wrong = renderWithGl(s, cameraView(s, -1, 1.0f), 1.0f, true);
         CompareTolerance tol;
         tol.meanTolerance = kMeanBound;
         tol.outlierShare = kOutlierBound;
@@ -494,6 +555,67 @@ TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
         EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
     }
 }
+
+// ---- the texgen scenes of scenes/, unlit, against GL ----
+
+// scenes/texgen_*.gltf whose texgen sources are image textures (GL cannot have the maps the
+// compute passes generate); found at run time, so new scenes join.
+std::vector<std::string> texgenSceneFiles() {
+    std::vector<std::string> out;
+    const std::filesystem::path dir = sourcePath("scenes");
+    if (!std::filesystem::exists(dir)) return out;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("texgen_", 0) == 0 && e.path().extension() == ".gltf") out.push_back(name);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+class TexgenSceneMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
+    scene::Scene s = scene::loadScene(sourcePath("scenes/" + GetParam()));
+    for (auto& m : s.materials) {
+        if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
+            GTEST_SKIP() << GetParam() << " samples a generated map (" << scene::toString(m.texgen->source.generated)
+                         << "), which GL does not have";
+        // Unlit, and only the texgen unit: what the fixed-function comparison covers.
+        m.unlit = true;
+        m.baseColorTexture = {};
+        m.alphaMode = scene::AlphaMode::Opaque;
+        m.bump.reset();
+        m.textureShading.reset();
+    }
+    RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.color = ColorMode::Legacy;
+    Rendered obscura = render(s, settings);
+    OsMesaContext gl;
+    ASSERT_TRUE(gl) << "OSMesa context creation failed";
+    const Rgba8Image reference = renderWithGl(s, cameraView(s, -1, 1.0f), 1.0f);
+    CompareTolerance tol;
+    tol.meanTolerance = kMeanBound;
+    tol.outlierShare = kOutlierBound;
+    const CompareResult cmp = compareImages(obscura.image, reference, tol);
+    std::cout << "[texgen vs OSMesa] scene " << GetParam() << " (unlit): " << cmp.describe() << "\n";
+    const std::string base = outputDir() + "/texgen_osmesa_scene_" + std::filesystem::path(GetParam()).stem().string();
+    writePng(base + "_obscura.png", obscura.image);
+    writePng(base + "_gl.png", reference);
+    writePng(base + "_diff.png", diffImage(obscura.image, reference));
+    EXPECT_GT(nonBackgroundShare(reference), 0.05) << "the GL render should show the scene";
+    EXPECT_TRUE(cmp.passed) << cmp.describe() << "; images in " << base << "_*.png";
+    EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, TexgenSceneMatchesFixedFunctionGl, ::testing::ValuesIn(texgenSceneFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = std::filesystem::path(info.param).stem().string();
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(TexgenSceneMatchesFixedFunctionGl);
 
 INSTANTIATE_TEST_SUITE_P(Cases, TexgenMatchesFixedFunctionGl, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<DiffCase>& info) { return info.param.name; });

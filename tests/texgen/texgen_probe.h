@@ -26,9 +26,10 @@ static_assert(sizeof(ProbeVertex) == 8 * 16 + 64);
 struct ProbeResult {
     glm::vec4 generated;
     glm::vec4 transformed;
-    glm::vec4 projected;
+    glm::vec4 projected;     // xy
+    glm::vec4 cubeDirection; // xyz
 };
-static_assert(sizeof(ProbeResult) == 48);
+static_assert(sizeof(ProbeResult) == 64);
 
 // The shader defines of a mode set: TEXGEN_S/T/R/Q = the mode numbers of texgen.glsl.
 ShaderDefines texgenDefines(const texgen::TexgenModes& modes);
