@@ -150,6 +150,17 @@ TEST_F(Viewer, MouseDragOrbitsAndTheWheelZooms) {
     }
 }
 
+TEST_F(Viewer, HalfRenderScaleIsScaledUpToFillTheWindow) {
+    const Rgba8Image image = scripted("render_scale", "frame\n", "--render-scale 0.5");
+    ASSERT_EQ(image.width, 320u);
+    ASSERT_EQ(image.height, 240u);
+    const CompareResult c = compareImages(image, offscreen(320, 240));
+    // A quarter of the pixels, filtered up: the same picture, softer. A misplaced or unscaled
+    // blit (a 160x120 corner) is far off.
+    EXPECT_LT(c.meanError, 6.0) << c.describe();
+    EXPECT_FALSE(c.passed) << "a half-resolution render should not match the full one exactly: " << c.describe();
+}
+
 TEST_F(Viewer, LightKeyTurnsTheFirstLight) {
     EXPECT_TRUE(differs(scripted("light", "key L\nkey L\nkey L\n"), offscreen(320, 240)));
 }

@@ -1,7 +1,8 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
 //   obscura-view SCENE [--width W --height H] [--device NAME] [--camera N] [--samples N]
 //                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy]
-//                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--validation]
+//                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
+//                [--validation]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
 // validation message included).
 #include <cstdio>
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
     app.add_flag("--no-overlay", noOverlay, "start with the overlay hidden (H shows it)");
     app.add_flag("--print-fps", options.printFps, "print the measured frame rate at exit");
     app.add_option("--spin", options.spinDegrees, "orbit the camera this many degrees per frame (benchmarks)");
+    app.add_option("--render-scale", options.renderScale, "render at this fraction of the window size (S cycles 1, 0.75, 0.5)")
+        ->check(CLI::Range(0.1, 1.0));
     app.add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation (also OBSCURA_VALIDATION=1)");
     try {
         app.parse(argc, argv);

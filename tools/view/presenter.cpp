@@ -162,9 +162,13 @@ Presenter::Result Presenter::present(const Image& source, const std::function<vo
     region.srcOffsets[1] = {int32_t(source.desc.width), int32_t(source.desc.height), 1};
     region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
-    // Same size (the viewer keeps the renderer at the swapchain's size): NEAREST copies texels.
+    // Same size: NEAREST copies texels exactly. A smaller render (render scale) is filtered up.
+    const bool sameSize = source.desc.width == extent.width && source.desc.height == extent.height;
+    VkFormatProperties sourceFormat;
+    vkGetPhysicalDeviceFormatProperties(ctx_.physicalDevice(), source.desc.format, &sourceFormat);
+    const bool linear = !sameSize && (sourceFormat.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
     vkCmdBlitImage(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                   &region, VK_FILTER_NEAREST);
+                   &region, linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
     imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);

@@ -51,7 +51,7 @@ const char* presentModeName(VkPresentModeKHR m) {
 const char* kHelp =
     "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
     "1-9: the scene's cameras    0 or R: back to the start camera\n"
-    "L / shift+L: turn the first light    H: overlay    P or F12: screenshot\n"
+    "L / shift+L: turn the first light    S: render scale    H: overlay    P or F12: screenshot\n"
     "letters listed under effects: toggle them    Esc: quit";
 
 } // namespace
@@ -67,6 +67,7 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
                                              VkExtent2D{options.width, options.height})),
       toggles_(original_) {
     lights_ = original_.lights;
+    renderScale_ = options.renderScale;
     camera_.reset(original_, options.camera);
 
     // The viewer's callbacks first: ImGui's GLFW backend chains to them.
@@ -106,8 +107,9 @@ void Viewer::rebuildRenderer() {
     planOptions.samples = options_.samples;
     plan_ = buildRenderPlan(working_, toggles_.planOptions(planOptions));
     RenderOptions renderOptions;
-    renderOptions.width = presenter_->extent().width;
-    renderOptions.height = presenter_->extent().height;
+    const VkExtent2D size = renderSize();
+    renderOptions.width = size.width;
+    renderOptions.height = size.height;
     renderOptions.camera = camera_.cameraIndex();
     renderer_ = std::make_unique<Renderer>(ctx_, compiler_, working_, plan_, renderOptions);
     framesSinceRebuild_ = 0;
@@ -125,8 +127,14 @@ void Viewer::followWindowSize() {
         presenter_->recreate(fb);
         overlay_->setMinImageCount(presenter_->swapchain().minImageCount());
     }
+    const VkExtent2D r = renderSize();
+    if (renderer_->target().width != r.width || renderer_->target().height != r.height) rebuildRenderer();
+}
+
+VkExtent2D Viewer::renderSize() const {
     const VkExtent2D e = presenter_->extent();
-    if (renderer_->target().width != e.width || renderer_->target().height != e.height) rebuildRenderer();
+    if (renderScale_ >= 1.0) return e;
+    return {std::max(1u, uint32_t(std::lround(e.width * renderScale_))), std::max(1u, uint32_t(std::lround(e.height * renderScale_)))};
 }
 
 void Viewer::rotateFirstLight(double degrees) {
@@ -155,6 +163,9 @@ void Viewer::onKey(int key, int mods) {
         camera_.reset(original_, options_.camera);
     } else if (key == GLFW_KEY_L) {
         rotateFirstLight(shift ? -kLightStepDegrees : kLightStepDegrees);
+    } else if (key == GLFW_KEY_S) {
+        // 1 -> 3/4 -> 1/2 -> 1: fewer pixels to shade while exploring; the blit scales up.
+        renderScale_ = renderScale_ > 0.8 ? 0.75 : renderScale_ > 0.6 ? 0.5 : 1.0;
     } else if (key == GLFW_KEY_H) {
         overlay_->setVisible(!overlay_->visible());
     } else if (key == GLFW_KEY_P || key == GLFW_KEY_F12) {
@@ -228,7 +239,10 @@ OverlayContent Viewer::overlayContent() const {
     }
     c.status = status.str();
     c.plan = plan_.describe();
-    c.toggles = toggles_.describe() + "samples: " + std::to_string(renderer_->target().samples) + "x";
+    char scale[96];
+    std::snprintf(scale, sizeof(scale), "S  render scale %.2f (%ux%u)\n", renderScale_, renderer_->target().width,
+                  renderer_->target().height);
+    c.toggles = toggles_.describe() + scale + "samples: " + std::to_string(renderer_->target().samples) + "x";
     c.help = kHelp;
     return c;
 }

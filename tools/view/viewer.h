@@ -38,6 +38,7 @@ struct ViewerOptions {
     std::string script;
     bool printFps = false;
     double spinDegrees = 0;  // orbit this much per frame (benchmarks)
+    double renderScale = 1;  // render at this fraction of the window's size; the blit scales up
 };
 
 struct ViewerResult {
@@ -66,6 +67,7 @@ private:
     OverlayContent overlayContent() const;
     void noteFrameTime(double ms);
     float aspect() const;
+    VkExtent2D renderSize() const; // the window's size times the render scale
 
     ViewerOptions options_;
     const scene::Scene original_;
@@ -82,6 +84,7 @@ private:
     EffectToggles toggles_;
     OrbitCamera camera_;
     std::vector<scene::Light> lights_;
+    double renderScale_ = 1;
     RenderPlan plan_;
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<CommandRunner> overlayRunner_;
