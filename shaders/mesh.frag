@@ -128,5 +128,8 @@ void main() {
 #ifdef DEBUG_EYE_NORMAL
     color = vec4(N * 0.5 + 0.5, 1.0);
 #endif
+#ifdef DEBUG_CONSTANT_COLOR
+    color = vec4(0.8, 0.8, 0.8, 1.0);
+#endif
     outColor = color;
 }

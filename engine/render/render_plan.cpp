@@ -26,6 +26,7 @@ ShaderDefines MaterialFeatures::defines() const {
         if (effectCube) d.push_back({"EFFECT_CUBE"});
     }
     if (bump) d.push_back({"BUMP"});
+    if (bump && bumpDifferences > 0) d.push_back({"BUMP_DIFFERENCES", std::to_string(bumpDifferences)});
     if (normalTexture) d.push_back({"NORMAL_TEXTURE"});
     if (shading != ShadingFeature::None) {
         d.push_back({"TEXTURE_SHADING", shading == ShadingFeature::Phong ? "1" : "2"});
@@ -33,6 +34,7 @@ ShaderDefines MaterialFeatures::defines() const {
     }
     if (texgen || shading != ShadingFeature::None) d.push_back({"COMBINE", std::to_string(int(combine))});
     if (debug == DebugOutput::EyeNormal) d.push_back({"DEBUG_EYE_NORMAL"});
+    if (debug == DebugOutput::ConstantColor) d.push_back({"DEBUG_CONSTANT_COLOR"});
     return d;
 }
 
@@ -57,7 +59,9 @@ std::string MaterialFeatures::name() const {
     if (shading != ShadingFeature::None)
         n += std::string("+textureShading(") + (shading == ShadingFeature::Phong ? "phong" : "seeliger") + "," +
              (shadingPerVertex ? "vertex" : "fragment") + ")+" + scene::toString(combine);
+    if (bump && bumpDifferences == 1) n += "(forward)";
     if (debug == DebugOutput::EyeNormal) n += "+debugEyeNormal";
+    if (debug == DebugOutput::ConstantColor) n += "+debugConstantColor";
     return n;
 }
 
@@ -83,7 +87,13 @@ void checkCombination(const scene::Scene& scene, const scene::Material& m, int m
 MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options) {
     MaterialFeatures f;
     f.debug = options.debug;
+    if (options.debug == DebugOutput::ConstantColor) { // the floor: only what depth and blending need
+        f.lit = false;
+        f.alphaMode = m.alphaMode == scene::AlphaMode::Blend ? m.alphaMode : scene::AlphaMode::Opaque;
+        return f;
+    }
     f.bump = m.bump.has_value();
+    f.bumpDifferences = f.bump ? options.bumpDifferences : 0;
     f.normalTexture = bool(m.normalTexture);
     if (m.textureShading) {
         f.shading = m.textureShading->model == scene::ShadingModel::Phong ? ShadingFeature::Phong : ShadingFeature::Seeliger;
@@ -195,6 +205,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         plan.pipelines[size_t(it->second)].materials.push_back(material);
         plan.materialPipeline[size_t(material + 1)] = it->second;
 
+        if (features.debug == DebugOutput::ConstantColor) continue; // no maps, no tables
         const std::string where = "materials[" + std::to_string(material) + "]";
         if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");

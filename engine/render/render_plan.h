@@ -17,12 +17,15 @@ namespace obscura {
 enum class ColorMode { Srgb, Legacy };
 
 // Debug outputs replace the fragment colour in every pipeline (tests and the bench use them).
-enum class DebugOutput { None, EyeNormal };
+// ConstantColor: the floor of the bench (issue 10): every material drawn by one trivial unlit
+// pipeline, no maps, no tables.
+enum class DebugOutput { None, EyeNormal, ConstantColor };
 
 struct PlanOptions {
     ColorMode color = ColorMode::Srgb;
     uint32_t samples = 1; // MSAA
     DebugOutput debug = DebugOutput::None;
+    int bumpDifferences = 0; // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
 };
 
 enum class ShadingFeature { None, Phong, Seeliger };
@@ -41,6 +44,7 @@ struct MaterialFeatures {
     ShadingFeature shading = ShadingFeature::None; // OBSCURA_texture_shading
     bool shadingPerVertex = false;
     DebugOutput debug = DebugOutput::None;
+    int bumpDifferences = 0;
 
     auto operator<=>(const MaterialFeatures&) const = default;
     ShaderDefines defines() const;

@@ -221,7 +221,8 @@ void Renderer::createDescriptorSets() {
         }
         if (const int lut = plan_.lutOf(material); lut >= 0)
             writeImageDescriptor(ctx_, set, kLookupTable, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut), readOnly);
-        if (m.texgen) {
+        const bool effectSampled = plan_.pipelines[size_t(plan_.pipelineOf(material))].features.texgen;
+        if (m.texgen && effectSampled) { // a ConstantColor plan (the bench's floor) samples nothing
             const auto& src = m.texgen->source;
             const std::string where = "materials[" + std::to_string(material) + "].extensions.OBSCURA_texgen";
             switch (src.kind) {

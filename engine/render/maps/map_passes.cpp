@@ -250,6 +250,10 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
     }
 }
 
+void MapPasses::invalidate() {
+    for (auto& map : maps_) map->built = false;
+}
+
 void MapPasses::noteTimings(const std::vector<PassTiming>& passes) {
     for (auto& map : maps_) {
         if (!map->pendingTiming) continue;

@@ -31,6 +31,8 @@ public:
     void record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights,
                 GpuTimer& timer, uint32_t& interval, std::vector<PassTiming>& passes);
     void noteTimings(const std::vector<PassTiming>& passes);
+    // Marks every map and table stale, so the next frame rebuilds them (the bench times builds).
+    void invalidate();
 
     const Image& image(scene::GeneratedMap kind) const;
     VkSampler sampler(scene::GeneratedMap kind) const;
