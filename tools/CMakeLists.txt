@@ -1,4 +1,5 @@
 add_subdirectory(render)
+add_subdirectory(bench)
 if(OBSCURA_BUILD_VIEWER)
   add_subdirectory(view)
 endif()

@@ -1,0 +1,23 @@
+# obscura-bench (issues 7 and 10). The error arithmetic is a library of its own so that
+# tests/bench can check it without a device.
+add_library(obscura_bench_metrics STATIC metrics.cpp)
+target_include_directories(obscura_bench_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp)
+target_link_libraries(obscura-bench PRIVATE obscura_engine obscura_bench_metrics CLI11::CLI11)
+target_compile_definitions(obscura-bench PRIVATE OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(obscura-bench obscura-render) # the start-up measurements run it as a child
+
+# The OpenGL fixed-function peer through OSMesa (Debian libosmesa6-dev); without it the peer
+# columns stay empty.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(BENCH_OSMESA IMPORTED_TARGET osmesa)
+endif()
+if(BENCH_OSMESA_FOUND)
+  target_sources(obscura-bench PRIVATE gl_peer.cpp)
+  target_link_libraries(obscura-bench PRIVATE PkgConfig::BENCH_OSMESA)
+else()
+  target_sources(obscura-bench PRIVATE gl_peer_none.cpp)
+  message(WARNING "OSMesa not found: obscura-bench is built without the OpenGL peer")
+endif()

@@ -1,0 +1,468 @@
+// The accuracy suite (issue 7): each case renders an in-memory scene to an RGBA32F target and
+// compares it with a per-pixel double-precision reference computed here from the exact geometry
+// (ray against the analytic sphere or plane, for the same camera), then times the frame.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include "bench.h"
+#include "render/maps/map_passes.h"
+#include "render/maps/map_reference.h"
+
+namespace obscura::bench {
+namespace {
+
+using scene::MapFormat;
+using scene::TexgenMode;
+
+const char* formatName(MapFormat f) { return f == MapFormat::RGBA8 ? "rgba8" : f == MapFormat::RGBA16F ? "rgba16f" : "rgba32f"; }
+
+struct Reference {
+    uint32_t width = 0, height = 0;
+    std::vector<double> rgb;    // 3 a pixel
+    std::vector<uint8_t> mask;  // where the reference is defined (before the rendered-coverage test)
+    std::vector<uint8_t> nearSun; // environment: some sub-sample reflects to within 4 degrees of the sun
+};
+
+// Pixels the renderer left at the background (-1: the float target's clear colour) are masked out:
+// a faceted mesh is inscribed in the analytic sphere, so its silhouette is a little inside.
+std::vector<uint8_t> coveredMask(const Reference& ref, const std::vector<float>& image) {
+    std::vector<uint8_t> m = ref.mask;
+    for (size_t p = 0; p < m.size(); ++p)
+        if (image[p * 4 + 3] < 0.0f) m[p] = 0;
+    return m;
+}
+
+// Ray (origin o, direction d, eye space) against a sphere (centre c, radius r): nearest t > 0.
+bool hitSphere(glm::dvec3 o, glm::dvec3 d, glm::dvec3 c, double r, double& t) {
+    const glm::dvec3 oc = o - c;
+    const double b = glm::dot(oc, d), q = glm::dot(oc, oc) - r * r, disc = b * b - q;
+    if (disc < 0) return false;
+    t = -b - std::sqrt(disc);
+    return t > 0;
+}
+
+// The mirror sphere (radius 1 at the origin) reflecting the analytic sky, box-filtered over
+// ss x ss points a pixel, each clamped to [0, 1] first (the LDR image of the sun).
+// edgesOnly: also the background where the ray misses, mask = partly covered pixels only.
+Reference mirrorSphereReference(const scene::Scene& s, uint32_t w, uint32_t h, int ss, bool edgesOnly, glm::dvec3 background) {
+    const ViewSetup view = cameraView(s, -1, float(w) / float(h));
+    const glm::dvec3 centre = glm::dvec3(view.view * glm::dvec4(0, 0, 0, 1));
+    const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(view.view));
+    const glm::dvec3 sun = glm::dvec3(skySunDirection(s));
+    Reference ref{w, h, std::vector<double>(size_t(w) * h * 3), std::vector<uint8_t>(size_t(w) * h)};
+    ref.nearSun.assign(size_t(w) * h, 0);
+    const double sunCone = std::cos(4.0 * M_PI / 180.0);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            glm::dvec3 sum(0);
+            int hits = 0;
+            bool nearSun = false;
+            for (int b = 0; b < ss; ++b)
+                for (int a = 0; a < ss; ++a) {
+                    const glm::dvec3 d = eyeRay(view, x + (a + 0.5) / ss, y + (b + 0.5) / ss, w, h);
+                    double t;
+                    if (!hitSphere(glm::dvec3(0), d, centre, 1.0, t)) {
+                        sum += background;
+                        continue;
+                    }
+                    const glm::dvec3 n = glm::normalize(t * d - centre);
+                    const glm::dvec3 r = d - 2.0 * n * glm::dot(n, d);
+                    const glm::dvec3 world = glm::normalize(eyeToWorld * r);
+                    sum += glm::clamp(reference::skyColor(world, sun), 0.0, 1.0);
+                    nearSun |= glm::dot(world, sun) > sunCone;
+                    hits++;
+                }
+            const size_t p = size_t(y) * w + x;
+            const glm::dvec3 c = sum / double(ss * ss);
+            for (int k = 0; k < 3; ++k) ref.rgb[p * 3 + size_t(k)] = c[k];
+            ref.mask[p] = edgesOnly ? (hits > 0 && hits < ss * ss) : hits == ss * ss;
+            ref.nearSun[p] = nearSun;
+        }
+    return ref;
+}
+
+scene::Scene mirrorSphereScene(bool cube, int size, int k, MapFormat format, int slices) {
+    scene::Material m;
+    m.unlit = true;
+    scene::TexgenExtension tg;
+    if (cube) {
+        for (int c = 0; c < 3; ++c) tg.coords[size_t(c)].mode = TexgenMode::ReflectionMap;
+    } else {
+        tg.coords[0].mode = tg.coords[1].mode = TexgenMode::SphereMap;
+    }
+    tg.source.kind = scene::TextureSourceKind::Generated;
+    tg.source.generated = cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
+    tg.combine = scene::Combine::Replace;
+    m.texgen = tg;
+    scene::Scene s = singleMeshScene(uvSphere(1.0f, slices, slices / 2), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
+    scene::EnvironmentExtension env;
+    env.sourceKind = scene::EnvironmentSourceKind::ProceduralSky;
+    (cube ? env.cubeMapSize : env.sphereMapSize) = size;
+    env.samples = k;
+    env.format = format;
+    s.environment = env;
+    return s;
+}
+
+// Texture shading (Phong table) on a sphere of `slices`, against per-pixel Phong in double on
+// the analytic sphere (the same N.L, V.R definitions as docs/scene-format.md).
+const glm::vec3 kLightDirection = glm::normalize(glm::vec3(-0.5f, -0.6f, -0.62f)); // the direction light travels
+
+scene::Scene shadingScene(int slices, int lutSize, bool perVertex, MapFormat format) {
+    scene::Material m;
+    m.unlit = false;
+    scene::TextureShadingExtension ts;
+    ts.model = scene::ShadingModel::Phong;
+    ts.lutSize = lutSize;
+    ts.evaluate = perVertex ? scene::Evaluate::Vertex : scene::Evaluate::Fragment;
+    m.textureShading = ts;
+    scene::Scene s = singleMeshScene(uvSphere(1.0f, slices, std::max(4, slices / 2)), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
+    scene::Light light;
+    light.direction = kLightDirection;
+    s.lights.push_back(light);
+    scene::EnvironmentExtension env; // only for the table's texel format
+    env.format = format;
+    s.environment = env;
+    return s;
+}
+
+Reference phongReference(const scene::Scene& s, uint32_t w, uint32_t h) {
+    const ViewSetup view = cameraView(s, -1, float(w) / float(h));
+    const glm::dvec3 centre = glm::dvec3(view.view * glm::dvec4(0, 0, 0, 1));
+    const glm::dvec3 L = glm::normalize(glm::dmat3(view.view) * -glm::dvec3(kLightDirection));
+    const scene::TextureShadingExtension ts = *s.materials[0].textureShading;
+    Reference ref{w, h, std::vector<double>(size_t(w) * h * 3), std::vector<uint8_t>(size_t(w) * h)};
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            int corners = 0;
+            for (int c = 0; c < 4; ++c) {
+                double t;
+                corners += hitSphere(glm::dvec3(0), eyeRay(view, x + (c & 1), y + (c >> 1), w, h), centre, 1.0, t);
+            }
+            const glm::dvec3 d = eyeRay(view, x + 0.5, y + 0.5, w, h);
+            double t;
+            if (corners < 4 || !hitSphere(glm::dvec3(0), d, centre, 1.0, t)) continue;
+            const glm::dvec3 P = t * d, N = glm::normalize(P - centre), V = -d;
+            const double NdotL = glm::dot(N, L);
+            const double sv = std::clamp(NdotL, 0.0, 1.0);
+            const double tv = NdotL > 0 ? std::clamp(glm::dot(V, 2.0 * NdotL * N - L), 0.0, 1.0) : 0.0;
+            const glm::dvec3 c = reference::phongTable(sv, tv, glm::dvec3(ts.ambient), glm::dvec3(ts.diffuse),
+                                                       glm::dvec3(ts.specular), ts.shininess);
+            const size_t p = size_t(y) * w + x;
+            for (int k = 0; k < 3; ++k) ref.rgb[p * 3 + size_t(k)] = c[k];
+            ref.mask[p] = 1;
+        }
+    return ref;
+}
+
+// Contouring: a ground plane y = 0 with s = z (OBJECT_LINEAR), a stripe texture N x 1 (black
+// where fract(s) < 1/4), against the exact box-filtered stripe: 8 x 8 rays a pixel, each
+// intersected with the plane.
+constexpr double kStripeWidth = 0.25;
+constexpr glm::vec3 kPlaneOrigin{-20, 0, 4}, kPlaneU{40, 0, 0}, kPlaneV{0, 0, -60};
+
+scene::Scene stripesScene(int size, bool mips) {
+    scene::Material m;
+    m.unlit = true;
+    scene::TexgenExtension tg;
+    tg.coords[0].mode = TexgenMode::ObjectLinear;
+    tg.coords[0].plane = {0, 0, 1, 0};
+    tg.source.kind = scene::TextureSourceKind::Texture2D;
+    tg.source.texture = 0;
+    tg.combine = scene::Combine::Replace;
+    m.texgen = tg;
+    scene::Scene s = singleMeshScene(gridQuad(kPlaneOrigin, kPlaneU, kPlaneV, 8), m, {0, 1.2f, 3}, {0, 0, -4}, 0.8f);
+    scene::Image img;
+    img.width = uint32_t(size);
+    img.height = 1;
+    for (int i = 0; i < size; ++i) {
+        const uint8_t v = (i + 0.5) / size < kStripeWidth ? 0 : 255;
+        img.rgba8.insert(img.rgba8.end(), {v, v, v, 255});
+    }
+    s.images.push_back(img);
+    s.samplers.push_back({9729, mips ? 9987 : 9729, 10497, 10497}); // LINEAR / LINEAR_MIPMAP_LINEAR or LINEAR
+    s.textures.push_back({0, 0});
+    return s;
+}
+
+Reference stripesReference(const scene::Scene& s, uint32_t w, uint32_t h, int ss) {
+    const ViewSetup view = cameraView(s, -1, float(w) / float(h));
+    const glm::dmat4 eyeToWorld = glm::inverse(view.view);
+    const glm::dvec3 origin = glm::dvec3(eyeToWorld * glm::dvec4(0, 0, 0, 1));
+    Reference ref{w, h, std::vector<double>(size_t(w) * h * 3), std::vector<uint8_t>(size_t(w) * h)};
+    const glm::dvec3 o(kPlaneOrigin), U(kPlaneU), V(kPlaneV);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            double sum = 0;
+            int hits = 0;
+            for (int b = 0; b < ss; ++b)
+                for (int a = 0; a < ss; ++a) {
+                    const glm::dvec3 d = glm::dmat3(eyeToWorld) * eyeRay(view, x + (a + 0.5) / ss, y + (b + 0.5) / ss, w, h);
+                    if (d.y >= -1e-12) continue;
+                    const glm::dvec3 p = origin + d * (-origin.y / d.y);
+                    const double u = glm::dot(p - o, U) / glm::dot(U, U), v = glm::dot(p - o, V) / glm::dot(V, V);
+                    if (u < 0 || u > 1 || v < 0 || v > 1) continue;
+                    const double st = p.z;
+                    sum += st - std::floor(st) < kStripeWidth ? 0.0 : 1.0;
+                    hits++;
+                }
+            const size_t p = size_t(y) * w + x;
+            for (int k = 0; k < 3; ++k) ref.rgb[p * 3 + size_t(k)] = sum / std::max(hits, 1);
+            ref.mask[p] = hits == ss * ss;
+        }
+    return ref;
+}
+
+// Bump mapping: a 2 x 2 quad at z = 0 (uv (0,0) at (-1,-1), u along +x, v along +y) with
+// height h(u,v) = 1/2 + 1/2 sin(2 pi f u) sin(2 pi f v), against Blinn's normal from the exact
+// derivatives of h (shaders/bump.glsl's formula with analytic B_u, B_v), output as N/2 + 1/2.
+constexpr double kBumpFrequency = 3, kBumpScale = 0.1;
+
+double bumpHeight(double u, double v) { return 0.5 + 0.5 * std::sin(2 * M_PI * kBumpFrequency * u) * std::sin(2 * M_PI * kBumpFrequency * v); }
+
+scene::Scene bumpScene(int size, bool floatHeights) {
+    scene::Material m;
+    m.unlit = false;
+    scene::BumpExtension bump;
+    bump.heightTexture = 0;
+    bump.scale = float(kBumpScale);
+    m.bump = bump;
+    scene::Scene s = singleMeshScene(gridQuad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 1), m, {0.3f, 0.2f, 2.6f}, {0, 0, 0}, 0.8f);
+    scene::Image img;
+    img.width = img.height = uint32_t(size);
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const double hv = bumpHeight((i + 0.5) / size, (j + 0.5) / size);
+            if (floatHeights) {
+                img.rgba32f.insert(img.rgba32f.end(), {float(hv), float(hv), float(hv), 1.0f});
+            } else {
+                const uint8_t b = uint8_t(std::lround(hv * 255.0));
+                img.rgba8.insert(img.rgba8.end(), {b, b, b, 255});
+            }
+        }
+    s.images.push_back(img);
+    s.samplers.push_back({9729, 9729, 10497, 10497});
+    s.textures.push_back({0, 0});
+    return s;
+}
+
+Reference bumpReference(const scene::Scene& s, uint32_t w, uint32_t h) {
+    const ViewSetup view = cameraView(s, -1, float(w) / float(h));
+    const glm::dmat4 eyeToWorld = glm::inverse(view.view);
+    const glm::dvec3 origin = glm::dvec3(eyeToWorld * glm::dvec4(0, 0, 0, 1));
+    const glm::dmat3 R(view.view);
+    const glm::dvec3 N = R * glm::dvec3(0, 0, 1), Su = R * glm::dvec3(2, 0, 0), Sv = R * glm::dvec3(0, 2, 0);
+    const glm::dvec3 n = glm::cross(Su, Sv);
+    const double area = glm::length(n), orientation = glm::dot(n, N) < 0 ? -1.0 : 1.0;
+    Reference ref{w, h, std::vector<double>(size_t(w) * h * 3), std::vector<uint8_t>(size_t(w) * h)};
+    auto uvAt = [&](double px, double py, glm::dvec2& uv) {
+        const glm::dvec3 d = glm::dmat3(eyeToWorld) * eyeRay(view, px, py, w, h);
+        if (d.z >= -1e-12) return false;
+        const glm::dvec3 p = origin + d * (-origin.z / d.z);
+        uv = {(p.x + 1) / 2, (p.y + 1) / 2};
+        return uv.x > 0 && uv.x < 1 && uv.y > 0 && uv.y < 1;
+    };
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            glm::dvec2 uv, c;
+            bool inside = uvAt(x + 0.5, y + 0.5, uv);
+            for (int k = 0; k < 4 && inside; ++k) inside = uvAt(x + (k & 1), y + (k >> 1), c);
+            if (!inside) continue;
+            const double f = 2 * M_PI * kBumpFrequency;
+            const double Bu = kBumpScale * 0.5 * f * std::cos(f * uv.x) * std::sin(f * uv.y);
+            const double Bv = kBumpScale * 0.5 * f * std::sin(f * uv.x) * std::cos(f * uv.y);
+            const glm::dvec3 np = glm::normalize(area * N + orientation * (Bu * glm::cross(N, Sv) - Bv * glm::cross(N, Su)));
+            const size_t p = size_t(y) * w + x;
+            for (int k = 0; k < 3; ++k) ref.rgb[p * 3 + size_t(k)] = np[k] * 0.5 + 0.5;
+            ref.mask[p] = 1;
+        }
+    return ref;
+}
+
+// A reference computed on first use (a case filtered out by --only costs nothing).
+struct LazyReference {
+    std::function<Reference()> make;
+    std::optional<Reference> value;
+    const Reference& get() {
+        if (!value) value = make();
+        return *value;
+    }
+};
+
+struct Runner {
+    const Config& config;
+    VulkanContext& ctx;
+    ShaderCompiler& compiler;
+    std::vector<CaseResult>& results;
+    int index = 0;
+
+    void run(CaseResult r, const std::function<scene::Scene()>& makeScene, PlanOptions plan, RenderOptions render,
+             LazyReference& lazy, ErrorSpace space, bool timeMaps) {
+        if (!selected(config, r.technique, r.name)) return;
+        const scene::Scene s = makeScene();
+        const Reference* ref = &lazy.get();
+        ++index;
+        render.floatTarget = true;
+        MeasureOptions mo{timeMaps, config.warmup, config.runs};
+        try {
+            measure(ctx, compiler, s, plan, render, mo, r, [&](Renderer& renderer) {
+                const RgbaFloatImage image = renderer.readFloat();
+                const Reference* use = ref;
+                const bool edges = r.extra.value("edges_only", false);
+                auto mask = edges ? use->mask : coveredMask(*use, image.pixels);
+                if (!use->nearSun.empty() && !edges) {
+                    // The sun disc (radiance 10, a hard edge) gets its own figures: filtering HDR texels
+                    // before the clamp widens it, and the point-sampled frame cannot match its box-filtered edge.
+                    const ErrorStats all = compareImages(image.pixels, use->rgb, mask, use->width, use->height, space);
+                    r.extra["with_sun"] = {{"rmse", all.rmse}, {"max", all.maxError}, {"over_1_255", all.over1}, {"over_3_255", all.over3}};
+                    for (size_t p = 0; p < mask.size(); ++p)
+                        if (use->nearSun[p]) mask[p] = 0;
+                }
+                r.error = compareImages(image.pixels, use->rgb, mask, use->width, use->height, space);
+                r.hasError = true;
+                r.errorSpace = space == ErrorSpace::Display ? "display (sRGB-encoded, clamped)" : "raw";
+            });
+        } catch (const std::exception& e) {
+            progress("  [" + r.technique + "] " + r.name + ": FAILED: " + e.what());
+            r.extra["failed"] = e.what();
+            results.push_back(r);
+            return;
+        }
+        char line[320];
+        std::snprintf(line, sizeof line, "[accuracy %3d] %-18s %-34s rmse %.5f max %.4f >3/255 %5.2f%%  frame %.2f ms (dev %.2f) map %.2f ms",
+                      index, r.technique.c_str(), r.name.c_str(), r.error.rmse, r.error.maxError, 100 * r.error.over3,
+                      r.frame.wallMs.median, r.frame.deviceMs.median, r.oneOff.mapBuildMs.median);
+        progress(line);
+        results.push_back(r);
+    }
+};
+
+} // namespace
+
+void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& compiler, std::vector<CaseResult>& results) {
+    Runner run{config, ctx, compiler, results};
+    const uint32_t W = config.quick ? 256 : 512;
+    RenderOptions render;
+    render.width = render.height = W;
+    render.background = glm::vec4(-1.0f);
+    PlanOptions plan;
+
+    // ---- environment maps: sphere map vs cube map, size, supersamples, texel format ----
+    {
+        const int slices = 256;
+        LazyReference ref{[&] { return mirrorSphereReference(mirrorSphereScene(false, 64, 1, MapFormat::RGBA16F, slices), W, W, 4, false, {}); }};
+        const std::vector<int> sizes = config.quick ? std::vector<int>{32, 128, 512, 2048} : std::vector<int>{32, 64, 128, 256, 512, 1024, 2048};
+        const std::vector<int> ks = config.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8};
+        for (bool cube : {false, true}) {
+            const std::string map = cube ? "cube map" : "sphere map";
+            auto one = [&](int size, int k, MapFormat f, const std::string& knob) {
+                CaseResult r;
+                r.technique = "environment";
+                r.name = map + " " + std::to_string(size) + " k=" + std::to_string(k) + " " + formatName(f);
+                r.settings = {{"map", map}, {"size", size}, {"samples_k", k}, {"supersamples", k * k},
+                              {"format", formatName(f)}, {"knob", knob}, {"sphere_slices", slices}};
+                run.run(r, [&] { return mirrorSphereScene(cube, size, k, f, slices); }, plan, render, ref, ErrorSpace::Display, true);
+            };
+            for (int size : sizes) one(size, 1, MapFormat::RGBA16F, "size");
+            for (int k : ks)
+                if (k != 1) one(256, k, MapFormat::RGBA16F, "samples");
+            for (MapFormat f : {MapFormat::RGBA8, MapFormat::RGBA32F}) one(256, 1, f, "format");
+        }
+    }
+
+    // ---- texture shading: per vertex vs per pixel on several densities, table size and format ----
+    {
+        LazyReference ref{[&] { return phongReference(shadingScene(32, 256, true, MapFormat::RGBA16F), W, W); }};
+        const std::vector<int> densities = config.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{8, 16, 32, 64, 128, 256, 512};
+        for (bool perVertex : {true, false})
+            for (int slices : densities) {
+                CaseResult r;
+                r.technique = "texture_shading";
+                r.name = std::string(perVertex ? "per vertex" : "per pixel") + " sphere " + std::to_string(slices) + " table 256";
+                const auto s = shadingScene(slices, 256, perVertex, MapFormat::RGBA16F);
+                r.settings = {{"evaluate", perVertex ? "vertex" : "fragment"}, {"sphere_slices", slices},
+                              {"triangles", s.meshes[0].primitives[0].indices.size() / 3}, {"lut_size", 256},
+                              {"format", "rgba16f"}, {"knob", "density"}};
+                run.run(r, [&] { return s; }, plan, render, ref, ErrorSpace::Display, true);
+            }
+        const std::vector<int> luts = config.quick ? std::vector<int>{16, 64, 1024} : std::vector<int>{8, 16, 32, 64, 128, 512, 1024};
+        for (int lut : luts) {
+            CaseResult r;
+            r.technique = "texture_shading";
+            r.name = "per pixel sphere 256 table " + std::to_string(lut);
+            r.settings = {{"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", lut}, {"format", "rgba16f"}, {"knob", "lut_size"}};
+            run.run(r, [&] { return shadingScene(256, lut, false, MapFormat::RGBA16F); }, plan, render, ref, ErrorSpace::Display, true);
+        }
+        for (MapFormat f : {MapFormat::RGBA8, MapFormat::RGBA32F}) {
+            CaseResult r;
+            r.technique = "texture_shading";
+            r.name = std::string("per pixel sphere 256 table 256 ") + formatName(f);
+            r.settings = {{"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", 256}, {"format", formatName(f)}, {"knob", "format"}};
+            run.run(r, [&] { return shadingScene(256, 256, false, f); }, plan, render, ref, ErrorSpace::Display, true);
+        }
+    }
+
+    // ---- contouring stripes: mipmaps or not, stripe texture size, vs analytic box-filtered stripes ----
+    {
+        LazyReference ref{[&] { return stripesReference(stripesScene(16, true), W, W, 8); }};
+        const std::vector<int> sizes = config.quick ? std::vector<int>{16, 256} : std::vector<int>{4, 16, 64, 256, 1024};
+        for (bool mips : {false, true})
+            for (int size : sizes) {
+                CaseResult r;
+                r.technique = "stripes";
+                r.name = std::string(mips ? "trilinear mips" : "no mips") + " stripe texture " + std::to_string(size);
+                r.settings = {{"mipmaps", mips}, {"size", size}, {"knob", "mipmaps/size"}};
+                run.run(r, [&] { return stripesScene(size, mips); }, plan, render, ref, ErrorSpace::Display, false);
+            }
+    }
+
+    // ---- bump mapping: forward vs central differences, height-map size and format, vs analytic ----
+    {
+        LazyReference ref{[&] { return bumpReference(bumpScene(16, false), W, W); }};
+        PlanOptions bumpPlan;
+        bumpPlan.debug = DebugOutput::EyeNormal;
+        const std::vector<int> sizes = config.quick ? std::vector<int>{32, 128, 512} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+        for (int differences : {1, 2})
+            for (bool floatHeights : {false, true})
+                for (int size : sizes) {
+                    if (config.quick && floatHeights && differences == 1) continue;
+                    CaseResult r;
+                    r.technique = "bump";
+                    r.name = std::string(differences == 1 ? "forward" : "central") + " " + std::to_string(size) +
+                             (floatHeights ? " float heights" : " 8-bit heights");
+                    r.settings = {{"differences", differences == 1 ? "forward" : "central"}, {"height_size", size},
+                                  {"height_format", floatHeights ? "rgba32f" : "rgba8"}, {"knob", "differences/size"}};
+                    bumpPlan.bumpDifferences = differences;
+                    run.run(r, [&] { return bumpScene(size, floatHeights); }, bumpPlan, render, ref, ErrorSpace::Raw, false);
+                }
+    }
+
+    // ---- image resolution and MSAA: silhouette pixels of the mirror sphere (cube map 512) ----
+    {
+        const std::vector<uint32_t> sizes = config.quick ? std::vector<uint32_t>{256, 512} : std::vector<uint32_t>{256, 512, 1024};
+        const std::vector<uint32_t> msaa = {1, 4, 8};
+        const glm::dvec3 background(0.05);
+        for (uint32_t size : sizes) {
+            const scene::Scene s = mirrorSphereScene(true, 512, 2, MapFormat::RGBA16F, 256);
+            LazyReference ref{[&] { return mirrorSphereReference(s, size, size, 8, true, background); }};
+            for (uint32_t samples : msaa) {
+                if (!(ctx.limits().framebufferColorSampleCounts & samples)) continue;
+                CaseResult r;
+                r.technique = "msaa";
+                r.name = std::to_string(size) + "x" + std::to_string(size) + " msaa " + std::to_string(samples);
+                r.settings = {{"resolution", size}, {"msaa", samples}, {"knob", "resolution/msaa"}};
+                r.extra["edges_only"] = true;
+                RenderOptions ro;
+                ro.width = ro.height = size;
+                ro.background = glm::vec4(glm::vec3(background), 1.0f);
+                PlanOptions po;
+                po.samples = samples;
+                run.run(r, [&] { return s; }, po, ro, ref, ErrorSpace::Display, false);
+            }
+        }
+    }
+}
+
+} // namespace obscura::bench
