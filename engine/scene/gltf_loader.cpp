@@ -198,6 +198,14 @@ struct Loader {
             if (!std::isfinite(v[i])) fail(where, "contains NaN or Inf (value " + std::to_string(i) + ")");
     }
 
+    // double -> float without undefined behaviour: out of range gives +-Inf (which checkFinite
+    // then refuses where it matters) instead of whatever the conversion does.
+    static float narrow(double v) {
+        if (v > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
+        if (v < -double(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::infinity();
+        return float(v);
+    }
+
     int checkIndex(int index, size_t size, const std::string& where, const char* what) const {
         if (index < 0 || size_t(index) >= size)
             fail(where, std::string(what) + " " + std::to_string(index) + " does not exist (there are " +
@@ -257,19 +265,22 @@ struct Loader {
             Material out;
             out.name = m.name;
             const auto& pbr = m.pbrMetallicRoughness;
-            for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c) out.baseColorFactor[c] = float(pbr.baseColorFactor[c]);
+            for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c) out.baseColorFactor[c] = narrow(pbr.baseColorFactor[c]);
             checkFinite(&out.baseColorFactor[0], 4, where + ".pbrMetallicRoughness.baseColorFactor");
             out.baseColorTexture = textureRef(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture");
             out.metallic = float(std::clamp(pbr.metallicFactor, 0.0, 1.0));
             out.roughness = float(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
-            for (int c = 0; c < 3 && c < int(m.emissiveFactor.size()); ++c) out.emissiveFactor[c] = float(m.emissiveFactor[c]);
+            for (int c = 0; c < 3 && c < int(m.emissiveFactor.size()); ++c) out.emissiveFactor[c] = narrow(m.emissiveFactor[c]);
             out.normalTexture = textureRef(m.normalTexture, where + ".normalTexture");
-            out.normalScale = float(m.normalTexture.scale);
+            out.normalScale = narrow(m.normalTexture.scale);
             if (m.alphaMode == "MASK") out.alphaMode = AlphaMode::Mask;
             else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
             else if (m.alphaMode == "OPAQUE" || m.alphaMode.empty()) out.alphaMode = AlphaMode::Opaque;
             else fail(where + ".alphaMode", "expected OPAQUE, MASK or BLEND, got \"" + m.alphaMode + "\"");
-            out.alphaCutoff = float(m.alphaCutoff);
+            out.alphaCutoff = narrow(m.alphaCutoff);
+            checkFinite(&out.emissiveFactor[0], 3, where + ".emissiveFactor");
+            checkFinite(&out.normalScale, 1, where + ".normalTexture.scale");
+            checkFinite(&out.alphaCutoff, 1, where + ".alphaCutoff");
             out.doubleSided = m.doubleSided;
 
             json ext = extensionsOf(m.extensions_json_string, where);
@@ -458,7 +469,9 @@ struct Loader {
             if (!node.scale.empty()) s = {node.scale[0], node.scale[1], node.scale[2]};
             m = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
         }
-        glm::mat4 f(m);
+        glm::mat4 f;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) f[c][r] = narrow(m[c][r]);
         checkFinite(glm::value_ptr(f), 16, where + " transform");
         return f;
     }
@@ -574,24 +587,26 @@ struct Loader {
         out.world = world;
         if (c.type == "perspective") {
             out.type = Camera::Type::Perspective;
-            out.yfov = float(c.perspective.yfov);
-            out.aspectRatio = float(c.perspective.aspectRatio);
-            out.znear = float(c.perspective.znear);
-            out.zfar = float(c.perspective.zfar);
+            out.yfov = narrow(c.perspective.yfov);
+            out.aspectRatio = narrow(c.perspective.aspectRatio);
+            out.znear = narrow(c.perspective.znear);
+            out.zfar = narrow(c.perspective.zfar);
             if (!(out.yfov > 0 && out.yfov < 3.14159f)) fail(where + ".perspective.yfov", "expected 0 < yfov < pi");
             if (!(out.znear > 0)) fail(where + ".perspective.znear", "expected znear > 0");
             if (out.zfar != 0 && !(out.zfar > out.znear)) fail(where + ".perspective.zfar", "expected zfar > znear");
         } else if (c.type == "orthographic") {
             out.type = Camera::Type::Orthographic;
-            out.xmag = float(c.orthographic.xmag);
-            out.ymag = float(c.orthographic.ymag);
-            out.znear = float(c.orthographic.znear);
-            out.zfar = float(c.orthographic.zfar);
+            out.xmag = narrow(c.orthographic.xmag);
+            out.ymag = narrow(c.orthographic.ymag);
+            out.znear = narrow(c.orthographic.znear);
+            out.zfar = narrow(c.orthographic.zfar);
             if (out.xmag == 0 || out.ymag == 0) fail(where + ".orthographic", "xmag and ymag must not be zero");
             if (!(out.zfar > out.znear) || out.znear < 0) fail(where + ".orthographic", "expected 0 <= znear < zfar");
         } else {
             fail(where + ".type", "expected perspective or orthographic, got \"" + c.type + "\"");
         }
+        const float values[] = {out.yfov, out.aspectRatio, out.znear, out.zfar, out.xmag, out.ymag};
+        checkFinite(values, 6, where);
         if (std::fabs(glm::determinant(glm::mat3(world))) < 1e-12f) fail(where, "the camera node's matrix is not invertible");
         return out;
     }
@@ -602,16 +617,18 @@ struct Loader {
         else if (l.type == "point") out.type = Light::Type::Point;
         else if (l.type == "spot") out.type = Light::Type::Spot;
         else fail(where + ".type", "expected directional, point or spot, got \"" + l.type + "\"");
-        for (int c = 0; c < 3 && c < int(l.color.size()); ++c) out.color[c] = float(l.color[c]);
-        out.intensity = float(l.intensity);
-        out.range = float(l.range);
-        out.innerConeAngle = float(l.spot.innerConeAngle);
-        out.outerConeAngle = float(l.spot.outerConeAngle);
+        for (int c = 0; c < 3 && c < int(l.color.size()); ++c) out.color[c] = narrow(l.color[c]);
+        out.intensity = narrow(l.intensity);
+        out.range = narrow(l.range);
+        out.innerConeAngle = narrow(l.spot.innerConeAngle);
+        out.outerConeAngle = narrow(l.spot.outerConeAngle);
         if (out.type == Light::Type::Spot && out.outerConeAngle <= 0) out.outerConeAngle = 0.7853982f;
         out.position = glm::vec3(world[3]);
         const glm::vec3 d = glm::mat3(world) * glm::vec3(0, 0, -1);
         out.direction = glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, -1);
         checkFinite(&out.color[0], 3, where + ".color");
+        const float values[] = {out.range, out.innerConeAngle, out.outerConeAngle};
+        checkFinite(values, 3, where);
         if (!std::isfinite(out.intensity) || out.intensity < 0) fail(where + ".intensity", "expected a finite number >= 0");
         return out;
     }

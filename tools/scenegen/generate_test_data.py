@@ -633,6 +633,8 @@ def write_bad():
             ["camera_zfar_before_znear.gltf", "cameras[0].perspective.zfar", "expected zfar > znear"])
     bad_doc("camera_ortho_zero_xmag.gltf", with_camera({"type": "orthographic", "orthographic": {"xmag": 0, "ymag": 1, "znear": 0, "zfar": 10}}),
             ["camera_ortho_zero_xmag.gltf", "cameras[0].orthographic", "xmag and ymag must not be zero"])
+    bad_doc("camera_znear_inf.gltf", with_camera({"type": "perspective", "perspective": {"yfov": 0.5, "znear": "__INF__"}}),
+            ["camera_znear_inf.gltf", "cameras[0]", "NaN or Inf"])
     bad_doc("camera_type_unknown.gltf", with_camera({"type": "fisheye"}), ["camera_type_unknown.gltf", "camera"])
     bad_doc("camera_singular_node.gltf", with_camera({"type": "perspective", "perspective": {"yfov": 0.5, "znear": 0.1}}, {"scale": [0, 1, 1]}),
             ["camera_singular_node.gltf", "cameras[0]", "not invertible"])
@@ -650,6 +652,8 @@ def write_bad():
             ["light_missing.gltf", "nodes[0].extensions.KHR_lights_punctual.light", "light 5 does not exist"])
 
     # --- materials and extensions
+    bad_doc("emissive_inf.gltf", lambda d: d["materials"][0].update(emissiveFactor=[0, "__INF__", 0]),
+            ["emissive_inf.gltf", "materials[0].emissiveFactor", "NaN or Inf"])
     bad_doc("alpha_mode_unknown.gltf", lambda d: d["materials"][0].update(alphaMode="ADDITIVE"),
             ["alpha_mode_unknown.gltf", "materials[0].alphaMode", "expected OPAQUE, MASK or BLEND"])
     bad_doc("base_color_inf.gltf", lambda d: d["materials"][0]["pbrMetallicRoughness"].update(baseColorFactor=[1, "__INF__", 1, 1]),
