@@ -2,12 +2,16 @@
 // compares it with a per-pixel double-precision reference computed here from the exact geometry
 // (ray against the analytic sphere or plane, for the same camera), then times the frame.
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <optional>
 
 #include "bench.h"
 #include "render/maps/map_passes.h"
+#include "image/image_io.h"
 #include "render/maps/map_reference.h"
 
 namespace obscura::bench {
@@ -281,6 +285,28 @@ Reference bumpReference(const scene::Scene& s, uint32_t w, uint32_t h) {
     return ref;
 }
 
+// OBSCURA_BENCH_DUMP=DIR: each case's frame, reference and 8x difference (compared pixels) as PNGs.
+void dumpImages(const std::string& dir, std::string name, const RgbaFloatImage& image, const Reference& ref,
+                const std::vector<uint8_t>& mask, ErrorSpace space) {
+    for (char& c : name)
+        if (c == ' ' || c == '=' || c == '/') c = '_';
+    std::filesystem::create_directories(dir);
+    Rgba8Image a{ref.width, ref.height, {}}, b = a, d = a;
+    auto enc = [&](double v) { return space == ErrorSpace::Display ? srgbEncode(v) : std::clamp(v, 0.0, 1.0); };
+    for (size_t p = 0; p < size_t(ref.width) * ref.height; ++p) {
+        for (int c = 0; c < 3; ++c) {
+            const double x = enc(image.pixels[p * 4 + size_t(c)]), y = enc(ref.rgb[p * 3 + size_t(c)]);
+            a.pixels.push_back(uint8_t(std::lround(255 * x)));
+            b.pixels.push_back(uint8_t(std::lround(255 * y)));
+            d.pixels.push_back(mask[p] ? uint8_t(std::min(255.0, std::abs(x - y) * 8 * 255)) : 0);
+        }
+        a.pixels.push_back(255), b.pixels.push_back(255), d.pixels.push_back(255);
+    }
+    writePng(dir + "/" + name + "_frame.png", a);
+    writePng(dir + "/" + name + "_reference.png", b);
+    writePng(dir + "/" + name + "_diff8x.png", d);
+}
+
 // A reference computed on first use (a case filtered out by --only costs nothing).
 struct LazyReference {
     std::function<Reference()> make;
@@ -321,6 +347,7 @@ struct Runner {
                         if (use->nearSun[p]) mask[p] = 0;
                 }
                 r.error = compareImages(image.pixels, use->rgb, mask, use->width, use->height, space);
+                if (const char* dir = std::getenv("OBSCURA_BENCH_DUMP")) dumpImages(dir, r.name, image, *use, mask, space);
                 r.hasError = true;
                 r.errorSpace = space == ErrorSpace::Display ? "display (sRGB-encoded, clamped)" : "raw";
             });
@@ -357,18 +384,22 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
         const std::vector<int> ks = config.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8};
         for (bool cube : {false, true}) {
             const std::string map = cube ? "cube map" : "sphere map";
-            auto one = [&](int size, int k, MapFormat f, const std::string& knob) {
+            auto one = [&](int size, int k, MapFormat f, const std::string& knob, int meshSlices = 256) {
                 CaseResult r;
                 r.technique = "environment";
-                r.name = map + " " + std::to_string(size) + " k=" + std::to_string(k) + " " + formatName(f);
+                r.name = map + " " + std::to_string(size) + " k=" + std::to_string(k) + " " + formatName(f) +
+                         (meshSlices != slices ? " sphere " + std::to_string(meshSlices) : "");
                 r.settings = {{"map", map}, {"size", size}, {"samples_k", k}, {"supersamples", k * k},
-                              {"format", formatName(f)}, {"knob", knob}, {"sphere_slices", slices}};
-                run.run(r, [&] { return mirrorSphereScene(cube, size, k, f, slices); }, plan, render, ref, ErrorSpace::Display, true);
+                              {"format", formatName(f)}, {"knob", knob}, {"sphere_slices", meshSlices}};
+                run.run(r, [&] { return mirrorSphereScene(cube, size, k, f, meshSlices); }, plan, render, ref, ErrorSpace::Display, true);
             };
             for (int size : sizes) one(size, 1, MapFormat::RGBA16F, "size");
             for (int k : ks)
                 if (k != 1) one(256, k, MapFormat::RGBA16F, "samples");
             for (MapFormat f : {MapFormat::RGBA8, MapFormat::RGBA32F}) one(256, 1, f, "format");
+            // Texgen is per vertex (GL): the reflection vector is interpolated across each triangle,
+            // which no map size can fix; a denser mesh can.
+            for (int meshSlices : {64, 1024}) one(512, 1, MapFormat::RGBA16F, "mesh density", meshSlices);
         }
     }
 

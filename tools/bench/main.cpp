@@ -159,12 +159,14 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                 o << "| " << r.name << " | " << fmt(r.oneOff.mapBuildMs.median, 2) << " (" << fmt(r.oneOff.mapBuildMs.iqr(), 2) << ") | "
                   << (r.extra.contains("handwritten_floor_ms") ? fmt(r.extra["handwritten_floor_ms"].get<double>(), 0) : "-") << " | "
                   << (r.extra.contains("ratio_to_floor") ? fmt(r.extra["ratio_to_floor"].get<double>(), 2) : "-") << " |\n";
-        o << "\n### effects on one mesh (issue 6)\n\n| material | compile ms | pipeline ms | first-frame extra ms (JIT, maps) | "
+        o << "\n### effects on one mesh (issue 6)\n\nA 50k-triangle sphere at 1024x1024, one directional light; compile = glslang "
+             "(0 when Obscura's SPIR-V cache has the variant), first frame = lavapipe's JIT of the pipelines + map builds + the "
+             "frame; startup = the three.\n\n| material | compile ms | pipeline ms | first frame ms | "
              "startup ms | frame ms (IQR) | pipelines | maps+tables device bytes |\n|---|---|---|---|---|---|---|---|\n";
         for (const auto& r : results)
             if (r.technique == "effects")
                 o << "| " << r.name << " | " << fmt(r.oneOff.compileMs, 1) << " | " << fmt(r.oneOff.pipelineMs, 1) << " | "
-                  << fmt(r.oneOff.firstFrameMs - r.frame.wallMs.median, 1) << " | " << fmt(r.extra.value("startup_ms", 0.0), 1) << " | "
+                  << fmt(r.oneOff.firstFrameMs, 1) << " | " << fmt(r.extra.value("startup_ms", 0.0), 1) << " | "
                   << fmt(r.frame.wallMs.median, 2) << " (" << fmt(r.frame.wallMs.iqr(), 2) << ") | " << r.extra.value("pipelines", 0)
                   << " | "
                   << (r.extra["memory"].value("device_allocated_bytes", int64_t(0)) - r.extra["memory"].value("target_bytes", int64_t(0)) -

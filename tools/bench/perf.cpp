@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,10 +31,15 @@ struct ChildResult {
     std::string out;
 };
 
-// Runs argv with extra environment variables; stdout captured; rusage of that child alone.
-ChildResult runChild(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env) {
+// Runs argv with extra environment variables; stdout captured. Peak RSS comes from GNU time, which
+// forks the program from its own small image: the rusage of a child forked from this bench would
+// count the bench's pages (Linux keeps the high-water mark of the forked image across exec).
+ChildResult runChild(std::vector<std::string> argv, const std::vector<std::pair<std::string, std::string>>& env) {
     ChildResult r;
     const fs::path outFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".out");
+    const fs::path rssFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".rss");
+    const bool gnuTime = fs::exists("/usr/bin/time");
+    if (gnuTime) argv.insert(argv.begin(), {"/usr/bin/time", "-f", "%M", "-o", rssFile.string()});
     const auto start = Clock::now();
     const pid_t pid = fork();
     if (pid == 0) {
@@ -51,7 +57,15 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::vector<std
     wait4(pid, &status, 0, &ru);
     r.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.maxRssMb = double(ru.ru_maxrss) / 1024.0;
+    r.maxRssMb = gnuTime ? 0.0 : double(ru.ru_maxrss) / 1024.0;
+    if (gnuTime) {
+        std::ifstream rss(rssFile);
+        std::string l, last;
+        while (std::getline(rss, l))
+            if (!l.empty()) last = l; // "Command exited with non-zero status" may come first
+        r.maxRssMb = std::atof(last.c_str()) / 1024.0;
+        fs::remove(rssFile);
+    }
     std::ifstream in(outFile);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -311,11 +325,11 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                 progress("[effects] " + e.name + " FAILED: " + ex.what());
                 continue;
             }
-            r.extra["startup_ms"] = r.oneOff.compileMs + r.oneOff.pipelineMs + (r.oneOff.firstFrameMs - r.frame.wallMs.median);
+            r.extra["startup_ms"] = r.oneOff.compileMs + r.oneOff.pipelineMs + r.oneOff.firstFrameMs;
             char b[300];
-            std::snprintf(b, sizeof b, "[effects] %-34s compile %.1f + pipelines %.1f + first-frame JIT/maps %.1f ms; frame %.2f ms (iqr %.2f)",
-                          e.name.c_str(), r.oneOff.compileMs, r.oneOff.pipelineMs, r.oneOff.firstFrameMs - r.frame.wallMs.median,
-                          r.frame.wallMs.median, r.frame.wallMs.iqr());
+            std::snprintf(b, sizeof b, "[effects] %-34s compile %.1f + pipelines %.1f + first frame (JIT, maps) %.1f ms; frame %.2f ms (iqr %.2f)",
+                          e.name.c_str(), r.oneOff.compileMs, r.oneOff.pipelineMs, r.oneOff.firstFrameMs, r.frame.wallMs.median,
+                          r.frame.wallMs.iqr());
             progress(b);
             results.push_back(r);
         }
