@@ -89,6 +89,11 @@ std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::stri
     char name[40];
     std::snprintf(name, sizeof(name), "%016llx.spv", (unsigned long long)fnv1a(key, sourcesHash_));
     const std::filesystem::path cached = cacheDir_ / name;
+    if (auto it = inMemory_.find(name); it != inMemory_.end()) {
+        stats_.reused++;
+        stats_.compileMs += elapsed();
+        return it->second;
+    }
 
     if (cacheEnabled_) {
         std::ifstream in(cached, std::ios::binary);
@@ -98,6 +103,7 @@ std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::stri
                 std::vector<uint32_t> spirv(bytes.size() / 4);
                 std::memcpy(spirv.data(), bytes.data(), bytes.size());
                 if (spirv[0] == 0x07230203u) {
+                    inMemory_[name] = spirv;
                     stats_.cached++;
                     stats_.compileMs += elapsed();
                     return spirv;
@@ -108,6 +114,7 @@ std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::stri
 
     std::vector<uint32_t> spirv = compileWithGlslang(stage, file, defines);
     stats_.compiled++;
+    inMemory_[name] = spirv;
 
     if (cacheEnabled_) {
         std::error_code ec;

@@ -4,6 +4,7 @@
 // Compiled SPIR-V is kept in a cache folder so a second run skips glslang.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,7 @@ using ShaderDefines = std::vector<ShaderDefine>;
 struct ShaderCompilerStats {
     uint32_t compiled = 0; // glslang ran
     uint32_t cached = 0;   // SPIR-V came from the cache folder
+    uint32_t reused = 0;   // SPIR-V this process had compiled or loaded already (batch mode)
     double compileMs = 0;  // time spent in glslang and the cache
 };
 
@@ -38,6 +40,7 @@ public:
 private:
     std::vector<uint32_t> compileWithGlslang(ShaderStage stage, const std::string& file,
                                              const ShaderDefines& defines);
+    std::map<std::string, std::vector<uint32_t>> inMemory_; // by cache key, for batch mode
     std::filesystem::path cacheDir_;
     bool cacheEnabled_ = true;
     uint64_t sourcesHash_ = 0;

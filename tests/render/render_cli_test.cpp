@@ -68,6 +68,46 @@ TEST(RenderCli, PlanPrintsWithoutRendering) {
     EXPECT_NE(r.output.find("scene (graphics)"), std::string::npos);
 }
 
+TEST(RenderCli, BatchModeRendersSeveralScenesInOneProcessSharingShaders) {
+    const std::string a = outputDir() + "/batch_a.png", b = outputDir() + "/batch_b.png", c = outputDir() + "/batch_c.png";
+    const std::string list = outputDir() + "/batch.list", stats = outputDir() + "/batch.json";
+    std::ofstream(list) << "# scene output\n" << sourcePath("scenes/gltf_plain.gltf") << " " << c << "\n";
+    auto r = runCommand(render() + " " + sourcePath("scenes/gltf_plain.gltf") + " -o " + a + " " +
+                        sourcePath("scenes/effect_skin_seeliger.gltf") + " -o " + b + " --list " + list +
+                        " --width 96 --height 96 --stats " + stats);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto j = nlohmann::json::parse(std::ifstream(stats));
+    ASSERT_EQ(j["jobs"].size(), 3u);
+    EXPECT_EQ(j["jobs"][1]["scene"], sourcePath("scenes/effect_skin_seeliger.gltf"));
+    // The third job is the first scene again: every shader comes from this process's memory.
+    EXPECT_EQ(j["jobs"][2]["shaders"]["compiled"], 0);
+    EXPECT_EQ(j["jobs"][2]["shaders"]["cached"], 0);
+    EXPECT_GT(j["jobs"][2]["shaders"]["reused"].get<int>(), 0);
+    EXPECT_TRUE(readPng(a).pixels == readPng(c).pixels) << "the same scene renders the same in a batch";
+    EXPECT_GT(nonBackgroundShare(readPng(b)), 0.2);
+}
+
+TEST(RenderCli, BatchModeNeedsAnOutputPerScene) {
+    auto r = runCommand(render() + " " + sourcePath("scenes/gltf_plain.gltf") + " -o " + outputDir() + "/x.png " +
+                        sourcePath("scenes/showcase.gltf"));
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    std::ofstream(outputDir() + "/bad.list") << "only-one-field\n";
+    auto bad = runCommand(render() + " --list " + outputDir() + "/bad.list");
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_NE(bad.output.find("bad.list:1"), std::string::npos) << bad.output;
+}
+
+TEST(RenderCli, SteadyStateFramesAllocateNothing) {
+    const std::string stats = outputDir() + "/steady.json";
+    auto r = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + outputDir() + "/steady.png" +
+                        " --width 64 --height 64 --frames 4 --stats " + stats);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto j = nlohmann::json::parse(std::ifstream(stats));
+    EXPECT_EQ(j["counters"]["frames"], 4);
+    EXPECT_EQ(j["counters"]["steady_state_allocations"], 0);
+    EXPECT_TRUE(j["timings_ms"].contains("steady_frame_median"));
+}
+
 TEST(RenderCli, SamePixelsWithOneAndTwoRasterizerThreads) {
     std::vector<Rgba8Image> images;
     for (int threads : {1, 2}) {

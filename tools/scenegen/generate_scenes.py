@@ -310,7 +310,7 @@ def showcase():
                                                                    combine="REPLACE"))
     bumpy = b.material("bumpy cube-mapped mirror", extensions=dict(
         texgen("REFLECTION_MAP", "REFLECTION_MAP", "REFLECTION_MAP", generated="cubeMap", combine="REPLACE"),
-        OBSCURA_bump={"heightTexture": {"index": studs}, "scale": 0.004}))
+        OBSCURA_bump={"heightTexture": {"index": studs}, "scale": 0.04}))
     contours = b.material("contoured gold", (1.0, 0.76, 0.33, 1), metallic=0.6, roughness=0.4, extensions=texgen(
         {"mode": "OBJECT_LINEAR", "plane": [0, 8, 0, 0]}, {"mode": "OBJECT_LINEAR", "plane": [0, 0, 0, 0.5]},
         generated="stripes"))
