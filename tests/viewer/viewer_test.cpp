@@ -171,6 +171,13 @@ TEST_F(Viewer, OverlayIsDrawnOverThePicture) {
     EXPECT_TRUE(differs(readPng(shot("overlay")), offscreen(320, 240))) << "the ImGui overlay drew nothing";
 }
 
+TEST_F(Viewer, EscapeClosesTheWindowAndExitsCleanly) {
+    const auto r = view("escape", "--width 160 --height 120 --print-fps --frames 50", "frame\nkey ESCAPE\nframe 50\n");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("not measured (1 frames"), std::string::npos) << "it went on drawing after Escape\n" << r.output;
+    EXPECT_NE(r.output.find("validation messages: 0"), std::string::npos) << r.output;
+}
+
 TEST_F(Viewer, PrintsTheFrameRate) {
     const auto r = view("fps", "--width 160 --height 120 --frames 12 --print-fps --no-overlay");
     ASSERT_EQ(r.exitCode, 0) << r.output;

@@ -73,7 +73,9 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
     // The viewer's callbacks first: ImGui's GLFW backend chains to them.
     glfwSetWindowUserPointer(window_.handle(), this);
     glfwSetKeyCallback(window_.handle(), [](GLFWwindow* w, int key, int, int action, int mods) {
-        if (action == GLFW_PRESS || action == GLFW_REPEAT) viewerOf(w)->onKey(key, mods);
+        // Held keys repeat only where repeating means something (turning the light); a held
+        // toggle key would rebuild the renderer over and over.
+        if (action == GLFW_PRESS || (action == GLFW_REPEAT && key == GLFW_KEY_L)) viewerOf(w)->onKey(key, mods);
     });
     glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int mods) {
         viewerOf(w)->onMouseButton(button, action, mods);
