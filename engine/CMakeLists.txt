@@ -23,6 +23,11 @@ add_library(obscura_engine STATIC
   render/renderer.cpp
   render/maps/map_passes.cpp
   render/maps/map_reference.cpp
+  render/maps/scene_cube_pass.cpp
+  raytrace/bvh.cpp
+  raytrace/ray_scene.cpp
+  raytrace/ray_traced_cube.cpp
+  raytrace/reflection_methods.cpp
   texgen/texgen_reference.cpp
 )
 add_dependencies(obscura_engine obscura_shader_check)

@@ -6,6 +6,10 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "texgen.glsl"
+#ifdef RAY_TRACED
+#define RT_SET 2
+#include "raytrace.glsl"
+#endif
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
@@ -76,6 +80,21 @@ vec3 shadingNormal() {
     return N;
 }
 
+#ifdef RAY_TRACED
+// OBSCURA_texgen "rayTraced": the exact mirror reflection. r = reflect(u, n) in eye space with
+// the interpolated normal, taken to world space and traced from the surface point, moved off
+// the surface along n so the ray does not hit its own triangle.
+vec3 rayTracedReflection() {
+    vec3 n = safeNormalize(inEyeNormal, vec3(0.0, 0.0, 1.0));
+    if (!gl_FrontFacing) n = -n;
+    vec3 r = reflect(safeNormalize(inEyePosition, vec3(0.0, 0.0, -1.0)), n);
+    mat3 eyeToWorld = mat3(frame.viewInverse);
+    vec3 origin = (frame.viewInverse * vec4(inEyePosition, 1.0)).xyz;
+    float scale = max(max(abs(origin.x), abs(origin.y)), max(abs(origin.z), 1.0));
+    return rtRadiance(origin + (eyeToWorld * n) * (1e-4 * scale), eyeToWorld * r, -1);
+}
+#endif
+
 void main() {
     vec4 base = material.baseColorFactor * inColor;
 #ifdef HAS_BASE_COLOR_TEXTURE
@@ -122,6 +141,9 @@ void main() {
     vec4 texel = texture(effectTexture, texgenCubeDirection(effectCoord));
 #else
     vec4 texel = texture(effectTexture, texgenProject(effectCoord));
+#endif
+#ifdef RAY_TRACED
+    texel = vec4(rayTracedReflection(), 1.0);
 #endif
     color = combine(color, texel);
 #endif

@@ -26,7 +26,7 @@ endfunction()
 add_subdirectory(render)
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.
 # OBSCURA_TEST_AREAS narrows a developer's build to some of them.
-set(OBSCURA_TEST_AREAS "loader;plan;texgen;maps;effects;robustness;viewer;bench" CACHE STRING "test areas to build")
+set(OBSCURA_TEST_AREAS "loader;plan;texgen;maps;effects;robustness;viewer;bench;scene_environment" CACHE STRING "test areas to build")
 foreach(area ${OBSCURA_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -33,6 +33,7 @@ ShaderDefines MaterialFeatures::defines() const {
         if (shadingPerVertex) d.push_back({"SHADING_PER_VERTEX"});
     }
     if (texgen || shading != ShadingFeature::None) d.push_back({"COMBINE", std::to_string(int(combine))});
+    if (rayTraced) d.push_back({"RAY_TRACED"});
     if (debug == DebugOutput::EyeNormal) d.push_back({"DEBUG_EYE_NORMAL"});
     if (debug == DebugOutput::ConstantColor) d.push_back({"DEBUG_CONSTANT_COLOR"});
     return d;
@@ -60,6 +61,7 @@ std::string MaterialFeatures::name() const {
         n += std::string("+textureShading(") + (shading == ShadingFeature::Phong ? "phong" : "seeliger") + "," +
              (shadingPerVertex ? "vertex" : "fragment") + ")+" + scene::toString(combine);
     if (bump && bumpDifferences == 1) n += "(forward)";
+    if (rayTraced) n += "+rayTraced";
     if (debug == DebugOutput::EyeNormal) n += "+debugEyeNormal";
     if (debug == DebugOutput::ConstantColor) n += "+debugConstantColor";
     return n;
@@ -110,6 +112,7 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
         const auto& src = m.texgen->source;
         f.effectCube = src.kind == scene::TextureSourceKind::Cube ||
                        (src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::CubeMap);
+        f.rayTraced = src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::RayTraced;
     }
     (void)scene;
     return f;
@@ -154,6 +157,7 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
         map.size = uint32_t(env.stripesSize);
         map.format = scene::MapFormat::RGBA8; // black and white: 8 bits are exact
         break;
+    case GeneratedMap::RayTraced: return; // traced per pixel, no map (buildRenderPlan)
     }
     map.materials.push_back(material);
     plan.maps.push_back(map);
@@ -207,11 +211,18 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
 
         if (features.debug == DebugOutput::ConstantColor) continue; // no maps, no tables
         const std::string where = "materials[" + std::to_string(material) + "]";
-        if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
+        if (features.rayTraced) plan.rayTracing = true;
+        else if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");
         if (m.textureShading) requestLut(plan, scene, *m.textureShading, material);
     }
 
+    // The scene as environment: its cube is rendered first, when a map is built from it.
+    for (const auto& map : plan.maps)
+        if (scene.environment && scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode &&
+            (map.kind == GeneratedMap::SphereMap || map.kind == GeneratedMap::CubeMap))
+            plan.sceneEnvironment = true;
+    if (plan.sceneEnvironment) plan.passes.push_back({"build sceneCube", "graphics"});
     for (const auto& map : plan.maps) plan.passes.push_back({"build " + map.name(), "compute"});
     for (const auto& lut : plan.luts) plan.passes.push_back({"build " + lut.name, "compute"});
     plan.passes.push_back({"scene", "graphics"});

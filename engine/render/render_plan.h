@@ -43,6 +43,7 @@ struct MaterialFeatures {
     bool normalTexture = false; // glTF normalTexture (tangent space)
     ShadingFeature shading = ShadingFeature::None; // OBSCURA_texture_shading
     bool shadingPerVertex = false;
+    bool rayTraced = false; // OBSCURA_texgen generated "rayTraced": the reflection traced per pixel
     DebugOutput debug = DebugOutput::None;
     int bumpDifferences = 0;
 
@@ -97,6 +98,8 @@ struct RenderPlan {
     std::vector<PlannedLut> luts;
     std::vector<int> materialLut; // indexed by material + 1; -1: none
     std::vector<PlannedPass> passes;
+    bool rayTracing = false;       // some material traces the scene: the BVH is built and bound
+    bool sceneEnvironment = false; // OBSCURA_environment source "scene": the cube is rendered from a node
 
     int pipelineOf(int material) const { return materialPipeline[size_t(material + 1)]; }
     int lutOf(int material) const { return materialLut[size_t(material + 1)]; }

@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "raytrace/ray_scene.h"
 #include "render/maps/map_passes.h"
+#include "render/maps/scene_cube_pass.h"
 #include "util/error.h"
 #include "vk/check.h"
 #include "vk/pipelines.h"
@@ -62,13 +64,17 @@ Renderer::Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Sc
     auto start = Clock::now();
     target_ = RenderTarget(ctx, options.width, options.height, targetFormat(plan, options), plan.options.samples);
     gpuScene_ = std::make_unique<GpuScene>(ctx, runner_, scene, plan.options.color);
+    if (plan.rayTracing)
+        rayScene_ = std::make_unique<raytrace::RayScene>(ctx, scene, VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT);
     uploadMs_ = msSince(start);
 
     createLayouts();
     start = Clock::now();
     createPipelines();
     pipelineCreateMs_ = msSince(start);
-    if (!plan.maps.empty() || !plan.luts.empty()) maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan);
+    if (plan.sceneEnvironment) sceneCube_ = std::make_unique<SceneCubePass>(ctx, compiler, *this, scene, plan);
+    if (!plan.maps.empty() || !plan.luts.empty())
+        maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan, sceneCube_.get());
     start = Clock::now();
     createDescriptorSets();
     uploadMs_ += msSince(start);
@@ -84,11 +90,18 @@ void Renderer::createLayouts() {
                                                        {kEffectTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
                                                        {kDetailTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
                                                        {kLookupTable, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf}});
-    pipelineLayout_ = createPipelineLayout(ctx_, {frameLayout_, materialLayout_}, sizeof(GpuDrawData),
-                                           VK_SHADER_STAGE_VERTEX_BIT);
+    std::vector<VkDescriptorSetLayout> sets{frameLayout_, materialLayout_};
+    if (rayScene_) sets.push_back(rayScene_->layout()); // set 2: the BVH (shaders/raytrace.glsl)
+    pipelineLayout_ = createPipelineLayout(ctx_, sets, sizeof(GpuDrawData), VK_SHADER_STAGE_VERTEX_BIT);
 }
 
 void Renderer::createPipelines() {
+    pipelines_ = createMeshPipelines(target_.colorFormat(), target_.depth.desc.format, target_.samples);
+}
+
+std::vector<Unique<VkPipeline>> Renderer::createMeshPipelines(VkFormat colorFormat, VkFormat depthFormat,
+                                                              VkSampleCountFlagBits samples, bool mirroredView) {
+    std::vector<Unique<VkPipeline>> out;
     VkDevice device = ctx_.device();
     for (const auto& planned : plan_.pipelines) {
         const auto vert = compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines);
@@ -124,10 +137,10 @@ void Renderer::createPipelines() {
         // glTF fronts are counter-clockwise. Vulkan's front-face test works in framebuffer
         // coordinates (y down) and the projection's Y flip mirrors the image into them, so the
         // two flips cancel and counter-clockwise stays front (checked by the winding test).
-        raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        raster.frontFace = mirroredView ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
         raster.lineWidth = 1.0f;
         VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-        multisample.rasterizationSamples = target_.samples;
+        multisample.rasterizationSamples = samples;
         VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
         depth.depthTestEnable = VK_TRUE;
         depth.depthWriteEnable = planned.features.alphaMode == scene::AlphaMode::Blend ? VK_FALSE : VK_TRUE;
@@ -151,11 +164,10 @@ void Renderer::createPipelines() {
         dynamic.dynamicStateCount = 3;
         dynamic.pDynamicStates = dynamics;
 
-        const VkFormat colorFormat = target_.colorFormat();
         VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
         rendering.colorAttachmentCount = 1;
         rendering.pColorAttachmentFormats = &colorFormat;
-        rendering.depthAttachmentFormat = target_.depth.desc.format;
+        rendering.depthAttachmentFormat = depthFormat;
 
         VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
         info.pNext = &rendering;
@@ -172,9 +184,10 @@ void Renderer::createPipelines() {
         info.layout = pipelineLayout_;
         VkPipeline pipeline = VK_NULL_HANDLE;
         VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-        pipelines_.emplace_back(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
+        out.emplace_back(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
         counters_.pipelinesCreated++;
     }
+    return out;
 }
 
 void Renderer::createDescriptorSets() {
@@ -238,6 +251,7 @@ void Renderer::createDescriptorSets() {
                                      readOnly);
                 break;
             case scene::TextureSourceKind::Generated:
+                if (src.generated == scene::GeneratedMap::RayTraced) break; // traced per pixel: no map
                 writeImageDescriptor(ctx_, set, kEffectTexture, sampled, maps_->image(src.generated).view,
                                      maps_->sampler(src.generated), readOnly);
                 break;
@@ -256,11 +270,16 @@ void Renderer::setLights(const std::vector<scene::Light>& lights) {
 
 void Renderer::updateFrameData() {
     GpuFrameData data;
-    data.view = glm::mat4(view_.view);
-    data.projection = view_.projection;
-    data.viewInverse = glm::mat4(glm::inverse(view_.view));
+    fillFrameData(view_, data);
+    std::memcpy(frameBuffer_.mapped, &data, sizeof(data));
+}
+
+void Renderer::fillFrameData(const ViewSetup& view, GpuFrameData& data) const {
+    data.view = glm::mat4(view.view);
+    data.projection = view.projection;
+    data.viewInverse = glm::mat4(glm::inverse(view.view));
     data.ambientLight = glm::vec4(0.1f, 0.1f, 0.1f, 0.0f);
-    const glm::dmat3 rotation(view_.view);
+    const glm::dmat3 rotation(view.view);
     int count = 0;
     for (const auto& light : lights_) {
         if (count == kMaxLights) break;
@@ -269,7 +288,7 @@ void Renderer::updateFrameData() {
         if (light.type == scene::Light::Type::Directional) {
             g.position = glm::vec4(glm::normalize(glm::vec3(rotation * glm::dvec3(-light.direction))), 0.0f);
         } else {
-            g.position = glm::vec4(glm::vec3(view_.view * glm::dvec4(glm::dvec3(light.position), 1.0)), 1.0f);
+            g.position = glm::vec4(glm::vec3(view.view * glm::dvec4(glm::dvec3(light.position), 1.0)), 1.0f);
         }
         g.spotDirection = glm::vec4(glm::normalize(glm::vec3(rotation * glm::dvec3(light.direction))),
                                     std::cos(light.outerConeAngle));
@@ -285,7 +304,6 @@ void Renderer::updateFrameData() {
         count = 1;
     }
     data.counts.x = count;
-    std::memcpy(frameBuffer_.mapped, &data, sizeof(data));
 }
 
 void Renderer::updateMaterialData() {
@@ -361,25 +379,45 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
+    recordDraws(cmd, view_, frameSet_, pipelines_, {target_.width, target_.height}, {});
+    vkCmdEndRendering(cmd);
+    transitionImage(cmd, target_.color,
+                    {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorOut,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+}
 
-    VkViewport viewport{0, 0, float(target_.width), float(target_.height), 0, 1};
-    VkRect2D scissor{{0, 0}, {target_.width, target_.height}};
+void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet,
+                           const std::vector<Unique<VkPipeline>>& pipelines, VkExtent2D extent,
+                           const DrawFilter& filter) {
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     VkDeviceSize zero = 0;
     VkBuffer vb = gpuScene_->vertexBuffer();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
     vkCmdBindIndexBuffer(cmd, gpuScene_->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet_, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet, 0, nullptr);
+    if (rayScene_) {
+        VkDescriptorSet rt = rayScene_->set();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 2, 1, &rt, 0, nullptr);
+    }
 
     // Opaque and masked first, grouped by pipeline; blended last, back to front.
     struct Ordered { const DrawItem* item; double depth; bool blend; int pipeline; };
     std::vector<Ordered> order;
     order.reserve(gpuScene_->draws().size());
     for (const auto& d : gpuScene_->draws()) {
+        if (filter.skipNode >= 0 && scene_.instances[size_t(d.instance)].node == filter.skipNode) continue;
+        if (filter.skipEnvironmentMaps) {
+            const auto& tg = scene::materialOf(scene_, d.material).texgen;
+            if (tg && tg->source.kind == scene::TextureSourceKind::Generated &&
+                (tg->source.generated == scene::GeneratedMap::SphereMap || tg->source.generated == scene::GeneratedMap::CubeMap))
+                continue;
+        }
         const int pipeline = plan_.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
-        const glm::dvec4 eye = view_.view * glm::dmat4(scene_.instances[size_t(d.instance)].world) *
+        const glm::dvec4 eye = view.view * glm::dmat4(scene_.instances[size_t(d.instance)].world) *
                                glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
     }
@@ -392,7 +430,7 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
     for (const auto& o : order) {
         const DrawItem& d = *o.item;
         if (o.pipeline != boundPipeline) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[size_t(o.pipeline)]);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[size_t(o.pipeline)]);
             boundPipeline = o.pipeline;
         }
         if (d.material != boundMaterial) {
@@ -402,27 +440,25 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
             boundMaterial = d.material;
         }
         GpuDrawData push;
-        const glm::dmat4 modelView = view_.view * glm::dmat4(scene_.instances[size_t(d.instance)].world);
+        const glm::dmat4 modelView = view.view * glm::dmat4(scene_.instances[size_t(d.instance)].world);
         push.modelView = glm::mat4(modelView);
         push.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(modelView)))));
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
     }
-    vkCmdEndRendering(cmd);
-    transitionImage(cmd, target_.color,
-                    {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorOut,
-                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 void Renderer::renderFrame() {
     const int64_t allocatedBefore = ctx_.allocatedBytes();
     updateFrameData();
     updateMaterialData();
+    if (rayScene_) rayScene_->update(view_, lights_);
     std::vector<PassTiming> passes;
     const auto wallStart = Clock::now();
     uint32_t interval = 0;
     runner_.run([&](VkCommandBuffer cmd) {
         timer_.reset(cmd);
+        if (sceneCube_) sceneCube_->record(cmd, lights_, timer_, interval, passes);
         if (maps_) maps_->record(cmd, view_, lights_, timer_, interval, passes);
         timer_.begin(cmd, interval);
         recordScene(cmd);

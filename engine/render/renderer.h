@@ -21,6 +21,8 @@
 namespace obscura {
 
 class MapPasses;
+class SceneCubePass;
+namespace raytrace { class RayScene; }
 
 struct RenderOptions {
     uint32_t width = 1024, height = 1024;
@@ -70,6 +72,22 @@ public:
     nlohmann::json mapsJson() const;
     nlohmann::json memoryJson() const;
 
+    // The pieces of a frame that the scene cube pass (render/maps/scene_cube_pass.h) reuses to
+    // draw the scene into cube faces.
+    struct DrawFilter {
+        int skipNode = -1;                // the glTF node whose meshes are not drawn
+        bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment
+    };
+    // mirroredView: for views that flip handedness (det -1, as cube faces): fronts are clockwise.
+    std::vector<Unique<VkPipeline>> createMeshPipelines(VkFormat colorFormat, VkFormat depthFormat,
+                                                        VkSampleCountFlagBits samples, bool mirroredView = false);
+    void recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet,
+                     const std::vector<Unique<VkPipeline>>& pipelines, VkExtent2D extent, const DrawFilter& filter);
+    void fillFrameData(const ViewSetup& view, GpuFrameData& data) const;
+    VkDescriptorSetLayout frameLayout() const { return frameLayout_; }
+    SceneCubePass* sceneCube() { return sceneCube_.get(); }
+    raytrace::RayScene* rayScene() { return rayScene_.get(); }
+
 private:
     void createLayouts();
     void createPipelines();
@@ -86,6 +104,8 @@ private:
     CommandRunner runner_;
     std::unique_ptr<GpuScene> gpuScene_;
     std::unique_ptr<MapPasses> maps_;
+    std::unique_ptr<raytrace::RayScene> rayScene_;  // plan.rayTracing: the BVH, descriptor set 2
+    std::unique_ptr<SceneCubePass> sceneCube_;      // plan.sceneEnvironment
     RenderTarget target_;
     ViewSetup view_;
     std::vector<scene::Light> lights_;

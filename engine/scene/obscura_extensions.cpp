@@ -101,6 +101,7 @@ const char* toString(GeneratedMap map) {
     case GeneratedMap::CubeMap: return "cubeMap";
     case GeneratedMap::PhongMap: return "phongMap";
     case GeneratedMap::Stripes: return "stripes";
+    case GeneratedMap::RayTraced: return "rayTraced";
     }
     return "?";
 }
@@ -115,7 +116,8 @@ const char* toString(MapFormat format) {
 }
 
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
-    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes})
+    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes,
+                           GeneratedMap::RayTraced})
         if (name == toString(m)) return m;
     return std::nullopt;
 }
@@ -185,7 +187,7 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
     } else {
         const std::string name = string(j["generated"], path + ".generated");
         auto map = generatedMapFromString(name);
-        if (!map) fail(path + ".generated", "expected \"sphereMap\", \"cubeMap\", \"phongMap\" or \"stripes\", got \"" + name + "\"");
+        if (!map) fail(path + ".generated", "expected \"sphereMap\", \"cubeMap\", \"phongMap\", \"stripes\" or \"rayTraced\", got \"" + name + "\"");
         ext.source.kind = TextureSourceKind::Generated;
         ext.source.generated = *map;
     }

@@ -24,8 +24,9 @@ struct TexgenCoordinate {
 
 enum class TextureSourceKind { Texture2D, Cube, Generated };
 
-// The names of the maps the compute passes build (OBSCURA_environment).
-enum class GeneratedMap { SphereMap, CubeMap, PhongMap, Stripes };
+// The names of the maps the compute passes build (OBSCURA_environment). RayTraced is no map:
+// the texel is the scene's colour along the reflected ray, traced per pixel.
+enum class GeneratedMap { SphereMap, CubeMap, PhongMap, Stripes, RayTraced };
 const char* toString(GeneratedMap map);
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
 

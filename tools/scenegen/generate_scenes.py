@@ -9,6 +9,7 @@ import sys
 sys.path.insert(0, os.path.dirname(__file__))
 from gltf_builder import GltfBuilder, png_bytes, quat_axis_angle  # noqa: E402
 import shapes  # noqa: E402
+from scene_env_mirror import scene_env_mirror  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENES = os.path.join(ROOT, "scenes")
@@ -352,6 +353,7 @@ def main():
     skin_shading()
     phong_map()
     environment_maps()
+    scene_env_mirror()
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/gpu_scene.h"
+#include "render/maps/scene_cube_pass.h"
 #include "render/renderer.h"
 #include "util/error.h"
 #include "vk/pipelines.h"
@@ -50,6 +51,7 @@ const char* shaderFile(GeneratedMap kind) {
     case GeneratedMap::CubeMap: return "cube_map.comp";
     case GeneratedMap::PhongMap: return "phong_map.comp";
     case GeneratedMap::Stripes: return "stripes.comp";
+    case GeneratedMap::RayTraced: break; // no map
     }
     return "";
 }
@@ -95,14 +97,15 @@ struct MapPasses::BuiltMap {
     glm::mat3 builtRotation{0};
     glm::vec3 builtLight{0};
     bool pendingTiming = false;
+    int builtFromSceneCube = 0; // the scene cube's build count this map was built from
     PlannedLut lutParams;
     double lastMs = 0;
     int builds = 0;
 };
 
 MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
-                     const scene::Scene& scene, const RenderPlan& plan)
-    : ctx_(ctx), runner_(runner), scene_(scene) {
+                     const scene::Scene& scene, const RenderPlan& plan, const SceneCubePass* sceneCube)
+    : ctx_(ctx), runner_(runner), scene_(scene), sceneCube_(sceneCube) {
     const auto& env = *scene.environment;
     sunDirection_ = skySunDirection(scene);
     int envSource = 0;
@@ -125,9 +128,12 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             environment_ = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
             environmentSampler_ = gpuScene.cubeSampler();
             break;
-        case scene::EnvironmentSourceKind::SceneNode:
-            throw InputError(scene.source.string() +
-                             ": extensions.OBSCURA_environment.source.scene: the scene as environment is not supported yet");
+        case scene::EnvironmentSourceKind::SceneNode: // the cube rendered from the node (scene_cube_pass.h)
+            if (!sceneCube) throw DeviceError("the scene as environment needs the scene cube pass");
+            envSource = 2;
+            environment_ = &sceneCube->image();
+            environmentSampler_ = sceneCube->sampler();
+            break;
         }
     }
 
@@ -209,6 +215,8 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         bool stale = !map->built;
         if (!lut && map->plan.viewDependent && map->builtRotation != eyeToWorld) stale = true;
         if (!lut && map->plan.kind == GeneratedMap::PhongMap && map->builtLight != light) stale = true;
+        const int cubeBuilds = sceneCube_ ? sceneCube_->builds() : 0;
+        if (!lut && usesEnvironment(map->plan.kind) && map->builtFromSceneCube != cubeBuilds) stale = true;
         if (!stale) continue;
 
         MapPushConstants push;
@@ -245,6 +253,7 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         map->built = true;
         map->builtRotation = eyeToWorld;
         map->builtLight = light;
+        map->builtFromSceneCube = sceneCube_ ? sceneCube_->builds() : 0;
         map->pendingTiming = true;
         map->builds++;
     }

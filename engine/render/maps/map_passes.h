@@ -18,12 +18,13 @@
 namespace obscura {
 
 class GpuScene;
+class SceneCubePass;
 struct PassTiming;
 
 class MapPasses {
 public:
     MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
-              const scene::Scene& scene, const RenderPlan& plan);
+              const scene::Scene& scene, const RenderPlan& plan, const SceneCubePass* sceneCube = nullptr);
     ~MapPasses();
 
     // Records the builds of every map whose inputs changed since it was last built; each
@@ -59,6 +60,7 @@ private:
     VkSampler environmentSampler_ = VK_NULL_HANDLE;
     Unique<VkSampler> equirectSampler_;
     glm::vec3 sunDirection_{0};
+    const SceneCubePass* sceneCube_ = nullptr; // the environment source "scene": maps follow its rebuilds
 };
 
 // The direction of the analytic sky's sun: the reverse of the first directional light's

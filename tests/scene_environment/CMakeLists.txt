@@ -1,0 +1,1 @@
+obscura_add_gtest(scene_environment_tests bvh_test.cpp raytrace_gpu_test.cpp scene_cube_test.cpp mirror_scene_test.cpp)
