@@ -1,6 +1,7 @@
 // The compute-built maps against their double-precision CPU references
 // (engine/render/maps/map_reference.h), plus the singular rim and cube seams.
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -140,6 +141,70 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
         }
     const auto stripeTexels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::Stripes), 0);
     for (int i = 0; i < 64; ++i) ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
+}
+
+// The same sky as an equirectangular float image and as six cube faces: the sphere map built
+// from either source matches the one from the analytic sky, within the images' sampling error.
+TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
+    const glm::dvec3 sun = kSun;
+    scene::Scene base = environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 32}, "format": "rgba32f"})",
+                                         "sphereMap", false);
+    // Equirect 512 x 256: u = 1/2 + atan2(x, -z) / 2pi, v = acos(y) / pi (docs/scene-format.md).
+    scene::Image equirect;
+    equirect.width = 512;
+    equirect.height = 256;
+    for (uint32_t y = 0; y < equirect.height; ++y)
+        for (uint32_t x = 0; x < equirect.width; ++x) {
+            const double phi = ((x + 0.5) / equirect.width - 0.5) * 2 * M_PI, theta = (y + 0.5) / equirect.height * M_PI;
+            const glm::dvec3 d(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+            glm::dvec3 c = reference::skyColor(d, glm::dvec3(0.0)); // a zero sun direction: no sun disc, smooth sky only
+            equirect.rgba32f.insert(equirect.rgba32f.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
+        }
+    scene::Scene fromEquirect = base;
+    fromEquirect.images.push_back(equirect);
+    fromEquirect.environment->sourceKind = scene::EnvironmentSourceKind::Equirect;
+    fromEquirect.environment->equirectImage = 0;
+    // Six 8-bit faces (legacy colour, so no sRGB decode) of the same smooth sky.
+    scene::Scene fromFaces = base;
+    for (int f = 0; f < 6; ++f) {
+        scene::Image face;
+        face.width = face.height = 64;
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) {
+                const glm::dvec3 d = glm::normalize(reference::cubeDirection(f, glm::dvec2((i + 0.5) / 32 - 1, (j + 0.5) / 32 - 1)));
+                const glm::dvec3 c = reference::skyColor(d, glm::dvec3(0.0));
+                for (int k = 0; k < 3; ++k) face.rgba8.push_back(uint8_t(std::lround(std::clamp(c[k], 0.0, 1.0) * 255)));
+                face.rgba8.push_back(255);
+            }
+        fromFaces.images.push_back(face);
+        fromFaces.environment->cubeFaces[size_t(f)] = f;
+    }
+    fromFaces.environment->sourceKind = scene::EnvironmentSourceKind::CubeFaces;
+    // Bounds: the sky's steepest gradient (8 (G - H) = 4.4 per unit of y just below the horizon)
+    // times half a source texel (pi/256 for the equirect, 1/32 for a 64-texel face): 0.03 and
+    // 0.07, which the measured errors (0.033, 0.067) reach; the bounds below leave 50 % headroom.
+    for (auto [scene, tolerance, label] : {std::tuple{&fromEquirect, 0.05, "equirect"}, std::tuple{&fromFaces, 0.1, "cube faces"}}) {
+        Built b;
+        b.scene = *scene;
+        PlanOptions options;
+        options.color = ColorMode::Legacy;
+        b.plan = buildRenderPlan(b.scene, options);
+        RenderOptions ro;
+        ro.width = ro.height = 32;
+        b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, ro);
+        b.renderer->renderFrame();
+        const auto texels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::SphereMap), 0);
+        const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
+        double worst = 0;
+        for (int j = 0; j < 32; ++j)
+            for (int i = 0; i < 32; ++i) {
+                const glm::dvec3 e = reference::sphereMapTexel(i, j, 32, 1, eyeToWorld, glm::dvec3(0.0));
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(texels[(size_t(j) * 32 + i) * 4 + c] - e[c]));
+            }
+        EXPECT_LT(worst, tolerance) << label << " source";
+        EXPECT_GT(worst, 0.0) << label << ": an image source cannot be exact";
+    }
+    (void)sun;
 }
 
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
