@@ -162,7 +162,7 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
         o << "\n### effects on one mesh (issue 6)\n\nA 50k-triangle sphere at 1024x1024, one directional light; compile = glslang "
              "(0 when Obscura's SPIR-V cache has the variant), first frame = lavapipe's JIT of the pipelines + map builds + the "
              "frame; startup = the three.\n\n| material | compile ms | pipeline ms | first frame ms | "
-             "startup ms | frame ms (IQR) | pipelines | maps+tables device bytes |\n|---|---|---|---|---|---|---|---|\n";
+             "startup ms | frame ms (IQR) | pipelines | device bytes besides target and textures (maps, tables, buffers) |\n|---|---|---|---|---|---|---|---|\n";
         for (const auto& r : results)
             if (r.technique == "effects")
                 o << "| " << r.name << " | " << fmt(r.oneOff.compileMs, 1) << " | " << fmt(r.oneOff.pipelineMs, 1) << " | "
@@ -203,7 +203,7 @@ void writePlots(const fs::path& dir, const std::vector<CaseResult>& results, boo
             if (r.technique == t && r.hasError) pts.push_back({costMs(r), std::max(r.error.rmse, 1e-7), r.name});
         if (pts.empty()) continue;
         std::ofstream(dir / (std::string(t) + ".svg"))
-            << svgPlot(std::string(t) + ": error against time", "device ms a frame (+ map rebuild)", "RMSE", pts);
+            << svgPlot(std::string(t) + ": error against time", "device ms a frame (+ map rebuild), log", "RMSE", pts, true);
     }
     if (!perf) return;
     for (const char* t : {"triangles", "pixels"}) {
