@@ -36,6 +36,38 @@ scene::Scene withReflectionMethod(const scene::Scene& scene, int material, Refle
     return out;
 }
 
+scene::Scene singleMirrorScene(const scene::Scene& scene, float surroundingsScale, int& material) {
+    scene::Scene out = scene;
+    material = -1;
+    if (!scene.environment || scene.environment->sourceKind != scene::EnvironmentSourceKind::SceneNode)
+        throw std::invalid_argument("singleMirrorScene: the scene's environment is not a scene node");
+    const int node = scene.environment->sceneNode;
+    out.instances.clear();
+    for (const auto& inst : scene.instances) {
+        const auto& prims = scene.meshes[size_t(inst.mesh)].primitives;
+        if (inst.node == node) {
+            if (!prims.empty()) material = prims[0].material;
+            out.instances.push_back(inst);
+            continue;
+        }
+        bool reflects = false;
+        for (const auto& p : prims) {
+            const auto& tg = scene::materialOf(scene, p.material).texgen;
+            reflects |= tg && tg->source.kind == scene::TextureSourceKind::Generated &&
+                        (tg->source.generated == scene::GeneratedMap::SphereMap ||
+                         tg->source.generated == scene::GeneratedMap::CubeMap ||
+                         tg->source.generated == scene::GeneratedMap::RayTraced);
+        }
+        if (reflects) continue;
+        scene::MeshInstance scaled = inst;
+        glm::mat4 s(surroundingsScale);
+        s[3][3] = 1.0f;
+        scaled.world = s * inst.world;
+        out.instances.push_back(scaled);
+    }
+    return out;
+}
+
 scene::Scene withFlatMaterial(const scene::Scene& scene, int material, glm::vec3 color) {
     scene::Scene out = scene;
     scene::Material& m = out.materials.at(size_t(material));

@@ -18,6 +18,12 @@ const char* toString(ReflectionMethod method);
 // "rayTraced"; combine REPLACE. The scene's OBSCURA_environment must name the map's size.
 scene::Scene withReflectionMethod(const scene::Scene& scene, int material, ReflectionMethod method);
 
+// The environment's node (OBSCURA_environment source "scene") as the only mirror: instances of
+// other nodes whose materials reflect (generated sphereMap, cubeMap, rayTraced) are removed, and
+// every other instance is scaled by `surroundingsScale` about the origin (8: the same angular
+// size from the mirror, nearly no parallax). `material` receives the mirror's material (-1: none).
+scene::Scene singleMirrorScene(const scene::Scene& scene, float surroundingsScale, int& material);
+
 // `scene` with material `material` unlit, colour `color` and no texgen: render it twice (black,
 // white) and the pixels that differ are the mirror's (reflectionMask).
 scene::Scene withFlatMaterial(const scene::Scene& scene, int material, glm::vec3 color);

@@ -63,18 +63,9 @@ TEST_F(MirrorSceneTest, RayTracedReflectionAt512IsSecondsNotMinutes) {
 // the per-pixel ray-traced truth; `far` scales everything but the ball by 8 about the origin, so
 // the objects keep their angular size but parallax nearly vanishes.
 void reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) {
-    scene::Scene s = scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf"));
-    const int node = s.environment->sceneNode;
     int material = -1;
-    std::vector<scene::MeshInstance> kept;
-    for (const auto& inst : s.instances) {
-        const std::string& name = s.meshes[size_t(inst.mesh)].name;
-        if (inst.node == node) material = s.meshes[size_t(inst.mesh)].primitives[0].material;
-        else if (name.find("mirror ball") != std::string::npos) continue; // the other two balls
-        kept.push_back(inst);
-        if (far && inst.node != node) kept.back().world = glm::scale(glm::mat4(1.0f), glm::vec3(8.0f)) * inst.world;
-    }
-    s.instances = kept;
+    const scene::Scene s = raytrace::singleMirrorScene(scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf")),
+                                                       far ? 8.0f : 1.0f, material);
     ASSERT_GE(material, 0);
     auto renderFloat = [&](const scene::Scene& sc, double* frameMs, double* mapMs) {
         const RenderPlan plan = buildRenderPlan(sc, {});

@@ -13,6 +13,8 @@
 #include "render/maps/map_passes.h"
 #include "image/image_io.h"
 #include "render/maps/map_reference.h"
+#include "raytrace/reflection_methods.h"
+#include "scene/gltf_loader.h"
 
 namespace obscura::bench {
 namespace {
@@ -492,6 +494,42 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 po.samples = samples;
                 run.run(r, [&] { return s; }, po, ro, ref, ErrorSpace::Display, false);
             }
+        }
+    }
+
+    // ---- the scene as environment (issue 11): sphere map and cube map built from the scene's cube
+    //      against the per-pixel ray-traced reflection, the truth (it has parallax); objects near
+    //      the mirror, then 8x farther at the same angular size ----
+    for (float scale : {1.0f, 8.0f}) {
+        int material = -1;
+        const scene::Scene s = raytrace::singleMirrorScene(
+            scene::loadScene(config.sourceDir + "/scenes/scene_env_mirror.gltf"), scale, material);
+        auto renderFloat = [&](const scene::Scene& sc) {
+            const RenderPlan p = buildRenderPlan(sc, plan);
+            RenderOptions ro = render;
+            ro.floatTarget = true;
+            Renderer renderer(ctx, compiler, sc, p, ro);
+            renderer.renderFrame();
+            return renderer.readFloat();
+        };
+        LazyReference ref{[&] {
+            const RgbaFloatImage truth = renderFloat(raytrace::withReflectionMethod(s, material, raytrace::ReflectionMethod::RayTraced));
+            Reference r{truth.width, truth.height, std::vector<double>(size_t(truth.width) * truth.height * 3), {}};
+            for (size_t p = 0; p < size_t(truth.width) * truth.height; ++p)
+                for (int c = 0; c < 3; ++c) r.rgb[p * 3 + c] = truth.pixels[p * 4 + c];
+            r.mask = raytrace::reflectionMask(renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(0))),
+                                              renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(1))));
+            return r;
+        }};
+        const std::string where = scale == 1.0f ? "near" : "far";
+        for (auto method : {raytrace::ReflectionMethod::SphereMap, raytrace::ReflectionMethod::CubeMap,
+                            raytrace::ReflectionMethod::RayTraced}) {
+            CaseResult r;
+            r.technique = "scene environment";
+            r.name = std::string(raytrace::toString(method)) + " " + where;
+            r.settings = {{"method", raytrace::toString(method)}, {"objects", where}, {"surroundings_scale", scale}};
+            run.run(r, [&] { return raytrace::withReflectionMethod(s, material, method); }, plan, render, ref,
+                    ErrorSpace::Display, true);
         }
     }
 }
