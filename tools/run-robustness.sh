@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The robustness runs of README "Bad input and robustness", after tools/run-tests.sh (which
+# builds build/ and installs the packages):
+#   asan  the loader and robustness tests, and the obscura-render they run, under
+#         AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ (any report fails)
+#   sync  the tests of build/ that render, again with synchronization validation
+#         (VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT; any message fails)
+#   fuzz  tools/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60) when clang++ is installed
+# usage: bash tools/run-robustness.sh [asan] [sync] [fuzz]     (no argument: all three)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(asan sync fuzz)
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+corpus='^(Loader|BadInputCorpus|Robustness|Confinement)\.|^Corpus/BadInput\.'
+
+for stage in "${stages[@]}"; do
+  case "$stage" in
+  asan)
+    # Tests that create a Vulkan device run without leak detection: lavapipe and the Vulkan
+    # loader keep allocations until exit that LeakSanitizer would report as leaks.
+    asan="$root/build-asan"
+    cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOBSCURA_SANITIZE=ON >/dev/null
+    cmake --build "$asan" -j"$(nproc)" --target obscura-render loader_tests robustness_tests
+    gpu='^LoaderRender\.|^Confinement\.AllowOutsideRendersTheScene$|^Corpus/BadInput\..*/box_with_'
+    (cd "$asan" &&
+      ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$corpus" -E "$gpu" &&
+      ASAN_OPTIONS="detect_leaks=0" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$gpu")
+    ;;
+  sync)
+    build="${OBSCURA_BUILD_DIR:-$root/build}"
+    (cd "$build" && OBSCURA_SYNC_VALIDATION=1 ctest --output-on-failure -j"$(nproc)" --timeout 600 \
+      -R "${OBSCURA_SYNC_TESTS:-.}" -E "$corpus|^GltfValidator\.")
+    ;;
+  fuzz)
+    if command -v clang++ >/dev/null 2>&1; then
+      bash "$root/tools/fuzz.sh" "${OBSCURA_FUZZ_SECONDS:-60}"
+    else
+      echo "run-robustness: fuzzing skipped (clang++ is not installed)"
+    fi
+    ;;
+  *) echo "run-robustness: unknown stage '$stage' (asan, sync, fuzz)" >&2; exit 2 ;;
+  esac
+done
