@@ -464,6 +464,10 @@ struct Loader {
         } else {
             glm::dvec3 t(0), s(1);
             glm::dquat r(1, 0, 0, 0);
+            // tinygltf keeps arrays of any length (found by the fuzzer: a heap over-read).
+            if (!node.translation.empty() && node.translation.size() != 3) fail(where + ".translation", "expected 3 numbers");
+            if (!node.rotation.empty() && node.rotation.size() != 4) fail(where + ".rotation", "expected 4 numbers (a quaternion x, y, z, w)");
+            if (!node.scale.empty() && node.scale.size() != 3) fail(where + ".scale", "expected 3 numbers");
             if (!node.translation.empty()) t = {node.translation[0], node.translation[1], node.translation[2]};
             if (!node.rotation.empty()) r = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
             if (!node.scale.empty()) s = {node.scale[0], node.scale[1], node.scale[2]};

@@ -528,6 +528,12 @@ def write_bad():
     bad_doc("inf_translation.gltf", lambda d: d["nodes"][0].update(translation=[0, "__INF__", 0]),
             ["inf_translation.gltf", "nodes[0] transform", "contains NaN or Inf"])
     bad_doc("matrix_15_numbers.gltf", lambda d: d["nodes"][0].update(matrix=[1] * 15), ["matrix_15_numbers.gltf", "nodes[0]", "matrix"])
+    bad_doc("translation_two_numbers.gltf", lambda d: d["nodes"][0].update(translation=[1, 2]),
+            ["translation_two_numbers.gltf", "nodes[0].translation", "expected 3 numbers"])
+    bad_doc("rotation_three_numbers.gltf", lambda d: d["nodes"][0].update(rotation=[0, 0, 1]),
+            ["rotation_three_numbers.gltf", "nodes[0].rotation", "expected 4 numbers"])
+    # Fuzzer reproducers (kept as found; tools/fuzz.sh): a node rotation of 2 numbers read past its array.
+    bad("fuzz_crash_9ce201c3.gltf", None, ["fuzz_crash_9ce201c3.gltf", "nodes[", "expected"])
     bad_doc("primitive_mode_unknown.gltf", lambda d: d["meshes"][0]["primitives"][0].update(mode=9),
             ["primitive_mode_unknown.gltf", "meshes[0].primitives[0].mode", "unknown mode 9"])
 
@@ -801,6 +807,8 @@ def main():
     write_good("texture_settings.gltf", texture_settings())
     for name in os.listdir(BAD):
         path = os.path.join(BAD, name)
+        if name.startswith("fuzz_"):
+            continue  # fuzzer reproducers are not generated
         if os.path.islink(path) or os.path.isfile(path):
             os.remove(path)
     write_bad()
