@@ -4,19 +4,10 @@
 #extension GL_GOOGLE_include_directive : require
 #include "map_common.glsl"
 #include "environment.glsl"
+#include "cube_direction.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, MAP_FORMAT) uniform writeonly image2DArray outputMap;
-
-// Direction of face coordinate (sc, tc) in [-1, 1] on `face` (Vulkan spec, "Cube Map Face Selection").
-vec3 cubeDirection(int face, vec2 c) {
-    if (face == 0) return vec3(1.0, -c.y, -c.x);
-    if (face == 1) return vec3(-1.0, -c.y, c.x);
-    if (face == 2) return vec3(c.x, 1.0, c.y);
-    if (face == 3) return vec3(c.x, -1.0, -c.y);
-    if (face == 4) return vec3(c.x, -c.y, 1.0);
-    return vec3(-c.x, -c.y, -1.0);
-}
 
 void main() {
     const int N = params.sizes.x, k = params.sizes.y;
