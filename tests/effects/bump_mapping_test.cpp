@@ -126,7 +126,7 @@ TEST_F(BumpMapping, ABumpyMirrorReflectsItsBumps) {
     bumpy.images.push_back(heightImage(256, 1.0f));
     bumpy.samplers.push_back({9729, 9987, 10497, 10497});
     bumpy.textures.push_back({int(bumpy.images.size()) - 1, int(bumpy.samplers.size()) - 1});
-    for (auto& m : bumpy.materials) m.bump = scene::BumpExtension{int(bumpy.textures.size()) - 1, 0.2f};
+    for (auto& m : bumpy.materials) m.bump = scene::BumpExtension{int(bumpy.textures.size()) - 1, 5.0f};
     RenderSettings settings;
     settings.width = settings.height = 128;
     Rendered plain = render(mirror, settings), bumped = render(bumpy, settings);
