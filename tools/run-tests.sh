@@ -10,3 +10,6 @@ if [ ! -d "$root/build/node_modules/gltf-validator" ]; then
 fi
 cd "$root/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
+# Bad-input corpus under AddressSanitizer + UndefinedBehaviorSanitizer, the render tests again
+# with synchronization validation, and a bounded fuzzing run (README, "Bad input and robustness").
+bash "$root/tools/run-robustness.sh"
