@@ -1,3 +1,4 @@
+add_subdirectory(gl_reference)
 add_subdirectory(render)
 add_subdirectory(bench)
 if(OBSCURA_BUILD_VIEWER)

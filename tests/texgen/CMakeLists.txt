@@ -5,14 +5,10 @@ obscura_add_gtest(texgen_tests
   texgen_probe.cpp
   texgen_accuracy_test.cpp)
 
-# Mesa's fixed-function pipeline through OSMesa (Debian libosmesa6-dev, tools/packages.txt).
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-endif()
-if(OSMESA_FOUND)
+# Mesa's fixed-function pipeline through OSMesa (tools/gl_reference).
+if(TARGET obscura_gl_reference)
   obscura_add_gtest(texgen_osmesa_tests texgen_osmesa_test.cpp)
-  target_link_libraries(texgen_osmesa_tests PRIVATE PkgConfig::OSMESA)
+  target_link_libraries(texgen_osmesa_tests PRIVATE obscura_gl_reference)
 else()
-  message(WARNING "OSMesa not found (apt-get install libosmesa6-dev): the texgen differential test is not built")
+  message(WARNING "no OpenGL reference (OSMesa): the texgen differential test is not built")
 endif()

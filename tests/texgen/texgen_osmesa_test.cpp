@@ -1,6 +1,6 @@
 // Differential test against Mesa's real fixed-function texgen: each case is one scene built
 // in code, rendered by Obscura's Renderer (ColorMode::Legacy, unlit) and by legacy OpenGL
-// through OSMesa (glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
+// through OSMesa (tools/gl_reference: glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
 // matrices and texture, then compared pixel by pixel (tests/support/image_compare.h).
 // The texgen scenes of scenes/ whose sources are image textures are compared the same way,
 // made unlit (generated maps exist only in Vulkan, so those scenes are skipped).
@@ -9,15 +9,10 @@
 // mean(d) <= 0.1, at most 0.1 % of pixels with a channel d > 8, and PSNR >= 40 dB.
 // Both sides sample only level 0 (LINEAR filters, no mips), so no mip-generation difference
 // enters; what is left is float rounding of texture coordinates and edge pixels.
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <cstring>
 #include <functional>
 #include <iostream>
 
@@ -26,6 +21,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_reference.h"
 #include "render/camera.h"
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"
@@ -298,206 +294,19 @@ scene::Scene buildScene(const DiffCase& c) {
     return s;
 }
 
-// ---- the OSMesa side ----
+// ---- the OSMesa side: tools/gl_reference ----
 
-GLenum glWrap(int gltf) { return gltf == 33071 ? GL_CLAMP_TO_EDGE : gltf == 33648 ? GL_MIRRORED_REPEAT : GL_REPEAT; }
-
-GLenum glTexEnvMode(scene::Combine c) {
-    switch (c) {
-    case scene::Combine::Modulate: return GL_MODULATE;
-    case scene::Combine::Replace: return GL_REPLACE;
-    case scene::Combine::Decal: return GL_DECAL;
-    case scene::Combine::Add: return GL_ADD;
-    }
-    return GL_MODULATE;
-}
-
-GLint glTexgenMode(TexgenMode m) {
-    switch (m) {
-    case TexgenMode::ObjectLinear: return GL_OBJECT_LINEAR;
-    case TexgenMode::EyeLinear: return GL_EYE_LINEAR;
-    case TexgenMode::SphereMap: return GL_SPHERE_MAP;
-    case TexgenMode::ReflectionMap: return GL_REFLECTION_MAP;
-    case TexgenMode::NormalMap: return GL_NORMAL_MAP;
-    case TexgenMode::None: break;
-    }
-    return 0;
-}
-
-class OsMesaContext {
-public:
-    OsMesaContext() : buffer_(size_t(kSize) * kSize * 4) {
-        ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-        if (ctx_ && !OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, GLsizei(kSize), GLsizei(kSize))) {
-            OSMesaDestroyContext(ctx_);
-            ctx_ = nullptr;
-        }
-    }
-    ~OsMesaContext() {
-        if (ctx_) OSMesaDestroyContext(ctx_);
-    }
-    explicit operator bool() const { return ctx_ != nullptr; }
-
-private:
-    OSMesaContext ctx_ = nullptr;
-    std::vector<uint8_t> buffer_;
-};
-
-// GL's projection for the scene camera: camera.cpp's, without the Vulkan Y flip and depth range.
-glm::mat4 glProjection(const scene::Scene& s, float aspect) {
-    if (s.cameras.empty()) return glm::perspectiveRH_NO(0.8f, aspect, 0.1f, 100.0f);
-    const scene::Camera& cam = s.cameras[0];
-    if (cam.type == scene::Camera::Type::Orthographic)
-        return glm::orthoRH_NO(-cam.ymag * aspect, cam.ymag * aspect, -cam.ymag, cam.ymag, cam.znear, cam.zfar);
-    if (cam.zfar > 0) return glm::perspectiveRH_NO(cam.yfov, aspect, cam.znear, cam.zfar);
-    return glm::inverse(glToVulkanClip()) * vulkanPerspective(cam.yfov, aspect, cam.znear, 0.0f);
-}
-
-GLint glFilter(int gltf, bool mag) {
-    if (gltf < 0) return mag ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR; // glTF default: trilinear
-    return gltf;                                                        // glTF stores the GL enums
-}
-
-bool usesMips(GLint minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
-
-// Texture for one material's texgen source: 2D or cube, the scene's sampler (level 0 only for
-// LINEAR/NEAREST, mips made by glGenerateMipmap otherwise).
-GLuint makeTexture(const scene::Scene& s, const scene::TextureSource& src) {
-    GLuint tex = 0;
-    glGenTextures(1, &tex);
-    const bool cube = src.kind == scene::TextureSourceKind::Cube;
-    const GLenum target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
-    glBindTexture(target, tex);
-    scene::Sampler smp;
-    if (cube) {
-        for (int f = 0; f < 6; ++f) {
-            const scene::Image& img = s.images[size_t(src.faces[size_t(f)])];
-            glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height),
-                         0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba8.data());
-        }
-        smp = src.cubeSampler >= 0 ? s.samplers[size_t(src.cubeSampler)] : scene::Sampler{9729, -1, 33071, 33071};
-        glTexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); // Vulkan cube sampling is always seamless
-    } else {
-        const scene::Texture& t = s.textures[size_t(src.texture)];
-        const scene::Image& img = s.images[size_t(t.image)];
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     img.rgba8.data()); // row 0 first: glTF UV (0,0) = texel row 0, as in Vulkan
-        if (t.sampler >= 0) smp = s.samplers[size_t(t.sampler)];
-    }
-    const GLint minFilter = glFilter(smp.minFilter, false);
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, minFilter);
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, glFilter(smp.magFilter, true));
-    glTexParameteri(target, GL_TEXTURE_WRAP_S, GLint(cube ? GL_CLAMP_TO_EDGE : glWrap(smp.wrapS)));
-    glTexParameteri(target, GL_TEXTURE_WRAP_T, GLint(cube ? GL_CLAMP_TO_EDGE : glWrap(smp.wrapT)));
-    if (usesMips(minFilter)) {
-        auto generateMipmap = reinterpret_cast<void (*)(GLenum)>(OSMesaGetProcAddress("glGenerateMipmap"));
-        if (generateMipmap) generateMipmap(target);
-    }
-    return tex;
-}
-
-// One primitive with its material's texgen state, as a legacy GL program would draw it.
-void drawPrimitive(const scene::Scene& s, const scene::Primitive& p, const glm::mat4& world, const ViewSetup& view,
-                   bool swapEyePlaneSpace) {
-    const scene::Material& m = scene::materialOf(s, p.material);
-    static const scene::TexgenExtension kNoTexgen{};
-    const scene::TexgenExtension& tg = m.texgen ? *m.texgen : kNoTexgen; // no texgen: colour only
-    const bool cube = tg.source.kind == scene::TextureSourceKind::Cube;
-    const GLenum target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
-    GLuint tex = 0;
-    if (m.texgen) {
-        tex = makeTexture(s, tg.source);
-        glEnable(target);
-        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(glTexEnvMode(tg.combine)));
-    }
-    if (m.doubleSided) glDisable(GL_CULL_FACE);
-    else glEnable(GL_CULL_FACE);
-
-    // Texgen state, with the eye planes given under the modelview the scene says.
-    glMatrixMode(GL_MODELVIEW);
-    if ((tg.eyePlaneSpace == scene::EyePlaneSpace::World) != swapEyePlaneSpace) glLoadMatrixd(glm::value_ptr(view.view));
-    else glLoadIdentity();
-    const GLenum coords[4] = {GL_S, GL_T, GL_R, GL_Q};
-    const GLenum enables[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
-    for (int c = 0; c < 4; ++c) {
-        const scene::TexgenCoordinate& tc = tg.coords[size_t(c)];
-        if (tc.mode == TexgenMode::None) {
-            glDisable(enables[c]);
-            continue;
-        }
-        glTexGeni(coords[c], GL_TEXTURE_GEN_MODE, glTexgenMode(tc.mode));
-        const GLdouble plane[4] = {tc.plane.x, tc.plane.y, tc.plane.z, tc.plane.w};
-        if (tc.mode == TexgenMode::ObjectLinear) glTexGendv(coords[c], GL_OBJECT_PLANE, plane);
-        if (tc.mode == TexgenMode::EyeLinear) glTexGendv(coords[c], GL_EYE_PLANE, plane);
-        glEnable(enables[c]);
-    }
-
-    // The texture matrix, with the eye-to-world rotation the renderer prepends for world cube maps.
-    glm::dmat4 textureMatrix = tg.textureMatrix;
-    if (cube) textureMatrix = textureMatrix * glm::dmat4(glm::dmat3(glm::inverse(view.view)));
-    glMatrixMode(GL_TEXTURE);
-    glLoadMatrixd(glm::value_ptr(textureMatrix));
-
-    glMatrixMode(GL_MODELVIEW);
-    const glm::dmat4 modelView = view.view * glm::dmat4(world);
-    glLoadMatrixd(glm::value_ptr(modelView));
-
-    // The fragment colour texgen combines with: base colour factor x vertex colour (unlit).
-    std::vector<glm::vec4> colors;
-    for (const auto& v : p.vertices) colors.push_back(m.baseColorFactor * v.color);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].position);
-    glNormalPointer(GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].normal);
-    glTexCoordPointer(2, GL_FLOAT, sizeof(scene::Vertex), &p.vertices[0].uv0);
-    glColorPointer(4, GL_FLOAT, 0, colors.data());
-    glDrawElements(GL_TRIANGLES, GLsizei(p.indices.size()), GL_UNSIGNED_INT, p.indices.data());
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_NORMAL_ARRAY);
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    glDisableClientState(GL_COLOR_ARRAY);
-
-    glDisable(target);
-    for (GLenum e : enables) glDisable(e);
-    if (tex) glDeleteTextures(1, &tex);
-}
-
-// Renders the scene with legacy GL texgen; returns the image row 0 = top, as Obscura's.
+// Legacy GL through OSMesa; returns the image row 0 = top, as Obscura's.
 // `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
 // to show the comparison catches a wrong eye-plane transform).
-Rgba8Image renderWithGl(const scene::Scene& s, const ViewSetup& view, float aspect, bool swapEyePlaneSpace = false) {
-    glViewport(0, 0, GLsizei(kSize), GLsizei(kSize));
-    glClearColor(0.05f, 0.05f, 0.05f, 1.0f); // RenderOptions' default background
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DITHER);
-    glEnable(GL_NORMALIZE);
-    glShadeModel(GL_SMOOTH);
-    glMatrixMode(GL_PROJECTION);
-    const glm::mat4 projection = glProjection(s, aspect);
-    glLoadMatrixf(glm::value_ptr(projection));
-    for (const auto& inst : s.instances)
-        for (const auto& p : s.meshes[size_t(inst.mesh)].primitives) drawPrimitive(s, p, inst.world, view, swapEyePlaneSpace);
-    glFinish();
-
-    Rgba8Image out;
-    out.width = out.height = kSize;
-    std::vector<uint8_t> bottomUp(size_t(kSize) * kSize * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, GLsizei(kSize), GLsizei(kSize), GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-    out.pixels.resize(bottomUp.size());
-    const size_t row = size_t(kSize) * 4;
-    for (uint32_t y = 0; y < kSize; ++y) // GL's row 0 is the bottom
-        std::memcpy(&out.pixels[y * row], &bottomUp[(kSize - 1 - y) * row], row);
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    return out;
+Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, ColorMode color = ColorMode::Legacy) {
+    gl_reference::Options o;
+    o.color = color;
+    o.width = o.height = kSize;
+    o.view = cameraView(s, -1, 1.0f);
+    o.clearColor = RenderOptions{}.background; // what the renderer clears to
+    o.eyePlanesUnderOtherModelview = swapEyePlaneSpace;
+    return gl_reference::renderWithGl(s, o);
 }
 
 class TexgenMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<DiffCase> {};
@@ -510,10 +319,7 @@ TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     settings.color = ColorMode::Legacy;
     Rendered obscura = render(s, settings);
 
-    OsMesaContext gl;
-    ASSERT_TRUE(gl) << "OSMesa context creation failed";
-    const ViewSetup view = cameraView(s, -1, 1.0f);
-    const Rgba8Image reference = renderWithGl(s, view, 1.0f);
+    const Rgba8Image reference = renderWithGl(s);
 
     CompareTolerance tol;
     tol.meanTolerance = kMeanBound;
@@ -543,9 +349,7 @@ TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
         settings.width = settings.height = kSize;
         settings.color = ColorMode::Legacy;
         Rendered obscura = render(s, settings);
-        OsMesaContext gl;
-        ASSERT_TRUE(gl);
-        const Rgba8Image wrong = renderWithGl(s, cameraView(s, -1, 1.0f), 1.0f, true);
+        const Rgba8Image wrong = renderWithGl(s, true);
         CompareTolerance tol;
         tol.meanTolerance = kMeanBound;
         tol.outlierShare = kOutlierBound;
@@ -553,6 +357,33 @@ TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
         std::cout << "[texgen vs OSMesa] " << c.name << " with swapped eye-plane space: " << cmp.describe() << "\n";
         EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
         EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
+    }
+}
+
+TEST_F(TexgenDifferentialTest, SrgbColourModeMatchesGlWithSrgbTexturesAndFramebuffer) {
+    // sRGB mode: colour textures decoded when sampled, the target encoded on write; GL does
+    // the same with GL_SRGB8_ALPHA8 textures and GL_FRAMEBUFFER_SRGB.
+    for (const DiffCase& c : cases()) {
+        if (c.name != "ObjectLinearStripes" && c.name != "ReflectionMapCube") continue;
+        const scene::Scene s = buildScene(c);
+        RenderSettings settings;
+        settings.width = settings.height = kSize;
+        settings.color = ColorMode::Srgb;
+        Rendered obscura = render(s, settings);
+        const Rgba8Image reference = renderWithGl(s, false, ColorMode::Srgb);
+        CompareTolerance tol;
+        tol.meanTolerance = kMeanBound;
+        tol.outlierShare = kOutlierBound;
+        const CompareResult cmp = compareImages(obscura.image, reference, tol);
+        std::cout << "[texgen vs OSMesa] " << c.name << " in sRGB mode: " << cmp.describe() << "\n";
+        const std::string base = outputDir() + "/texgen_osmesa_srgb_" + c.name;
+        writePng(base + "_obscura.png", obscura.image);
+        writePng(base + "_gl.png", reference);
+        EXPECT_GT(nonBackgroundShare(reference), 0.15);
+        EXPECT_TRUE(cmp.passed) << c.name << ": " << cmp.describe() << "; images in " << base << "_*.png";
+        EXPECT_GE(cmp.psnr, kPsnrBound) << c.name;
+        // And the legacy GL picture differs from the sRGB one: the mode reached GL.
+        EXPECT_LT(compareImages(renderWithGl(s), reference, tol).psnr, kPsnrBound) << c.name;
     }
 }
 
@@ -591,9 +422,7 @@ TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     settings.width = settings.height = kSize;
     settings.color = ColorMode::Legacy;
     Rendered obscura = render(s, settings);
-    OsMesaContext gl;
-    ASSERT_TRUE(gl) << "OSMesa context creation failed";
-    const Rgba8Image reference = renderWithGl(s, cameraView(s, -1, 1.0f), 1.0f);
+    const Rgba8Image reference = renderWithGl(s);
     CompareTolerance tol;
     tol.meanTolerance = kMeanBound;
     tol.outlierShare = kOutlierBound;

@@ -8,16 +8,10 @@ target_link_libraries(obscura-bench PRIVATE obscura_engine obscura_bench_metrics
 target_compile_definitions(obscura-bench PRIVATE OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(obscura-bench obscura-render) # the start-up measurements run it as a child
 
-# The OpenGL fixed-function peer through OSMesa (Debian libosmesa6-dev); without it the peer
-# columns stay empty.
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(BENCH_OSMESA IMPORTED_TARGET osmesa)
-endif()
-if(BENCH_OSMESA_FOUND)
+# The OpenGL fixed-function peer (tools/gl_reference); without OSMesa the peer columns stay empty.
+if(TARGET obscura_gl_reference)
   target_sources(obscura-bench PRIVATE gl_peer.cpp)
-  target_link_libraries(obscura-bench PRIVATE PkgConfig::BENCH_OSMESA)
+  target_link_libraries(obscura-bench PRIVATE obscura_gl_reference)
 else()
   target_sources(obscura-bench PRIVATE gl_peer_none.cpp)
-  message(WARNING "OSMesa not found: obscura-bench is built without the OpenGL peer")
 endif()

@@ -1,0 +1,29 @@
+#pragma once
+// Textures as a GL 2.1 program makes them: the glTF sampler's filters and wraps (glTF stores
+// GL's enums), level 0 uploaded row 0 first, mipmaps by glGenerateMipmap where the
+// minification filter uses them. Each function leaves the texture bound to its target.
+#include <array>
+#include <cstdint>
+
+#include "scene/scene.h"
+
+namespace obscura::gl_reference {
+
+struct GlTexture {
+    unsigned name = 0;
+    unsigned target = 0; // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
+};
+
+// `srgb`: 8-bit images are colour data decoded from sRGB when sampled (Obscura's sRGB mode).
+GlTexture make2D(const scene::Image& image, const scene::Sampler& sampler, bool srgb);
+GlTexture makeCube(const std::array<const scene::Image*, 6>& faces, const scene::Sampler& sampler, bool srgb);
+// Uniform grey, for timing only (the cost of sampling does not depend on the texels).
+GlTexture makeStandIn2D(uint32_t width, uint32_t height, const scene::Sampler& sampler);
+GlTexture makeStandInCube(uint32_t size);
+
+// A cube texture's sampler when the scene gives none: clamp-to-edge, trilinear, what the
+// renderer's GpuScene::cubeSampler() does today (the contract now asks for LINEAR: change
+// both together; tests/texgen's scene comparison fails while they disagree).
+scene::Sampler defaultCubeSampler();
+
+} // namespace obscura::gl_reference
