@@ -36,4 +36,4 @@ target_include_directories(obscura_engine SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_compile_options(obscura_engine PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(obscura_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm Threads::Threads)
+  PkgConfig::SPNG TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm Threads::Threads)

@@ -1,5 +1,6 @@
 #pragma once
-// PNG and Radiance HDR files through stb_image / stb_image_write.
+// PNG through libspng (writing: zlib level 1, no row filter; see writePng) and stb_image
+// (reading); Radiance HDR through stb_image_write.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,6 +17,9 @@ struct RgbaFloatImage {
     uint32_t width = 0, height = 0;
     std::vector<float> pixels; // row 0 first, RGBA
 };
+
+// The PNG file's bytes (8-bit RGBA, lossless). Throws std::runtime_error naming `what` on failure.
+std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what = "PNG");
 
 // Throw InputError (reading) or std::runtime_error (writing) naming the file.
 void writePng(const std::filesystem::path& file, const Rgba8Image& image);
