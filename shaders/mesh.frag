@@ -27,6 +27,12 @@ layout(location = 5) in vec4 inEyeTangent;
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
 layout(location = 6) in vec2 inShadingCoord;
 #endif
+#ifdef LIGHTING_GL
+layout(location = 8) in vec4 inFrontColor;
+#ifdef LIGHTING_GL_TWO_SIDED
+layout(location = 9) in vec4 inBackColor;
+#endif
+#endif
 #if defined(BUMP) || defined(NORMAL_TEXTURE)
 layout(set = 1, binding = 3) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
 #endif
@@ -116,6 +122,18 @@ void main() {
     color.rgb = material.emissiveAlphaCutoff.rgb +
                 evaluateLighting(inEyePosition, N, base.rgb, kd, material.specularShininess.rgb,
                                  material.specularShininess.a);
+#endif
+#ifdef LIGHTING_GL
+    // Lit per vertex (gl_lighting.glsl); the side by the triangle's facing on screen, as GL's
+    // two-sided lighting; then texture unit 0 (the base-colour texture, MODULATE).
+#ifdef LIGHTING_GL_TWO_SIDED
+    color = gl_FrontFacing ? inFrontColor : inBackColor;
+#else
+    color = inFrontColor;
+#endif
+#ifdef HAS_BASE_COLOR_TEXTURE
+    color *= baseTexel;
+#endif
 #endif
 #ifdef TEXTURE_SHADING
     // The table's colour replaces lighting; it is combined with the unlit material colour.

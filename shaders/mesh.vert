@@ -7,6 +7,9 @@
 #ifdef TEXTURE_SHADING
 #include "lighting.glsl"
 #endif
+#ifdef LIGHTING_GL
+#include "gl_lighting.glsl"
+#endif
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -30,6 +33,12 @@ layout(location = 5) out vec4 outEyeTangent;
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
 layout(location = 6) out vec2 outShadingCoord; // (s, t) per vertex, as glTexCoord would receive them
 #endif
+#ifdef LIGHTING_GL
+layout(location = 8) out vec4 outFrontColor; // GL's lit colour, clamped, for the front face
+#ifdef LIGHTING_GL_TWO_SIDED
+layout(location = 9) out vec4 outBackColor; // and with the flipped normal, for the back face
+#endif
+#endif
 
 void main() {
     vec4 objectPosition = vec4(inPosition, 1.0);
@@ -47,6 +56,14 @@ void main() {
                                                 TEXTURE_SHADING);
 #endif
     outColor = inColor;
+#ifdef LIGHTING_GL
+    vec3 litNormal = safeNormalize(eyeNormal, vec3(0.0, 0.0, 1.0)); // GL_NORMALIZE
+    vec4 base = material.baseColorFactor * inColor;
+    outFrontColor = glLightingColor(eyePosition.xyz, litNormal, base);
+#ifdef LIGHTING_GL_TWO_SIDED
+    outBackColor = glLightingColor(eyePosition.xyz, -litNormal, base);
+#endif
+#endif
 #ifdef TEXGEN_PER_FRAGMENT
     outObjectPosition = objectPosition;
 #elif defined(TEXGEN)

@@ -15,6 +15,8 @@
 #define BUMP 1
 #define TEXTURE_SHADING 1
 #define SHADING_PER_VERTEX 1
+#define LIGHTING_GL 1
+#define LIGHTING_GL_TWO_SIDED 1
 #endif
 
 #define COMBINE_MODULATE 0

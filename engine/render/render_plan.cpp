@@ -6,16 +6,28 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/gpu_types.h"
 #include "util/error.h"
+#include "util/log.h"
 
 namespace obscura {
 using scene::AlphaMode;
 using scene::GeneratedMap;
 using scene::TexgenMode;
 
+const char* toString(LightingMode mode) { return mode == LightingMode::Gl ? "gl" : "fragment"; }
+
+std::optional<LightingMode> lightingModeFromString(const std::string& name) {
+    if (name == "fragment") return LightingMode::Fragment;
+    if (name == "gl") return LightingMode::Gl;
+    return std::nullopt;
+}
+
 ShaderDefines MaterialFeatures::defines() const {
     ShaderDefines d;
-    if (lit) d.push_back({"LIT"});
+    if (lit && !glLighting) d.push_back({"LIT"});
+    if (glLighting) d.push_back({"LIGHTING_GL"});
+    if (glTwoSided) d.push_back({"LIGHTING_GL_TWO_SIDED"});
     if (baseColorTexture) d.push_back({"HAS_BASE_COLOR_TEXTURE"});
     if (alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});
     if (texgen) {
@@ -40,7 +52,7 @@ ShaderDefines MaterialFeatures::defines() const {
 }
 
 std::string MaterialFeatures::name() const {
-    std::string n = lit ? "lit" : "unlit";
+    std::string n = !lit ? "unlit" : glLighting ? (glTwoSided ? "lit(gl,two-sided)" : "lit(gl)") : "lit";
     if (baseColorTexture) n += "+baseColorTexture";
     if (alphaMode == AlphaMode::Mask) n += "+mask";
     if (alphaMode == AlphaMode::Blend) n += "+blend";
@@ -103,6 +115,13 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
         f.combine = m.textureShading->combine;
     }
     f.lit = !m.unlit;
+    // GL's lighting per vertex applies to plain lit materials: texture shading replaces
+    // lighting, and Blinn's bump is a per-pixel normal, so those keep their own.
+    if (options.lighting == LightingMode::Gl && f.lit && !m.textureShading && !m.bump) {
+        f.glLighting = true;
+        f.glTwoSided = m.doubleSided;
+        f.normalTexture = false; // not used in gl mode (the contract)
+    }
     f.baseColorTexture = bool(m.baseColorTexture);
     f.alphaMode = m.alphaMode;
     if (m.texgen) {
@@ -217,6 +236,13 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         if (m.textureShading) requestLut(plan, scene, *m.textureShading, material);
     }
 
+    const bool anyLit = std::any_of(plan.pipelines.begin(), plan.pipelines.end(),
+                                    [](const PlannedPipeline& p) { return p.features.lit; });
+    if (anyLit && scene.lights.size() > size_t(kMaxLights))
+        warnOnce("too many lights " + scene.source.string(),
+                 scene.source.string() + ": " + std::to_string(scene.lights.size()) + " lights; lighting uses the first " +
+                     std::to_string(kMaxLights) + " (OpenGL 2.1's guaranteed count)");
+
     // The scene as environment: its cube is rendered first, when a map is built from it.
     for (const auto& map : plan.maps)
         if (scene.environment && scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode &&
@@ -233,7 +259,7 @@ std::string RenderPlan::describe() const {
     std::ostringstream out;
     out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + luts.size() << " generated map(s), "
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy")
-        << ", " << options.samples << "x MSAA\n";
+        << ", lighting " << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
     out << "passes:\n";
     for (size_t i = 0; i < passes.size(); ++i) out << "  " << i + 1 << ". " << passes[i].name << " (" << passes[i].kind << ")\n";
     out << "pipelines:\n";
@@ -257,6 +283,7 @@ std::string RenderPlan::describe() const {
 nlohmann::json RenderPlan::toJson() const {
     nlohmann::json j;
     j["color"] = options.color == ColorMode::Srgb ? "srgb" : "legacy";
+    j["lighting"] = toString(options.lighting);
     j["samples"] = options.samples;
     for (const auto& p : passes) j["passes"].push_back({{"name", p.name}, {"kind", p.kind}});
     for (const auto& p : pipelines) {

@@ -4,6 +4,7 @@
 // A new effect declares here what it needs (its defines, maps and passes).
 #include <array>
 #include <compare>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@ namespace obscura {
 
 enum class ColorMode { Srgb, Legacy };
 
+// How plain lit glTF materials are lit (docs/scene-format.md, "Lighting of plain glTF
+// materials"): per pixel (the default), or OpenGL 2.1's fixed function per vertex.
+enum class LightingMode { Fragment, Gl };
+const char* toString(LightingMode mode); // "fragment", "gl"
+std::optional<LightingMode> lightingModeFromString(const std::string& name);
+
 // Debug outputs replace the fragment colour in every pipeline (tests and the bench use them).
 // ConstantColor: the floor of the bench (issue 10): every material drawn by one trivial unlit
 // pipeline, no maps, no tables.
@@ -23,6 +30,7 @@ enum class DebugOutput { None, EyeNormal, ConstantColor };
 
 struct PlanOptions {
     ColorMode color = ColorMode::Srgb;
+    LightingMode lighting = LightingMode::Fragment;
     uint32_t samples = 1; // MSAA
     DebugOutput debug = DebugOutput::None;
     int bumpDifferences = 0; // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
@@ -33,6 +41,10 @@ enum class ShadingFeature { None, Phong, Seeliger };
 // What one material needs. Two materials with equal features share one pipeline.
 struct MaterialFeatures {
     bool lit = true;
+    // Lighting mode gl: the colour is lit per vertex (shaders/gl_lighting.glsl); double-sided
+    // materials light both sides there and the fragment shader picks one by facing.
+    bool glLighting = false;
+    bool glTwoSided = false;
     bool baseColorTexture = false;
     scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
     bool texgen = false;

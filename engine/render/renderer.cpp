@@ -52,6 +52,13 @@ void convertMaterial(const scene::Material& m, GpuMaterialData& out) {
     if (m.bump) out.bumpParams.x = m.bump->scale;
 }
 
+// A light's direction as a unit vector; a zero one (no direction) stays zero instead of NaN,
+// so the shaders' cosines with it are 0.
+glm::vec3 unitOrZero(const glm::dvec3& v) {
+    const glm::vec3 f(v);
+    return glm::dot(f, f) > 0.0f ? glm::normalize(f) : glm::vec3(0.0f);
+}
+
 } // namespace
 
 Renderer::Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
@@ -286,12 +293,11 @@ void Renderer::fillFrameData(const ViewSetup& view, GpuFrameData& data) const {
         GpuLight& g = data.lights[count++];
         g.color = glm::vec4(light.color * light.intensity, 0.0f);
         if (light.type == scene::Light::Type::Directional) {
-            g.position = glm::vec4(glm::normalize(glm::vec3(rotation * glm::dvec3(-light.direction))), 0.0f);
+            g.position = glm::vec4(unitOrZero(rotation * glm::dvec3(-light.direction)), 0.0f);
         } else {
             g.position = glm::vec4(glm::vec3(view.view * glm::dvec4(glm::dvec3(light.position), 1.0)), 1.0f);
         }
-        g.spotDirection = glm::vec4(glm::normalize(glm::vec3(rotation * glm::dvec3(light.direction))),
-                                    std::cos(light.outerConeAngle));
+        g.spotDirection = glm::vec4(unitOrZero(rotation * glm::dvec3(light.direction)), std::cos(light.outerConeAngle));
         g.params = glm::vec4(std::cos(light.innerConeAngle), light.range,
                              light.type == scene::Light::Type::Directional ? 0.0f
                              : light.type == scene::Light::Type::Point     ? 1.0f

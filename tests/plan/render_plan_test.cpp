@@ -137,5 +137,63 @@ TEST(RenderPlan, StatsRecordThePlanThatRan) {
     EXPECT_EQ(j["maps"].size(), 2u);
 }
 
+// ---- lighting mode ----
+
+TEST(RenderPlan, FragmentLightingIsTheDefaultAndCompilesNoGlLighting) {
+    const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), {});
+    EXPECT_EQ(plan.options.lighting, LightingMode::Fragment);
+    for (const auto& p : plan.pipelines) {
+        EXPECT_TRUE(hasDefine(p, "LIT")) << p.name;
+        EXPECT_FALSE(hasDefine(p, "LIGHTING_GL")) << p.name;
+    }
+    EXPECT_NE(plan.describe().find("lighting fragment"), std::string::npos) << plan.describe();
+    EXPECT_EQ(plan.toJson()["lighting"], "fragment");
+}
+
+TEST(RenderPlan, GlLightingLightsPlainMaterialsPerVertexAndOnlyDoubleSidedOnesOnBothSides) {
+    scene::Scene s = load("gltf_plain.gltf");
+    s.materials[1].doubleSided = true;
+    s.materials[2].unlit = true;
+    PlanOptions options;
+    options.lighting = LightingMode::Gl;
+    const RenderPlan plan = buildRenderPlan(s, options);
+    const PlannedPipeline& twoSided = plan.pipelines[size_t(plan.pipelineOf(1))];
+    EXPECT_TRUE(hasDefine(twoSided, "LIGHTING_GL")) << plan.describe();
+    EXPECT_TRUE(hasDefine(twoSided, "LIGHTING_GL_TWO_SIDED")) << plan.describe();
+    EXPECT_FALSE(hasDefine(twoSided, "LIT")) << "fragment lighting is not compiled into a gl-mode pipeline";
+    const PlannedPipeline& oneSided = plan.pipelines[size_t(plan.pipelineOf(0))];
+    EXPECT_TRUE(hasDefine(oneSided, "LIGHTING_GL"));
+    EXPECT_FALSE(hasDefine(oneSided, "LIGHTING_GL_TWO_SIDED")) << "single-sided faces are culled: no back colour";
+    const PlannedPipeline& unlit = plan.pipelines[size_t(plan.pipelineOf(2))];
+    EXPECT_FALSE(hasDefine(unlit, "LIGHTING_GL")) << unlit.name;
+    EXPECT_FALSE(hasDefine(unlit, "LIT")) << unlit.name;
+    EXPECT_NE(plan.describe().find("lighting gl"), std::string::npos) << plan.describe();
+    EXPECT_EQ(plan.toJson()["lighting"], "gl");
+}
+
+TEST(RenderPlan, GlLightingLeavesTextureShadingAndBumpToTheirOwnShading) {
+    PlanOptions options;
+    options.lighting = LightingMode::Gl;
+    for (const char* name : {"effect_texture_shading.gltf", "effect_bump_mapping.gltf"}) {
+        const RenderPlan plan = buildRenderPlan(load(name), options);
+        for (const auto& p : plan.pipelines)
+            if (hasDefine(p, "TEXTURE_SHADING") || hasDefine(p, "BUMP"))
+                EXPECT_FALSE(hasDefine(p, "LIGHTING_GL")) << name << ": " << p.name;
+    }
+}
+
+TEST(RenderPlan, LightingOptionReachesPlanAndStats) {
+    const std::string stats = outputDir() + "/plan_lighting_stats.json";
+    auto r = runCommand(binary("obscura-render") + " " + sourcePath("scenes/gltf_plain.gltf") + " -o " + outputDir() +
+                        "/plan_lighting.png --width 32 --height 32 --lighting gl --stats " + stats);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(stats))["plan"]["lighting"], "gl");
+    auto plan = runCommand(binary("obscura-render") + " " + sourcePath("scenes/gltf_plain.gltf") + " --plan --lighting gl");
+    EXPECT_NE(plan.output.find("lighting gl"), std::string::npos) << plan.output;
+    EXPECT_NE(plan.output.find("LIGHTING_GL"), std::string::npos) << plan.output;
+    auto bad = runCommand(binary("obscura-render") + " " + sourcePath("scenes/gltf_plain.gltf") + " --plan --lighting phong");
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+}
+
 } // namespace
 } // namespace obscura::test

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -42,10 +43,11 @@ protected:
     std::string shot(const std::string& name) const { return outputDir() + "/viewer_" + name + ".png"; }
 
     // The same scene, camera and size through obscura-render.
-    Rgba8Image offscreen(uint32_t width, uint32_t height) {
-        const std::string out = outputDir() + "/viewer_reference_" + std::to_string(width) + "x" + std::to_string(height) + ".png";
+    Rgba8Image offscreen(uint32_t width, uint32_t height, const std::string& extra = "") {
+        const std::string out = outputDir() + "/viewer_reference_" + std::to_string(width) + "x" + std::to_string(height) +
+                                (extra.empty() ? "" : "_" + std::to_string(std::hash<std::string>{}(extra))) + ".png";
         const auto r = runCommand(binary("obscura-render") + " " + sourcePath(kScene) + " --camera 0 --width " +
-                                  std::to_string(width) + " --height " + std::to_string(height) + " -o " + out);
+                                  std::to_string(width) + " --height " + std::to_string(height) + " -o " + out + " " + extra);
         EXPECT_EQ(r.exitCode, 0) << r.output;
         return readPng(out);
     }
@@ -108,6 +110,16 @@ TEST_F(Viewer, TextureToggleChangesThePictureAndTogglingBackRestoresIt) {
     EXPECT_TRUE(differs(off, reference)) << "key T (base colour textures off) did not change the picture";
     const Rgba8Image back = scripted("toggle_back", "key T\nframe\nkey T\n");
     EXPECT_TRUE(matches(back, reference, "toggle_back"));
+}
+
+TEST_F(Viewer, LightingKeySwitchesToGlLightingAsObscuraRenderDrawsIt) {
+    const Rgba8Image gl = offscreen(320, 240, "--lighting gl");
+    const Rgba8Image fragment = offscreen(320, 240);
+    // The showcase's plain lit materials are few (most are effects): the modes differ there only.
+    EXPECT_FALSE(compareImages(gl, fragment).passed) << "the showcase should look different lit per vertex";
+    EXPECT_TRUE(matches(scripted("lighting_gl", "frame\nkey O\n"), gl, "lighting_gl")) << "key O: fragment -> gl";
+    EXPECT_TRUE(matches(scripted("lighting_back", "frame\nkey O\n", "--lighting gl"), fragment, "lighting_back"))
+        << "key O with --lighting gl: gl -> fragment";
 }
 
 TEST_F(Viewer, OrbitMovesTheCameraAndTheCameraKeyRestoresIt) {

@@ -23,6 +23,7 @@ struct Config {
     std::string renderPath; // obscura-render, next to it
     std::string sourceDir; // the repository (scenes/)
     int warmup = 2, runs = 7;
+    LightingMode lighting = LightingMode::Fragment; // --lighting: the perf suite's plan option
 };
 
 struct FrameTiming {

@@ -116,7 +116,7 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
       << machine["load_average_start"].get<std::string>() << " at the start, " << machine["load_average_end"].get<std::string>()
       << " at the end (above 2 the cores were shared with other work and times are inflated)\n";
     o << "- Run: " << (c.quick ? "--quick" : "full") << (perf.is_null() ? "" : " --perf") << (c.only.empty() ? "" : " --only " + c.only)
-      << ", " << c.warmup << " warm-up frames, " << c.runs << " timed frames a case (median; IQR = interquartile range), "
+      << " --lighting " << toString(c.lighting) << ", " << c.warmup << " warm-up frames, " << c.runs << " timed frames a case (median; IQR = interquartile range), "
       << fmt(totalS, 0) << " s in all. Times are milliseconds.\n";
     o << "- Error: against a per-pixel double-precision reference on the CPU from the exact geometry (ray against the analytic "
          "sphere or plane). Colours compare in display space (clamped to [0,1], sRGB-encoded, as the 8-bit PNG holds them); "
@@ -235,6 +235,9 @@ int main(int argc, char** argv) {
     app.add_flag("--quick", c.quick, "the short suite (under 3 minutes on 2 cores)");
     app.add_flag("--perf", perf, "also the performance suite (issue 10)");
     app.add_option("--only", c.only, "run only cases whose technique or name contains this");
+    std::string lighting = "fragment";
+    app.add_option("--lighting", lighting, "perf suite: lighting of plain glTF materials, fragment or gl (per vertex, as GL)")
+        ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_option("--frame-child", frameChild, "internal: time one scene's frames, JSON to stdout")->group("");
     app.add_option("--gl-child", glChild, "internal: render one scene with GL (OSMesa) once")->group("");
     try {
@@ -243,6 +246,7 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
+        c.lighting = *lightingModeFromString(lighting);
         if (!frameChild.empty()) return runFrameChild(frameChild, 1024);
         if (!glChild.empty()) return runGlChild(glChild, 1024);
 

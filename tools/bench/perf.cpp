@@ -110,6 +110,12 @@ scene::Scene texgenSphere(int triangles) {
     return s;
 }
 
+PlanOptions planOf(const Config& c) {
+    PlanOptions po;
+    po.lighting = c.lighting;
+    return po;
+}
+
 struct FrameVsFloor {
     CaseResult frame, floor;
     Spread gl;
@@ -124,10 +130,11 @@ FrameVsFloor frameAndFloor(const Config& c, VulkanContext& ctx, ShaderCompiler& 
     ro.height = h;
     MeasureOptions mo{false, c.warmup, c.runs};
     PlanOptions po;
+    po.lighting = c.lighting;
     measure(ctx, compiler, s, po, ro, mo, r.frame);
     po.debug = DebugOutput::ConstantColor;
     measure(ctx, compiler, s, po, ro, mo, r.floor);
-    if (peer && GlPeer::available() && isTexgenScene(s)) {
+    if (peer && GlPeer::available() && (isTexgenScene(s) || c.lighting == LightingMode::Gl)) {
         const ViewSetup view = cameraView(s, -1, float(w) / float(h));
         r.gl = GlPeer::frameTimes(s, view, w, h, c.warmup, c.runs, r.glNote);
     }
@@ -243,7 +250,7 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             r.settings = {{"map", m.cube ? "cube" : "sphere"}, {"size", m.size}, {"samples_k", m.k}, {"format", "rgba16f"}};
             RenderOptions ro;
             ro.width = ro.height = 256;
-            measure(ctx, compiler, s, {}, ro, {true, 1, 3}, r);
+            measure(ctx, compiler, s, planOf(c), ro, {true, 1, 3}, r);
             if (m.floorMs > 0) {
                 r.extra["handwritten_floor_ms"] = m.floorMs;
                 r.extra["ratio_to_floor"] = r.oneOff.mapBuildMs.median / m.floorMs;
@@ -320,7 +327,7 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             r.settings = {{"triangles", mesh.indices.size() / 3}, {"resolution", 1024}};
             RenderOptions ro;
             try {
-                measure(ctx, compiler, s, {}, ro, {false, c.warmup, c.runs}, r);
+                measure(ctx, compiler, s, planOf(c), ro, {false, c.warmup, c.runs}, r);
             } catch (const std::exception& ex) {
                 progress("[effects] " + e.name + " FAILED: " + ex.what());
                 continue;

@@ -1,7 +1,7 @@
 // obscura-render: renders glTF scenes offscreen to PNG.
 //   obscura-render SCENE -o OUT.png [SCENE -o OUT.png ...] [--list FILE] [--width W] [--height H]
 //                  [--camera N] [--samples N] [--frames N] [--stats OUT.json] [--device NAME]
-//                  [--color srgb|legacy] [--plan] [--dump-maps DIR] [--allow-outside DIR] [--memory-budget MB]
+//                  [--color srgb|legacy] [--lighting fragment|gl] [--plan] [--dump-maps DIR] [--allow-outside DIR] [--memory-budget MB]
 // Several scenes render in one process (batch mode), sharing the device and the compiled shaders.
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device or Vulkan failure.
 #include <algorithm>
@@ -47,6 +47,7 @@ struct Arguments {
     std::string stats;
     std::string device;
     std::string color = "srgb";
+    std::string lighting = "fragment";
     bool planOnly = false;
     std::string dumpMaps;
     bool validation = false;
@@ -109,6 +110,7 @@ nlohmann::json renderJob(obscura::VulkanContext& ctx, obscura::ShaderCompiler& c
     const scene::Scene scene = scene::loadScene(job.scene, loadOptions);
     PlanOptions planOptions;
     planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+    planOptions.lighting = *lightingModeFromString(args.lighting);
     planOptions.samples = args.samples;
     const RenderPlan plan = buildRenderPlan(scene, planOptions);
     const double loadMs = msSince(t);
@@ -203,6 +205,7 @@ int run(const Arguments& args) {
             loadOptions.memoryBudget = args.memoryBudgetMb << 20;
             PlanOptions planOptions;
             planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+            planOptions.lighting = *lightingModeFromString(args.lighting);
             planOptions.samples = args.samples;
             if (jobs.size() > 1) std::cout << job.scene << ":\n";
             std::cout << buildRenderPlan(scene::loadScene(job.scene, loadOptions), planOptions).describe();
@@ -275,6 +278,9 @@ int main(int argc, char** argv) {
     app.add_option("--device", args.device, "Vulkan device name substring (also OBSCURA_DEVICE)");
     app.add_option("--color", args.color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
+    app.add_option("--lighting", args.lighting,
+                   "lighting of plain glTF materials: fragment (per pixel) or gl (OpenGL 2.1's fixed function, per vertex)")
+        ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_flag("--plan", args.planOnly, "print the render plan and exit without rendering");
     app.add_option("--dump-maps", args.dumpMaps, "write every generated map into this folder");
     app.add_flag("--validation", args.validation, "enable VK_LAYER_KHRONOS_validation (also OBSCURA_VALIDATION=1)");

@@ -50,6 +50,9 @@ EffectToggles::EffectToggles(const scene::Scene& s) {
         anyMaterial(s, usesGeneratedEnvironment))
         toggles_.push_back({Effect::EnvironmentMap, 'E', "environment: sphere map <-> cube map"});
     toggles_.push_back({Effect::Msaa, 'M', "MSAA 4x"});
+    // Lit materials (or the glTF default material, which is lit) light per pixel or as GL does.
+    const bool anyLit = s.materials.empty() || anyMaterial(s, [](const scene::Material& m) { return !m.unlit; });
+    if (anyLit) toggles_.push_back({Effect::Lighting, 'O', "lighting: per pixel <-> OpenGL per vertex"});
 }
 
 bool EffectToggles::flip(char key) {
@@ -84,6 +87,8 @@ scene::Scene EffectToggles::apply(const scene::Scene& original) const {
 
 PlanOptions EffectToggles::planOptions(PlanOptions base) const {
     if (isFlipped(Effect::Msaa)) base.samples = base.samples > 1 ? 1 : 4;
+    if (isFlipped(Effect::Lighting))
+        base.lighting = base.lighting == LightingMode::Gl ? LightingMode::Fragment : LightingMode::Gl;
     return base;
 }
 
@@ -94,7 +99,8 @@ std::string EffectToggles::describe() const {
         switch (t.effect) {
         case Effect::ShadingEvaluation: state = t.flipped ? "flipped" : "as in the scene"; break;
         case Effect::EnvironmentMap: state = t.flipped ? "swapped" : "as in the scene"; break;
-        case Effect::Msaa: state = t.flipped ? "toggled" : "as given"; break;
+        case Effect::Msaa:
+        case Effect::Lighting: state = t.flipped ? "toggled" : "as given"; break;
         default: state = t.flipped ? "off" : "on"; break;
         }
         out << t.key << "  " << t.name << ": " << state << "\n";

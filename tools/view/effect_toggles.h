@@ -18,6 +18,7 @@ enum class Effect {
     ShadingEvaluation, // flips OBSCURA_texture_shading evaluate vertex <-> fragment
     EnvironmentMap,    // flips generated sphereMap <-> cubeMap (when the environment defines both)
     Msaa,              // 1x <-> 4x (a plan option)
+    Lighting,          // lighting mode fragment <-> gl (a plan option)
 };
 
 struct EffectToggle {

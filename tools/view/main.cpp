@@ -1,6 +1,6 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
 //   obscura-view SCENE [--width W --height H] [--device NAME] [--camera N] [--samples N]
-//                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy]
+//                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting fragment|gl]
 //                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
 //                [--validation]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     using namespace obscura;
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
-    std::string color = "srgb", present = "fifo";
+    std::string color = "srgb", present = "fifo", lighting = "fragment";
     bool noOverlay = false;
     app.add_option("scene", options.scene, "glTF scene (.gltf or .glb)")->required();
     app.add_option("--width", options.width, "window width")->check(CLI::Range(1u, 16384u));
@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
     app.add_option("--script", options.script, "commands to run (camera path, keys, resizes); see README");
     app.add_option("--color", color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
+    app.add_option("--lighting", lighting,
+                   "lighting of plain glTF materials: fragment (per pixel) or gl (OpenGL 2.1, per vertex); O toggles it")
+        ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_option("--present", present, "present mode: fifo (default), mailbox or immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
     app.add_flag("--no-overlay", noOverlay, "start with the overlay hidden (H shows it)");
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     options.color = color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+    options.lighting = *lightingModeFromString(lighting);
     options.overlay = !noOverlay;
     options.validation = options.validation || envFlag("OBSCURA_VALIDATION");
     options.synchronizationValidation = envFlag("OBSCURA_SYNC_VALIDATION");
@@ -73,6 +77,7 @@ int main(int argc, char** argv) {
         scene::Scene scene = scene::loadScene(options.scene);
         PlanOptions planOptions;
         planOptions.color = options.color;
+        planOptions.lighting = options.lighting;
         planOptions.samples = options.samples;
         (void)buildRenderPlan(scene, planOptions);
         std::vector<view::ScriptCommand> script;

@@ -106,6 +106,7 @@ void Viewer::rebuildRenderer() {
     working_ = toggles_.apply(original_);
     PlanOptions planOptions;
     planOptions.color = options_.color;
+    planOptions.lighting = options_.lighting;
     planOptions.samples = options_.samples;
     plan_ = buildRenderPlan(working_, toggles_.planOptions(planOptions));
     RenderOptions renderOptions;
@@ -244,7 +245,8 @@ OverlayContent Viewer::overlayContent() const {
     char scale[96];
     std::snprintf(scale, sizeof(scale), "S  render scale %.2f (%ux%u)\n", renderScale_, renderer_->target().width,
                   renderer_->target().height);
-    c.toggles = toggles_.describe() + scale + "samples: " + std::to_string(renderer_->target().samples) + "x";
+    c.toggles = toggles_.describe() + scale + "samples: " + std::to_string(renderer_->target().samples) + "x\nlighting: " +
+                (plan_.options.lighting == LightingMode::Gl ? "gl (OpenGL 2.1, per vertex)" : "fragment (per pixel)");
     c.help = kHelp;
     return c;
 }

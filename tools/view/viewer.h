@@ -29,6 +29,7 @@ struct ViewerOptions {
     uint32_t samples = 1;
     std::string device;
     ColorMode color = ColorMode::Srgb;
+    LightingMode lighting = LightingMode::Fragment;
     PresentModeChoice presentMode = PresentModeChoice::Fifo;
     bool validation = false;
     bool synchronizationValidation = false; // OBSCURA_SYNC_VALIDATION=1
