@@ -8,7 +8,8 @@ include(GoogleTest)
 add_library(obscura_test_support STATIC
   support/image_compare.cpp
   support/test_gpu.cpp
-  support/run_command.cpp)
+  support/run_command.cpp
+  support/test_meshes.cpp)
 target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(obscura_test_support PUBLIC
   OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")
@@ -26,7 +27,7 @@ endfunction()
 add_subdirectory(render)
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.
 # OBSCURA_TEST_AREAS narrows a developer's build to some of them.
-set(OBSCURA_TEST_AREAS "loader;plan;texgen;maps;effects;robustness;viewer;bench;scene_environment" CACHE STRING "test areas to build")
+set(OBSCURA_TEST_AREAS "loader;plan;texgen;lighting;maps;effects;robustness;viewer;bench;scene_environment" CACHE STRING "test areas to build")
 foreach(area ${OBSCURA_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -36,6 +36,7 @@ Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settin
     out.scene = scene;
     PlanOptions planOptions;
     planOptions.color = settings.color;
+    planOptions.lighting = settings.lighting;
     planOptions.samples = settings.samples;
     out.plan = buildRenderPlan(out.scene, planOptions);
     RenderOptions options;

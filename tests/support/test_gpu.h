@@ -18,6 +18,7 @@ namespace obscura::test {
 struct RenderSettings {
     uint32_t width = 256, height = 256;
     ColorMode color = ColorMode::Srgb;
+    LightingMode lighting = LightingMode::Fragment;
     uint32_t samples = 1;
     int camera = -1;
     bool floatTarget = false;

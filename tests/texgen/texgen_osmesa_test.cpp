@@ -26,6 +26,7 @@
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
+#include "support/test_meshes.h"
 
 namespace obscura::test {
 namespace {
@@ -37,36 +38,7 @@ constexpr double kMeanBound = 0.1;
 constexpr double kOutlierBound = 0.001;
 constexpr double kPsnrBound = 40.0;
 
-// ---- meshes, counter-clockwise fronts ----
-
-scene::Primitive finish(scene::Primitive p) {
-    p.material = 0;
-    p.boundsMin = glm::vec3(1e30f);
-    p.boundsMax = glm::vec3(-1e30f);
-    for (const auto& v : p.vertices) {
-        p.boundsMin = glm::min(p.boundsMin, v.position);
-        p.boundsMax = glm::max(p.boundsMax, v.position);
-    }
-    p.hasTexcoords = true;
-    return p;
-}
-
-scene::Primitive sphere(float radius, int slices, int stacks) {
-    scene::Primitive p;
-    for (int j = 0; j <= stacks; ++j)
-        for (int i = 0; i <= slices; ++i) {
-            const float theta = float(M_PI) * float(j) / float(stacks); // from +y down
-            const float phi = 2.0f * float(M_PI) * float(i) / float(slices);
-            const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
-            p.vertices.push_back({n * radius, n, {float(i) / float(slices), float(j) / float(stacks)}});
-        }
-    for (int j = 0; j < stacks; ++j)
-        for (int i = 0; i < slices; ++i) {
-            const uint32_t a = uint32_t(j * (slices + 1) + i), b = a + 1, c = a + uint32_t(slices + 1), d = c + 1;
-            p.indices.insert(p.indices.end(), {a, c, b, b, c, d});
-        }
-    return finish(p);
-}
+// ---- meshes, counter-clockwise fronts (spheres from support/test_meshes.h) ----
 
 scene::Primitive torus(float major, float minor, int segments, int sides) {
     scene::Primitive p;
@@ -83,7 +55,7 @@ scene::Primitive torus(float major, float minor, int segments, int sides) {
             const uint32_t a = uint32_t(j * (segments + 1) + i), b = a + 1, c = a + uint32_t(segments + 1), d = c + 1;
             p.indices.insert(p.indices.end(), {a, b, c, b, d, c});
         }
-    return finish(p);
+    return finishPrimitive(p);
 }
 
 // ---- textures: smooth colour with a few sharp lines, so coordinate errors show ----
@@ -177,7 +149,7 @@ std::vector<DiffCase> cases() {
         out.push_back(c);
     }
     {
-        DiffCase c{"EyeLinearEyeSpace", [] { return sphere(1.2f, 48, 32); },
+        DiffCase c{"EyeLinearEyeSpace", [] { return uvSphere(1.2f, 48, 32); },
                    glm::rotate(glm::mat4(1), 0.8f, glm::vec3(0, 1, 0))};
         c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
                             {glm::dvec4(0.5, 0.1, 0, 0.5), glm::dvec4(-0.1, 0.5, 0.2, 0.5), none, none},
@@ -194,7 +166,7 @@ std::vector<DiffCase> cases() {
         out.push_back(c);
     }
     {
-        DiffCase c{"SphereMap", [] { return sphere(1.2f, 64, 48); }, tilt};
+        DiffCase c{"SphereMap", [] { return uvSphere(1.2f, 64, 48); }, tilt};
         c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
@@ -227,7 +199,7 @@ std::vector<DiffCase> cases() {
     }
     {
         // Non-uniform scale: the normal matrix must be the inverse transpose (GL's).
-        DiffCase c{"NormalMapCubeNonUniformScale", [] { return sphere(1.0f, 64, 48); },
+        DiffCase c{"NormalMapCubeNonUniformScale", [] { return uvSphere(1.0f, 64, 48); },
                    tilt * glm::scale(glm::mat4(1), glm::vec3(1.5f, 0.7f, 1.0f))};
         c.texgen = texgenOf({M::NormalMap, M::NormalMap, M::NormalMap, M::None}, {none, none, none, none},
                             EyePlaneSpace::Eye, Combine::Modulate,
@@ -257,6 +229,7 @@ scene::Scene buildScene(const DiffCase& c) {
     s.source = "in-memory texgen case " + c.name;
     scene::Mesh mesh;
     mesh.primitives.push_back(c.mesh());
+    mesh.primitives.back().material = 0;
     s.meshes.push_back(mesh);
     s.instances.push_back({0, 0, c.model});
     scene::Material m;
