@@ -3,6 +3,7 @@ obscura_embed_shaders(${OBSCURA_EMBEDDED_SHADERS})
 
 add_library(obscura_engine STATIC
   util/log.cpp
+  util/atomic_file.cpp
   vk/context.cpp
   vk/resources.cpp
   vk/commands.cpp
@@ -15,6 +16,7 @@ add_library(obscura_engine STATIC
   scene/input_guard.cpp
   scene/obscura_extensions.cpp
   image/image_io.cpp
+  image/image_compare.cpp
   render/camera.cpp
   render/render_plan.cpp
   render/gpu_scene.cpp

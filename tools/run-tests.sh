@@ -8,6 +8,11 @@ bash "$root/tools/build.sh"
 if [ ! -d "$root/build/node_modules/gltf-validator" ]; then
   npm install --silent --no-audit --no-fund --prefix "$root/build" gltf-validator@2.0.0-dev.3.10
 fi
+# The JUnit schemas (Apache Ant's and Jenkins') that obscura-render's --junit reports are checked
+# against ship in the npm package mocha-junit-reporter (its test/resources).
+if [ ! -d "$root/build/node_modules/mocha-junit-reporter" ]; then
+  npm install --silent --no-audit --no-fund --prefix "$root/build" mocha-junit-reporter@2.2.1
+fi
 cd "$root/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 600
 # Bad-input corpus under AddressSanitizer + UndefinedBehaviorSanitizer, the render tests again

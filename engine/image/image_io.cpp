@@ -13,6 +13,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace obscura {
@@ -50,16 +51,20 @@ std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what)
 
 void writePng(const std::filesystem::path& file, const Rgba8Image& image) {
     const std::vector<uint8_t> bytes = encodePng(image, file.string());
-    std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(file.string().c_str(), "wb"), std::fclose);
-    if (!out || std::fwrite(bytes.data(), 1, bytes.size(), out.get()) != bytes.size() || std::fflush(out.get()) != 0)
-        throw std::runtime_error("cannot write PNG " + file.string());
+    writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
+        std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(tmp.string().c_str(), "wb"), std::fclose);
+        if (!out || std::fwrite(bytes.data(), 1, bytes.size(), out.get()) != bytes.size() || std::fflush(out.get()) != 0)
+            throw std::runtime_error("cannot write PNG " + file.string());
+    });
 }
 
 void writeHdr(const std::filesystem::path& file, const RgbaFloatImage& image) {
     if (image.pixels.size() != size_t(image.width) * image.height * 4)
         throw std::runtime_error("writeHdr: " + file.string() + ": pixel count does not match the size");
-    if (!stbi_write_hdr(file.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data()))
-        throw std::runtime_error("cannot write HDR " + file.string());
+    writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
+        if (!stbi_write_hdr(tmp.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data()))
+            throw std::runtime_error("cannot write HDR " + file.string());
+    });
 }
 
 Rgba8Image readPng(const std::filesystem::path& file) {

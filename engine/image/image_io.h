@@ -21,7 +21,8 @@ struct RgbaFloatImage {
 // The PNG file's bytes (8-bit RGBA, lossless). Throws std::runtime_error naming `what` on failure.
 std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what = "PNG");
 
-// Throw InputError (reading) or std::runtime_error (writing) naming the file.
+// Throw InputError (reading) or std::runtime_error (writing) naming the file. Writes are
+// atomic (util/atomic_file.h): the file appears whole or not at all.
 void writePng(const std::filesystem::path& file, const Rgba8Image& image);
 void writeHdr(const std::filesystem::path& file, const RgbaFloatImage& image);
 Rgba8Image readPng(const std::filesystem::path& file);

@@ -1,2 +1,8 @@
-add_executable(obscura-render main.cpp)
+add_executable(obscura-render
+  main.cpp
+  batch.cpp
+  jobs.cpp
+  outcome.cpp
+  render_job.cpp
+  reports.cpp)
 target_link_libraries(obscura-render PRIVATE obscura_engine CLI11::CLI11)

@@ -1,0 +1,95 @@
+#include "jobs.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "util/error.h"
+
+namespace obscura::render_tool {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string under(const fs::path& folder, const std::string& path) {
+    if (path.empty() || fs::path(path).is_absolute() || folder.empty()) return path;
+    return (folder / path).lexically_normal().string();
+}
+
+void addListJobs(const Arguments& args, std::vector<Job>& jobs) {
+    std::ifstream in(args.list);
+    if (!in) throw InputError(args.list + ": cannot read the list file");
+    const fs::path folder = fs::path(args.list).parent_path();
+    const fs::path outFolder = args.outDir.empty() ? folder : fs::path(args.outDir);
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream fields(line);
+        Job job;
+        std::string extra;
+        const std::string where = args.list + ":" + std::to_string(number);
+        if (!(fields >> job.scene >> job.output) || (fields >> job.expected && fields >> extra)) {
+            job = Job{};
+            job.name = where;
+            job.refused = where + ": expected \"SCENE OUTPUT.png [EXPECTED.png]\", got \"" + line + "\"";
+            jobs.push_back(job);
+            continue;
+        }
+        job.name = job.scene;
+        job.scene = under(folder, job.scene);
+        job.output = under(outFolder, job.output);
+        job.expected = under(folder, job.expected);
+        jobs.push_back(job);
+    }
+}
+
+void addSuiteJobs(const Arguments& args, std::vector<Job>& jobs) {
+    std::error_code error;
+    if (!fs::is_directory(args.suite, error)) throw InputError(args.suite + ": not a folder (--suite)");
+    std::vector<fs::path> scenes;
+    for (const auto& entry : fs::directory_iterator(args.suite, error)) {
+        const std::string ext = entry.path().extension().string();
+        if (entry.is_regular_file() && (ext == ".gltf" || ext == ".glb")) scenes.push_back(entry.path());
+    }
+    if (error) throw InputError(args.suite + ": cannot list the folder (" + error.message() + ")");
+    if (scenes.empty()) throw InputError(args.suite + ": no .gltf or .glb scene in the folder (--suite)");
+    std::sort(scenes.begin(), scenes.end());
+    for (const auto& scene : scenes) {
+        Job job;
+        job.scene = scene.string();
+        job.name = scene.filename().string();
+        job.expected = (scene.parent_path() / (scene.stem().string() + ".expected.png")).string();
+        job.output = (fs::path(args.outDir) / (scene.stem().string() + ".png")).string();
+        jobs.push_back(job);
+    }
+}
+
+} // namespace
+
+std::vector<Job> collectJobs(const Arguments& args) {
+    std::vector<Job> jobs;
+    for (size_t i = 0; i < args.scenes.size(); ++i) {
+        Job job;
+        job.scene = args.scenes[i];
+        job.name = args.scenes[i];
+        if (i < args.outputs.size()) job.output = under(args.outDir, args.outputs[i]);
+        if (i < args.expects.size()) job.expected = args.expects[i];
+        jobs.push_back(job);
+    }
+    if (!args.list.empty()) addListJobs(args, jobs);
+    if (!args.suite.empty()) addSuiteJobs(args, jobs);
+    return jobs;
+}
+
+std::string diffPathFor(const std::string& output) {
+    fs::path p(output);
+    const std::string stem = p.extension() == ".png" ? p.stem().string() : p.filename().string();
+    return (p.parent_path() / (stem + ".diff.png")).string();
+}
+
+} // namespace obscura::render_tool

@@ -1,0 +1,39 @@
+#pragma once
+// What became of one job: rendered, compared with its expected image, or refused.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "image/image_compare.h"
+#include "jobs.h"
+
+namespace obscura::render_tool {
+
+enum class Status {
+    Rendered,      // no expected image given
+    Passed,        // matches its expected image
+    Updated,       // --update wrote the expected image
+    Differs,       // exit code 4
+    BadInput,      // exit code 1
+    DeviceFailure, // exit code 3 (Vulkan error, validation message, NaN/Inf in the float target)
+};
+
+struct JobOutcome {
+    Job job;
+    Status status = Status::Rendered;
+    std::string message; // the figures, or what went wrong
+    std::optional<CompareResult> comparison;
+    std::string diff; // the difference image written beside the output
+    double seconds = 0;
+    nlohmann::json stats;
+
+    int exitCode() const;
+    bool failed() const { return status == Status::Differs || status == Status::BadInput || status == Status::DeviceFailure; }
+    // "PASS", "FAIL", "ERROR", "UPDATED", "OK"
+    const char* word() const;
+    // One line for the terminal: "PASS scenes/a.gltf: mean 0.010/255, ..."
+    std::string line() const;
+};
+
+} // namespace obscura::render_tool

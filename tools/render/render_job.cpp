@@ -1,0 +1,131 @@
+#include "render_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "render/maps/map_passes.h"
+#include "render/renderer.h"
+#include "render/resource_limits.h"
+
+namespace obscura::render_tool {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+nlohmann::json pipelinesJson(const RenderPlan& plan) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& p : plan.pipelines) {
+        nlohmann::json defines = nlohmann::json::array();
+        for (const auto& d : p.defines) defines.push_back(d.value == "1" ? d.name : d.name + "=" + d.value);
+        out.push_back({{"name", p.name}, {"defines", defines}});
+    }
+    return out;
+}
+
+} // namespace
+
+scene::LoadOptions loadOptionsFor(const Arguments& args) {
+    scene::LoadOptions loadOptions;
+    for (const auto& p : args.allowOutside) loadOptions.allowedFolders.emplace_back(p);
+    loadOptions.memoryBudget = args.memoryBudgetMb << 20;
+    return loadOptions;
+}
+
+PlanOptions planOptionsFor(const Arguments& args) {
+    PlanOptions planOptions;
+    planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+    planOptions.lighting = *lightingModeFromString(args.lighting);
+    planOptions.samples = args.samples;
+    return planOptions;
+}
+
+RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job) {
+    const auto jobStart = Clock::now();
+    const ShaderCompilerStats shadersBefore = compiler.stats();
+    RenderedJob result;
+    nlohmann::json& stats = result.stats;
+
+    auto t = Clock::now();
+    const scene::Scene scene = scene::loadScene(job.scene, loadOptionsFor(args));
+    const PlanOptions planOptions = planOptionsFor(args);
+    const RenderPlan plan = buildRenderPlan(scene, planOptions);
+    const double loadMs = msSince(t);
+    // Refused before anything is allocated on the device.
+    checkMemoryBudget(estimateResources(scene, plan, args.width, args.height, args.samples, !args.floatOutput.empty()),
+                      args.memoryBudgetMb << 20, job.scene);
+    checkDeviceLimits(ctx.limits(), scene, plan, args.width, args.height);
+
+    RenderOptions renderOptions;
+    renderOptions.width = args.width;
+    renderOptions.height = args.height;
+    renderOptions.camera = args.camera;
+    renderOptions.floatTarget = !args.floatOutput.empty();
+    t = Clock::now();
+    Renderer renderer(ctx, compiler, scene, plan, renderOptions);
+    const double setupMs = msSince(t);
+
+    // The first frame includes lavapipe's JIT of every pipeline and the map builds; later
+    // frames are the steady state, which must allocate and create nothing.
+    t = Clock::now();
+    renderer.renderFrame();
+    const double firstFrameMs = msSince(t);
+    std::vector<double> frameMs;
+    for (uint32_t f = 1; f < args.frames; ++f) {
+        const auto ft = Clock::now();
+        renderer.renderFrame();
+        frameMs.push_back(msSince(ft));
+    }
+
+    t = Clock::now();
+    if (renderOptions.floatTarget) {
+        RgbaFloatImage image = renderer.readFloat();
+        for (float v : image.pixels) result.nonFiniteValues += !std::isfinite(v);
+        stats["non_finite_values"] = result.nonFiniteValues;
+        writeHdr(args.floatOutput, image);
+    } else {
+        result.image = renderer.readRgba8();
+        if (!job.output.empty()) writePng(job.output, result.image);
+    }
+    const double readbackMs = msSince(t);
+    if (!args.dumpMaps.empty() && renderer.maps()) renderer.maps()->dump(args.dumpMaps, planOptions.color);
+
+    stats["scene"] = job.scene;
+    stats["output"] = job.output;
+    stats["width"] = args.width;
+    stats["height"] = args.height;
+    stats["samples"] = renderer.target().samples;
+    stats["passes"] = nlohmann::json::array();
+    for (const auto& p : renderer.lastPasses()) stats["passes"].push_back({{"name", p.name}, {"kind", p.kind}, {"ms", p.ms}});
+    stats["pipelines"] = pipelinesJson(plan);
+    stats["maps"] = renderer.mapsJson();
+    const ShaderCompilerStats& shaders = compiler.stats();
+    stats["shaders"] = {{"compiled", shaders.compiled - shadersBefore.compiled},
+                        {"cached", shaders.cached - shadersBefore.cached},
+                        {"reused", shaders.reused - shadersBefore.reused}};
+    stats["plan"] = plan.toJson();
+    stats["memory"] = renderer.memoryJson();
+    stats["counters"] = {{"pipelines_created", renderer.counters().pipelinesCreated},
+                         {"descriptor_sets_allocated", renderer.counters().descriptorSetsAllocated},
+                         {"frames", renderer.counters().frames},
+                         {"steady_state_allocations", renderer.counters().steadyStateAllocations}};
+    nlohmann::json timings = {{"load", loadMs},
+                              {"compile", (shaders.compileMs - shadersBefore.compileMs) + renderer.pipelineCreateMs()},
+                              {"upload", renderer.uploadMs()},
+                              {"setup", setupMs},
+                              {"render", firstFrameMs},
+                              {"readback", readbackMs},
+                              {"total", msSince(jobStart)}};
+    if (!frameMs.empty()) {
+        std::sort(frameMs.begin(), frameMs.end());
+        timings["steady_frame_median"] = frameMs[frameMs.size() / 2];
+        timings["steady_frame_min"] = frameMs.front();
+        timings["steady_frame_max"] = frameMs.back();
+    }
+    stats["timings_ms"] = timings;
+    return result;
+}
+
+} // namespace obscura::render_tool

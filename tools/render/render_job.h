@@ -1,0 +1,27 @@
+#pragma once
+// Loads, plans and renders one scene on a shared device; writes its PNG (or --float-output).
+#include <nlohmann/json.hpp>
+
+#include "image/image_io.h"
+#include "jobs.h"
+#include "options.h"
+#include "render/render_plan.h"
+#include "scene/gltf_loader.h"
+#include "vk/context.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura::render_tool {
+
+struct RenderedJob {
+    nlohmann::json stats;
+    Rgba8Image image;        // empty with --float-output
+    size_t nonFiniteValues = 0; // NaN/Inf in the float target
+};
+
+// Throws InputError (bad scene) or DeviceError.
+RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job);
+
+scene::LoadOptions loadOptionsFor(const Arguments& args);
+PlanOptions planOptionsFor(const Arguments& args);
+
+} // namespace obscura::render_tool
