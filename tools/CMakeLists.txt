@@ -1,6 +1,7 @@
 add_subdirectory(gl_reference)
 add_subdirectory(render)
 add_subdirectory(bench)
+add_subdirectory(gallery)
 if(OBSCURA_BUILD_VIEWER)
   add_subdirectory(view)
 endif()

@@ -41,7 +41,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
                                            GoldenCase{"effect_texture_shading.gltf", "effect_texture_shading"},
                                            GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
                                            GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
-                                           GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"}),
+                                           GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},
+                                           GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"}),
                          [](const auto& info) { return std::string(info.param.golden); });
 
 } // namespace

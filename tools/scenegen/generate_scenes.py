@@ -275,6 +275,24 @@ def environment_maps():
     b.save(os.path.join(SCENES, "effect_environment_maps.gltf"))
 
 
+def sphere_cube_rim():
+    """Two mirror balls in the coloured room: the left reflects a sphere map built from the six
+    room faces, the right the cube of the same faces. Towards the left ball's silhouette the
+    sphere map's rim (the directions behind the ball, squeezed into a thin ring) smears the grid
+    lines; the cube map keeps them sharp to the edge."""
+    b = GltfBuilder()
+    faces = [b.image_uri(uri) for uri in room_faces()]
+    b.environment({"source": {"cubeFaces": faces}, "sphereMap": {"size": 256}})
+    sphere_ext = texgen("SPHERE_MAP", "SPHERE_MAP", generated="sphereMap", combine="REPLACE")
+    cube_ext = texgen("REFLECTION_MAP", "REFLECTION_MAP", "REFLECTION_MAP", cubeTexture={"faces": faces}, combine="REPLACE")
+    sm = b.material("sphere-mapped mirror", (1, 1, 1, 1), metallic=1.0, roughness=0.05, extensions=sphere_ext)
+    cm = b.material("cube-mapped mirror", (1, 1, 1, 1), metallic=1.0, roughness=0.05, extensions=cube_ext)
+    b.node("sphere-mapped ball", b.mesh("sphere sphere map", shapes.sphere(0.8), sm), translation=(-0.9, 0, 0))
+    b.node("cube-mapped ball", b.mesh("sphere cube map", shapes.sphere(0.8), cm), translation=(0.9, 0, 0))
+    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7)
+    b.save(os.path.join(SCENES, "effect_sphere_cube_rim.gltf"))
+
+
 def plain_gltf():
     """A plain glTF scene (no OBSCURA_* extension): it must render as any glTF viewer renders it,
     and pay nothing for the effects it does not use."""
@@ -353,6 +371,7 @@ def main():
     skin_shading()
     phong_map()
     environment_maps()
+    sphere_cube_rim()
     scene_env_mirror()
 
 

@@ -1,0 +1,52 @@
+// obscura-gl-picture: a scene drawn by Mesa's OpenGL fixed function (OSMesa, tools/gl_reference)
+// with the scene's camera, for the README gallery's "GL beside Obscura" pictures.
+//   obscura-gl-picture SCENE -o OUT.png [--width W] [--height H] [--color legacy|srgb]
+// Exit codes as obscura-render's: 0 success, 1 bad input or what GL cannot draw (a generated
+// map: Obscura builds those with compute passes), 2 usage, 3 OSMesa or GL failure.
+#include <cstdio>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "gl_reference.h"
+#include "image/image_io.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+#include "util/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"obscura-gl-picture: draw a glTF scene with Mesa's OpenGL fixed function (OSMesa)"};
+    std::string scenePath, output, color = "legacy";
+    uint32_t width = 384, height = 384;
+    app.add_option("scene", scenePath, "glTF scene")->required();
+    app.add_option("-o,--output", output, "output PNG")->required();
+    app.add_option("--width", width, "image width")->check(CLI::Range(1u, 16384u));
+    app.add_option("--height", height, "image height")->check(CLI::Range(1u, 16384u));
+    app.add_option("--color", color, "legacy (GL 2.1: no sRGB) or srgb")->check(CLI::IsMember({"srgb", "legacy"}));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        const obscura::scene::Scene scene = obscura::scene::loadScene(scenePath);
+        obscura::gl_reference::Options options;
+        options.width = width;
+        options.height = height;
+        options.color = color == "srgb" ? obscura::ColorMode::Srgb : obscura::ColorMode::Legacy;
+        options.view = obscura::cameraView(scene, -1, float(width) / float(height));
+        options.clearColor = obscura::RenderOptions{}.background;
+        obscura::writePng(output, obscura::gl_reference::renderWithGl(scene, options));
+        return 0;
+    } catch (const obscura::InputError& e) {
+        std::fprintf(stderr, "obscura-gl-picture: error: %s\n", e.what());
+        return 1;
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "obscura-gl-picture: %s: GL cannot draw this scene: %s\n", scenePath.c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "obscura-gl-picture: error: %s\n", e.what());
+        return 3;
+    }
+}

@@ -1,0 +1,184 @@
+#!/usr/bin/env bash
+# The README gallery, made from scenes/ by the built binaries:
+#   bash tools/make-gallery.sh            regenerates docs/gallery/ and the README's gallery section
+#   bash tools/make-gallery.sh --check DIR renders the gallery again into DIR and compares it with
+#                                         the committed images (obscura-render --expect's metric,
+#                                         default tolerance); exit 4 when one no longer matches,
+#                                         report in DIR/index.html. tests/CMakeLists.txt runs this.
+# Obscura's pictures: obscura-render, 384 pixels wide, the scene's camera and aspect ratio.
+# Mesa GL's pictures (obscura-gl-picture, tools/gl_reference) of the scenes GL can draw, beside
+# Obscura's of the same scene in the same colour handling (legacy: GL 2.1 has no sRGB) and with
+# GL's lighting equation, and the PSNR between the two measured by obscura-render --expect.
+# The bench's accuracy plots (docs/bench/*.svg) are shown as they are.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="${OBSCURA_BIN_DIR:-$root/build/bin}"
+gallery="$root/docs/gallery"
+width=384
+# The height follows the camera's aspect ratio.
+size_args="--width $width"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$root/build/xdg-runtime}"
+mkdir -p "$XDG_RUNTIME_DIR"
+
+# name | scene | obscura-render options | GL picture (gl or -) | sentence
+entries=(
+  "showcase|showcase.gltf||-|The showcase, every technique on one floor: a sphere-mapped chrome teapot (left), a bump-mapped mirror reflecting a cube map (right), a contoured gold torus (front), behind it a texture-shaded ball (green), a Phong-mapped ball (blue) and a teapot in Seeliger skin."
+  "texgen_object_linear_contours|texgen_object_linear_contours.gltf||-|Contouring: OBJECT_LINEAR texgen turns the height above a plane into the coordinate of a generated stripe texture, so the stripes are height lines fixed to the objects."
+  "texgen_eye_linear_world|texgen_eye_linear_world.gltf||gl|EYE_LINEAR texgen with its planes given in world space: the bricks stay in the world, whatever the objects do."
+  "texgen_projective|texgen_projective.gltf||gl|Projective texturing: OBJECT_LINEAR s, t, r, q and a texture matrix (bias x the projector's projection x its view) make a slide projector; q divides."
+  "texgen_texture_environment|texgen_texture_environment.gltf||gl|The texture environment: MODULATE (top left), REPLACE (top right), DECAL (bottom left) and ADD (bottom right) combine the texgen texture with the lit colour by GL's formulas."
+  "texgen_sphere_map_chrome|texgen_sphere_map_chrome.gltf||-|SPHERE_MAP texgen: chrome from one image of the analytic sky as a mirror ball would show it, built by a compute pass and rebuilt when the camera turns."
+  "texgen_cube_reflection_normal|texgen_cube_reflection_normal.gltf||gl|REFLECTION_MAP (left) and NORMAL_MAP (right) texgen into a cube map of a coloured room (six face images)."
+  "effect_sphere_cube_rim|effect_sphere_cube_rim.gltf||-|Sphere map (left) against cube map (right) of the same six room faces: the sphere map squeezes every direction behind the ball into its rim, so the grid lines smear and wobble towards the left ball's silhouette; the cube map keeps them sharp to the edge."
+  "effect_bump_mapping|effect_bump_mapping.gltf||-|Blinn bump mapping: the normal perturbed by a height texture's derivatives (central differences) lights the studs on a flat plate and a ball without adding geometry."
+  "effect_texture_shading|effect_texture_shading.gltf||-|Texture shading: the Phong lighting looked up in a table indexed by s = N.L and t = V.R, per vertex (left, the original technique: the coarse mesh shows) and per pixel (right: a round highlight)."
+  "effect_phong_map|effect_phong_map.gltf||-|The Phong map: the specular highlight for every normal precomputed into a generated sphere-map-shaped texture, looked up by SPHERE_MAP texgen and added over the diffuse colour."
+  "effect_skin_seeliger|effect_skin_seeliger.gltf||-|Seeliger's law for skin (left), C = s / (s + t) from a texture-shading table, beside a Lambertian copy (right): Seeliger keeps its brightness towards the silhouette where Lambert darkens."
+  "scene_env_mirror|scene_env_mirror.gltf||-|The scene as its own environment: a sphere map (left ball) and a cube map (middle) rendered from the scene, and per-pixel ray tracing (right), the truth both approximate; the maps lack the parallax of the near objects."
+)
+# Obscura's lighting per pixel against GL's fixed-function equation per vertex (--lighting gl),
+# shown as one row with their difference.
+lighting_scene="gltf_plain.gltf"
+if "$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting"; then
+  entries+=(
+    "lighting_per_pixel|$lighting_scene||-|-"
+    "lighting_gl|$lighting_scene|--lighting gl|-|-"
+  )
+fi
+
+field() { local IFS='|'; read -r -a f <<<"$1"; echo "${f[$2]}"; }
+
+gl_lighting=""
+"$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting" && gl_lighting="--lighting gl"
+legacy_options="--color legacy${gl_lighting:+ $gl_lighting}"
+
+add_line() { # folder, options, scene, picture name
+  local list="$1/gallery${2:+-${2//[^a-z]/}}.list"
+  [ -f "$list" ] || echo "# options: $2" >"$list"
+  echo "$root/scenes/$3 $4.png $gallery/$4.png" >>"$list"
+}
+
+# One obscura-render list per option set, of "SCENE OUT.png EXPECTED.png" lines; the pictures
+# beside GL's are rendered in legacy colour (and GL lighting) as NAME.legacy.png.
+write_lists() {
+  rm -f "$1"/gallery*.list
+  for e in "${entries[@]}"; do
+    add_line "$1" "$(field "$e" 2)" "$(field "$e" 1)" "$(field "$e" 0)"
+    [ "$(field "$e" 3)" = gl ] && add_line "$1" "$legacy_options" "$(field "$e" 1)" "$(field "$e" 0).legacy"
+  done
+  return 0
+}
+
+# Runs obscura-render over every list; extra arguments are added to each run.
+run_lists() {
+  local dir="$1"; shift
+  local worst=0
+  for list in "$dir"/gallery*.list; do
+    local opts suffix
+    opts="$(head -1 "$list" | sed 's/^# options: //')"
+    suffix="$(basename "$list" .list)"
+    set +e
+    # shellcheck disable=SC2086
+    "$bin/obscura-render" --list "$list" --out-dir "$dir" $size_args $opts "$@" \
+      --junit "$dir/$suffix.xml" --html "$dir/$suffix.html"
+    local rc=$?
+    set -e
+    [ "$rc" -gt "$worst" ] && worst=$rc
+  done
+  return "$worst"
+}
+
+if [ "${1:-}" = "--check" ]; then
+  dir="${2:?--check needs an output folder}"
+  mkdir -p "$dir"
+  write_lists "$dir"
+  run_lists "$dir"
+  exit $?
+fi
+
+mkdir -p "$gallery"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+write_lists "$work"
+run_lists "$work" --update
+
+# Mesa GL's pictures, of the size of Obscura's, and the PSNR between Obscura (legacy) and GL.
+declare -A psnr
+for e in "${entries[@]}"; do
+  name="$(field "$e" 0)"; scene="$(field "$e" 1)"
+  [ "$(field "$e" 3)" = gl ] || continue
+  height="$(python3 -c "import struct,sys;print(struct.unpack('>I',open(sys.argv[1],'rb').read(24)[20:24])[0])" "$gallery/$name.legacy.png")"
+  "$bin/obscura-gl-picture" "$root/scenes/$scene" -o "$gallery/$name.gl.png" --width "$width" --height "$height" --color legacy
+  # shellcheck disable=SC2086
+  line="$("$bin/obscura-render" "$root/scenes/$scene" -o "$work/$name.png" --expect "$gallery/$name.gl.png" \
+          $size_args $legacy_options 2>&1 || true)"
+  psnr[$name]="$(echo "$line" | sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' | head -1)"
+  [ -n "${psnr[$name]}" ] || { echo "make-gallery: no PSNR for $scene: $line" >&2; exit 1; }
+done
+
+# The two lightings and their difference (obscura-render --expect writes it beside its output).
+lighting_psnr=""
+if [ -f "$gallery/lighting_gl.png" ]; then
+  line="$("$bin/obscura-render" "$root/scenes/$lighting_scene" -o "$work/lighting_gl.png" --expect "$gallery/lighting_per_pixel.png" \
+          $size_args --lighting gl 2>&1 || true)"
+  lighting_psnr="$(echo "$line" | sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' | head -1)"
+  cp "$work/lighting_gl.diff.png" "$gallery/lighting_gl.diff.png"
+fi
+
+# The README section between its markers.
+section="$work/section.md"
+{
+  echo "<!-- gallery: made by tools/make-gallery.sh from scenes/; do not edit by hand -->"
+  echo "Each picture is \`obscura-render\` at $width pixels wide with the scene's camera (\`scenes/\`)."
+  echo "Where Mesa's OpenGL fixed function can draw the scene (no map that Obscura builds with compute"
+  echo "passes), GL's picture (OSMesa, \`tools/gl_reference\`) stands beside Obscura's of the same scene"
+  echo "in GL 2.1's colour handling (\`--color legacy\`${gl_lighting:+, \`$gl_lighting\`}), with the PSNR between the two"
+  echo "(\`obscura-render --expect\`'s metric)."
+  echo
+  for e in "${entries[@]}"; do
+    name="$(field "$e" 0)"; scene="$(field "$e" 1)"; sentence="$(field "$e" 4)"
+    [ "$sentence" = - ] && continue
+    echo "**\`$scene\`$( [ -n "$(field "$e" 2)" ] && echo " \`$(field "$e" 2)\`")**: $sentence"
+    echo
+    if [ -f "$gallery/$name.gl.png" ]; then
+      echo "| Obscura | Obscura, \`--color legacy\`${gl_lighting:+ \`$gl_lighting\`} | Mesa GL (OSMesa) |"
+      echo "|---|---|---|"
+      echo "| ![$name](docs/gallery/$name.png) | ![$name, legacy](docs/gallery/$name.legacy.png) | ![$name, GL](docs/gallery/$name.gl.png) |"
+      echo
+      echo "PSNR Obscura (legacy) against GL: ${psnr[$name]:-?} dB."
+    else
+      echo "![$name](docs/gallery/$name.png)"
+    fi
+    echo
+  done
+  if [ -f "$gallery/lighting_gl.png" ]; then
+    echo "**\`$lighting_scene\`, lighting**: the lighting of plain glTF materials per pixel (Obscura's default, left)"
+    echo "against OpenGL 2.1's fixed-function equation evaluated at the vertices and interpolated (\`--lighting gl\`,"
+    echo "middle). Right: their difference x 8 (PSNR ${lighting_psnr} dB), largest on the floor, where the point"
+    echo "light's falloff and highlight between the floor's vertices are lost to the interpolation."
+    echo
+    echo "| per pixel | \`--lighting gl\` | difference x 8 |"
+    echo "|---|---|---|"
+    echo "| ![per pixel](docs/gallery/lighting_per_pixel.png) | ![GL lighting](docs/gallery/lighting_gl.png) | ![difference](docs/gallery/lighting_gl.diff.png) |"
+    echo
+  fi
+  echo "The bench's accuracy plots (\`obscura-bench\`, [docs/bench/report.md](docs/bench/report.md)): error against"
+  echo "time, one point per setting, the Pareto front in red."
+  echo
+  for plot in environment texture_shading bump stripes msaa; do
+    [ -f "$root/docs/bench/$plot.svg" ] && echo "![$plot](docs/bench/$plot.svg)"
+  done
+  echo
+} >"$section"
+python3 - "$root/README.md" "$section" <<'PY'
+import sys
+readme, section = sys.argv[1], sys.argv[2]
+text = open(readme).read()
+begin, end = "<!-- gallery begin -->", "<!-- gallery end -->"
+if begin not in text or end not in text:
+    sys.exit("make-gallery: README.md has no gallery markers")
+head, rest = text.split(begin, 1)
+_, tail = rest.split(end, 1)
+open(readme, "w").write(head + begin + "\n" + open(section).read() + end + tail)
+PY
+echo "make-gallery: wrote $gallery and the README's gallery section"
