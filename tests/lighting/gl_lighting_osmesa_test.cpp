@@ -9,7 +9,9 @@
 // its 8-bit quantisation, and edge pixels the two rasterizers cover differently (a 1/255
 // error on every pixel is 48 dB; the bound leaves room for a few edge pixels). A per-pixel
 // evaluation of the same coarse meshes (fragment mode) and a 5 % brighter light are far below.
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 
@@ -19,6 +21,7 @@
 
 #include "gl_reference.h"
 #include "render/camera.h"
+#include "scene/gltf_loader.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
 #include "support/test_meshes.h"
@@ -312,6 +315,38 @@ TEST_F(GlLightingDifferentialTest, LightsFivePercentTooBrightFailTheBound) {
         EXPECT_LT(cmp.psnr, kPsnrBound) << name;
     }
 }
+
+// ---- scenes of scenes/ whose materials GL can draw, in gl mode, against GL ----
+
+class GlLightingSceneMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(GlLightingSceneMatchesFixedFunctionGl, PixelByPixel) {
+    const scene::Scene s = scene::loadScene(sourcePath("scenes/" + GetParam()));
+    const Rendered obscura = render(s, obscuraSettings(LightingMode::Gl));
+    const Rgba8Image reference = gl_reference::renderWithGl(s, glOptions(s));
+    const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, RenderOptions{}.background);
+    const Rendered perPixel = render(s, obscuraSettings(LightingMode::Fragment));
+    const CoveredPsnr fragment = coveredPsnr(perPixel.image, reference, RenderOptions{}.background);
+    std::cout << "[gl lighting vs OSMesa] scene " << GetParam() << ": gl mode PSNR " << cmp.psnr << " dB, fragment mode "
+              << fragment.psnr << " dB over " << cmp.pixels << " covered pixels\n";
+    const std::string base = outputDir() + "/gl_lighting_osmesa_scene_" + std::filesystem::path(GetParam()).stem().string();
+    writePng(base + "_obscura.png", obscura.image);
+    writePng(base + "_fragment.png", perPixel.image);
+    writePng(base + "_gl.png", reference);
+    writePng(base + "_diff.png", diffImage(obscura.image, reference));
+    EXPECT_GT(nonBackgroundShare(reference), 0.1) << "the GL render should show the scene";
+    EXPECT_GE(cmp.psnr, kPsnrBound) << "images in " << base << "_*.png";
+    EXPECT_LT(fragment.psnr, kPsnrBound) << "per-pixel lighting should not pass for GL's";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlLightingSceneMatchesFixedFunctionGl,
+                         ::testing::Values("effect_gouraud_lighting.gltf", "gltf_plain.gltf"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = std::filesystem::path(info.param).stem().string();
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
 
 } // namespace
 } // namespace obscura::test

@@ -12,6 +12,7 @@ struct GoldenCase {
     const char* scene;
     const char* golden;
     ColorMode color = ColorMode::Srgb;
+    LightingMode lighting = LightingMode::Fragment;
 };
 
 // Readable test names in ctest's list instead of the parameter's bytes.
@@ -23,6 +24,7 @@ TEST_P(GoldenScene, MatchesGolden) {
     const GoldenCase& c = GetParam();
     RenderSettings settings;
     settings.color = c.color;
+    settings.lighting = c.lighting;
     Rendered r = render(std::string("scenes/") + c.scene, settings);
     EXPECT_TRUE(matchesGolden(c.golden, r.image));
 }
@@ -39,6 +41,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
                                                       ColorMode::Legacy},
                                            GoldenCase{"effect_bump_mapping.gltf", "effect_bump_mapping"},
                                            GoldenCase{"effect_texture_shading.gltf", "effect_texture_shading"},
+                                           GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting"},
+                                           GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting_gl",
+                                                      ColorMode::Srgb, LightingMode::Gl},
                                            GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
                                            GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
                                            GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},

@@ -10,6 +10,7 @@ if(OSMESA_FOUND)
     gl_reference.cpp
     fixed_function_state.cpp
     gl_textures.cpp
+    texture_shading.cpp
     osmesa_context.cpp)
   target_include_directories(obscura_gl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(obscura_gl_reference PRIVATE -Wall -Wextra)

@@ -114,7 +114,7 @@ void setMaterial(const GlMaterial& m) {
 }
 
 void setLightingFor(const scene::Material& m) {
-    if (m.unlit) {
+    if (m.unlit || m.textureShading) { // the table's colour replaces lighting
         glDisable(GL_LIGHTING);
         return;
     }

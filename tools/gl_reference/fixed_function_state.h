@@ -25,7 +25,8 @@ struct GlMaterial {
 };
 GlMaterial glMaterialOf(const scene::Material& m, const glm::vec4& vertexColor);
 void setMaterial(const GlMaterial& m); // glMaterial on GL_FRONT_AND_BACK
-// Lighting on for lit materials (two-sided for double-sided ones), off for unlit.
+// Lighting on for lit materials (two-sided for double-sided ones), off for unlit ones and
+// texture shading (whose table replaces lighting).
 void setLightingFor(const scene::Material& m);
 
 // Texgen of one material on the active texture unit. `eyePlaneModelview` is the modelview

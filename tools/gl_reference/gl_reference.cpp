@@ -13,6 +13,7 @@
 #include "fixed_function_state.h"
 #include "gl_textures.h"
 #include "osmesa_context.h"
+#include "texture_shading.h"
 
 namespace obscura::gl_reference {
 namespace {
@@ -53,8 +54,9 @@ struct FixedFunctionGl::Impl {
     Options options;
     OsMesaContext context;
     struct MaterialTextures {
-        GlTexture base, texgen;
+        GlTexture base, table, texgen; // texture units in this order, those present
     };
+    static constexpr int kUnits = 3;
     std::vector<MaterialTextures> textures; // per material, index + 1 (0: the default material)
     struct Draw {
         const scene::Primitive* primitive = nullptr;
@@ -131,6 +133,12 @@ struct FixedFunctionGl::Impl {
                 textures[i + 1].base = make2D(scene.images[size_t(t.image)],
                                               t.sampler >= 0 ? scene.samplers[size_t(t.sampler)] : scene::Sampler{}, srgb());
             }
+            if (m.textureShading) {
+                if (m.textureShading->evaluate == scene::Evaluate::Fragment && options.missingMap == MissingMap::Refuse)
+                    throw std::invalid_argument("gl_reference: " + scene.source.string() + ": materials[" + std::to_string(i) +
+                                                "] evaluates texture shading per pixel, which GL's fixed function cannot");
+                textures[i + 1].table = make2D(shadingTableImage(*m.textureShading), scene::Sampler{9729, 9729, 33071, 33071}, false);
+            }
             if (m.texgen) textures[i + 1].texgen = texgenTexture(m.texgen->source);
         }
     }
@@ -177,11 +185,16 @@ struct FixedFunctionGl::Impl {
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
     }
 
-    void setTexturing(const Draw& d, const scene::Material& m, const MaterialTextures& tex) {
+    // Binds the material's textures to units 0, 1, ...; returns the texture-shading table's unit (-1: none).
+    int setTexturing(const scene::Material& m, const MaterialTextures& tex) {
         const glm::dmat4 identity(1.0);
         const glm::dmat4& view = options.view.view;
-        int unit = 0;
+        int unit = 0, tableUnit = -1;
         if (tex.base.name) bindUnit(unit++, tex.base, glm::dmat4(textureMatrixOf(m.baseColorTexture.uvTransform)), GL_MODULATE);
+        if (tex.table.name) {
+            tableUnit = unit;
+            bindUnit(unit++, tex.table, identity, GLint(glTexEnvMode(m.textureShading->combine)));
+        }
         if (tex.texgen.name) {
             const scene::TexgenExtension& tg = *m.texgen;
             // The texture matrix, with the eye-to-world rotation the renderer prepends for world cube maps.
@@ -192,8 +205,8 @@ struct FixedFunctionGl::Impl {
             setTexgen(tg, world ? view : identity);
             ++unit;
         }
-        for (; unit < 2; ++unit) bindUnit(unit, {}, identity, GL_MODULATE);
-        (void)d;
+        for (; unit < kUnits; ++unit) bindUnit(unit, {}, identity, GL_MODULATE);
+        return tableUnit;
     }
 
     void setVertexArrays(const Draw& d) {
@@ -202,7 +215,7 @@ struct FixedFunctionGl::Impl {
         glEnableClientState(GL_NORMAL_ARRAY);
         glVertexPointer(3, GL_FLOAT, sizeof(scene::Vertex), reinterpret_cast<void*>(offsetof(scene::Vertex, position)));
         glNormalPointer(GL_FLOAT, sizeof(scene::Vertex), reinterpret_cast<void*>(offsetof(scene::Vertex, normal)));
-        for (int unit = 0; unit < 2; ++unit) { // TEXCOORD_0 on both units (texgen replaces what it generates)
+        for (int unit = 0; unit < kUnits; ++unit) { // TEXCOORD_0 on every unit (texgen replaces what it generates)
             glClientActiveTexture(GLenum(GL_TEXTURE0 + unit));
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);
             glTexCoordPointer(2, GL_FLOAT, sizeof(scene::Vertex), reinterpret_cast<void*>(offsetof(scene::Vertex, uv0)));
@@ -213,17 +226,28 @@ struct FixedFunctionGl::Impl {
         glColorPointer(4, GL_FLOAT, 0, nullptr);
     }
 
-    // Lit with vertex colours: the material changes per vertex (kd, ks and ka all follow the
-    // vertex colour), which GL takes only between glBegin and glEnd.
-    void drawWithPerVertexMaterial(const Draw& d, const scene::Material& m) {
+    // Vertex by vertex, between glBegin and glEnd, where GL takes only that: lit with vertex
+    // colours (kd, ks and ka all follow the vertex colour, so glMaterial changes per vertex),
+    // or texture shading (the program computes (s, t) per vertex from the first light).
+    void drawVertexByVertex(const Draw& d, const scene::Material& m, int tableUnit) {
         const scene::Primitive& p = *d.primitive;
+        const glm::dmat4 modelView = options.view.view * d.world;
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(modelView)));
+        const glm::dvec4 light = firstLightInEye(scene.lights, options.view.view);
+        const bool lit = !m.unlit && !m.textureShading;
         glBegin(GL_TRIANGLES);
         for (uint32_t i : p.indices) {
             const scene::Vertex& v = p.vertices[i];
-            setMaterial(glMaterialOf(m, v.color));
+            if (lit) setMaterial(glMaterialOf(m, v.color));
+            else glColor4fv(glm::value_ptr(m.baseColorFactor * v.color));
             glNormal3fv(glm::value_ptr(v.normal));
-            glMultiTexCoord2fv(GL_TEXTURE0, glm::value_ptr(v.uv0));
-            glMultiTexCoord2fv(GL_TEXTURE1, glm::value_ptr(v.uv0));
+            for (int unit = 0; unit < kUnits; ++unit) {
+                glm::vec2 st = v.uv0;
+                if (unit == tableUnit)
+                    st = textureShadingCoordinates(glm::dvec3(modelView * glm::dvec4(glm::dvec3(v.position), 1.0)),
+                                                   normalMatrix * glm::dvec3(v.normal), light, m.textureShading->model);
+                glMultiTexCoord2fv(GLenum(GL_TEXTURE0 + unit), glm::value_ptr(st));
+            }
             glVertex3fv(glm::value_ptr(v.position));
         }
         glEnd();
@@ -247,16 +271,17 @@ struct FixedFunctionGl::Impl {
         } else {
             glDisable(GL_ALPHA_TEST);
         }
-        setTexturing(d, m, tex);
+        const int tableUnit = setTexturing(m, tex);
         setLightingFor(m);
         glMatrixMode(GL_MODELVIEW);
         const glm::dmat4 modelView = options.view.view * d.world;
         glLoadMatrixd(glm::value_ptr(modelView));
-        if (!m.unlit && p.hasVertexColors) {
-            drawWithPerVertexMaterial(d, m);
+        const bool lit = !m.unlit && !m.textureShading;
+        if ((lit && p.hasVertexColors) || m.textureShading) {
+            drawVertexByVertex(d, m, tableUnit);
             return;
         }
-        if (!m.unlit) setMaterial(glMaterialOf(m, glm::vec4(1)));
+        if (lit) setMaterial(glMaterialOf(m, glm::vec4(1)));
         setVertexArrays(d);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indexBuffer);
         glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);

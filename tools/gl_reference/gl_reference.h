@@ -7,9 +7,14 @@
 //
 // What GL is given, per the contract (docs/scene-format.md):
 // - texture unit 0: the base-colour texture (TEXCOORD_0, KHR_texture_transform as the texture
-//   matrix, MODULATE); the next unit: the OBSCURA_texgen texture with its combine.
+//   matrix, MODULATE); then the texture-shading table; then the OBSCURA_texgen texture with
+//   its combine (the units present, in that order).
 // - unlit materials: colour = baseColorFactor x vertex colour; lit materials: GL lighting
 //   ("Lighting of plain glTF materials", mode gl), headlight when the scene has no light.
+// - OBSCURA_texture_shading: the table (computed on the CPU) on the unit after the base
+//   colour, (s, t) computed per vertex from the first light and given with glTexCoord, lighting
+//   off, combined as `combine` says; per-pixel evaluation has no GL form (refused, or drawn
+//   per vertex under MissingMap::StandIn, for timing).
 // - the eye planes under the modelview `eyePlaneSpace` says; world cube lookups get the
 //   eye-to-world rotation prepended to the texture matrix, as the renderer does.
 #include <cstdint>

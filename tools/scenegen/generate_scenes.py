@@ -229,6 +229,30 @@ def texture_shading():
     b.save(os.path.join(SCENES, "effect_texture_shading.gltf"))
 
 
+def gouraud_lighting():
+    """Both of the seed's Gouraud techniques side by side: texture shading evaluated per vertex
+    (left) and plain glTF materials that --lighting gl lights per vertex as OpenGL 2.1 does
+    (middle: plastic; right: textured, the texture modulating after lighting), over a coarse
+    floor near the point light. With the default --lighting fragment the plain ones are lit per
+    pixel instead, and only the left sphere stays Gouraud."""
+    b = GltfBuilder()
+    checker = b.texture(b.image_uri("textures/checker.png"), b.sampler())
+    coarse = shapes.sphere(0.7, 16, 8)
+    shaded = b.material("texture shading per vertex", extensions={"OBSCURA_texture_shading": {
+        "model": "phong", "evaluate": "vertex", "lutSize": 256, "ambient": [0.08, 0.06, 0.06],
+        "diffuse": [0.75, 0.3, 0.25], "specular": [0.9, 0.9, 0.9], "shininess": 40}})
+    plastic = b.material("plastic", (0.75, 0.3, 0.25, 1), metallic=0.2, roughness=0.45)
+    textured = b.material("textured", (1, 1, 1, 1), roughness=0.5, base_texture=checker)
+    floor = b.material("floor", (0.45, 0.45, 0.5, 1), roughness=0.8)
+    b.node("texture-shaded", b.mesh("coarse sphere shaded", coarse, shaded), translation=(-1.6, 0, 0))
+    b.node("plastic", b.mesh("coarse sphere plastic", coarse, plastic), translation=(0, 0, 0))
+    b.node("textured", b.mesh("coarse sphere textured", coarse, textured), translation=(1.6, 0, 0))
+    b.node("floor", b.mesh("coarse floor", shapes.plane(6, 6, y=-0.7, uv_scale=2), floor))
+    b.light("point", (1, 1, 1), 10.0, translation=(1.2, 2.2, 2.8))
+    b.perspective_camera((0, 1.7, 7.0), (0, -0.25, 0), yfov=0.65)
+    b.save(os.path.join(SCENES, "effect_gouraud_lighting.gltf"))
+
+
 def skin_shading():
     """Seeliger skin, C = s / (s + t) with s = N.L, t = N.V, beside a Lambertian sphere."""
     b = GltfBuilder()
@@ -368,6 +392,7 @@ def main():
     height_textures()
     bump_mapping()
     texture_shading()
+    gouraud_lighting()
     skin_shading()
     phong_map()
     environment_maps()
