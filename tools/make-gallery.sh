@@ -6,7 +6,7 @@
 #                                         default tolerance); exit 4 when one no longer matches,
 #                                         report in DIR/index.html. tests/CMakeLists.txt runs this.
 # Obscura's pictures: obscura-render, 384 pixels wide, the scene's camera and aspect ratio.
-# Mesa GL's pictures (obscura-gl-picture, tools/gl_reference) of the scenes GL can draw, beside
+# Mesa GL's pictures (obscura-gl-picture, tools/gallery, on tools/gl_reference) of the scenes GL can draw, beside
 # Obscura's of the same scene in the same colour handling (legacy: GL 2.1 has no sRGB) and with
 # GL's lighting equation, and the PSNR between the two measured by obscura-render --expect.
 # The bench's accuracy plots (docs/bench/*.svg) are shown as they are.
@@ -23,11 +23,11 @@ mkdir -p "$XDG_RUNTIME_DIR"
 # name | scene | obscura-render options | GL picture (gl or -) | sentence
 entries=(
   "showcase|showcase.gltf||-|The showcase, every technique on one floor: a sphere-mapped chrome teapot (left), a bump-mapped mirror reflecting a cube map (right), a contoured gold torus (front), behind it a texture-shaded ball (green), a Phong-mapped ball (blue) and a teapot in Seeliger skin."
-  "texgen_object_linear_contours|texgen_object_linear_contours.gltf||-|Contouring: OBJECT_LINEAR texgen turns the height above a plane into the coordinate of a generated stripe texture, so the stripes are height lines fixed to the objects."
+  "texgen_object_linear_contours|texgen_object_linear_contours.gltf||gl|Contouring: OBJECT_LINEAR texgen turns the height above a plane into the coordinate of a generated stripe texture, so the stripes are height lines fixed to the objects."
   "texgen_eye_linear_world|texgen_eye_linear_world.gltf||gl|EYE_LINEAR texgen with its planes given in world space: the bricks stay in the world, whatever the objects do."
   "texgen_projective|texgen_projective.gltf||gl|Projective texturing: OBJECT_LINEAR s, t, r, q and a texture matrix (bias x the projector's projection x its view) make a slide projector; q divides."
   "texgen_texture_environment|texgen_texture_environment.gltf||gl|The texture environment: MODULATE (top left), REPLACE (top right), DECAL (bottom left) and ADD (bottom right) combine the texgen texture with the lit colour by GL's formulas."
-  "texgen_sphere_map_chrome|texgen_sphere_map_chrome.gltf||-|SPHERE_MAP texgen: chrome from one image of the analytic sky as a mirror ball would show it, built by a compute pass and rebuilt when the camera turns."
+  "texgen_sphere_map_chrome|texgen_sphere_map_chrome.gltf||gl|SPHERE_MAP texgen: chrome from one image of the analytic sky as a mirror ball would show it, built by a compute pass and rebuilt when the camera turns."
   "texgen_cube_reflection_normal|texgen_cube_reflection_normal.gltf||gl|REFLECTION_MAP (left) and NORMAL_MAP (right) texgen into a cube map of a coloured room (six face images)."
   "effect_sphere_cube_rim|effect_sphere_cube_rim.gltf||-|Sphere map (left) against cube map (right) of the same six room faces: the sphere map squeezes every direction behind the ball into its rim, so the grid lines smear and wobble towards the left ball's silhouette; the cube map keeps them sharp to the edge."
   "effect_bump_mapping|effect_bump_mapping.gltf||-|Blinn bump mapping: the normal perturbed by a height texture's derivatives (central differences) lights the studs on a flat plate and a ball without adding geometry."
@@ -130,8 +130,9 @@ section="$work/section.md"
 {
   echo "<!-- gallery: made by tools/make-gallery.sh from scenes/; do not edit by hand -->"
   echo "Each picture is \`obscura-render\` at $width pixels wide with the scene's camera (\`scenes/\`)."
-  echo "Where Mesa's OpenGL fixed function can draw the scene (no map that Obscura builds with compute"
-  echo "passes), GL's picture (OSMesa, \`tools/gl_reference\`) stands beside Obscura's of the same scene"
+  echo "Where Mesa's OpenGL fixed function can draw the scene, GL's picture (OSMesa, \`tools/gl_reference\`,"
+  echo "\`obscura-gl-picture\`; maps that Obscura builds with compute passes are given to GL as their CPU twins"
+  echo "from \`engine/render/maps/map_reference.h\`) stands beside Obscura's of the same scene"
   echo "in GL 2.1's colour handling (\`--color legacy\`${gl_lighting:+, \`$gl_lighting\`}), with the PSNR between the two"
   echo "(\`obscura-render --expect\`'s metric)."
   echo
