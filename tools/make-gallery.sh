@@ -37,12 +37,12 @@ entries=(
   "scene_env_mirror|scene_env_mirror.gltf||-|The scene as its own environment: a sphere map (left ball) and a cube map (middle) rendered from the scene, and per-pixel ray tracing (right), the truth both approximate; the maps lack the parallax of the near objects."
 )
 # Obscura's lighting per pixel against GL's fixed-function equation per vertex (--lighting gl),
-# shown as one row with their difference.
-lighting_scene="gltf_plain.gltf"
-if "$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting"; then
+# both in legacy colour, beside Mesa GL's picture: one row.
+lighting_scene="effect_gouraud_lighting.gltf"
+if "$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting" && [ -f "$root/scenes/$lighting_scene" ]; then
   entries+=(
-    "lighting_per_pixel|$lighting_scene||-|-"
-    "lighting_gl|$lighting_scene|--lighting gl|-|-"
+    "lighting_per_pixel|$lighting_scene|--color legacy|-|-"
+    "lighting_gl|$lighting_scene|--color legacy --lighting gl|-|-"
   )
 fi
 
@@ -116,13 +116,17 @@ for e in "${entries[@]}"; do
   [ -n "${psnr[$name]}" ] || { echo "make-gallery: no PSNR for $scene: $line" >&2; exit 1; }
 done
 
-# The two lightings and their difference (obscura-render --expect writes it beside its output).
-lighting_psnr=""
+# The two lightings against GL's picture of the same scene.
+lighting_psnr_gl="" lighting_psnr_fragment=""
 if [ -f "$gallery/lighting_gl.png" ]; then
-  line="$("$bin/obscura-render" "$root/scenes/$lighting_scene" -o "$work/lighting_gl.png" --expect "$gallery/lighting_per_pixel.png" \
-          $size_args --lighting gl 2>&1 || true)"
-  lighting_psnr="$(echo "$line" | sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' | head -1)"
-  cp "$work/lighting_gl.diff.png" "$gallery/lighting_gl.diff.png"
+  height="$(python3 -c "import struct,sys;print(struct.unpack('>I',open(sys.argv[1],'rb').read(24)[20:24])[0])" "$gallery/lighting_gl.png")"
+  "$bin/obscura-gl-picture" "$root/scenes/$lighting_scene" -o "$gallery/lighting.gl.png" --width "$width" --height "$height" --color legacy
+  measure() { # obscura-render options...; prints the PSNR against GL's picture
+    { "$bin/obscura-render" "$root/scenes/$lighting_scene" -o "$work/lighting.png" --expect "$gallery/lighting.gl.png" \
+        $size_args "$@" 2>&1 || true; } | sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' | head -1
+  }
+  lighting_psnr_gl="$(measure --color legacy --lighting gl)"
+  lighting_psnr_fragment="$(measure --color legacy)"
 fi
 
 # The README section between its markers.
@@ -153,14 +157,16 @@ section="$work/section.md"
     echo
   done
   if [ -f "$gallery/lighting_gl.png" ]; then
-    echo "**\`$lighting_scene\`, lighting**: the lighting of plain glTF materials per pixel (Obscura's default, left)"
-    echo "against OpenGL 2.1's fixed-function equation evaluated at the vertices and interpolated (\`--lighting gl\`,"
-    echo "middle). Right: their difference x 8 (PSNR ${lighting_psnr} dB), largest on the floor, where the point"
-    echo "light's falloff and highlight between the floor's vertices are lost to the interpolation."
+    echo "**\`$lighting_scene\`, lighting**: coarse spheres (16 x 8) and a coarse floor near a point light:"
+    echo "texture shading per vertex (left sphere), plastic, and a textured sphere. Obscura lights plain glTF"
+    echo "materials per pixel by default (left); \`--lighting gl\` evaluates OpenGL 2.1's fixed-function equation"
+    echo "at the vertices and interpolates it, as GL does (middle): the highlights break up along the mesh."
+    echo "Right, Mesa GL. PSNR against GL: ${lighting_psnr_gl} dB with \`--lighting gl\`, ${lighting_psnr_fragment} dB per pixel"
+    echo "(all three in legacy colour)."
     echo
-    echo "| per pixel | \`--lighting gl\` | difference x 8 |"
+    echo "| Obscura, per pixel | Obscura, \`--lighting gl\` | Mesa GL (OSMesa) |"
     echo "|---|---|---|"
-    echo "| ![per pixel](docs/gallery/lighting_per_pixel.png) | ![GL lighting](docs/gallery/lighting_gl.png) | ![difference](docs/gallery/lighting_gl.diff.png) |"
+    echo "| ![per pixel](docs/gallery/lighting_per_pixel.png) | ![GL lighting](docs/gallery/lighting_gl.png) | ![Mesa GL](docs/gallery/lighting.gl.png) |"
     echo
   fi
   echo "The bench's accuracy plots (\`obscura-bench\`, [docs/bench/report.md](docs/bench/report.md)): error against"
