@@ -22,7 +22,7 @@ mkdir -p "$XDG_RUNTIME_DIR"
 
 # name | scene | obscura-render options | GL picture (gl or -) | sentence
 entries=(
-  "showcase|showcase.gltf||-|The showcase, every technique on one floor: a sphere-mapped chrome teapot (left), a bump-mapped mirror reflecting a cube map (right), a contoured gold torus (front), behind it a texture-shaded ball (green), a Phong-mapped ball (blue) and a teapot in Seeliger skin."
+  "showcase|showcase.gltf||-|The showcase, every technique on one floor: a sphere-mapped chrome teapot (left), a bump-mapped mirror reflecting a cube map (right), a contoured gold torus (front), behind it a texture-shaded ball (green), a Phong-mapped ball (blue) and a teapot in Seeliger skin. The floor shows no moire or crawling at the default settings (1 sample): its checker texture is sampled trilinear (glTF LINEAR_MIPMAP_LINEAR, mipmaps made at upload)."
   "texgen_object_linear_contours|texgen_object_linear_contours.gltf||gl|Contouring: OBJECT_LINEAR texgen turns the height above a plane into the coordinate of a generated stripe texture, so the stripes are height lines fixed to the objects."
   "texgen_eye_linear_world|texgen_eye_linear_world.gltf||gl|EYE_LINEAR texgen with its planes given in world space: the bricks stay in the world, whatever the objects do."
   "texgen_projective|texgen_projective.gltf||gl|Projective texturing: OBJECT_LINEAR s, t, r, q and a texture matrix (bias x the projector's projection x its view) make a slide projector; q divides."
