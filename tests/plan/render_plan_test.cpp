@@ -182,6 +182,23 @@ TEST(RenderPlan, GlLightingLeavesTextureShadingAndBumpToTheirOwnShading) {
     }
 }
 
+TEST(RenderPlan, MoreThanEightLightsAreNamedInAWarning) {
+    scene::Scene s = load("gltf_plain.gltf");
+    s.source = "nine-lights.gltf"; // the warning is given once per scene
+    while (s.lights.size() < 9) s.lights.push_back(s.lights[0]);
+    PlanOptions options;
+    options.lighting = LightingMode::Gl;
+    ::testing::internal::CaptureStderr();
+    (void)buildRenderPlan(s, options);
+    const std::string log = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(log.find("9 lights; lighting uses the first 8"), std::string::npos) << log;
+    s.lights.resize(8);
+    s.source = "eight-lights.gltf";
+    ::testing::internal::CaptureStderr();
+    (void)buildRenderPlan(s, options);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr().find("lights; lighting uses"), std::string::npos);
+}
+
 TEST(RenderPlan, LightingOptionReachesPlanAndStats) {
     const std::string stats = outputDir() + "/plan_lighting_stats.json";
     auto r = runCommand(binary("obscura-render") + " " + sourcePath("scenes/gltf_plain.gltf") + " -o " + outputDir() +
