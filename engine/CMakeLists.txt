@@ -11,10 +11,13 @@ add_library(obscura_engine STATIC
   vk/shader_compiler.cpp
   ${OBSCURA_EMBEDDED_SHADERS}
   scene/accessor_reader.cpp
+  scene/compressed_geometry.cpp
+  scene/extension_support.cpp
   scene/geometry.cpp
   scene/gltf_loader.cpp
   scene/input_guard.cpp
   scene/obscura_extensions.cpp
+  scene/webp_image.cpp
   image/image_io.cpp
   image/image_compare.cpp
   render/camera.cpp
@@ -39,3 +42,4 @@ target_compile_options(obscura_engine PRIVATE -Wall -Wextra -Wno-missing-field-i
 target_link_libraries(obscura_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   PkgConfig::SPNG TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm Threads::Threads)
+target_link_libraries(obscura_engine PRIVATE draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP)

@@ -16,6 +16,10 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
 layout(location = 3) in vec4 inColor;
 layout(location = 4) in vec4 inTangent;
+// Per instance (EXT_mesh_gpu_instancing; identity for ordinary nodes): the transform before
+// draw.modelView, and its inverse transpose for normals.
+layout(location = 5) in mat4 inInstanceLocal;
+layout(location = 9) in mat3 inInstanceNormal;
 
 layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
@@ -42,14 +46,14 @@ layout(location = 9) out vec4 outBackColor; // and with the flipped normal, for 
 
 void main() {
     vec4 objectPosition = vec4(inPosition, 1.0);
-    vec4 eyePosition = draw.modelView * objectPosition;
-    vec3 eyeNormal = mat3(draw.normalMatrix) * inNormal;
+    vec4 eyePosition = draw.modelView * (inInstanceLocal * objectPosition);
+    vec3 eyeNormal = mat3(draw.normalMatrix) * (inInstanceNormal * inNormal);
     gl_Position = frame.projection * eyePosition;
     outEyePosition = eyePosition.xyz;
     outEyeNormal = eyeNormal;
     outTexcoord = vec4((material.baseColorUvTransform * vec4(inTexcoord, 1.0, 0.0)).xy, inTexcoord);
 #ifdef NORMAL_TEXTURE
-    outEyeTangent = vec4(mat3(draw.modelView) * inTangent.xyz, inTangent.w);
+    outEyeTangent = vec4(mat3(draw.modelView) * (mat3(inInstanceLocal) * inTangent.xyz), inTangent.w);
 #endif
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
     outShadingCoord = textureShadingCoordinates(eyePosition.xyz, safeNormalize(eyeNormal, vec3(0.0, 0.0, 1.0)),

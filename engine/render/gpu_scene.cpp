@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "render/gpu_types.h"
+
 #include "util/error.h"
 
 namespace obscura {
@@ -19,15 +21,39 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
             vertices.insert(vertices.end(), prim.vertices.begin(), prim.vertices.end());
             indices.insert(indices.end(), prim.indices.begin(), prim.indices.end());
         }
+    // Instance data: element 0 (identity) for ordinary nodes, then each instanced batch's
+    // transforms; a batch is one draw per primitive with instanceCount elements.
+    std::vector<GpuInstance> instanceData(1);
     for (size_t i = 0; i < scene.instances.size(); ++i) {
         const auto& inst = scene.instances[i];
+        if (inst.batch >= 0 && size_t(inst.batch) != i) continue; // drawn with its batch's first
+        uint32_t count = 1, first = 0;
+        if (inst.batch >= 0) {
+            first = uint32_t(instanceData.size());
+            for (size_t k = i; k < scene.instances.size() && scene.instances[k].batch == inst.batch; ++k) {
+                GpuInstance g;
+                g.local = scene.instances[k].local;
+                const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(g.local)));
+                for (int c = 0; c < 3; ++c) g.normalColumns[c] = glm::vec4(n[c], 0);
+                instanceData.push_back(g);
+            }
+            count = uint32_t(instanceData.size()) - first;
+        }
         const auto& prims = scene.meshes[inst.mesh].primitives;
         for (size_t p = 0; p < prims.size(); ++p) {
             const Range& r = ranges[inst.mesh][p];
-            draws_.push_back({r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i),
+            draws_.push_back({r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i), count, first,
                               (prims[p].boundsMin + prims[p].boundsMax) * 0.5f});
+            if (count > 1) {
+                instancedDraws_++;
+                instancesInInstancedDraws_ += count;
+            }
         }
     }
+    const size_t instanceBytes = instanceData.size() * sizeof(GpuInstance);
+    instanceData_ = createBuffer(ctx, instanceBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 MemoryUse::DeviceLocal);
+    uploadBuffer(runner, instanceData_, instanceData.data(), instanceBytes);
     const size_t vbytes = vertices.size() * sizeof(scene::Vertex), ibytes = indices.size() * sizeof(uint32_t);
     vertices_ = createBuffer(ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);

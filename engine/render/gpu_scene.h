@@ -17,9 +17,16 @@ struct DrawItem {
     uint32_t firstIndex = 0, indexCount = 0;
     int32_t vertexOffset = 0;
     int material = -1;
-    int instance = 0;
+    int instance = 0;          // Scene::instances index (the first of an instanced batch)
+    uint32_t instanceCount = 1, firstInstance = 0; // elements of instanceBuffer()
     glm::vec3 localCenter{0}; // for back-to-front sorting of blended draws
 };
+
+// The matrix a draw's modelView starts from: the node's, for an instanced batch (each
+// instance's own transform comes from the instance buffer).
+inline const glm::mat4& drawWorld(const scene::MeshInstance& instance) {
+    return instance.batch >= 0 ? instance.nodeWorld : instance.world;
+}
 
 class GpuScene {
 public:
@@ -27,6 +34,9 @@ public:
 
     VkBuffer vertexBuffer() const { return vertices_.buffer; }
     VkBuffer indexBuffer() const { return indices_.buffer; }
+    VkBuffer instanceBuffer() const { return instanceData_.buffer; } // GpuInstance per instance
+    uint32_t instancedDraws() const { return instancedDraws_; }     // draws with instanceCount > 1
+    uint32_t instancesInInstancedDraws() const { return instancesInInstancedDraws_; }
     const std::vector<DrawItem>& draws() const { return draws_; }
 
     // Colour data is sRGB-decoded by the sampler in sRGB mode; data textures never are.
@@ -45,7 +55,8 @@ private:
     CommandRunner& runner_;
     const scene::Scene& scene_;
     ColorMode color_;
-    Buffer vertices_, indices_;
+    Buffer vertices_, indices_, instanceData_;
+    uint32_t instancedDraws_ = 0, instancesInInstancedDraws_ = 0;
     std::vector<DrawItem> draws_;
     std::map<std::pair<int, bool>, Image> textures_;
     std::map<std::pair<std::array<int, 6>, bool>, Image> cubes_;

@@ -43,4 +43,13 @@ struct GpuDrawData {
 };
 static_assert(sizeof(GpuDrawData) == 128, "push constants must fit the 128-byte minimum");
 
+// One element of the instance-rate vertex buffer (mesh.vert's inInstance*): the instance's
+// transform before the draw's modelView (EXT_mesh_gpu_instancing; identity for ordinary
+// nodes) and its inverse transpose for normals (the columns of a mat3, w unused).
+struct GpuInstance {
+    glm::mat4 local{1};
+    glm::vec4 normalColumns[3]{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+};
+static_assert(sizeof(GpuInstance) == 112);
+
 } // namespace obscura

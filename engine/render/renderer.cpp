@@ -119,18 +119,21 @@ std::vector<Unique<VkPipeline>> Renderer::createMeshPipelines(VkFormat colorForm
         stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr};
         stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr};
 
-        VkVertexInputBindingDescription binding{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-        VkVertexInputAttributeDescription attributes[5] = {
+        VkVertexInputBindingDescription bindings[2] = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+        VkVertexInputAttributeDescription attributes[12] = {
             {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv0)},
             {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color)},
             {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
         };
+        for (uint32_t c = 0; c < 7; ++c) // GpuInstance: local (4 columns), then the normal matrix's 3
+            attributes[5 + c] = {5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))};
         VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-        vertexInput.vertexBindingDescriptionCount = 1;
-        vertexInput.pVertexBindingDescriptions = &binding;
-        vertexInput.vertexAttributeDescriptionCount = 5;
+        vertexInput.vertexBindingDescriptionCount = 2;
+        vertexInput.pVertexBindingDescriptions = bindings;
+        vertexInput.vertexAttributeDescriptionCount = 12;
         vertexInput.pVertexAttributeDescriptions = attributes;
 
         VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -399,9 +402,9 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    VkDeviceSize zero = 0;
-    VkBuffer vb = gpuScene_->vertexBuffer();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+    VkDeviceSize zeros[2] = {0, 0};
+    VkBuffer vbs[2] = {gpuScene_->vertexBuffer(), gpuScene_->instanceBuffer()};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, zeros);
     vkCmdBindIndexBuffer(cmd, gpuScene_->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet, 0, nullptr);
     if (rayScene_) {
@@ -423,7 +426,7 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
         }
         const int pipeline = plan_.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
-        const glm::dvec4 eye = view.view * glm::dmat4(scene_.instances[size_t(d.instance)].world) *
+        const glm::dvec4 eye = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) *
                                glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
     }
@@ -446,11 +449,11 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
             boundMaterial = d.material;
         }
         GpuDrawData push;
-        const glm::dmat4 modelView = view.view * glm::dmat4(scene_.instances[size_t(d.instance)].world);
+        const glm::dmat4 modelView = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)]));
         push.modelView = glm::mat4(modelView);
         push.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(modelView)))));
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-        vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
+        vkCmdDrawIndexed(cmd, d.indexCount, d.instanceCount, d.firstIndex, d.vertexOffset, d.firstInstance);
     }
 }
 
@@ -504,6 +507,15 @@ RgbaFloatImage Renderer::readFloat() {
 }
 
 nlohmann::json Renderer::mapsJson() const { return maps_ ? maps_->toJson() : nlohmann::json::array(); }
+
+nlohmann::json Renderer::geometryJson() const {
+    nlohmann::json j;
+    j["mesh_instances"] = scene_.instances.size();
+    j["draws_per_pass"] = gpuScene_->draws().size();
+    j["instanced_draws"] = gpuScene_->instancedDraws();
+    j["instances_in_instanced_draws"] = gpuScene_->instancesInInstancedDraws();
+    return j;
+}
 
 nlohmann::json Renderer::memoryJson() const {
     nlohmann::json j;

@@ -71,6 +71,8 @@ public:
     MapPasses* maps() { return maps_.get(); }
     nlohmann::json mapsJson() const;
     nlohmann::json memoryJson() const;
+    // Instances and draws: EXT_mesh_gpu_instancing batches are one instanced draw each.
+    nlohmann::json geometryJson() const;
 
     // The pieces of a frame that the scene cube pass (render/maps/scene_cube_pass.h) reuses to
     // draw the scene into cube faces.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -15,8 +16,11 @@
 #include <tiny_gltf.h>
 
 #include "scene/accessor_reader.h"
+#include "scene/compressed_geometry.h"
+#include "scene/extension_support.h"
 #include "scene/geometry.h"
 #include "scene/input_guard.h"
+#include "scene/webp_image.h"
 #include "util/error.h"
 #include "util/log.h"
 
@@ -24,12 +28,7 @@ namespace obscura::scene {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::vector<std::string>& supportedExtensions() {
-    static const std::vector<std::string> list = {
-        "KHR_lights_punctual", "KHR_materials_unlit",   "KHR_texture_transform",   "KHR_mesh_quantization",
-        "OBSCURA_texgen",      "OBSCURA_bump",          "OBSCURA_texture_shading", "OBSCURA_environment"};
-    return list;
-}
+const std::vector<std::string>& supportedExtensions() { return implementedExtensions(); }
 
 const Material& materialOf(const Scene& scene, int index) {
     static const Material defaultMaterial;
@@ -90,7 +89,39 @@ struct ImageLimits {
     uint32_t maxDimension;
     uint64_t maxPixels;
     uint64_t budget; // bytes left for decoded images
+    std::vector<int> undecoded; // images of ignored texture extensions (a PNG/JPEG fallback is drawn)
 };
+
+bool decodeWebpImage(tinygltf::Image* image, const std::string& name, std::string* err, const unsigned char* bytes, size_t size,
+                     ImageLimits* limits) {
+    uint32_t w = 0, h = 0;
+    if (!webpDeclaredSize(bytes, size, &w, &h)) {
+        *err = name + ": cannot decode WebP (no valid header)";
+        return false;
+    }
+    if (w > limits->maxDimension || h > limits->maxDimension || uint64_t(w) * h > limits->maxPixels) {
+        *err = name + ": declared size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the limit (" +
+               std::to_string(limits->maxDimension) + " per side, " + std::to_string(limits->maxPixels) + " pixels)";
+        return false;
+    }
+    const uint64_t decodedBytes = uint64_t(w) * h * 4;
+    if (decodedBytes > limits->budget) {
+        *err = name + ": " + std::to_string(w) + "x" + std::to_string(h) + " decodes to " + std::to_string(decodedBytes >> 20) +
+               " MiB, beyond the memory budget left (" + std::to_string(limits->budget >> 20) + " MiB; --memory-budget)";
+        return false;
+    }
+    limits->budget -= decodedBytes;
+    if (!decodeWebp(bytes, size, w, h, &image->image)) {
+        *err = name + ": cannot decode WebP (corrupt or truncated bitstream)";
+        return false;
+    }
+    image->width = int(w);
+    image->height = int(h);
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    return true;
+}
 
 // Decodes PNG/JPEG to RGBA8 and Radiance .hdr to RGBA32F, after checking the declared size.
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
@@ -101,8 +132,10 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
     // Only the formats glTF allows (and .hdr for environments): stb's other decoders (GIF,
     // BMP, PSD, TGA, PIC, PNM) are not exposed to input files.
     const char* format = imageFormatOf(bytes, size_t(std::max(size, 0)));
+    if (isWebp(bytes, size_t(std::max(size, 0)))) return decodeWebpImage(image, name, err, bytes, size_t(size), limits);
+    if (!format && std::count(limits->undecoded.begin(), limits->undecoded.end(), index)) return true; // never drawn
     if (!format) {
-        *err = name + ": not a PNG, JPEG or Radiance HDR image (by its first bytes)";
+        *err = name + ": not a PNG, JPEG, WebP or Radiance HDR image (by its first bytes)";
         return false;
     }
     // PNG: the header's size first (stb refuses very large ones with a vaguer message).
@@ -159,11 +192,30 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
     return true;
 }
 
+// tinygltf decodes data URIs of PNG and JPEG images only: a WebP (or ignored KTX2, AVIF, DDS)
+// image given as a data URI is handed over as octet-stream bytes, which decodeImage then
+// recognises by their magic. Returns whether anything changed.
+bool retypeImageDataUris(json& doc) {
+    if (!doc.contains("images") || !doc["images"].is_array()) return false;
+    bool changed = false;
+    for (json& image : doc["images"]) {
+        if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
+        const std::string uri = image["uri"].get<std::string>();
+        for (const char* media : {"data:image/webp;", "data:image/ktx2;", "data:image/avif;", "data:image/vnd-ms.dds;"})
+            if (uri.rfind(media, 0) == 0) {
+                image["uri"] = "data:application/octet-stream;" + uri.substr(std::strlen(media));
+                changed = true;
+            }
+    }
+    return changed;
+}
+
 struct Loader {
     const tinygltf::Model& model;
     std::string file;
     Scene& scene;
     uint64_t budgetLeft; // bytes the decoded geometry may still take
+    std::vector<int> undecodedImages;
 
     // Charged before each allocation whose size the file controls.
     void charge(uint64_t bytes, const std::string& where) {
@@ -326,14 +378,31 @@ struct Loader {
             const auto& t = model.textures[i];
             const std::string where = "textures[" + std::to_string(i) + "]";
             Texture out;
-            if (t.source < 0) fail(where, "has no source image (extensions providing one are not supported)");
-            out.image = checkIndex(t.source, model.images.size(), where + ".source", "image");
+            json ext = extensionsOf(t.extensions_json_string, where);
+            if (ext.contains("EXT_texture_webp")) { // preferred to the PNG/JPEG fallback, if any
+                const json& webp = ext["EXT_texture_webp"];
+                const std::string path = where + ".extensions.EXT_texture_webp";
+                if (!webp.is_object() || !webp.contains("source") || !webp["source"].is_number_integer())
+                    fail(path, "expected { \"source\": IMAGE }");
+                out.image = checkIndex(webp["source"].get<int>(), model.images.size(), path + ".source", "image");
+            } else {
+                if (t.source < 0) fail(where, "has no source image (and no EXT_texture_webp source)");
+                out.image = checkIndex(t.source, model.images.size(), where + ".source", "image");
+            }
             if (t.sampler >= 0) out.sampler = checkIndex(t.sampler, model.samplers.size(), where + ".sampler", "sampler");
             scene.textures.push_back(out);
         }
         for (size_t i = 0; i < model.images.size(); ++i) {
             const auto& img = model.images[i];
             const std::string where = "images[" + std::to_string(i) + "]";
+            if (img.image.empty() && std::count(undecodedImages.begin(), undecodedImages.end(), int(i))) {
+                Image placeholder; // a texture extension's image that is not drawn (its fallback is)
+                placeholder.name = "undecoded " + where;
+                placeholder.width = placeholder.height = 1;
+                placeholder.rgba8 = {255, 255, 255, 255};
+                scene.images.push_back(std::move(placeholder));
+                continue;
+            }
             if (img.image.empty() || img.width <= 0 || img.height <= 0) fail(where, "has no decoded pixels");
             Image out;
             out.name = img.name.empty() ? img.uri : img.name;
@@ -486,13 +555,18 @@ struct Loader {
         const auto& node = model.nodes[index];
         if (node.mesh >= 0) {
             checkIndex(node.mesh, model.meshes.size(), nodePath + ".mesh", "mesh");
+        }
+        json ext = extensionsOf(node.extensions_json_string, nodePath);
+        if (ext.contains("EXT_mesh_gpu_instancing")) {
+            if (node.mesh < 0) fail(nodePath + ".extensions.EXT_mesh_gpu_instancing", "the node has no mesh to instance");
+            addGpuInstances(index, world, ext["EXT_mesh_gpu_instancing"], nodePath + ".extensions.EXT_mesh_gpu_instancing");
+        } else if (node.mesh >= 0) {
             scene.instances.push_back({node.mesh, index, world});
         }
         if (node.camera >= 0) {
             checkIndex(node.camera, model.cameras.size(), nodePath + ".camera", "camera");
             cameras.push_back({index, camera(model.cameras[node.camera], world, "cameras[" + std::to_string(node.camera) + "]")});
         }
-        json ext = extensionsOf(node.extensions_json_string, nodePath);
         if (ext.contains("KHR_lights_punctual")) {
             const json& l = ext["KHR_lights_punctual"];
             if (!l.contains("light") || !l["light"].is_number_integer())
@@ -501,6 +575,60 @@ struct Loader {
             lights.push_back({index, light(model.lights[li], world, "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]")});
         }
     }
+    // EXT_mesh_gpu_instancing: one instance per element of the TRANSLATION, ROTATION and SCALE
+    // accessors (each optional, all of one count), placed by T * R * S and then the node.
+    void addGpuInstances(int index, const glm::mat4& world, const json& ext, const std::string& where) {
+        if (!ext.is_object() || !ext.contains("attributes") || !ext["attributes"].is_object())
+            fail(where, "expected { \"attributes\": { TRANSLATION, ROTATION, SCALE } }");
+        const json& attributes = ext["attributes"];
+        const int mesh = model.nodes[size_t(index)].mesh;
+        struct Channel { const char* name; int components; std::vector<float> values; };
+        Channel channels[3] = {{"TRANSLATION", 3, {}}, {"ROTATION", 4, {}}, {"SCALE", 3, {}}};
+        size_t count = 0;
+        bool any = false;
+        for (Channel& c : channels) {
+            if (!attributes.contains(c.name)) continue;
+            const std::string path = where + ".attributes." + c.name;
+            if (!attributes[c.name].is_number_integer()) fail(path, "expected an accessor index");
+            const int accessor = checkIndex(attributes[c.name].get<int>(), model.accessors.size(), path, "accessor");
+            chargeAccessor(accessor, path);
+            c.values = readAccessorFloats(model, accessor, c.components, file + ": " + path);
+            checkFinite(c.values.data(), c.values.size(), path);
+            const size_t n = c.values.size() / size_t(c.components);
+            if (any && n != count) fail(path, "has " + std::to_string(n) + " elements; the other attributes have " + std::to_string(count));
+            count = n;
+            any = true;
+        }
+        for (const auto& [key, value] : attributes.items())
+            if (key != "TRANSLATION" && key != "ROTATION" && key != "SCALE" && key.rfind("_", 0) != 0)
+                fail(where + ".attributes." + key, "unknown instance attribute (expected TRANSLATION, ROTATION, SCALE or _CUSTOM)");
+        if (!any || count == 0) fail(where + ".attributes", "no TRANSLATION, ROTATION or SCALE elements: nothing to draw");
+        charge(uint64_t(count) * sizeof(MeshInstance), where);
+        const int batch = int(scene.instances.size());
+        for (size_t i = 0; i < count; ++i) {
+            glm::dvec3 t(0), s(1);
+            glm::dquat r(1, 0, 0, 0);
+            const auto& T = channels[0].values;
+            const auto& R = channels[1].values;
+            const auto& S = channels[2].values;
+            if (!T.empty()) t = {T[i * 3], T[i * 3 + 1], T[i * 3 + 2]};
+            if (!R.empty()) {
+                r = glm::dquat(R[i * 4 + 3], R[i * 4], R[i * 4 + 1], R[i * 4 + 2]);
+                const double length = glm::length(r);
+                if (!(length > 1e-6)) fail(where + ".attributes.ROTATION", "element " + std::to_string(i) + " is not a rotation (zero quaternion)");
+                r /= length; // quantized rotations are close to, not exactly, unit length
+            }
+            if (!S.empty()) s = {S[i * 3], S[i * 3 + 1], S[i * 3 + 2]};
+            const glm::dmat4 m = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+            MeshInstance instance{mesh, index, glm::mat4(glm::dmat4(world) * m)};
+            instance.batch = batch;
+            instance.nodeWorld = world;
+            instance.local = glm::mat4(m);
+            checkFinite(glm::value_ptr(instance.world), 16, where + " instance " + std::to_string(i) + " world matrix");
+            scene.instances.push_back(instance);
+        }
+    }
+
     // "The camera" is the lowest-index node with a camera (docs/scene-format.md), whatever
     // the traversal order; likewise "the first light".
     std::vector<std::pair<int, Camera>> cameras;
@@ -705,9 +833,16 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
 
     const bool glbName = fs::path(name).extension() == ".glb";
     const bool binary = glbName || (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0);
-    guard.checkDocument(guard.jsonText(bytes, binary));
+    json doc = guard.checkDocument(guard.jsonText(bytes, binary));
+    // Compressed geometry: the JSON tinygltf sees is rewritten where it would refuse it.
+    const CompressedParts compressed = prepareCompressed(doc, name);
+    const bool retyped = retypeImageDataUris(doc);
+    const bool rewrite = !compressed.empty() || retyped;
+    const std::vector<unsigned char> rewritten = rewrite ? replaceJson(bytes, binary, doc.dump()) : std::vector<unsigned char>();
+    const std::vector<unsigned char>& input = rewrite ? rewritten : bytes;
 
-    ImageLimits limits{options.maxImageDimension, options.maxImagePixels, options.memoryBudget};
+    ImageLimits limits{options.maxImageDimension, options.maxImagePixels, options.memoryBudget,
+                       imagesOfIgnoredTextureExtensions(doc)};
     tinygltf::TinyGLTF gltf;
     gltf.SetStoreOriginalJSONForExtrasAndExtensions(true);
     gltf.SetFsCallbacks({&fileExists, &expandNothing, &readConfined, &writeNothing, &guard});
@@ -718,9 +853,9 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
     const std::string baseDir = guard.folder.string();
     bool ok;
     try {
-        ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
-                    : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                               unsigned(bytes.size()), baseDir);
+        ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, input.data(), unsigned(input.size()), baseDir)
+                    : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(input.data()),
+                                               unsigned(input.size()), baseDir);
     } catch (const std::exception& e) {
         throw InputError(name + ": " + e.what());
     }
@@ -732,18 +867,12 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
     if (!warn.empty()) logMessage(LogLevel::Info, name + ": " + warn);
     if (model.asset.version.rfind("2.", 0) != 0)
         throw InputError(name + ": asset.version is \"" + model.asset.version + "\", expected 2.x");
-    for (size_t i = 0; i < model.extensionsRequired.size(); ++i) {
-        const auto& required = model.extensionsRequired[i];
-        const auto& known = supportedExtensions();
-        if (std::find(known.begin(), known.end(), required) == known.end())
-            throw InputError(name + ": extensionsRequired[" + std::to_string(i) + "]: \"" + required +
-                             "\" is not supported by this renderer");
-    }
+    decodeCompressed(model, compressed, limits.budget, name);
     if (!model.skins.empty()) warnOnce(name + "skins", name + ": skins are ignored (rendered in bind pose)");
 
     Scene scene;
     scene.source = name;
-    Loader loader{model, name, scene, limits.budget};
+    Loader loader{model, name, scene, limits.budget, limits.undecoded};
     loader.loadTexturesAndImages();
     loader.loadMaterials();
     loader.loadMeshes();

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/extension_support.h"
 #include "util/error.h"
 
 namespace obscura::scene {
@@ -180,7 +181,7 @@ fs::path InputGuard::resolveUri(const std::string& uri, const std::string& where
     return real;
 }
 
-void InputGuard::checkDocument(const std::string& text) const {
+json InputGuard::checkDocument(const std::string& text) const {
     const int depth = nestingDepth(text, maxJsonDepth);
     if (depth > maxJsonDepth)
         throw InputError(name + ": JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels");
@@ -191,6 +192,7 @@ void InputGuard::checkDocument(const std::string& text) const {
         throw InputError(name + ": malformed JSON: " + e.what());
     }
     if (!doc.is_object()) throw InputError(name + ": the JSON is not an object (expected a glTF document)");
+    checkExtensions(doc, name); // before anything else: a refused extension is the reason to give
     if (!doc.contains("asset") || !doc["asset"].is_object() || !doc["asset"].contains("version"))
         throw InputError(name + ": asset.version: missing (required by glTF 2.0)");
 
@@ -204,8 +206,9 @@ void InputGuard::checkDocument(const std::string& text) const {
             if (!item.is_object()) throw InputError(name + ": " + where + ": expected an object");
             if (isImage && item.contains("mimeType")) {
                 const json& m = item["mimeType"];
-                if (!m.is_string() || (m != "image/png" && m != "image/jpeg"))
-                    throw InputError(name + ": " + where + ".mimeType: " + m.dump() + ", glTF allows \"image/png\" and \"image/jpeg\"");
+                if (!m.is_string() || !allowedImageMediaType(doc, m.get<std::string>()))
+                    throw InputError(name + ": " + where + ".mimeType: " + m.dump() + ", glTF allows \"image/png\" and \"image/jpeg\"" +
+                                     " (and \"image/webp\" with EXT_texture_webp in extensionsUsed)");
             }
             if (!item.contains("uri")) continue;
             if (!item["uri"].is_string()) throw InputError(name + ": " + where + ".uri: expected a string");
@@ -213,7 +216,7 @@ void InputGuard::checkDocument(const std::string& text) const {
             if (startsWith(uri, "data:")) {
                 bool base64 = false;
                 const std::string media = dataUriMediaType(uri, &base64);
-                const bool ok = isImage ? (media == "image/png" || media == "image/jpeg")
+                const bool ok = isImage ? allowedImageMediaType(doc, media)
                                         : (media == "application/octet-stream" || media == "application/gltf-buffer");
                 if (!ok)
                     throw InputError(name + ": " + where + ".uri: a data URI of media type \"" + media + "\"; glTF allows " +
@@ -263,6 +266,7 @@ void InputGuard::checkDocument(const std::string& text) const {
                                  std::to_string(bufferLengths[buffer]) + " bytes)");
         }
     }
+    return doc;
 }
 
 } // namespace obscura::scene

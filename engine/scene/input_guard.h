@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace obscura::scene {
 
 struct InputGuard {
@@ -21,8 +23,9 @@ struct InputGuard {
     // The JSON text of `bytes`: the whole file, or a .glb's JSON chunk after the container
     // is checked. `binary`: the bytes are a .glb (by magic or by the .glb file extension).
     std::string jsonText(const std::vector<unsigned char>& bytes, bool binary) const;
-    // Parses the JSON and checks buffers[].uri and images[].uri/mimeType.
-    void checkDocument(const std::string& json) const;
+    // Parses the JSON, checks its extensions first (engine/scene/extension_support.h), then
+    // buffers[].uri and images[].uri/mimeType. Returns the parsed document.
+    nlohmann::json checkDocument(const std::string& json) const;
     // The file a relative URI names, after percent-decoding, if it lies inside an allowed
     // folder once symlinks are resolved; throws otherwise. `where` is the JSON path.
     std::filesystem::path resolveUri(const std::string& uri, const std::string& where) const;

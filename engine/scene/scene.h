@@ -43,6 +43,12 @@ struct MeshInstance {
     int mesh = 0;
     int node = 0;
     glm::mat4 world{1};
+    // EXT_mesh_gpu_instancing: a node's instances are consecutive in Scene::instances and share
+    // `batch` (the index of the first of them), and the renderer draws them with one instanced
+    // draw: `nodeWorld` per draw, `local` (the instance's translation, rotation, scale) per
+    // instance; world == nodeWorld * local. -1: an ordinary node.
+    int batch = -1;
+    glm::mat4 nodeWorld{1}, local{1};
 };
 
 struct TextureRef {

@@ -107,6 +107,7 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
                         {"reused", shaders.reused - shadersBefore.reused}};
     stats["plan"] = plan.toJson();
     stats["memory"] = renderer.memoryJson();
+    stats["geometry"] = renderer.geometryJson();
     stats["counters"] = {{"pipelines_created", renderer.counters().pipelinesCreated},
                          {"descriptor_sets_allocated", renderer.counters().descriptorSetsAllocated},
                          {"frames", renderer.counters().frames},

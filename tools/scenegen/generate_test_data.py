@@ -410,6 +410,161 @@ def glb_bytes(b):
     return data
 
 
+def write_extension_cases(ok_image):
+    """Extensions: refused by name before any other check; used-only ones that change the
+    picture refused too; WebP and EXT_mesh_gpu_instancing errors."""
+    def requires_first(d):
+        # tinygltf would refuse this file first (an index accessor without a bufferView, a
+        # KTX2 mimeType): the extension must be the reason given.
+        d.update(extensionsUsed=["KHR_texture_basisu"], extensionsRequired=["KHR_texture_basisu"])
+        d["accessors"][d["meshes"][0]["primitives"][0]["indices"]].pop("bufferView")
+        d["images"] = [{"uri": "texture.ktx2", "mimeType": "image/ktx2"}]
+    bad_doc("extension_required_before_other_checks.gltf", requires_first,
+            ["extension_required_before_other_checks.gltf", "extensionsRequired[0]", "\"KHR_texture_basisu\" is not supported"])
+    bad_doc("extension_used_changes_drawing.gltf", lambda d: d.update(extensionsUsed=["KHR_materials_clearcoat"]),
+            ["extension_used_changes_drawing.gltf", "extensionsUsed[0]", "\"KHR_materials_clearcoat\" is not supported",
+             "ignoring it would change what is drawn"])
+    bad_doc("extension_used_unknown.gltf", lambda d: d.update(extensionsUsed=["VENDOR_unheard_of"]),
+            ["extension_used_unknown.gltf", "extensionsUsed[0]", "\"VENDOR_unheard_of\"", "does not know"])
+    def basisu_without_fallback(d):
+        d.update(extensionsUsed=["KHR_texture_basisu"])
+        d["images"] = [{"uri": "texture.ktx2", "mimeType": "image/ktx2"}]
+        d["textures"] = [{"extensions": {"KHR_texture_basisu": {"source": 0}}}]
+        d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
+    bad_doc("basisu_without_fallback.gltf", basisu_without_fallback,
+            ["basisu_without_fallback.gltf", "textures[0]", "KHR_texture_basisu", "no PNG/JPEG \"source\" to fall back to"])
+
+    # WebP: the 66-byte lossless image of tests/data/compressed/gt_webp_lossless.glb, cut short
+    webp = compressed_image("gt_webp_lossless.glb", 0)
+    def with_webp(d, data, mime="image/webp", used=True):
+        if used:
+            d["extensionsUsed"] = ["EXT_texture_webp"]
+        d["images"] = [{"uri": "data:%s;base64,%s" % (mime, base64.b64encode(data).decode())}]
+        d["samplers"] = [{}]
+        d["textures"] = [{"sampler": 0, "extensions": {"EXT_texture_webp": {"source": 0}}}]
+        d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
+    bad_doc("webp_truncated.gltf", lambda d: with_webp(d, webp[:len(webp) - 20]),
+            ["webp_truncated.gltf", "images[0]", "cannot decode WebP"])
+    bad_doc("webp_without_extension.gltf", lambda d: with_webp(d, webp, used=False),
+            ["webp_without_extension.gltf", "images[0].uri", "image/webp"])
+    bad_doc("webp_texture_source_missing.gltf", lambda d: with_webp(d, webp) or
+            d["textures"][0]["extensions"]["EXT_texture_webp"].update(source=4),
+            ["webp_texture_source_missing.gltf", "textures[0].extensions.EXT_texture_webp.source", "image 4 does not exist"])
+
+    # EXT_mesh_gpu_instancing
+    def instanced(translations, scales=None, rotations=None, mesh=True):
+        def m(d):
+            d["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+            attributes = {}
+            for key, values, type_ in (("TRANSLATION", translations, "VEC3"), ("SCALE", scales, "VEC3"),
+                                       ("ROTATION", rotations, "VEC4")):
+                if values is None:
+                    continue
+                data = pack("f", values)
+                d["buffers"].append({"byteLength": len(data), "uri": "data:application/octet-stream;base64," +
+                                     base64.b64encode(data).decode()})
+                d["bufferViews"].append({"buffer": len(d["buffers"]) - 1, "byteLength": len(data)})
+                d["accessors"].append({"bufferView": len(d["bufferViews"]) - 1, "componentType": FLOAT,
+                                       "count": len(values), "type": type_})
+                attributes[key] = len(d["accessors"]) - 1
+            d["nodes"][0]["extensions"] = {"EXT_mesh_gpu_instancing": {"attributes": attributes}}
+            if not mesh:
+                d["nodes"][0].pop("mesh")
+        return m
+    bad_doc("instancing_count_mismatch.gltf", instanced([(0, 0, 0), (1, 0, 0)], scales=[(1, 1, 1)] * 3),
+            ["instancing_count_mismatch.gltf", "nodes[0].extensions.EXT_mesh_gpu_instancing.attributes.SCALE",
+             "has 3 elements; the other attributes have 2"])
+    bad_doc("instancing_without_mesh.gltf", instanced([(0, 0, 0)], mesh=False),
+            ["instancing_without_mesh.gltf", "nodes[0].extensions.EXT_mesh_gpu_instancing", "no mesh to instance"])
+    bad_doc("instancing_zero_rotation.gltf", instanced([(0, 0, 0)], rotations=[(0, 0, 0, 0)]),
+            ["instancing_zero_rotation.gltf", "EXT_mesh_gpu_instancing.attributes.ROTATION", "zero quaternion"])
+    bad_doc("instancing_translation_inf.gltf", instanced([(0, 0, 0), (0, 0, float("inf"))]),
+            ["instancing_translation_inf.gltf", "EXT_mesh_gpu_instancing.attributes.TRANSLATION", "NaN or Inf"])
+
+
+COMPRESSED = os.path.join(DATA, "compressed")
+
+
+def glb_parts(name):
+    """The JSON and BIN chunk of tests/data/compressed/NAME (tools/make-compressed-corpus.sh)."""
+    with open(os.path.join(COMPRESSED, name), "rb") as f:
+        data = f.read()
+    json_len = struct.unpack("<I", data[12:16])[0]
+    doc = json.loads(data[20:20 + json_len])
+    at = 20 + json_len
+    at += (4 - at % 4) % 4
+    bin_len = struct.unpack("<I", data[at:at + 4])[0]
+    return doc, bytearray(data[at + 8:at + 8 + bin_len])
+
+
+def glb_of(doc, binc):
+    js = json.dumps(doc).encode()
+    js += b" " * ((4 - len(js) % 4) % 4)
+    binc = pad4(bytes(binc))
+    return struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + 8 + len(binc)) + struct.pack("<I4s", len(js), b"JSON") + js + \
+        struct.pack("<I4s", len(binc), b"BIN\0") + binc
+
+
+def compressed_image(name, index):
+    doc, binc = glb_parts(name)
+    view = doc["bufferViews"][doc["images"][index]["bufferView"]]
+    return bytes(binc[view.get("byteOffset", 0):view.get("byteOffset", 0) + view["byteLength"]])
+
+
+def write_compressed_cases():
+    """Corrupt Draco and meshopt streams, from the small files of tests/data/compressed: each
+    must be refused with a message naming the stream, never crash (the decoded data meets the
+    same checks as stored data)."""
+    def case(name, source, mutate, expect):
+        doc, binc = glb_parts(source)
+        mutate(doc, binc)
+        bad(name, glb_of(doc, binc), [name] + expect)
+    D = "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression"
+    draco = "gt_draco_box.glb"  # the Draco stream is bufferViews[0]; accessors 0 indices, 1..3 attributes
+    case("draco_truncated.glb", draco, lambda d, b: d["bufferViews"][0].update(byteLength=100), [D, "does not decode"])
+    case("draco_bad_magic.glb", draco, lambda d, b: b.__setitem__(slice(0, 5), b"DRACX"), [D, "does not decode"])
+    case("draco_vertex_count_mismatch.glb", draco, lambda d, b: d["accessors"][1].update(count=25),
+         [D + ".attributes.POSITION", "decodes 24 vertices; accessors[1].count is 25"])
+    case("draco_index_count_mismatch.glb", draco, lambda d, b: d["accessors"][0].update(count=39),
+         [D, "decodes 12 triangles (36 indices); accessors[0].count is 39"])
+    case("draco_attribute_id_missing.glb", draco,
+         lambda d, b: d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"].update(POSITION=7),
+         [D + ".attributes.POSITION", "no attribute with id 7"])
+    case("draco_components_mismatch.glb", draco, lambda d, b: d["accessors"][3].update(type="VEC3"),
+         [D + ".attributes.TEXCOORD_0", "has 2 components; accessors[3] has 3"])
+    case("draco_mode_lines.glb", draco, lambda d, b: d["meshes"][0]["primitives"][0].update(mode=1), [D, "not 4 (TRIANGLES)"])
+    case("draco_bufferview_missing.glb", draco,
+         lambda d, b: d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"].update(bufferView=5),
+         [D + ".bufferView", "bufferView 5 does not exist"])
+    case("draco_huge_count.glb", draco, lambda d, b: [d["accessors"][i].update(count=4000000000) for i in (1, 2, 3)],
+         ["meshes[0].primitives[0].attributes", "exceeds the supported 2^28"])
+
+    M = "bufferViews[1].extensions.EXT_meshopt_compression"
+    mesh = "gt_meshopt_strips.glb"  # view 0 INDICES, views 1 and 2 ATTRIBUTES (stride 8, 5 elements); buffer 1 the fallback
+    def ext(view, **kv):
+        return lambda d, b: d["bufferViews"][view]["extensions"]["EXT_meshopt_compression"].update(**kv)
+    case("meshopt_truncated.glb", mesh, ext(1, byteLength=20), [M, "does not decode (meshoptimizer error"])
+    case("meshopt_bad_header.glb", mesh, lambda d, b: b.__setitem__(12, 0xFF), [M, "does not decode (meshoptimizer error"])
+    case("meshopt_count_past_view.glb", mesh, ext(1, count=50), [M, "50 elements of 8 bytes need 400 bytes", "byteLength is 40"])
+    case("meshopt_stride_not_multiple_of_4.glb", mesh, ext(1, byteStride=6), [M + ".byteStride", "multiple of 4"])
+    case("meshopt_filter_unknown.glb", mesh, ext(1, filter="LINEAR"), [M + ".filter", "expected NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL"])
+    case("meshopt_quaternion_stride.glb", mesh, ext(1, filter="QUATERNION", byteStride=4, count=10),
+         [M + ".byteStride", "QUATERNION needs 8"])
+    case("meshopt_filter_on_indices.glb", mesh, ext(0, filter="OCTAHEDRAL"),
+         ["bufferViews[0].extensions.EXT_meshopt_compression.filter", "filters apply to ATTRIBUTES only"])
+    case("meshopt_mode_unknown.glb", mesh, ext(1, mode="POINTS"), [M + ".mode", "expected ATTRIBUTES, TRIANGLES or INDICES"])
+    case("meshopt_triangles_count.glb", mesh, ext(0, mode="TRIANGLES"),
+         ["bufferViews[0].extensions.EXT_meshopt_compression.count", "TRIANGLES needs a multiple of 3"])
+    case("meshopt_source_past_buffer.glb", mesh, ext(1, byteOffset=1000), [M, "run past the end of buffers[0]"])
+    case("meshopt_source_buffer_missing.glb", mesh, ext(1, buffer=9), [M + ".buffer", "buffer 9 does not exist"])
+    case("meshopt_indices_past_vertex_count.glb", mesh, lambda d, b: d["accessors"][1].update(count=3),
+         ["meshes[0].primitives[0].indices", "is past the vertex count 3"])
+    case("meshopt_plain_view_of_fallback.glb", mesh, lambda d, b: d["bufferViews"][2].pop("extensions"),
+         ["bufferViews[2]", "meshopt fallback buffer whose bytes are not stored"])
+    case("meshopt_fallback_too_short.glb", mesh, lambda d, b: d["buffers"][1].update(byteLength=30),
+         ["bufferViews[1]", "runs past the end of buffers[1]"])
+
+
 def write_bad():
     # --- the file and its container
     bad("empty.gltf", b"", ["empty.gltf", "the file is empty"])
@@ -568,7 +723,7 @@ def write_bad():
             ["image_huge_declared.gltf", "images[0]", "100000x100000 exceeds the limit"])
     gif = b"GIF89a\x01\x00\x01\x00\x80\x00\x00\xff\xff\xff\x00\x00\x00!\xf9\x04\x01\x00\x00\x00\x00,\x00\x00\x00\x00\x01\x00\x01\x00\x00\x02\x02D\x01\x00;"
     bad_doc("image_gif_as_png.gltf", lambda d: with_texture(d, {"uri": "data:image/png;base64," + base64.b64encode(gif).decode()}),
-            ["image_gif_as_png.gltf", "images[0]", "not a PNG, JPEG or Radiance HDR image"])
+            ["image_gif_as_png.gltf", "images[0]", "not a PNG, JPEG, WebP or Radiance HDR image"])
     bad_doc("image_data_uri_gif.gltf", lambda d: with_texture(d, {"uri": "data:image/gif;base64," + base64.b64encode(gif).decode()}),
             ["image_data_uri_gif.gltf", "images[0].uri", "media type \"image/gif\""])
     bad_doc("image_mime_type_bmp.gltf", lambda d: with_texture(d, {"bufferView": 0, "mimeType": "image/bmp"}),
@@ -664,9 +819,11 @@ def write_bad():
             ["alpha_mode_unknown.gltf", "materials[0].alphaMode", "expected OPAQUE, MASK or BLEND"])
     bad_doc("base_color_inf.gltf", lambda d: d["materials"][0]["pbrMetallicRoughness"].update(baseColorFactor=[1, "__INF__", 1, 1]),
             ["base_color_inf.gltf", "materials[0].pbrMetallicRoughness.baseColorFactor", "NaN or Inf"])
-    bad_doc("extension_required_unknown.gltf", lambda d: d.update(extensionsUsed=["KHR_draco_mesh_compression"],
-                                                                  extensionsRequired=["KHR_draco_mesh_compression"]),
-            ["extension_required_unknown.gltf", "extensionsRequired[0]", "\"KHR_draco_mesh_compression\" is not supported"])
+    bad_doc("extension_required_unknown.gltf", lambda d: d.update(extensionsUsed=["KHR_texture_basisu"],
+                                                                  extensionsRequired=["KHR_texture_basisu"]),
+            ["extension_required_unknown.gltf", "extensionsRequired[0]", "\"KHR_texture_basisu\" is not supported",
+             "Debian 12 packages no"])
+    write_extension_cases(ok_image)
     bad_doc("texture_transform_inf.gltf", lambda d: with_texture(d, ok_image) or
             d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].update(extensions={"KHR_texture_transform": {"offset": ["__INF__", 0]}}),
             ["texture_transform_inf.gltf", "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.offset[0]",
@@ -812,6 +969,7 @@ def main():
         if os.path.islink(path) or os.path.isfile(path):
             os.remove(path)
     write_bad()
+    write_compressed_cases()
     with open(os.path.join(BAD, "cases.json"), "w") as f:
         json.dump(CASES, f, indent=1)
         f.write("\n")
