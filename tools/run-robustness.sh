@@ -12,7 +12,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(asan sync fuzz)
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-corpus='^(Loader|BadInputCorpus|Robustness|Confinement)\.|^Corpus/BadInput\.'
+# The loader's tests, the bad-input corpus and the compressed corpus (tests/data/compressed,
+# decoded by Draco, meshoptimizer and libwebp).
+corpus='^(Loader|BadInputCorpus|Robustness|Confinement|DecodedGeometry|CompressedCorpusCoverage|CompressedCorpusStats)\.|^Corpus/BadInput\.|^Compressed/'
 
 for stage in "${stages[@]}"; do
   case "$stage" in
@@ -22,7 +24,7 @@ for stage in "${stages[@]}"; do
     asan="$root/build-asan"
     cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOBSCURA_SANITIZE=ON >/dev/null
     cmake --build "$asan" -j"$(nproc)" --target obscura-render loader_tests robustness_tests
-    gpu='^LoaderRender\.|^Confinement\.AllowOutsideRendersTheScene$|^Corpus/BadInput\..*/box_with_'
+    gpu='^LoaderRender\.|^Confinement\.AllowOutsideRendersTheScene$|^Corpus/BadInput\..*/box_with_|^Compressed/|^CompressedCorpusStats\.'
     (cd "$asan" &&
       ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$corpus" -E "$gpu" &&
       ASAN_OPTIONS="detect_leaks=0" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$gpu")
