@@ -41,4 +41,8 @@ if(NODE_EXECUTABLE)
   add_test(NAME GltfValidator.ScenesHaveNoErrors
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
             ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/scenes)
+  # The compressed corpus (tools/make-compressed-corpus.sh) is valid glTF as the tools wrote it.
+  add_test(NAME GltfValidator.CompressedCorpusHasNoErrors
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
+            ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/tests/data/compressed)
 endif()

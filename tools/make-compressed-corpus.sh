@@ -7,7 +7,8 @@
 #   bash tools/make-compressed-corpus.sh          (needs node and npm; installs the two tools
 #                                                  at the versions below into a temporary folder)
 # Then: python3 tools/scenegen/generate_test_data.py (its corrupt-stream cases read these files)
-# and tools/scenegen/generate_scenes.py (scenes/effect_compressed_texgen.gltf, likewise).
+# It also writes scenes/effect_compressed_texgen.glb and effect_compressed_texture_shading.glb
+# (effects on decoded meshes; their goldens in tests/golden).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$root/tests/data/compressed"
@@ -74,6 +75,40 @@ cp "$plain" "$out/plain_source.glb"
 "$pack" -i "$plain" -o "$out/pack_c_noq.glb" -c -noq >/dev/null
 "$pack" -i "$root/tests/data/strips_and_fans.gltf" -o "$out/pack_c_strips_lines.glb" -c >/dev/null # INDICES (lines)
 "$pack" -i "$out/instanced_source.glb" -o "$out/pack_cc_instanced.glb" -cc -mi >/dev/null
+
+# Effects on decoded meshes: two effect scenes compressed (Draco; meshopt with octahedral
+# normals), their OBSCURA_* extensions put back (the tools drop extensions they do not know).
+restore_obscura() { # SOURCE.gltf COMPRESSED.glb OUT.glb
+  python3 - "$@" <<'EOF'
+import json, struct, sys
+src, packed, dst = sys.argv[1:4]
+source = json.load(open(src))
+data = open(packed, "rb").read()
+n = struct.unpack("<I", data[12:16])[0]
+doc = json.loads(data[20:20 + n])
+at = (20 + n + 3) & ~3
+binc = data[at + 8:at + 8 + struct.unpack("<I", data[at:at + 4])[0]]
+by_name = {m["name"]: m for m in source["materials"]}
+for m in doc.get("materials", []):
+    ext = {k: v for k, v in by_name[m["name"]].get("extensions", {}).items() if k.startswith("OBSCURA_")}
+    if ext:
+        m.setdefault("extensions", {}).update(ext)
+root = {k: v for k, v in source.get("extensions", {}).items() if k.startswith("OBSCURA_")}
+if root:
+    doc.setdefault("extensions", {}).update(root)
+doc["extensionsUsed"] = sorted(set(doc.get("extensionsUsed", [])) | {e for e in source["extensionsUsed"] if e.startswith("OBSCURA_")})
+doc["asset"]["generator"] += "; OBSCURA_* extensions restored by tools/make-compressed-corpus.sh"
+js = json.dumps(doc).encode()
+js += b" " * ((4 - len(js) % 4) % 4)
+binc += b"\0" * ((4 - len(binc) % 4) % 4)
+open(dst, "wb").write(struct.pack("<4sII", b"glTF", 2, 28 + len(js) + len(binc)) + struct.pack("<I4s", len(js), b"JSON") + js +
+                      struct.pack("<I4s", len(binc), b"BIN\0") + binc)
+EOF
+}
+"$gt" draco "$root/scenes/texgen_object_linear_contours.gltf" "$work/contours_draco.glb" >/dev/null
+restore_obscura "$root/scenes/texgen_object_linear_contours.gltf" "$work/contours_draco.glb" "$root/scenes/effect_compressed_texgen.glb"
+"$pack" -i "$root/scenes/effect_texture_shading.gltf" -o "$work/shading_meshopt.glb" -cc -kn -km >/dev/null
+restore_obscura "$root/scenes/effect_texture_shading.gltf" "$work/shading_meshopt.glb" "$root/scenes/effect_compressed_texture_shading.glb"
 
 python3 - "$out" <<'EOF'
 import json, os, struct, sys

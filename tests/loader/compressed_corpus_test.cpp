@@ -144,6 +144,30 @@ TEST(CompressedCorpusCoverage, EveryEncodingModeAndFilterIsPresent) {
     EXPECT_TRUE(glb && gltf) << "both containers";
 }
 
+// Effects on decoded meshes: the compressed effect scenes of scenes/ (object-linear texgen on a
+// Draco mesh; per-vertex and per-fragment texture shading on meshopt octahedral normals) render
+// like the uncompressed scenes they were made from, within the lossy bound.
+class CompressedEffectScene : public GpuTest, public ::testing::WithParamInterface<std::pair<const char*, const char*>> {};
+
+TEST_P(CompressedEffectScene, RendersLikeTheUncompressedScene) {
+    const auto [compressed, plain] = GetParam();
+    RenderSettings settings;
+    settings.width = 320;
+    settings.height = 240;
+    const Rendered a = render(std::string("scenes/") + compressed, settings);
+    const Rendered b = render(std::string("scenes/") + plain, settings);
+    EXPECT_EQ(a.plan.describe(), b.plan.describe()) << "the same effects are planned";
+    ASSERT_GT(nonBackgroundShare(b.image), 0.05);
+    const CompareResult r = compareImages(a.image, b.image);
+    EXPECT_GE(r.psnr, kLossyMinPsnr) << compressed << " against " << plain << ": " << r.describe();
+    std::cout << compressed << ": " << r.describe() << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressed, CompressedEffectScene,
+                         ::testing::Values(std::make_pair("effect_compressed_texgen.glb", "texgen_object_linear_contours.gltf"),
+                                           std::make_pair("effect_compressed_texture_shading.glb", "effect_texture_shading.gltf")),
+                         [](const auto& info) { return info.index == 0 ? std::string("texgen_draco") : std::string("texture_shading_meshopt"); });
+
 // --stats counts the instanced draws: gt_instance.glb draws three spheres and three tori
 // (tools/make-compressed-corpus.sh) as one instanced draw each.
 TEST(CompressedCorpusStats, InstancedDrawsAreCountedInStats) {

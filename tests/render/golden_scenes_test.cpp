@@ -47,7 +47,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
                                            GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
                                            GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
                                            GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},
-                                           GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"}),
+                                           GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"},
+                                           // effects on decoded meshes (tools/make-compressed-corpus.sh)
+                                           GoldenCase{"effect_compressed_texgen.glb", "effect_compressed_texgen"},
+                                           GoldenCase{"effect_compressed_texture_shading.glb", "effect_compressed_texture_shading"}),
                          [](const auto& info) { return std::string(info.param.golden); });
 
 } // namespace
