@@ -316,7 +316,7 @@ TEST_F(GlLightingDifferentialTest, LightsFivePercentTooBrightFailTheBound) {
     }
 }
 
-// ---- scenes of scenes/ whose materials GL can draw, in gl mode, against GL ----
+// ---- scenes of scenes/ with plain lit materials (texgen on top in three), in gl mode, against GL ----
 
 class GlLightingSceneMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<std::string> {};
 
@@ -340,7 +340,8 @@ TEST_P(GlLightingSceneMatchesFixedFunctionGl, PixelByPixel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GlLightingSceneMatchesFixedFunctionGl,
-                         ::testing::Values("effect_gouraud_lighting.gltf", "gltf_plain.gltf"),
+                         ::testing::Values("effect_gouraud_lighting.gltf", "gltf_plain.gltf", "texgen_eye_linear_world.gltf",
+                                           "texgen_projective.gltf", "texgen_texture_environment.gltf"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                              std::string n = std::filesystem::path(info.param).stem().string();
                              for (char& ch : n)
