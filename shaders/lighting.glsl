@@ -4,22 +4,56 @@
 #ifndef OBSCURA_LIGHTING_GLSL
 #define OBSCURA_LIGHTING_GLSL
 
-// Unit vector from point P (eye space) to light i, and the light's attenuation at P.
+// The render plan compiles the lights in (engine/render/render_plan.cpp, lightKindsOf):
+// LIGHT_COUNT and LIGHT_KINDS, one kind per light in frame.lights order. With them the loop has a
+// constant bound and each light's kind is a constant, so lavapipe unrolls the loop and keeps only
+// the code of that kind: no masked loop over a run-time count, no run-time test of the type.
+// Without them (a shader built outside a plan) both come from the frame data.
+#define LIGHT_KIND_DIRECTIONAL 0
+#define LIGHT_KIND_POINT 1
+#define LIGHT_KIND_POINT_RANGE 2
+#define LIGHT_KIND_SPOT 3
+#define LIGHT_KIND_SPOT_RANGE 4
+#ifdef LIGHT_COUNT
+const int kLightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
+#endif
+
+int lightKind(int i) {
+#ifdef LIGHT_COUNT
+    return kLightKinds[i];
+#else
+    LightData light = frame.lights[i];
+    if (light.position.w == 0.0) return LIGHT_KIND_DIRECTIONAL;
+    int kind = int(light.params.z) == LIGHT_SPOT ? LIGHT_KIND_SPOT : LIGHT_KIND_POINT;
+    return light.params.y > 0.0 ? kind + 1 : kind;
+#endif
+}
+
+int lightCount() {
+#ifdef LIGHT_COUNT
+    return LIGHT_COUNT;
+#else
+    return frame.counts.x;
+#endif
+}
+
+// Unit vector from point P (eye space) to light i of the given kind, and its attenuation at P.
 vec3 lightDirection(int i, vec3 P, out float attenuation) {
     LightData light = frame.lights[i];
+    int kind = lightKind(i);
     attenuation = 1.0;
-    if (light.position.w == 0.0) return light.position.xyz;
+    if (kind == LIGHT_KIND_DIRECTIONAL) return light.position.xyz;
     vec3 toLight = light.position.xyz - P;
     float d2 = max(dot(toLight, toLight), 1e-12);
     float d = sqrt(d2);
     // KHR_lights_punctual: inverse square, windowed smoothly to zero at the range.
     attenuation = 1.0 / d2;
-    if (light.params.y > 0.0) {
+    if (kind == LIGHT_KIND_POINT_RANGE || kind == LIGHT_KIND_SPOT_RANGE) {
         float ratio = d / light.params.y;
         attenuation *= clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
     }
     vec3 L = toLight / d;
-    if (int(light.params.z) == LIGHT_SPOT) {
+    if (kind == LIGHT_KIND_SPOT || kind == LIGHT_KIND_SPOT_RANGE) {
         float cosOuter = light.spotDirection.w, cosInner = light.params.x;
         float cd = dot(-L, light.spotDirection.xyz);
         attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cd);
@@ -30,14 +64,15 @@ vec3 lightDirection(int i, vec3 P, out float attenuation) {
 vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, vec3 ks, float shininess) {
     vec3 V = safeNormalize(-P, vec3(0.0, 0.0, 1.0));
     vec3 color = ka * frame.ambientLight.rgb;
-    for (int i = 0; i < frame.counts.x; ++i) {
+    for (int i = 0; i < lightCount(); ++i) {
         float attenuation;
         vec3 L = lightDirection(i, P, attenuation);
         float NdotL = dot(N, L);
-        if (NdotL <= 0.0 || attenuation <= 0.0) continue;
         vec3 R = 2.0 * NdotL * N - L;
         vec3 Ld = frame.lights[i].color.rgb * attenuation;
-        color += kd * Ld * NdotL + ks * Ld * safePow(max(dot(V, R), 0.0), shininess);
+        vec3 contribution = kd * Ld * NdotL + ks * Ld * safePow(max(dot(V, R), 0.0), shininess);
+        // Selected, not branched on (see safeNormalize): nothing where the light is behind or out of reach.
+        color += (NdotL <= 0.0 || attenuation <= 0.0) ? vec3(0.0) : contribution;
     }
     return color;
 }

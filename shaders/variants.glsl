@@ -17,6 +17,8 @@
 #define SHADING_PER_VERTEX 1
 #define LIGHTING_GL 1
 #define LIGHTING_GL_TWO_SIDED 1
+#define LIGHT_COUNT 3
+#define LIGHT_KINDS 0, 2, 4
 #endif
 
 #define COMBINE_MODULATE 0

@@ -206,12 +206,28 @@ void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::Textur
 
 } // namespace
 
+std::vector<LightKind> lightKindsOf(const std::vector<scene::Light>& lights) {
+    std::vector<LightKind> kinds;
+    for (const auto& l : lights) {
+        if (kinds.size() == size_t(kMaxLights)) break;
+        const bool range = l.range > 0.0f;
+        switch (l.type) {
+        case scene::Light::Type::Directional: kinds.push_back(LightKind::Directional); break;
+        case scene::Light::Type::Point: kinds.push_back(range ? LightKind::PointWithRange : LightKind::Point); break;
+        case scene::Light::Type::Spot: kinds.push_back(range ? LightKind::SpotWithRange : LightKind::Spot); break;
+        }
+    }
+    if (kinds.empty()) kinds.push_back(LightKind::Directional); // the headlight
+    return kinds;
+}
+
 RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options) {
     RenderPlan plan;
     plan.options = options;
     plan.materialPipeline.assign(scene.materials.size() + 1, -1);
     plan.materialLut.assign(scene.materials.size() + 1, -1);
     std::map<MaterialFeatures, int> byFeatures;
+    plan.lights = lightKindsOf(scene.lights);
 
     // Only materials that some drawn primitive uses are planned.
     std::vector<char> used(scene.materials.size() + 1, 0);
@@ -224,7 +240,16 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         checkCombination(scene, m, material);
         const MaterialFeatures features = featuresOf(scene, m, options);
         auto [it, inserted] = byFeatures.emplace(features, int(plan.pipelines.size()));
-        if (inserted) plan.pipelines.push_back({features.name(), features, features.defines(), {}});
+        if (inserted) {
+            ShaderDefines defines = features.defines();
+            if (features.lit || features.shading != ShadingFeature::None) {
+                std::string kinds;
+                for (LightKind k : plan.lights) kinds += (kinds.empty() ? "" : ",") + std::to_string(int(k));
+                defines.push_back({"LIGHT_COUNT", std::to_string(plan.lights.size())});
+                defines.push_back({"LIGHT_KINDS", kinds});
+            }
+            plan.pipelines.push_back({features.name(), features, std::move(defines), {}});
+        }
         plan.pipelines[size_t(it->second)].materials.push_back(material);
         plan.materialPipeline[size_t(material + 1)] = it->second;
 

@@ -97,6 +97,13 @@ struct PlannedLut {
     }
 };
 
+// What the lit shaders compile in about each light (shaders/lighting.glsl, LIGHT_KINDS), so that
+// lavapipe runs neither a light loop with a run-time bound nor a test of each light's type: the
+// lights in the order the frame data holds them (at most kMaxLights), or the headlight (one
+// directional light) when the scene has none.
+enum class LightKind { Directional = 0, Point = 1, PointWithRange = 2, Spot = 3, SpotWithRange = 4 };
+std::vector<LightKind> lightKindsOf(const std::vector<scene::Light>& lights);
+
 struct PlannedPass {
     std::string name;
     std::string kind; // "compute" or "graphics"
@@ -110,6 +117,7 @@ struct RenderPlan {
     std::vector<PlannedLut> luts;
     std::vector<int> materialLut; // indexed by material + 1; -1: none
     std::vector<PlannedPass> passes;
+    std::vector<LightKind> lights; // the layout the lit pipelines were compiled for
     bool rayTracing = false;       // some material traces the scene: the BVH is built and bound
     bool sceneEnvironment = false; // OBSCURA_environment source "scene": the cube is rendered from a node
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -275,6 +276,9 @@ void Renderer::setView(const ViewSetup& view) {
 }
 
 void Renderer::setLights(const std::vector<scene::Light>& lights) {
+    if (lightKindsOf(lights) != plan_.lights)
+        throw std::invalid_argument("Renderer::setLights: the number or kinds of the lights differ from those the render "
+                                    "plan compiled in (build a new plan and renderer)");
     lights_ = lights;
 }
 

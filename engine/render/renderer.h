@@ -52,7 +52,9 @@ public:
 
     void setView(const ViewSetup& view);
     const ViewSetup& view() const { return view_; }
-    void setLights(const std::vector<scene::Light>& worldLights); // default: the scene's
+    // Default: the scene's. The number and kinds of the lights must stay those of the plan
+    // (RenderPlan::lights, compiled into the lit shaders); std::invalid_argument otherwise.
+    void setLights(const std::vector<scene::Light>& worldLights);
     const std::vector<scene::Light>& lights() const { return lights_; }
 
     // Records, submits and waits for one frame; maps whose inputs (view rotation, first light)

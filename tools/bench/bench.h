@@ -81,6 +81,8 @@ void runPerfSuite(const Config& config, VulkanContext& ctx, ShaderCompiler& comp
                   nlohmann::json& perf);
 // Child-process entry (LP_NUM_THREADS comparison): frame timings of one scene, JSON on stdout.
 int runFrameChild(const std::string& scenePath, uint32_t size);
+// Child-process entry: the floor program of one whole-process phase (floors.cpp), JSON on stdout.
+int runFloorChild(const std::string& phase, uint64_t bytes);
 
 // The OpenGL fixed-function peer (OSMesa); available() is false when built without it.
 struct GlPeer {
@@ -90,6 +92,20 @@ struct GlPeer {
                              int warmup, int runs, std::string& note);
 };
 int runGlChild(const std::string& scenePath, uint32_t size); // whole-process GL render (RSS, time)
+
+// A child process: argv with extra environment variables; stdout captured, peak RSS from GNU time.
+struct ChildResult {
+    int status = -1;
+    double wallMs = 0;
+    double maxRssMb = 0;
+    std::string out;
+};
+ChildResult runChild(std::vector<std::string> argv, const std::vector<std::pair<std::string, std::string>>& env);
+
+// The speed goals (goals.cpp): each as a ratio against its peer or floor, measured in this run;
+// `results` holds the suite's scene rows (their Obscura/GL frame ratios).
+void runGoalsSuite(const Config& config, VulkanContext& ctx, ShaderCompiler& compiler, const std::vector<CaseResult>& results,
+                   nlohmann::json& perf);
 
 void progress(const std::string& line);
 bool selected(const Config& c, const std::string& technique, const std::string& name);

@@ -185,6 +185,18 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                   << fmt(s["wall_max_ms"].get<double>(), 0) << ") | " << fmt(s["peak_rss_mb"].get<double>(), 1) << " | " << phases << " |\n";
             }
         }
+        if (perf.contains("goals")) {
+            o << "\n### speed goals (each a ratio measured in this run; met when the ratio is at most the target)\n\n"
+                 "| goal | what | measured | peer or floor | reference | ratio | target | status | note |\n"
+                 "|---|---|---|---|---|---|---|---|---|\n";
+            for (const auto& g : perf["goals"])
+                o << "| " << g["goal"].get<std::string>() << " | " << g["what"].get<std::string>() << " | "
+                  << fmt(g["measured"].get<double>(), 2) << " | " << g["peer"].get<std::string>() << " | "
+                  << fmt(g["reference"].get<double>(), 2) << " | " << fmt(g["ratio"].get<double>(), 2) << " | "
+                  << fmt(g["target_ratio"].get<double>(), 2) << " | "
+                  << (!g["measured_ok"].get<bool>() ? "not measured" : g["met"].get<bool>() ? "met" : "**not met**") << " | "
+                  << g["note"].get<std::string>() << " |\n";
+        }
         if (perf.contains("lp_num_threads")) {
             o << "\n### LP_NUM_THREADS (child processes, 1024x1024)\n\n| scene | 1 thread ms | 2 threads ms | speed-up |\n|---|---|---|---|\n";
             for (const auto& s : perf["lp_num_threads"])
@@ -230,7 +242,8 @@ int main(int argc, char** argv) {
     Config c;
     c.outDir = "bench-out";
     bool perf = false;
-    std::string frameChild, glChild;
+    std::string frameChild, glChild, floorChild;
+    uint64_t floorArg = 0;
     app.add_option("--out", c.outDir, "output folder");
     app.add_flag("--quick", c.quick, "the short suite (under 3 minutes on 2 cores)");
     app.add_flag("--perf", perf, "also the performance suite (issue 10)");
@@ -240,6 +253,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_option("--frame-child", frameChild, "internal: time one scene's frames, JSON to stdout")->group("");
     app.add_option("--gl-child", glChild, "internal: render one scene with GL (OSMesa) once")->group("");
+    app.add_option("--floor-child", floorChild, "internal: run one phase's floor program, JSON to stdout")->group("");
+    app.add_option("--floor-arg", floorArg, "internal: the floor program's size argument (bytes)")->group("");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -249,6 +264,7 @@ int main(int argc, char** argv) {
         c.lighting = *lightingModeFromString(lighting);
         if (!frameChild.empty()) return runFrameChild(frameChild, 1024);
         if (!glChild.empty()) return runGlChild(glChild, 1024);
+        if (!floorChild.empty()) return runFloorChild(floorChild, floorArg);
 
         const auto start = std::chrono::steady_clock::now();
         c.selfPath = fs::canonical("/proc/self/exe").string();

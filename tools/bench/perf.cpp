@@ -24,56 +24,6 @@ using scene::MapFormat;
 using scene::TexgenMode;
 using Clock = std::chrono::steady_clock;
 
-struct ChildResult {
-    int status = -1;
-    double wallMs = 0;
-    double maxRssMb = 0;
-    std::string out;
-};
-
-// Runs argv with extra environment variables; stdout captured. Peak RSS comes from GNU time, which
-// forks the program from its own small image: the rusage of a child forked from this bench would
-// count the bench's pages (Linux keeps the high-water mark of the forked image across exec).
-ChildResult runChild(std::vector<std::string> argv, const std::vector<std::pair<std::string, std::string>>& env) {
-    ChildResult r;
-    const fs::path outFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".out");
-    const fs::path rssFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".rss");
-    const bool gnuTime = fs::exists("/usr/bin/time");
-    if (gnuTime) argv.insert(argv.begin(), {"/usr/bin/time", "-f", "%M", "-o", rssFile.string()});
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-        FILE* f = std::fopen(outFile.c_str(), "w");
-        if (f) dup2(fileno(f), 1);
-        std::vector<char*> args;
-        for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
-        execv(args[0], args.data());
-        _exit(127);
-    }
-    struct rusage ru {};
-    int status = 0;
-    wait4(pid, &status, 0, &ru);
-    r.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.maxRssMb = gnuTime ? 0.0 : double(ru.ru_maxrss) / 1024.0;
-    if (gnuTime) {
-        std::ifstream rss(rssFile);
-        std::string l, last;
-        while (std::getline(rss, l))
-            if (!l.empty()) last = l; // "Command exited with non-zero status" may come first
-        r.maxRssMb = std::atof(last.c_str()) / 1024.0;
-        fs::remove(rssFile);
-    }
-    std::ifstream in(outFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    r.out = ss.str();
-    fs::remove(outFile);
-    return r;
-}
-
 bool isTexgenScene(const scene::Scene& s) {
     for (const auto& m : s.materials)
         if (m.texgen) return true;
@@ -174,6 +124,49 @@ void line(const CaseResult& r) {
 }
 
 } // namespace
+
+// Runs argv with extra environment variables; stdout captured. Peak RSS comes from GNU time, which
+// forks the program from its own small image: the rusage of a child forked from this bench would
+// count the bench's pages (Linux keeps the high-water mark of the forked image across exec).
+ChildResult runChild(std::vector<std::string> argv, const std::vector<std::pair<std::string, std::string>>& env) {
+    ChildResult r;
+    const fs::path outFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".out");
+    const fs::path rssFile = fs::temp_directory_path() / ("obscura-bench-child-" + std::to_string(getpid()) + ".rss");
+    const bool gnuTime = fs::exists("/usr/bin/time");
+    if (gnuTime) argv.insert(argv.begin(), {"/usr/bin/time", "-f", "%M", "-o", rssFile.string()});
+    const auto start = Clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+        FILE* f = std::fopen(outFile.c_str(), "w");
+        if (f) dup2(fileno(f), 1);
+        std::vector<char*> args;
+        for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+        args.push_back(nullptr);
+        execv(args[0], args.data());
+        _exit(127);
+    }
+    struct rusage ru {};
+    int status = 0;
+    wait4(pid, &status, 0, &ru);
+    r.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.maxRssMb = gnuTime ? 0.0 : double(ru.ru_maxrss) / 1024.0;
+    if (gnuTime) {
+        std::ifstream rss(rssFile);
+        std::string l, last;
+        while (std::getline(rss, l))
+            if (!l.empty()) last = l; // "Command exited with non-zero status" may come first
+        r.maxRssMb = std::atof(last.c_str()) / 1024.0;
+        fs::remove(rssFile);
+    }
+    std::ifstream in(outFile);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.out = ss.str();
+    fs::remove(outFile);
+    return r;
+}
 
 void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler, std::vector<CaseResult>& results,
                   nlohmann::json& perf) {
@@ -430,6 +423,8 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
         }
         perf["lp_num_threads"] = threads;
     }
+
+    runGoalsSuite(c, ctx, compiler, results, perf);
 }
 
 int runFrameChild(const std::string& scenePath, uint32_t size) {
