@@ -5,7 +5,7 @@
 #         AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ (any report fails)
 #   sync  the tests of build/ that render, again with synchronization validation
 #         (VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT; any message fails)
-#   fuzz  tools/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60) when clang++ is installed
+#   fuzz  tools/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60); fails when clang++ is missing
 # usage: bash tools/run-robustness.sh [asan] [sync] [fuzz]     (no argument: all three)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +14,7 @@ stages=("$@")
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # The loader's tests, the bad-input corpus and the compressed corpus (tests/data/compressed,
 # decoded by Draco, meshoptimizer and libwebp).
-corpus='^(Loader|BadInputCorpus|Robustness|Confinement|DecodedGeometry|CompressedCorpusCoverage|CompressedCorpusStats)\.|^Corpus/BadInput\.|^Compressed/'
+corpus='^(Loader|BadInputCorpus|Robustness|Confinement|DecodedGeometry|CompressedCorpusCoverage|CompressedCorpusStats)\.|^Corpus/BadInput(AtLoad)?\.|^Compressed/'
 
 for stage in "${stages[@]}"; do
   case "$stage" in
@@ -35,11 +35,14 @@ for stage in "${stages[@]}"; do
       -R "${OBSCURA_SYNC_TESTS:-.}" -E "$corpus|^GltfValidator\.")
     ;;
   fuzz)
-    if command -v clang++ >/dev/null 2>&1; then
-      bash "$root/tools/fuzz.sh" "${OBSCURA_FUZZ_SECONDS:-60}"
-    else
-      echo "run-robustness: fuzzing skipped (clang++ is not installed)"
+    # Not skipped when clang is missing: tools/packages.txt installs it, and a run that asked
+    # for fuzzing and did none must not pass.
+    if ! command -v clang++ >/dev/null 2>&1; then
+      echo "run-robustness: the fuzz stage needs clang++ (tools/install-packages.sh installs clang);" \
+           "run 'bash tools/run-robustness.sh asan sync' to leave fuzzing out on purpose" >&2
+      exit 1
     fi
+    bash "$root/tools/fuzz.sh" "${OBSCURA_FUZZ_SECONDS:-60}"
     ;;
   *) echo "run-robustness: unknown stage '$stage' (asan, sync, fuzz)" >&2; exit 2 ;;
   esac

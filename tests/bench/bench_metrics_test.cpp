@@ -2,6 +2,7 @@
 // construction, and its medians and Pareto front: the figures in the bench report are only as
 // good as this arithmetic.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,22 @@ TEST(BenchErrorMetrics, NonFiniteRenderedValuesCountAsWrong) {
     const ErrorStats s = compareImages(image, {0.5, 0.5, 0.5}, {1}, 1, 1, ErrorSpace::Raw);
     EXPECT_GT(s.maxError, 1.0);
     EXPECT_DOUBLE_EQ(s.over3, 1.0);
+}
+
+TEST(BenchErrorMetrics, NonFiniteRenderedValuesCountAsWrongInDisplaySpace) {
+    // The display encoding clamps, and would turn NaN and +Inf into white: against a white (or
+    // over-bright) reference they must still count as wrong, with every other channel exact.
+    for (float bad : {std::nanf(""), std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()}) {
+        auto image = flatImage(2, 1.0f);
+        image[4] = bad; // pixel 1, red
+        const ErrorStats s = compareImages(image, {1, 1, 1, 1, 1, 1}, {1, 1}, 2, 1, ErrorSpace::Display);
+        EXPECT_GT(s.maxError, 1.0) << bad;
+        EXPECT_DOUBLE_EQ(s.over1, 0.5) << bad;
+        EXPECT_DOUBLE_EQ(s.over3, 0.5) << bad;
+    }
+    // A finite over-bright value against white is right on the display (the clamp is intended).
+    auto image = flatImage(1, 4.0f);
+    EXPECT_DOUBLE_EQ(compareImages(image, {1, 1, 1}, {1}, 1, 1, ErrorSpace::Display).maxError, 0.0);
 }
 
 TEST(BenchSpread, MedianAndQuartiles) {

@@ -87,9 +87,19 @@ TEST_P(BadInput, ObscuraRenderExitsWithCodeOneAndSaysWhatIsWrong) {
     EXPECT_LT(seconds, 20.0) << "bad input must be refused promptly";
 }
 
-TEST_P(BadInput, LoadSceneThrowsInputErrorWithTheSameMessage) {
+// Only the cases the loader refuses ("load"); the others are refused by obscura-render's checks
+// before allocation, so this test is not registered for them (rather than always skipped).
+std::vector<BadCase> loadStageCases() {
+    std::vector<BadCase> out;
+    for (const auto& c : cases())
+        if (c.stage == "load") out.push_back(c);
+    return out;
+}
+
+class BadInputAtLoad : public BadInput {};
+
+TEST_P(BadInputAtLoad, LoadSceneThrowsInputErrorWithTheSameMessage) {
     const BadCase& c = GetParam();
-    if (c.stage != "load") GTEST_SKIP() << "refused by obscura-render's checks before allocation, not by the loader";
     scene::LoadOptions options;
     for (size_t i = 0; i + 1 < c.args.size(); ++i)
         if (c.args[i] == "--memory-budget") options.memoryBudget = std::stoull(c.args[i + 1]) << 20;
@@ -105,6 +115,8 @@ TEST_P(BadInput, LoadSceneThrowsInputErrorWithTheSameMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.testName; });
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInputAtLoad, ::testing::ValuesIn(loadStageCases()),
                          [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.testName; });
 
 TEST(BadInputCorpus, HasAtLeastFortyCasesAndEveryFileIsListed) {

@@ -24,11 +24,14 @@ ErrorStats compareImages(const std::vector<float>& image, const std::vector<doub
         double worst = 0;
         for (int c = 0; c < 3; ++c) {
             double a = image[p * 4 + size_t(c)], b = reference[p * 3 + size_t(c)];
+            // A NaN or Inf pixel is wrong in every space: decided before the display encoding,
+            // which would turn it into a finite white.
+            const bool finite = std::isfinite(a);
             if (space == ErrorSpace::Display) {
                 a = srgbEncode(a);
                 b = srgbEncode(b);
             }
-            const double d = std::isfinite(a) ? std::abs(a - b) : 1e30;
+            const double d = finite ? std::abs(a - b) : 1e30;
             sum += d * d;
             worst = std::max(worst, d);
         }
