@@ -1,1 +1,1 @@
-obscura_add_gtest(effect_tests bump_mapping_test.cpp texture_shading_test.cpp hard_cases_test.cpp)
+obscura_add_gtest(effect_tests bump_mapping_test.cpp texture_shading_test.cpp hard_cases_test.cpp light_falloff_test.cpp)

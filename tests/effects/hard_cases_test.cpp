@@ -1,28 +1,38 @@
-// Numerically hard inputs rendered to an RGBA32F target and scanned: no NaN or Inf anywhere.
+// Numerically hard inputs rendered to an RGBA32F target: no NaN or Inf anywhere, and every
+// covered pixel equal to a double-precision CPU evaluation of docs/scene-format.md's formulas
+// (tests/effects/grid_reference.h: the interval a pixel's value must fall in, from the
+// rasteriser's snapping, widened by the float rounding stated at each test).
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "effects/effect_scenes.h"
+#include "effects/grid_reference.h"
 #include "support/test_gpu.h"
 
 namespace obscura::test {
 namespace {
 
+constexpr int kGrid = 64;
+constexpr uint32_t kSize = 64;
+// UV margin left out at the grid's border: one pixel and a half of the orthographic view.
+constexpr double kMargin = 1.5 / kSize;
+
+// The headlight (no light in the scene): directional, towards (0, 0, 1) in eye space, white.
+const glm::dvec3 kHeadlight(0, 0, 1);
+
 class HardCases : public GpuTest {
 protected:
-    void expectFinite(const scene::Scene& s, const char* what) {
+    Rendered renderFloat(const scene::Scene& s) {
         RenderSettings settings;
-        settings.width = settings.height = 64;
+        settings.width = settings.height = kSize;
         settings.floatTarget = true;
-        Rendered r = render(s, settings);
-        size_t bad = 0, lit = 0;
-        for (size_t i = 0; i < r.floatImage.pixels.size(); ++i) {
-            bad += !std::isfinite(r.floatImage.pixels[i]);
-            lit += (i % 4 == 0) && r.floatImage.pixels[i] > 0.06f;
-        }
-        EXPECT_EQ(bad, 0u) << what << ": NaN or Inf in the rendered image";
-        EXPECT_GT(lit, 100u) << what << ": the object should be visible";
+        return render(s, settings);
+    }
+    static size_t nonFinite(const RgbaFloatImage& img) {
+        size_t bad = 0;
+        for (float v : img.pixels) bad += !std::isfinite(v);
+        return bad;
     }
     scene::Material shaded(scene::ShadingModel model, float shininess) {
         scene::Material m;
@@ -33,42 +43,106 @@ protected:
         m.textureShading = ts;
         return m;
     }
+    // OBSCURA_texture_shading per fragment, combined (MODULATE) with the white unlit base:
+    // s = N.L, t = V.R (Phong, 0 where N.L <= 0) or N.V (Seeliger), clamped, then the table.
+    void expectTextureShading(const scene::Scene& s, const char* what) {
+        const Rendered r = renderFloat(s);
+        ASSERT_EQ(r.plan.luts.size(), 1u);
+        const PlannedLut& lut = r.plan.luts[0];
+        const scene::TextureShadingExtension& ts = *s.materials[0].textureShading;
+        // Texel storage: 8-bit UNORM rounds to 0.5/255; float formats to their own ulp.
+        const double quantum = lut.format == scene::MapFormat::RGBA8 ? 0.5 / 255.0 : lut.format == scene::MapFormat::RGBA16F ? 2e-3 : 1e-6;
+        const glm::dvec3 a(ts.ambient), d(ts.diffuse), sp(ts.specular);
+        const double n = ts.shininess;
+        auto table = [&](double si, double ti) -> glm::dvec3 {
+            if (ts.model == scene::ShadingModel::Phong) return a + d * si + sp * (n == 0.0 ? 1.0 : std::pow(ti, n)); // x^0 = 1, 0^0 too
+            return si + ti > 0 ? a + d * (si / (si + ti)) : a;
+        };
+        auto shade = [&](const GridPoint& g) -> ColorRange {
+            const glm::dvec3 N = unitOr(g.normal, {0, 0, 1}), L = kHeadlight, V = unitOr(-g.eyePosition, {0, 0, 1});
+            const double NL = glm::dot(N, L);
+            const double sc = std::clamp(NL, 0.0, 1.0);
+            double tc;
+            if (ts.model == scene::ShadingModel::Phong) tc = NL > 0 ? std::clamp(glm::dot(V, 2.0 * NL * N - L), 0.0, 1.0) : 0.0;
+            else tc = std::clamp(glm::dot(N, V), 0.0, 1.0);
+            return tableLookupRange(sc, tc, int(lut.size), quantum, table);
+        };
+        // Float rounding of s, t is covered by the jitter's spread except where the table is flat,
+        // and the filter's weights by the 2 x 2 interval: 1e-5 for the arithmetic left.
+        const IntervalCheck check = checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade, [](double, double) { return 1e-5; });
+        std::cout << "[hard case] " << what << ": " << check.describe() << "\n";
+        EXPECT_EQ(nonFinite(r.floatImage), 0u) << what << ": NaN or Inf in the rendered image";
+        EXPECT_GT(check.checked, kSize * kSize / 2) << what;
+        EXPECT_TRUE(check.passed()) << what << ": " << check.describe();
+    }
+    // The plain glTF material, lit per fragment by the headlight (docs/scene-format.md, "Lighting
+    // of plain glTF materials"): I = ke + ka La + kd N.L + ks (V.R)^n where N.L > 0.
+    void expectLitByHeadlight(const scene::Scene& s, const char* what) {
+        const Rendered r = renderFloat(s);
+        const scene::Material& m = s.materials[0];
+        const glm::dvec3 base(m.baseColorFactor);
+        const double metallic = m.metallic, alpha = double(m.roughness) * m.roughness;
+        const glm::dvec3 kd = base * (1.0 - metallic), ks = glm::mix(glm::dvec3(0.04), base, metallic), ka = base;
+        const double n = std::clamp(alpha > 0 ? 2.0 / (alpha * alpha) - 2.0 : 1e4, 1.0, 1e4);
+        auto shade = [&](const GridPoint& g) -> ColorRange {
+            const glm::dvec3 N = unitOr(g.normal, {0, 0, 1}), L = kHeadlight, V = unitOr(-g.eyePosition, {0, 0, 1});
+            glm::dvec3 c = glm::dvec3(m.emissiveFactor) + ka * 0.1;
+            const double NL = glm::dot(N, L);
+            if (NL > 0) c += kd * NL + ks * std::pow(std::max(glm::dot(V, 2.0 * NL * N - L), 0.0), n);
+            return c;
+        };
+        // Float rounding: V.R is off by a few ulps (~5e-7), which x^n amplifies n times.
+        auto tolerance = [&](double, double hi) { return 1e-5 + n * 5e-7 * hi; };
+        const IntervalCheck check = checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade, tolerance);
+        std::cout << "[hard case] " << what << ": " << check.describe() << "\n";
+        EXPECT_EQ(nonFinite(r.floatImage), 0u) << what << ": NaN or Inf in the rendered image";
+        EXPECT_GT(check.checked, 500u) << what << ": the grid should cover the image";
+        EXPECT_TRUE(check.passed()) << what << ": " << check.describe();
+    }
 };
 
-// A sphere grid: all N.L, V.R signs occur, including grazing angles at the silhouette.
-scene::Primitive sphere() {
-    return grid(64, [](float u, float v) { return 0.0f; },
+// A grid carrying a sphere's normals: all N.L, V.R signs occur, including grazing angles.
+scene::Primitive sphereNormalGrid() {
+    return grid(kGrid, [](float, float) { return 0.0f; },
                 [](float u, float v) {
                     const float th = u * 6.2831853f, ph = v * 3.14159265f;
                     return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
                 });
 }
 
-TEST_F(HardCases, SeeligerZeroOverZeroStaysFinite) { expectFinite(singlePrimitiveScene(sphere(), shaded(scene::ShadingModel::Seeliger, 0)), "seeliger"); }
+TEST_F(HardCases, SeeligerZeroOverZeroStaysFinite) {
+    // s + t = 0 where the normal is perpendicular to both L and V: the table's ambient there.
+    expectTextureShading(singlePrimitiveScene(sphereNormalGrid(), shaded(scene::ShadingModel::Seeliger, 0)), "seeliger");
+}
 
 TEST_F(HardCases, PhongTableWithZeroShininessIsPowZeroZeroSafe) {
-    expectFinite(singlePrimitiveScene(sphere(), shaded(scene::ShadingModel::Phong, 0)), "phong n = 0");
+    // n = 0: t^0 = 1 everywhere, 0^0 included, so C = ambient + diffuse s + specular.
+    expectTextureShading(singlePrimitiveScene(sphereNormalGrid(), shaded(scene::ShadingModel::Phong, 0)), "phong n = 0");
 }
 
 TEST_F(HardCases, PhongTableWithShininessTenThousand) {
-    expectFinite(singlePrimitiveScene(sphere(), shaded(scene::ShadingModel::Phong, 1e4f)), "phong n = 1e4");
+    expectTextureShading(singlePrimitiveScene(sphereNormalGrid(), shaded(scene::ShadingModel::Phong, 1e4f)), "phong n = 1e4");
 }
 
 TEST_F(HardCases, GlLightingWithZeroNormalsAndGrazingAngles) {
-    scene::Primitive p = sphere();
+    scene::Primitive p = sphereNormalGrid();
     for (size_t i = 0; i < p.vertices.size(); i += 7) p.vertices[i].normal = glm::vec3(0); // zero normals
     scene::Material m;
     m.roughness = 0.0f; // n = 10^4
-    expectFinite(singlePrimitiveScene(p, m), "lit with zero normals");
+    expectLitByHeadlight(singlePrimitiveScene(p, m), "lit with zero normals");
 }
 
 TEST_F(HardCases, FarFromOriginGeometryWithTheCameraNearIt) {
+    // 1e5 from the origin, the camera 2 units away: eye-space values stay small (the renderer
+    // composes modelView in double), so the image is the one at the origin, to float rounding.
     scene::Material m;
-    scene::Scene s = singlePrimitiveScene(sphere(), m, false);
+    m.roughness = 0.5f; // n = 30: a highlight whose place shows any loss of position precision
+    m.metallic = 0.0f;
+    scene::Scene s = singlePrimitiveScene(sphereNormalGrid(), m, false);
     const glm::vec3 far(1e5f, -1e5f, 1e5f);
     s.instances[0].world = glm::translate(glm::mat4(1), far);
     s.cameras[0].world = glm::translate(glm::mat4(1), far + glm::vec3(0, 0, 2));
-    expectFinite(s, "1e5 from the origin");
+    expectLitByHeadlight(s, "1e5 from the origin");
 }
 
 } // namespace
