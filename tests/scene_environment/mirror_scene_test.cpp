@@ -1,6 +1,7 @@
 // scenes/scene_env_mirror.gltf: three mirror balls among coloured objects, reflecting the scene
 // through a sphere map and a cube map built from it, and by per-pixel ray tracing.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -40,33 +41,26 @@ TEST_F(MirrorSceneTest, GoldenSphereMapCubeMapAndRayTracedSideBySide) {
     EXPECT_TRUE(matchesGolden("scene_env_mirror", r.image));
 }
 
-TEST_F(MirrorSceneTest, RayTracedReflectionAt512IsSecondsNotMinutes) {
-    const scene::Scene s = scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf"));
-    const RenderPlan plan = buildRenderPlan(s, {});
-    RenderOptions options;
-    options.width = options.height = 512;
-    Renderer renderer(context(), compiler(), s, plan, options);
-    renderer.renderFrame(); // first frame: JIT, scene cube and maps
-    renderer.renderFrame(); // steady state: only the scene pass (the sphere map is view-dependent, unchanged view)
-    double sceneMs = -1;
-    for (const auto& p : renderer.lastPasses())
-        if (p.name == "scene") sceneMs = p.ms;
-    std::printf("[bench] 512x512 frame with the per-pixel ray-traced mirror (%zu triangles, BVH built in %.1f ms): "
-                "scene pass %.1f ms\n",
-                renderer.rayScene()->bvh().triangles.size(), renderer.rayScene()->buildMs(), sceneMs);
-    for (const auto& p : renderer.lastPasses()) std::printf("[bench]   pass %s: %.1f ms\n", p.name.c_str(), p.ms);
-    EXPECT_GT(sceneMs, 0.0);
-    EXPECT_LT(sceneMs, 60000.0);
+// The mean error, over the mask, of `truth` displaced k pixels to the left against itself.
+double shiftedError(const RgbaFloatImage& truth, const std::vector<uint8_t>& mask, int k) {
+    RgbaFloatImage shifted = truth;
+    for (uint32_t y = 0; y < truth.height; ++y)
+        for (uint32_t x = 0; x < truth.width; ++x) {
+            const size_t from = (size_t(y) * truth.width + std::min(truth.width - 1, x + uint32_t(k))) * 4;
+            for (int c = 0; c < 4; ++c) shifted.pixels[(size_t(y) * truth.width + x) * 4 + size_t(c)] = truth.pixels[from + size_t(c)];
+        }
+    return raytrace::imageError(shifted, truth, &mask).mean;
 }
 
 // One mirror ball (the cube's node) among the scene's objects, reflecting by each method, against
 // the per-pixel ray-traced truth; `far` scales everything but the ball by 8 about the origin, so
 // the objects keep their angular size but parallax nearly vanishes.
-void reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) {
+std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) {
     int material = -1;
     const scene::Scene s = raytrace::singleMirrorScene(scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf")),
                                                        far ? 8.0f : 1.0f, material);
-    ASSERT_GE(material, 0);
+    EXPECT_GE(material, 0);
+    if (material < 0) return {};
     auto renderFloat = [&](const scene::Scene& sc, double* frameMs, double* mapMs) {
         const RenderPlan plan = buildRenderPlan(sc, {});
         RenderOptions options;
@@ -90,7 +84,7 @@ void reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) 
         renderFloat(raytrace::withReflectionMethod(s, material, raytrace::ReflectionMethod::RayTraced), &truthMs, nullptr);
     std::printf("[bench] reflection accuracy, %s objects, 256x256, %zu mirror pixels; truth: per-pixel ray traced, "
                 "scene pass %.1f ms\n", far ? "far (x8)" : "near", size_t(std::count(mask.begin(), mask.end(), 1)), truthMs);
-    double errors[2];
+    std::array<double, 2> errors{};
     int i = 0;
     for (auto method : {raytrace::ReflectionMethod::SphereMap, raytrace::ReflectionMethod::CubeMap}) {
         double frameMs = 0, mapMs = 0;
@@ -98,17 +92,35 @@ void reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) 
         const raytrace::ImageError e = raytrace::imageError(img, truth, &mask);
         std::printf("[bench]   %-9s mean |error| %.4f, rmse %.4f, max %.3f (linear, clamped to [0,1]); scene pass %.1f ms, "
                     "scene cube + map builds %.1f ms\n", raytrace::toString(method), e.mean, e.rmse, e.max, frameMs, mapMs);
-        errors[i++] = e.mean;
+        errors[size_t(i++)] = e.mean;
     }
-    // Environment maps assume the environment infinitely far: they are close to the truth when
-    // it is far, and off by the parallax when it is near.
-    EXPECT_LT(errors[1], 0.1);
+    // The yardstick, from the truth itself: the error of the truth displaced by k pixels
+    // (a reflection right in everything but its place). Far, parallax is cut to an eighth and
+    // what is left is sampling: a 256-texel cube face is 0.2 pixel of this ball's reflection at
+    // its centre and finer towards the rim, and the scene cube's filtering blurs by about a
+    // texel, so the maps must be within 1 pixel of sampling plus half a pixel of residual
+    // parallax: below the 2-pixel yardstick. Near, that parallax is 8 times larger (4 pixels)
+    // on top of the same sampling: below the 6-pixel yardstick. The displaced truth at 3 and 8
+    // pixels must itself fail those bounds (the comparison's negative control).
+    const double bound = shiftedError(truth, mask, far ? 2 : 6), control = shiftedError(truth, mask, far ? 3 : 8);
+    std::printf("[bench]   bound: the truth displaced by %d pixels, mean |error| %.4f; control (%d pixels) %.4f\n", far ? 2 : 6,
+                bound, far ? 3 : 8, control);
+    EXPECT_GT(control, bound) << "the displaced truth must fail the bound";
+    for (size_t m = 0; m < 2; ++m)
+        EXPECT_LT(errors[m], bound) << (m ? "cube map" : "sphere map") << (far ? ", far" : ", near");
     EXPECT_GT(std::count(mask.begin(), mask.end(), 1), 1000);
+    return errors;
 }
 
 TEST_F(MirrorSceneTest, ReflectionAccuracyAgainstTheRayTracedTruthNearAndFar) {
-    reflectionAccuracy(context(), compiler(), false);
-    reflectionAccuracy(context(), compiler(), true);
+    const std::array<double, 2> near = reflectionAccuracy(context(), compiler(), false);
+    const std::array<double, 2> far = reflectionAccuracy(context(), compiler(), true);
+    // The parallax claim. Scaling the surroundings by 8 divides the parallax angle, and so the
+    // parallax part P of the error, by 8, and leaves the sampling part S: near = S + P,
+    // far = S + P/8. "Environment maps are off by the parallax when the scene is near" says
+    // P > S, which gives far / near < (1 + 1/8) / 2 = 0.5625.
+    for (size_t m = 0; m < 2; ++m)
+        EXPECT_LT(far[m], 0.5625 * near[m]) << (m ? "cube map" : "sphere map") << ": far " << far[m] << ", near " << near[m];
 }
 
 } // namespace

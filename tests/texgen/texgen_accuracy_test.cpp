@@ -23,6 +23,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "effects/effect_scenes.h"
+#include "effects/grid_reference.h"
 #include "support/test_gpu.h"
 #include "texgen/texgen_probe.h"
 #include "texgen/texgen_reference.h"
@@ -571,6 +573,108 @@ TEST_F(TexgenHardCases, EyeLinearFarFromOriginKeepsPrecisionNearTheCamera) {
     for (size_t i = 0; i < out.size(); ++i) worst = std::max(worst, std::fabs(out[i].generated.x - exact[i]));
     std::cout << "[texgen accuracy] eye-linear 1e5 from the origin: worst |s - s_exact| = " << worst << "\n";
     EXPECT_LT(worst, 2e-5);
+}
+
+TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
+    // The renderer's own path: a world-fixed eye plane (eyePlaneSpace "world", p V^-1 formed by
+    // Renderer from the scene's camera) on a quad and camera 1e5 from the origin. The plane
+    // s = x_world - 1e5 + 0.5 runs 0..1 across the quad; the texture is a float ramp whose
+    // texel i holds (i + 0.5) / W, so LINEAR filtering returns s itself and the red channel
+    // (REPLACE, legacy colour, float target) reads s back. Reference: the pixel ray meets the
+    // quad (tests/effects/grid_reference.h), s from its exact world x. Bound: the filter's
+    // weights (8 fractional bits in lavapipe: 1/256 of a texel, 1/(256 W) in s) plus float
+    // rounding of s (1e-5); a float32 world-space evaluation would be off by an ulp of 1e5,
+    // 0.0078, and the plane formed without V^-1 by 1e5.
+    constexpr uint32_t kRamp = 256, kImage = 96;
+    scene::Material m;
+    m.unlit = true;
+    scene::TexgenExtension tg;
+    tg.coords[0] = {TexgenMode::EyeLinear, glm::dvec4(1, 0, 0, -1e5 + 0.5)};
+    tg.coords[1] = {TexgenMode::EyeLinear, glm::dvec4(0, 0, 0, 0.5)};
+    tg.eyePlaneSpace = scene::EyePlaneSpace::World;
+    tg.combine = scene::Combine::Replace;
+    tg.source.kind = scene::TextureSourceKind::Texture2D;
+    tg.source.texture = 0;
+    m.texgen = tg;
+    scene::Scene s = singlePrimitiveScene(grid(4), m);
+    scene::Image ramp;
+    ramp.width = kRamp;
+    ramp.height = 1;
+    for (uint32_t i = 0; i < kRamp; ++i) ramp.rgba32f.insert(ramp.rgba32f.end(), {(i + 0.5f) / kRamp, 0.5f, 0.0f, 1.0f});
+    s.images.push_back(ramp);
+    s.samplers.push_back({9729, 9729, 33071, 33071}); // LINEAR, LINEAR (level 0), clamp
+    s.textures.push_back({0, 0});
+    const glm::vec3 far(1e5f, -2e5f, 3e5f); // exact in float
+    s.instances[0].world = glm::translate(glm::mat4(1), far);
+    s.cameras[0].world = glm::translate(glm::mat4(1), far + glm::vec3(0, 0, 2));
+    s.cameras[0].type = scene::Camera::Type::Perspective;
+    s.boundsMin += far;
+    s.boundsMax += far;
+    RenderSettings settings;
+    settings.width = settings.height = kImage;
+    settings.color = ColorMode::Legacy;
+    settings.floatTarget = true;
+    const Rendered r = render(s, settings);
+    const double rampEdge = 0.5 / kRamp; // clamp-to-edge flattens the ramp beyond the outer texel centres
+    auto shade = [&](const GridPoint& g) -> ColorRange {
+        const double sv = std::clamp(g.uv.x, rampEdge, 1.0 - rampEdge); // x_world - 1e5 + 0.5 = u
+        return glm::dvec3(sv, 0.5, 0.0);
+    };
+    const double bound = 1.0 / (256.0 * kRamp) + 1e-5;
+    const IntervalCheck check = checkAgainstGrid(r.floatImage, s, 4, 1.5 / kImage, shade, [&](double, double) { return bound; });
+    std::cout << "[texgen accuracy] eye-linear world plane 1e5 from the origin, through the renderer: " << check.describe() << "\n";
+    EXPECT_GT(check.checked, 2000u);
+    EXPECT_TRUE(check.passed()) << check.describe();
+}
+
+TEST_F(TexgenHardCases, HandDerivedGl21AnswersForTheEyeDirectionReflectionWAndOrthographicViews) {
+    // GL 2.1 2.12.4 worked by hand. u is the unit vector from the eye to the vertex (the point
+    // (xe, ye, ze) / we), r = u - 2 n'(n'.u), m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2).
+    struct Case {
+        const char* what;
+        glm::vec4 eye;
+        glm::vec3 normal;
+        glm::dvec3 r;  // REFLECTION_MAP (s, t, r)
+        glm::dvec2 st; // SPHERE_MAP (s, t)
+    };
+    const double k650 = std::sqrt(650.0);
+    const double h = std::sqrt(0.5), mOrtho = 2.0 * std::sqrt(0.5 + (1.0 + h) * (1.0 + h));
+    const Case cases[] = {
+        // e = (3, 4, -12): u = (3, 4, -12) / 13; n = +z: r = (3, 4, 12) / 13, m = 2 sqrt(650) / 13.
+        {"u = (3,4,-12)/13, n = +z", {3, 4, -12, 1}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
+        // The same point with w = 2 and w = -2: the direction is that of (x, y, z) / w.
+        {"w = 2", {6, 8, -24, 2}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
+        {"w = -2", {-6, -8, 24, -2}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
+        // Straight ahead, n = (0, 0.6, 0.8): n.u = -0.8, r = (0, 0.96, 0.28), m = 3.2: (s, t) = (0.5, 0.8).
+        // (Inputs exact in float, so the double reference can be held to 1e-12.)
+        {"u = -z, n = (0,0.6,0.8) given as (0,6,8)", {0, 0, -5, 1}, {0, 6, 8}, {0, 0.96, 0.28}, {0.5, 0.8}},
+        // The same normal unnormalised (GL_NORMALIZE): the same answer.
+        {"n = (0,3,4) unnormalised", {0, 0, -5, 1}, {0, 3, 4}, {0, 0.96, 0.28}, {0.5, 0.8}},
+        // An orthographic view changes nothing in texgen (GL uses the eye position, not the
+        // projection): a vertex off the axis, at (1, 0, -1), has u = (1, 0, -1)/sqrt 2, not -z;
+        // n = +z: r = (1, 0, 1)/sqrt 2, m = 2 sqrt(1/2 + (1 + 1/sqrt 2)^2).
+        {"off-axis vertex as an orthographic camera sees it", {1, 0, -1, 1}, {0, 0, 1}, {h, 0, h}, {0.5 + h / mOrtho, 0.5}},
+        // Normal towards the viewer along u: r = -u.
+        {"n = -u", {0, 3, -4, 1}, {0, -3, 4}, {0, -0.6, 0.8}, {0.5, 0.5 - 0.6 / (2 * std::sqrt(0.36 + 1.8 * 1.8))}},
+    };
+    for (const Case& c : cases) {
+        const ProbeVertex v = withEyeAndNormal(c.eye, c.normal);
+        // The CPU reference against the hand answer (double: 1e-12), then the GLSL (float: the bounds above).
+        const glm::dvec4 refR = texgen::generate(kReflection, referencePlanes(v), referenceVertex(v));
+        const glm::dvec4 refS = texgen::generate(kSphere, referencePlanes(v), referenceVertex(v));
+        const glm::dvec3 u = texgen::eyeDirection(glm::dvec4(v.eyePosition));
+        const glm::dvec3 p = glm::dvec3(c.eye) / double(c.eye.w);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(u[k], p[k] / glm::length(p), 1e-12) << c.what << ": eye direction " << k;
+            EXPECT_NEAR(refR[k], c.r[k], 1e-12) << c.what << ": reference reflection " << k;
+        }
+        EXPECT_NEAR(refS.x, c.st.x, 1e-12) << c.what << ": reference sphere s";
+        EXPECT_NEAR(refS.y, c.st.y, 1e-12) << c.what << ": reference sphere t";
+        const ProbeResult gr = runOne(kReflection, v), gs = runOne(kSphere, v);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(gr.generated[k], c.r[k], kUnitAbsolute) << c.what << ": GLSL reflection " << k;
+        EXPECT_NEAR(gs.generated.x, c.st.x, kUnitAbsolute) << c.what << ": GLSL sphere s";
+        EXPECT_NEAR(gs.generated.y, c.st.y, kUnitAbsolute) << c.what << ": GLSL sphere t";
+    }
 }
 
 // ---- the comparison itself can fail ----
