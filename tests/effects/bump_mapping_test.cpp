@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "effects/effect_scenes.h"
+#include "support/direction_cube.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
 
@@ -119,21 +120,61 @@ TEST_F(BumpMapping, DegenerateUvsAndHugeGradientsStayFinite) {
 }
 
 TEST_F(BumpMapping, ABumpyMirrorReflectsItsBumps) {
-    // The same cube-mapped mirror with and without a height field: with bump + texgen the
-    // reflection vector comes from the perturbed normal per fragment, so the images differ.
-    scene::Scene mirror = scene::loadScene(sourcePath("scenes/effect_environment_maps.gltf"));
-    scene::Scene bumpy = mirror;
-    bumpy.images.push_back(heightImage(256, 1.0f));
-    bumpy.samplers.push_back({9729, 9987, 10497, 10497});
-    bumpy.textures.push_back({int(bumpy.images.size()) - 1, int(bumpy.samplers.size()) - 1});
-    for (auto& m : bumpy.materials) m.bump = scene::BumpExtension{int(bumpy.textures.size()) - 1, 5.0f};
-    RenderSettings settings;
-    settings.width = settings.height = 128;
-    Rendered plain = render(mirror, settings), bumped = render(bumpy, settings);
-    size_t changed = 0;
-    for (size_t i = 0; i < plain.image.pixels.size(); i += 4)
-        changed += std::abs(int(plain.image.pixels[i]) - int(bumped.image.pixels[i])) > 8;
-    EXPECT_GT(changed, 500u) << "the bumps should show in the reflection";
+    // A flat mirror with the height field (texgen REFLECTION_MAP per fragment, from the bumped
+    // normal) against the displaced, finely tessellated surface with its true normals and no
+    // bump, both reflecting the same cube whose faces encode their direction
+    // (tests/support/direction_cube.h): the colour difference bounds the reflection's.
+    // Bound: the bumped normals are within 0.5 degrees of the displaced ones on average (the test
+    // above), the reflection turns by twice that, and a colour channel moves by at most half the
+    // direction's change: 0.5 * 2 * 0.5 deg = 0.0087; the displaced surface's points lie up to
+    // 0.02 nearer the eye, turning u by up to 0.02 * 0.5 / 4 = 0.0025 (0.0013 in colour); the
+    // 8-bit faces add 0.002. Mean bound 0.012. A flat mirror misses by the whole tilt, which must
+    // be well over the bound (2x) for the test to mean anything; the inverted height misses by
+    // twice the tilt, so by 1.5x the flat mirror's error at least.
+    auto mirror = [&](const scene::Primitive& p, std::optional<scene::BumpExtension> bump, const scene::Image* heights) {
+        scene::Material m;
+        m.unlit = true;
+        scene::TexgenExtension tg;
+        for (int c = 0; c < 3; ++c) tg.coords[size_t(c)].mode = scene::TexgenMode::ReflectionMap;
+        tg.combine = scene::Combine::Replace;
+        tg.source.kind = scene::TextureSourceKind::Cube;
+        for (int f = 0; f < 6; ++f) tg.source.faces[size_t(f)] = f;
+        tg.source.cubeSampler = 0;
+        m.texgen = tg;
+        scene::Scene s = singlePrimitiveScene(p, m);
+        for (int f = 0; f < 6; ++f) s.images.push_back(directionCubeFace(64, f));
+        s.samplers.push_back({9729, 9729, 33071, 33071});
+        if (bump) {
+            s.images.push_back(*heights);
+            s.samplers.push_back({9729, 9729, 10497, 10497});
+            s.textures.push_back({6, 1});
+            bump->heightTexture = int(s.textures.size()) - 1;
+            s.materials[0].bump = bump;
+        }
+        RenderSettings rs = settings();
+        rs.color = ColorMode::Legacy; // the faces as stored
+        return render(s, rs).floatImage;
+    };
+    const scene::Image raised = heightImage(256, 1.0f), sunk = heightImage(256, -1.0f);
+    const RgbaFloatImage truth = mirror(grid(256, height, displacedNormal), std::nullopt, nullptr);
+    const RgbaFloatImage bumped = mirror(grid(8), scene::BumpExtension{0, 1.0f}, &raised);
+    const RgbaFloatImage inverted = mirror(grid(8), scene::BumpExtension{0, 1.0f}, &sunk);
+    const RgbaFloatImage flat = mirror(grid(8), std::nullopt, nullptr);
+    auto meanColourError = [](const RgbaFloatImage& a, const RgbaFloatImage& b) {
+        double sum = 0;
+        int n = 0;
+        for (uint32_t y = 8; y < a.height - 8; ++y)
+            for (uint32_t x = 8; x < a.width - 8; ++x)
+                for (int c = 0; c < 3; ++c, ++n) sum += std::fabs(a.pixels[(size_t(y) * a.width + x) * 4 + c] - b.pixels[(size_t(y) * a.width + x) * 4 + c]);
+        return sum / n;
+    };
+    const double error = meanColourError(bumped, truth), invertedError = meanColourError(inverted, truth),
+                 flatError = meanColourError(flat, truth);
+    std::printf("bumpy mirror, mean colour error against the displaced mirror: bump %.5f, inverted %.5f, flat %.5f\n", error,
+                invertedError, flatError);
+    EXPECT_LT(error, 0.012) << "the bumpy mirror should reflect like the displaced surface";
+    EXPECT_GT(flatError, 2 * 0.012) << "the bumps must show in the reflection for this test to mean anything";
+    EXPECT_GT(invertedError, 1.5 * flatError) << "an inverted height must reflect the other way";
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
+#include "support/direction_cube.h"
 #include "support/test_gpu.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -205,6 +206,46 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
         EXPECT_GT(worst, 0.0) << label << ": an image source cannot be exact";
     }
     (void)sun;
+}
+
+// A cube map built from six faces that encode their own direction (tests/support/direction_cube.h,
+// GL's face table written out independently of the renderer): every face, +Y included, is
+// asymmetric, so a face built mirrored or rotated shows. At equal sizes each built texel looks
+// up its source texel's centre exactly, so the only error is the source's 8-bit rounding
+// (0.5/255) and float rounding of the direction (1e-4 allowed).
+TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
+    constexpr uint32_t N = 32;
+    scene::Scene s = environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})",
+                                      "cubeMap", true);
+    for (int f = 0; f < 6; ++f) {
+        s.images.push_back(directionCubeFace(N, f));
+        s.environment->cubeFaces[size_t(f)] = f;
+    }
+    s.environment->sourceKind = scene::EnvironmentSourceKind::CubeFaces;
+    Built b;
+    b.scene = s;
+    PlanOptions options;
+    options.color = ColorMode::Legacy; // the faces as stored, no sRGB decode
+    b.plan = buildRenderPlan(b.scene, options);
+    RenderOptions ro;
+    ro.width = ro.height = 32;
+    b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, ro);
+    b.renderer->renderFrame();
+    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::CubeMap);
+    for (uint32_t f = 0; f < 6; ++f) {
+        const auto texels = b.renderer->maps()->readTexels(map, f);
+        double worst = 0;
+        std::string where;
+        for (uint32_t j = 0; j < N; ++j)
+            for (uint32_t i = 0; i < N; ++i) {
+                const glm::dvec3 e = directionColor(glCubeFaceDirection(int(f), 2.0 * (i + 0.5) / N - 1.0, 2.0 * (j + 0.5) / N - 1.0));
+                for (int c = 0; c < 3; ++c) {
+                    const double d = std::fabs(texels[(size_t(j) * N + i) * 4 + size_t(c)] - e[c]);
+                    if (d > worst) worst = d, where = "texel " + std::to_string(i) + "," + std::to_string(j);
+                }
+            }
+        EXPECT_LT(worst, 0.5 / 255 + 1e-4) << "face " << f << " (+X -X +Y -Y +Z -Z), worst at " << where;
+    }
 }
 
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
