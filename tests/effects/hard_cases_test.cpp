@@ -8,6 +8,7 @@
 
 #include "effects/effect_scenes.h"
 #include "effects/grid_reference.h"
+#include "effects/texture_shading_reference.h"
 #include "support/test_gpu.h"
 
 namespace obscura::test {
@@ -43,30 +44,14 @@ protected:
         m.textureShading = ts;
         return m;
     }
-    // OBSCURA_texture_shading per fragment, combined (MODULATE) with the white unlit base:
-    // s = N.L, t = V.R (Phong, 0 where N.L <= 0) or N.V (Seeliger), clamped, then the table.
+    // OBSCURA_texture_shading per fragment (tests/effects/texture_shading_reference.h),
+    // combined (MODULATE) with the white unlit base.
     void expectTextureShading(const scene::Scene& s, const char* what) {
         const Rendered r = renderFloat(s);
         ASSERT_EQ(r.plan.luts.size(), 1u);
         const PlannedLut& lut = r.plan.luts[0];
         const scene::TextureShadingExtension& ts = *s.materials[0].textureShading;
-        // Texel storage: 8-bit UNORM rounds to 0.5/255; float formats to their own ulp.
-        const double quantum = lut.format == scene::MapFormat::RGBA8 ? 0.5 / 255.0 : lut.format == scene::MapFormat::RGBA16F ? 2e-3 : 1e-6;
-        const glm::dvec3 a(ts.ambient), d(ts.diffuse), sp(ts.specular);
-        const double n = ts.shininess;
-        auto table = [&](double si, double ti) -> glm::dvec3 {
-            if (ts.model == scene::ShadingModel::Phong) return a + d * si + sp * (n == 0.0 ? 1.0 : std::pow(ti, n)); // x^0 = 1, 0^0 too
-            return si + ti > 0 ? a + d * (si / (si + ti)) : a;
-        };
-        auto shade = [&](const GridPoint& g) -> ColorRange {
-            const glm::dvec3 N = unitOr(g.normal, {0, 0, 1}), L = kHeadlight, V = unitOr(-g.eyePosition, {0, 0, 1});
-            const double NL = glm::dot(N, L);
-            const double sc = std::clamp(NL, 0.0, 1.0);
-            double tc;
-            if (ts.model == scene::ShadingModel::Phong) tc = NL > 0 ? std::clamp(glm::dot(V, 2.0 * NL * N - L), 0.0, 1.0) : 0.0;
-            else tc = std::clamp(glm::dot(N, V), 0.0, 1.0);
-            return tableLookupRange(sc, tc, int(lut.size), quantum, table);
-        };
+        auto shade = [&](const GridPoint& g) { return textureShadingRange(ts, lut, kHeadlight, g); };
         // Float rounding of s, t is covered by the jitter's spread except where the table is flat,
         // and the filter's weights by the 2 x 2 interval: 1e-5 for the arithmetic left.
         const IntervalCheck check = checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade, [](double, double) { return 1e-5; });

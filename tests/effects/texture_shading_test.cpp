@@ -6,6 +6,8 @@
 
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
+#include "effects/effect_scenes.h"
+#include "effects/texture_shading_reference.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
 
@@ -67,20 +69,49 @@ TEST_F(TextureShading, PerVertexLosesTheHighlightThatPerPixelKeepsOnACoarseMesh)
 }
 
 TEST_F(TextureShading, TexcoordsFollowTheLight) {
-    scene::Scene s = scene::loadScene(sourcePath("scenes/effect_texture_shading.gltf"));
-    PlanOptions options;
-    RenderPlan plan = buildRenderPlan(s, options);
+    // A grid carrying a sphere's normals, lit by a directional light, per fragment: before and
+    // after the light moves (Renderer::setLights), every pixel is the table looked up at the
+    // (s, t) of the light in force (tests/effects/texture_shading_reference.h), and not at the
+    // other light's.
+    constexpr int kGrid = 48;
+    constexpr uint32_t kSize = 64;
+    scene::Material m;
+    scene::TextureShadingExtension ts;
+    ts.evaluate = scene::Evaluate::Fragment;
+    ts.shininess = 8;
+    m.textureShading = ts;
+    scene::Scene s = singlePrimitiveScene(grid(kGrid, nullptr, [](float u, float v) {
+        const float th = u * 6.2831853f, ph = v * 3.14159265f;
+        return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
+    }), m);
+    scene::Light light; // directional; `direction` is where it travels (world = eye: camera unrotated)
+    light.direction = -glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
+    s.lights.push_back(light);
+    const glm::vec3 moved = -glm::normalize(glm::vec3(-0.6f, -0.2f, 0.7f));
+    RenderPlan plan = buildRenderPlan(s, {});
+    ASSERT_EQ(plan.luts.size(), 1u);
     RenderOptions ro;
-    ro.width = ro.height = 96;
+    ro.width = ro.height = kSize;
+    ro.floatTarget = true;
     Renderer renderer(context(), compiler(), s, plan, ro);
+    auto check = [&](const RgbaFloatImage& img, glm::vec3 travel) {
+        const glm::dvec3 L = -glm::normalize(glm::dvec3(travel));
+        return checkAgainstGrid(img, s, kGrid, 1.5 / kSize, [&](const GridPoint& g) { return textureShadingRange(ts, plan.luts[0], L, g); },
+                                [](double, double) { return 1e-5; });
+    };
     renderer.renderFrame();
-    const Rgba8Image before = renderer.readRgba8();
+    const RgbaFloatImage before = renderer.readFloat();
     auto lights = renderer.lights();
-    lights[0].position = glm::vec3(-3.0f, -1.0f, 2.0f);
+    lights[0].direction = moved;
     renderer.setLights(lights);
     renderer.renderFrame();
-    const Rgba8Image after = renderer.readRgba8();
-    EXPECT_GT(compareImages(before, after).meanError, 2.0) << "moving the light must change the texture-shaded image";
+    const RgbaFloatImage after = renderer.readFloat();
+    const IntervalCheck b = check(before, light.direction), a = check(after, moved), stale = check(after, light.direction);
+    std::cout << "[texture shading] before: " << b.describe() << "\n[texture shading] after: " << a.describe()
+              << "\n[texture shading] after, against the old light: " << stale.describe() << "\n";
+    EXPECT_TRUE(b.passed()) << b.describe();
+    EXPECT_TRUE(a.passed()) << a.describe();
+    EXPECT_GT(stale.outside, stale.checked / 4) << "the moved light's image must not fit the old light (negative control)";
 }
 
 } // namespace
