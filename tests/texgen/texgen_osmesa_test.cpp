@@ -2,8 +2,11 @@
 // in code, rendered by Obscura's Renderer (ColorMode::Legacy, unlit) and by legacy OpenGL
 // through OSMesa (tools/gl_reference: glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
 // matrices and texture, then compared pixel by pixel (tests/support/image_compare.h).
-// The texgen scenes of scenes/ whose sources are image textures are compared the same way,
-// made unlit (generated maps exist only in Vulkan, so those scenes are skipped).
+// The texgen scenes of scenes/ are compared the same way, made unlit; the maps Obscura
+// generates with compute passes are computed on the CPU for GL (tools/gl_reference/
+// reference_maps.h) and uploaded as a GL program would upload a map it made itself.
+// Negative controls: every case and scene again with GL's texture mirrored left-right (the
+// same colours at the wrong coordinates) must fail the same comparison.
 //
 // Bound (README, "Texgen accuracy"): per-channel |d| in 0..255; every case must reach
 // mean(d) <= 0.1, at most 0.1 % of pixels with a channel d > 8, and PSNR >= 40 dB.
@@ -22,6 +25,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl_reference.h"
+#include "reference_maps.h"
 #include "render/camera.h"
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"
@@ -119,6 +123,7 @@ struct DiffCase {
     glm::vec4 baseColor{1};
     enum class Texture { Pattern, SphereMap, Cube } texture = Texture::Pattern;
     int wrap = 10497; // glTF sampler wrap for 2D textures
+    bool orthographic = false;
 };
 
 void PrintTo(const DiffCase& c, std::ostream* os) { *os << c.name; }
@@ -179,6 +184,23 @@ std::vector<DiffCase> cases() {
         c.baseColor = {0.2f, 0.1f, 0.0f, 1.0f};
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
+        out.push_back(c);
+    }
+    {
+        // An orthographic camera: GL's texgen uses the eye position, not the projection, so u
+        // still runs from the eye to each vertex (not along -z).
+        DiffCase c{"SphereMapOrthographic", [] { return sphere(1.2f, 64, 48); }, tilt};
+        c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
+        c.texture = DiffCase::Texture::SphereMap;
+        c.wrap = 33071;
+        c.orthographic = true;
+        out.push_back(c);
+    }
+    {
+        DiffCase c{"ReflectionMapCubeOrthographic", [] { return torus(1.0f, 0.5f, 96, 48); }, tilt};
+        c.texgen = texgenOf({M::ReflectionMap, M::ReflectionMap, M::ReflectionMap, M::None}, {none, none, none, none});
+        c.texture = DiffCase::Texture::Cube;
+        c.orthographic = true;
         out.push_back(c);
     }
     {
@@ -257,6 +279,10 @@ scene::Scene buildScene(const DiffCase& c) {
     }
     s.materials.push_back(m);
     scene::Camera cam;
+    if (c.orthographic) {
+        cam.type = scene::Camera::Type::Orthographic;
+        cam.xmag = cam.ymag = 1.8f;
+    }
     cam.yfov = 0.9f;
     cam.znear = 0.5f;
     cam.zfar = 20.0f;
@@ -267,19 +293,48 @@ scene::Scene buildScene(const DiffCase& c) {
     return s;
 }
 
+// `img` with its columns in reverse order (8-bit or float).
+scene::Image mirroredLeftRight(const scene::Image& img) {
+    scene::Image out = img;
+    for (uint32_t y = 0; y < img.height; ++y)
+        for (uint32_t x = 0; x < img.width; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const size_t to = (size_t(y) * img.width + x) * 4 + size_t(c), from = (size_t(y) * img.width + (img.width - 1 - x)) * 4 + size_t(c);
+                if (img.isHdr()) out.rgba32f[to] = img.rgba32f[from];
+                else out.rgba8[to] = img.rgba8[from];
+            }
+    return out;
+}
+
 // ---- the OSMesa side: tools/gl_reference ----
 
 // Legacy GL through OSMesa; returns the image row 0 = top, as Obscura's.
 // `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
 // to show the comparison catches a wrong eye-plane transform).
-Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, ColorMode color = ColorMode::Legacy) {
+// Generated maps are computed on the CPU (tools/gl_reference/reference_maps.h). `mirrorTextures`
+// mirrors every texture GL is given left-right: the negative control each comparison must fail.
+Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, ColorMode color = ColorMode::Legacy,
+                        bool mirrorTextures = false) {
     gl_reference::Options o;
     o.color = color;
     o.width = o.height = kSize;
     o.view = cameraView(s, -1, 1.0f);
     o.clearColor = RenderOptions{}.background; // what the renderer clears to
     o.eyePlanesUnderOtherModelview = swapEyePlaneSpace;
-    return gl_reference::renderWithGl(s, o);
+    o.generatedMaps = gl_reference::referenceMaps(s, o.view);
+    if (!mirrorTextures) return gl_reference::renderWithGl(s, o);
+    scene::Scene mirrored = s;
+    for (auto& img : mirrored.images) img = mirroredLeftRight(img);
+    for (auto& [map, images] : o.generatedMaps)
+        for (auto& img : images.images) img = mirroredLeftRight(img);
+    return gl_reference::renderWithGl(mirrored, o);
+}
+
+CompareResult compareWithGl(const Rgba8Image& obscura, const Rgba8Image& gl) {
+    CompareTolerance tol;
+    tol.meanTolerance = kMeanBound;
+    tol.outlierShare = kOutlierBound;
+    return compareImages(obscura, gl, tol);
 }
 
 class TexgenMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<DiffCase> {};
@@ -308,6 +363,20 @@ TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     EXPECT_TRUE(cmp.passed) << cmp.describe() << " (bound: mean <= " << kMeanBound << ", outliers <= "
                             << kOutlierBound * 100 << " %); images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
+}
+
+TEST_P(TexgenMatchesFixedFunctionGl, FailsAgainstGlWithTheTextureMirrored) {
+    // The negative control of PixelByPixel: the same colours at mirrored coordinates.
+    const DiffCase& c = GetParam();
+    const scene::Scene s = buildScene(c);
+    RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.color = ColorMode::Legacy;
+    const Rendered obscura = render(s, settings);
+    const CompareResult cmp = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
+    std::cout << "[texgen vs OSMesa] " << c.name << ", GL's texture mirrored: " << cmp.describe() << "\n";
+    EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
+    EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
 }
 
 class TexgenDifferentialTest : public GpuTest {};
@@ -362,8 +431,7 @@ TEST_F(TexgenDifferentialTest, SrgbColourModeMatchesGlWithSrgbTexturesAndFramebu
 
 // ---- the texgen scenes of scenes/, unlit, against GL ----
 
-// scenes/texgen_*.gltf whose texgen sources are image textures (GL cannot have the maps the
-// compute passes generate); found at run time, so new scenes join.
+// scenes/texgen_*.gltf, found at run time, so new scenes join.
 std::vector<std::string> texgenSceneFiles() {
     std::vector<std::string> out;
     const std::filesystem::path dir = sourcePath("scenes");
@@ -381,9 +449,6 @@ class TexgenSceneMatchesFixedFunctionGl : public GpuTest, public ::testing::With
 TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     scene::Scene s = scene::loadScene(sourcePath("scenes/" + GetParam()));
     for (auto& m : s.materials) {
-        if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
-            GTEST_SKIP() << GetParam() << " samples a generated map (" << scene::toString(m.texgen->source.generated)
-                         << "), which GL does not have";
         // Unlit, and only the texgen unit: what the fixed-function comparison covers.
         m.unlit = true;
         m.baseColorTexture = {};
@@ -408,6 +473,10 @@ TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     EXPECT_GT(nonBackgroundShare(reference), 0.05) << "the GL render should show the scene";
     EXPECT_TRUE(cmp.passed) << cmp.describe() << "; images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
+    // Negative control: GL's textures (the CPU-made maps included) mirrored left-right.
+    const CompareResult wrong = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
+    std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures mirrored: " << wrong.describe() << "\n";
+    EXPECT_FALSE(wrong.passed) << "the mirrored control must fail: " << wrong.describe();
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, TexgenSceneMatchesFixedFunctionGl, ::testing::ValuesIn(texgenSceneFiles()),

@@ -3,7 +3,9 @@
 // OBSCURA_VALIDATION=1, and the viewer exits 3 on any validation message).
 // Screenshots are compared with obscura-render by the render tests' metric
 // (tests/support/image_compare.h: mean |d| <= 0.5, <= 0.2 % of pixels with d > 8).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -11,6 +13,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "image/image_io.h"
 #include "support/image_compare.h"
@@ -60,8 +63,69 @@ protected:
         return r.exitCode == 0 ? readPng(shot(name)) : Rgba8Image{};
     }
 
-    static ::testing::AssertionResult matches(const Rgba8Image& actual, const Rgba8Image& expected, const std::string& name) {
-        const CompareResult c = compareImages(actual, expected);
+    // `image` scaled to width x height as vkCmdBlitImage does with VK_FILTER_LINEAR on an sRGB
+    // image: each destination pixel centre maps to source coordinate (x + 0.5) * sw / dw,
+    // sampled bilinearly (clamp to edge) on the decoded linear values, then encoded.
+    static Rgba8Image upscaledLinear(const Rgba8Image& image, uint32_t width, uint32_t height) {
+        auto decode = [](uint8_t v) {
+            const double c = v / 255.0;
+            return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+        };
+        auto encode = [](double v) {
+            v = std::clamp(v, 0.0, 1.0);
+            return uint8_t(std::lround(255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055)));
+        };
+        Rgba8Image out{width, height, std::vector<uint8_t>(size_t(width) * height * 4)};
+        for (uint32_t y = 0; y < height; ++y)
+            for (uint32_t x = 0; x < width; ++x) {
+                const double u = (x + 0.5) * image.width / width - 0.5, v = (y + 0.5) * image.height / height - 0.5;
+                const int iu = int(std::floor(u)), iv = int(std::floor(v));
+                const double fu = u - iu, fv = v - iv;
+                for (int c = 0; c < 4; ++c) {
+                    auto at = [&](int i, int j) {
+                        i = std::clamp(i, 0, int(image.width) - 1);
+                        j = std::clamp(j, 0, int(image.height) - 1);
+                        const uint8_t t = image.pixels[(size_t(j) * image.width + size_t(i)) * 4 + size_t(c)];
+                        return c == 3 ? t / 255.0 : decode(t);
+                    };
+                    const double value = (1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv)) + fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1));
+                    out.pixels[(size_t(y) * width + x) * 4 + size_t(c)] = c == 3 ? uint8_t(std::lround(255.0 * value)) : encode(value);
+                }
+            }
+        return out;
+    }
+
+    // obscura-render's picture of the scene with its first light node turned `degrees` about
+    // world +Y (the copy and its textures go to the test output folder).
+    Rgba8Image offscreenWithFirstLightTurned(double degrees, uint32_t width, uint32_t height) {
+        const std::filesystem::path dir = outputDir() + "/viewer_light_scene";
+        std::filesystem::create_directories(dir);
+        const std::filesystem::path source = sourcePath(kScene);
+        std::filesystem::copy(source.parent_path() / "textures", dir / "textures",
+                              std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+        nlohmann::json j = nlohmann::json::parse(std::ifstream(source));
+        bool turned = false;
+        for (auto& node : j["nodes"]) {
+            if (!node.contains("extensions") || !node["extensions"].contains("KHR_lights_punctual")) continue;
+            // q' = q_y(a) q, quaternions (x, y, z, w): the node's world rotation turned about +Y.
+            const std::vector<double> r = node.value("rotation", std::vector<double>{0, 0, 0, 1});
+            const double h = degrees * M_PI / 360.0, py = std::sin(h), pw = std::cos(h);
+            node["rotation"] = {pw * r[0] + py * r[2], pw * r[1] + py * r[3], pw * r[2] - py * r[0], pw * r[3] - py * r[1]};
+            turned = true;
+            break;
+        }
+        EXPECT_TRUE(turned) << kScene << " has no light node";
+        const std::string scene = (dir / "turned_light.gltf").string(), out = (dir / "turned_light.png").string();
+        std::ofstream(scene) << j.dump();
+        const auto r = runCommand(binary("obscura-render") + " " + scene + " --camera 0 --width " + std::to_string(width) +
+                                  " --height " + std::to_string(height) + " -o " + out);
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return readPng(out);
+    }
+
+    static ::testing::AssertionResult matches(const Rgba8Image& actual, const Rgba8Image& expected, const std::string& name,
+                                              const CompareTolerance& tolerance = {}) {
+        const CompareResult c = compareImages(actual, expected, tolerance);
         if (c.passed) return ::testing::AssertionSuccess() << c.describe();
         writePng(outputDir() + "/viewer_" + name + ".actual.png", actual);
         if (c.sizeMatches) writePng(outputDir() + "/viewer_" + name + ".diff.png", diffImage(actual, expected));
@@ -166,21 +230,51 @@ TEST_F(Viewer, HalfRenderScaleIsScaledUpToFillTheWindow) {
     const Rgba8Image image = scripted("render_scale", "frame\n", "--render-scale 0.5");
     ASSERT_EQ(image.width, 320u);
     ASSERT_EQ(image.height, 240u);
-    const CompareResult c = compareImages(image, offscreen(320, 240));
-    // A quarter of the pixels, filtered up: the same picture, softer. A misplaced or unscaled
-    // blit (a 160x120 corner) is far off.
-    EXPECT_LT(c.meanError, 6.0) << c.describe();
-    EXPECT_FALSE(c.passed) << "a half-resolution render should not match the full one exactly: " << c.describe();
+    // The method: a 160x120 render blitted up with LINEAR filtering. The same scene rendered
+    // at 160x120 by obscura-render and scaled up here by that filter (blits filter sRGB images
+    // in linear space: decode, bilinear at the blit's sample points, encode) is the expected
+    // picture. Bound: the render-test metric with the mean at 1.0 (two 8-bit roundings, the
+    // filter's fixed-point weights and the sRGB encode, each up to 1 level).
+    const Rgba8Image expected = upscaledLinear(offscreen(160, 120), 320, 240);
+    EXPECT_TRUE(matches(image, expected, "render_scale", CompareTolerance{1.0, 8, 0.002}));
+    // Control: the full-resolution picture is not it (the scale reached the renderer).
+    EXPECT_FALSE(compareImages(image, offscreen(320, 240), CompareTolerance{1.0, 8, 0.002}).passed);
 }
 
 TEST_F(Viewer, LightKeyTurnsTheFirstLight) {
-    EXPECT_TRUE(differs(scripted("light", "key L\nkey L\nkey L\n"), offscreen(320, 240)));
+    // Three presses of L turn the first light by 3 x 15 degrees about +Y: the same scene with the
+    // light node rotated so, through obscura-render, is the expected picture; the unturned one
+    // must differ.
+    const Rgba8Image turned = scripted("light", "key L\nkey L\nkey L\n");
+    EXPECT_TRUE(matches(turned, offscreenWithFirstLightTurned(45.0, 320, 240), "light"));
+    EXPECT_TRUE(differs(turned, offscreen(320, 240)));
 }
 
 TEST_F(Viewer, OverlayIsDrawnOverThePicture) {
     const auto r = view("overlay", "--width 320 --height 240 --camera 0 --frames 2 --screenshot " + shot("overlay"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_TRUE(differs(readPng(shot("overlay")), offscreen(320, 240))) << "the ImGui overlay drew nothing";
+    // The overlay is an ImGui window placed at (8, 8) over the picture: the pixels that differ
+    // from obscura-render's must start there and cover a window's worth; every pixel outside
+    // their bounding box must be the picture, by the render-test metric.
+    const Rgba8Image shotImage = readPng(shot("overlay")), reference = offscreen(320, 240);
+    ASSERT_EQ(shotImage.width, 320u);
+    uint32_t x0 = 320, y0 = 240, x1 = 0, y1 = 0;
+    for (uint32_t y = 0; y < 240; ++y)
+        for (uint32_t x = 0; x < 320; ++x) {
+            int d = 0;
+            for (int c = 0; c < 3; ++c)
+                d = std::max(d, std::abs(int(shotImage.pixels[(size_t(y) * 320 + x) * 4 + c]) - int(reference.pixels[(size_t(y) * 320 + x) * 4 + c])));
+            if (d > 24) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+        }
+    ASSERT_LT(x0, x1) << "the ImGui overlay drew nothing";
+    EXPECT_NEAR(x0, 8, 1) << "the overlay window's left edge";
+    EXPECT_NEAR(y0, 8, 1) << "the overlay window's top edge";
+    EXPECT_GT((x1 - x0) * (y1 - y0), 60u * 30u) << "an overlay of a few lines of text";
+    Rgba8Image outside = shotImage;
+    for (uint32_t y = y0; y <= y1; ++y)
+        for (uint32_t x = x0; x <= x1; ++x)
+            std::copy_n(&reference.pixels[(size_t(y) * 320 + x) * 4], 4, &outside.pixels[(size_t(y) * 320 + x) * 4]);
+    EXPECT_TRUE(matches(outside, reference, "overlay_outside")) << "the overlay changed the picture outside its window";
 }
 
 TEST_F(Viewer, EscapeClosesTheWindowAndExitsCleanly) {

@@ -11,7 +11,8 @@ if(OSMESA_FOUND)
     fixed_function_state.cpp
     gl_textures.cpp
     texture_shading.cpp
-    osmesa_context.cpp)
+    osmesa_context.cpp
+    reference_maps.cpp)
   target_include_directories(obscura_gl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(obscura_gl_reference PRIVATE -Wall -Wextra)
   target_link_libraries(obscura_gl_reference PUBLIC obscura_engine PRIVATE PkgConfig::OSMESA)

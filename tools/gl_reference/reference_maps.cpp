@@ -1,0 +1,132 @@
+#include "reference_maps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/gtc/packing.hpp>
+
+#include "render/maps/map_reference.h"
+
+namespace obscura::gl_reference {
+namespace {
+
+using scene::GeneratedMap;
+
+// The sky's sun: the reverse of the first directional light's direction, else the contract's
+// default (docs/scene-format.md, "The analytic sky").
+glm::dvec3 sunDirection(const scene::Scene& s) {
+    for (const auto& l : s.lights)
+        if (l.type == scene::Light::Type::Directional) return glm::normalize(-glm::dvec3(l.direction));
+    return glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
+}
+
+// The first light as the Phong map sees it: the unit eye-space direction from the eye to the
+// light (directional: towards it); no light: the headlight (0, 0, 1).
+glm::dvec3 phongLight(const scene::Scene& s, const ViewSetup& view) {
+    if (s.lights.empty()) return {0, 0, 1};
+    const scene::Light& l = s.lights[0];
+    if (l.type == scene::Light::Type::Directional) return glm::normalize(glm::dmat3(view.view) * -glm::dvec3(l.direction));
+    return glm::normalize(glm::dvec3(view.view * glm::dvec4(glm::dvec3(l.position), 1.0)));
+}
+
+// One texel value stored as the map's format stores it: 8-bit UNORM (clamped), half or float.
+class TexelWriter {
+public:
+    TexelWriter(scene::Image& img, scene::MapFormat format) : img_(img), format_(format) {}
+    void put(glm::dvec3 c) {
+        if (format_ == scene::MapFormat::RGBA8) {
+            for (int k = 0; k < 3; ++k) img_.rgba8.push_back(uint8_t(std::lround(255.0 * std::clamp(c[k], 0.0, 1.0))));
+            img_.rgba8.push_back(255);
+            return;
+        }
+        for (int k = 0; k < 3; ++k) {
+            const float f = float(c[k]);
+            img_.rgba32f.push_back(format_ == scene::MapFormat::RGBA16F ? glm::unpackHalf1x16(glm::packHalf1x16(f)) : f);
+        }
+        img_.rgba32f.push_back(1.0f);
+    }
+
+private:
+    scene::Image& img_;
+    scene::MapFormat format_;
+};
+
+scene::Image sized(uint32_t w, uint32_t h) {
+    scene::Image img;
+    img.width = w;
+    img.height = h;
+    return img;
+}
+
+} // namespace
+
+std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const ViewSetup& view) {
+    std::map<GeneratedMap, MapImages> out;
+    const scene::EnvironmentExtension env = s.environment ? *s.environment : scene::EnvironmentExtension{};
+    const int k = std::max(env.samples, 1);
+    const glm::dvec3 sun = sunDirection(s);
+    auto sizeOr = [](int size) { return size > 0 ? size : 256; };
+    auto needsSky = [&](GeneratedMap map) {
+        if (env.sourceKind != scene::EnvironmentSourceKind::ProceduralSky)
+            throw std::invalid_argument(std::string("gl_reference::referenceMaps: ") + s.source.string() + ": the " +
+                                        scene::toString(map) + " of a non-procedural environment source has no CPU twin here");
+    };
+    for (const auto& m : s.materials) {
+        if (!m.texgen || m.texgen->source.kind != scene::TextureSourceKind::Generated) continue;
+        const GeneratedMap map = m.texgen->source.generated;
+        if (out.count(map)) continue;
+        MapImages images;
+        switch (map) {
+        case GeneratedMap::SphereMap: {
+            needsSky(map);
+            const int N = sizeOr(env.sphereMapSize);
+            const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(view.view)); // r_world = R_view^-1 r_eye
+            scene::Image img = sized(uint32_t(N), uint32_t(N));
+            TexelWriter w(img, env.format);
+            for (int j = 0; j < N; ++j)
+                for (int i = 0; i < N; ++i) w.put(reference::sphereMapTexel(i, j, N, k, eyeToWorld, sun));
+            images.images.push_back(img);
+            break;
+        }
+        case GeneratedMap::CubeMap: {
+            needsSky(map);
+            const int N = sizeOr(env.cubeMapSize);
+            for (int f = 0; f < 6; ++f) {
+                scene::Image img = sized(uint32_t(N), uint32_t(N));
+                TexelWriter w(img, env.format);
+                for (int j = 0; j < N; ++j)
+                    for (int i = 0; i < N; ++i) w.put(reference::cubeMapTexel(f, i, j, N, k, sun));
+                images.images.push_back(img);
+            }
+            break;
+        }
+        case GeneratedMap::PhongMap: {
+            const int N = sizeOr(env.phongMapSize);
+            const glm::dvec3 L = phongLight(s, view);
+            scene::Image img = sized(uint32_t(N), uint32_t(N));
+            TexelWriter w(img, env.format);
+            for (int j = 0; j < N; ++j)
+                for (int i = 0; i < N; ++i)
+                    w.put(reference::phongMapTexel(i, j, N, k, L, glm::dvec3(env.phongSpecular), env.phongShininess));
+            images.images.push_back(img);
+            break;
+        }
+        case GeneratedMap::Stripes: {
+            const int N = sizeOr(env.stripesSize);
+            scene::Image img = sized(uint32_t(N), 1);
+            TexelWriter w(img, env.format);
+            for (int i = 0; i < N; ++i) w.put(glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth)));
+            images.images.push_back(img);
+            images.sampler = scene::Sampler{9729, 9987, 10497, 10497}; // repeat, trilinear (the contract's stripes)
+            break;
+        }
+        case GeneratedMap::RayTraced:
+            throw std::invalid_argument("gl_reference::referenceMaps: \"rayTraced\" is not a map GL can be given");
+        }
+        out[map] = images;
+    }
+    return out;
+}
+
+} // namespace obscura::gl_reference
