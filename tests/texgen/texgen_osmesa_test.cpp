@@ -5,7 +5,7 @@
 // The texgen scenes of scenes/ are compared the same way, made unlit; the maps Obscura
 // generates with compute passes are computed on the CPU for GL (tools/gl_reference/
 // reference_maps.h) and uploaded as a GL program would upload a map it made itself.
-// Negative controls: every case and scene again with GL's texture mirrored left-right (the
+// Negative controls: every case and scene again with GL's textures shifted by a quarter (the
 // same colours at the wrong coordinates) must fail the same comparison.
 //
 // Bound (README, "Texgen accuracy"): per-channel |d| in 0..255; every case must reach
@@ -293,13 +293,18 @@ scene::Scene buildScene(const DiffCase& c) {
     return s;
 }
 
-// `img` with its columns in reverse order (8-bit or float).
-scene::Image mirroredLeftRight(const scene::Image& img) {
+// `img` shifted circularly by a quarter of its width and height plus a texel (8-bit or float):
+// the same colours at the wrong coordinates, for negative controls. Unlike a mirror image it
+// differs from symmetric pictures (a projector's crosshair), and the extra texel keeps it
+// different from patterns that repeat four times across (bricks).
+scene::Image shiftedByAQuarter(const scene::Image& img) {
     scene::Image out = img;
+    const uint32_t dx = img.width / 4 + 1, dy = img.height / 4 + 1;
     for (uint32_t y = 0; y < img.height; ++y)
         for (uint32_t x = 0; x < img.width; ++x)
             for (int c = 0; c < 4; ++c) {
-                const size_t to = (size_t(y) * img.width + x) * 4 + size_t(c), from = (size_t(y) * img.width + (img.width - 1 - x)) * 4 + size_t(c);
+                const size_t to = (size_t(y) * img.width + x) * 4 + size_t(c),
+                             from = (size_t((y + dy) % img.height) * img.width + (x + dx) % img.width) * 4 + size_t(c);
                 if (img.isHdr()) out.rgba32f[to] = img.rgba32f[from];
                 else out.rgba8[to] = img.rgba8[from];
             }
@@ -311,10 +316,10 @@ scene::Image mirroredLeftRight(const scene::Image& img) {
 // Legacy GL through OSMesa; returns the image row 0 = top, as Obscura's.
 // `swapEyePlaneSpace` gives the eye planes under the other modelview (a deliberate mistake,
 // to show the comparison catches a wrong eye-plane transform).
-// Generated maps are computed on the CPU (tools/gl_reference/reference_maps.h). `mirrorTextures`
-// mirrors every texture GL is given left-right: the negative control each comparison must fail.
+// Generated maps are computed on the CPU (tools/gl_reference/reference_maps.h). `shiftTextures`
+// shifts every texture GL is given by a quarter: the negative control each comparison must fail.
 Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, ColorMode color = ColorMode::Legacy,
-                        bool mirrorTextures = false) {
+                        bool shiftTextures = false) {
     gl_reference::Options o;
     o.color = color;
     o.width = o.height = kSize;
@@ -322,12 +327,12 @@ Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, C
     o.clearColor = RenderOptions{}.background; // what the renderer clears to
     o.eyePlanesUnderOtherModelview = swapEyePlaneSpace;
     o.generatedMaps = gl_reference::referenceMaps(s, o.view);
-    if (!mirrorTextures) return gl_reference::renderWithGl(s, o);
-    scene::Scene mirrored = s;
-    for (auto& img : mirrored.images) img = mirroredLeftRight(img);
+    if (!shiftTextures) return gl_reference::renderWithGl(s, o);
+    scene::Scene shifted = s;
+    for (auto& img : shifted.images) img = shiftedByAQuarter(img);
     for (auto& [map, images] : o.generatedMaps)
-        for (auto& img : images.images) img = mirroredLeftRight(img);
-    return gl_reference::renderWithGl(mirrored, o);
+        for (auto& img : images.images) img = shiftedByAQuarter(img);
+    return gl_reference::renderWithGl(shifted, o);
 }
 
 CompareResult compareWithGl(const Rgba8Image& obscura, const Rgba8Image& gl) {
@@ -365,8 +370,8 @@ TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
 }
 
-TEST_P(TexgenMatchesFixedFunctionGl, FailsAgainstGlWithTheTextureMirrored) {
-    // The negative control of PixelByPixel: the same colours at mirrored coordinates.
+TEST_P(TexgenMatchesFixedFunctionGl, FailsAgainstGlWithTheTextureShifted) {
+    // The negative control of PixelByPixel: the same colours at shifted coordinates.
     const DiffCase& c = GetParam();
     const scene::Scene s = buildScene(c);
     RenderSettings settings;
@@ -374,7 +379,7 @@ TEST_P(TexgenMatchesFixedFunctionGl, FailsAgainstGlWithTheTextureMirrored) {
     settings.color = ColorMode::Legacy;
     const Rendered obscura = render(s, settings);
     const CompareResult cmp = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
-    std::cout << "[texgen vs OSMesa] " << c.name << ", GL's texture mirrored: " << cmp.describe() << "\n";
+    std::cout << "[texgen vs OSMesa] " << c.name << ", GL's texture shifted by a quarter: " << cmp.describe() << "\n";
     EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
     EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
 }
@@ -473,10 +478,10 @@ TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     EXPECT_GT(nonBackgroundShare(reference), 0.05) << "the GL render should show the scene";
     EXPECT_TRUE(cmp.passed) << cmp.describe() << "; images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
-    // Negative control: GL's textures (the CPU-made maps included) mirrored left-right.
+    // Negative control: GL's textures (the CPU-made maps included) shifted by a quarter.
     const CompareResult wrong = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
-    std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures mirrored: " << wrong.describe() << "\n";
-    EXPECT_FALSE(wrong.passed) << "the mirrored control must fail: " << wrong.describe();
+    std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures shifted by a quarter: " << wrong.describe() << "\n";
+    EXPECT_FALSE(wrong.passed) << "the shifted control must fail: " << wrong.describe();
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, TexgenSceneMatchesFixedFunctionGl, ::testing::ValuesIn(texgenSceneFiles()),

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <thread>
 
@@ -126,6 +127,7 @@ protected:
     static ::testing::AssertionResult matches(const Rgba8Image& actual, const Rgba8Image& expected, const std::string& name,
                                               const CompareTolerance& tolerance = {}) {
         const CompareResult c = compareImages(actual, expected, tolerance);
+        std::cout << "[viewer] " << name << " against its expected picture: " << c.describe() << "\n";
         if (c.passed) return ::testing::AssertionSuccess() << c.describe();
         writePng(outputDir() + "/viewer_" + name + ".actual.png", actual);
         if (c.sizeMatches) writePng(outputDir() + "/viewer_" + name + ".diff.png", diffImage(actual, expected));
@@ -233,12 +235,12 @@ TEST_F(Viewer, HalfRenderScaleIsScaledUpToFillTheWindow) {
     // The method: a 160x120 render blitted up with LINEAR filtering. The same scene rendered
     // at 160x120 by obscura-render and scaled up here by that filter (blits filter sRGB images
     // in linear space: decode, bilinear at the blit's sample points, encode) is the expected
-    // picture. Bound: the render-test metric with the mean at 1.0 (two 8-bit roundings, the
-    // filter's fixed-point weights and the sRGB encode, each up to 1 level).
+    // picture, by the render tests' metric (its mean of 0.5 covers the 8-bit roundings of the
+    // filter's weights and of the sRGB encode, up to 1 level each).
     const Rgba8Image expected = upscaledLinear(offscreen(160, 120), 320, 240);
-    EXPECT_TRUE(matches(image, expected, "render_scale", CompareTolerance{1.0, 8, 0.002}));
+    EXPECT_TRUE(matches(image, expected, "render_scale"));
     // Control: the full-resolution picture is not it (the scale reached the renderer).
-    EXPECT_FALSE(compareImages(image, offscreen(320, 240), CompareTolerance{1.0, 8, 0.002}).passed);
+    EXPECT_FALSE(compareImages(image, offscreen(320, 240)).passed);
 }
 
 TEST_F(Viewer, LightKeyTurnsTheFirstLight) {

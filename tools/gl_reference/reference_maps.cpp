@@ -52,6 +52,10 @@ private:
     scene::MapFormat format_;
 };
 
+// The renderer samples its generated maps with mipmaps (built from level 0) and trilinear
+// filtering; GL is given the same (glGenerateMipmap).
+const scene::Sampler kTrilinearClamp{9729, 9987, 33071, 33071};
+
 scene::Image sized(uint32_t w, uint32_t h) {
     scene::Image img;
     img.width = w;
@@ -87,6 +91,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
             for (int j = 0; j < N; ++j)
                 for (int i = 0; i < N; ++i) w.put(reference::sphereMapTexel(i, j, N, k, eyeToWorld, sun));
             images.images.push_back(img);
+            images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::CubeMap: {
@@ -99,6 +104,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
                     for (int i = 0; i < N; ++i) w.put(reference::cubeMapTexel(f, i, j, N, k, sun));
                 images.images.push_back(img);
             }
+            images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::PhongMap: {
@@ -110,6 +116,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
                 for (int i = 0; i < N; ++i)
                     w.put(reference::phongMapTexel(i, j, N, k, L, glm::dvec3(env.phongSpecular), env.phongShininess));
             images.images.push_back(img);
+            images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::Stripes: {
@@ -118,7 +125,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
             TexelWriter w(img, env.format);
             for (int i = 0; i < N; ++i) w.put(glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth)));
             images.images.push_back(img);
-            images.sampler = scene::Sampler{9729, 9987, 10497, 10497}; // repeat, trilinear (the contract's stripes)
+            images.sampler = scene::Sampler{9729, 9987, 10497, 33071}; // trilinear, repeat along s (the contract's stripes)
             break;
         }
         case GeneratedMap::RayTraced:
