@@ -637,15 +637,20 @@ def write_bad():
     bad_doc("normal_count_differs.gltf", lambda d: d["accessors"][1].update(count=2),
             ["normal_count_differs.gltf", "NORMAL", "count differs from POSITION's"])
 
-    def out_of_range_indices(d):
-        data = pack("f", [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + pad4(pack("H", [0, 1, 7]))
-        buffer_with(d, data)
-        d["bufferViews"] = [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}]
-        d["accessors"] = [{"bufferView": 0, "componentType": FLOAT, "count": 3, "type": "VEC3"},
-                          {"bufferView": 1, "componentType": USHORT, "count": 3, "type": "SCALAR"}]
-        d["meshes"][0]["primitives"][0] = {"attributes": {"POSITION": 0}, "indices": 1}
-    bad_doc("indices_past_vertex_count.gltf", out_of_range_indices,
+    def out_of_range_indices(bad_index):
+        def m(d):
+            data = pack("f", [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + pad4(pack("H", [0, 1, bad_index]))
+            buffer_with(d, data)
+            d["bufferViews"] = [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}]
+            d["accessors"] = [{"bufferView": 0, "componentType": FLOAT, "count": 3, "type": "VEC3"},
+                              {"bufferView": 1, "componentType": USHORT, "count": 3, "type": "SCALAR"}]
+            d["meshes"][0]["primitives"][0] = {"attributes": {"POSITION": 0}, "indices": 1}
+        return m
+    bad_doc("indices_past_vertex_count.gltf", out_of_range_indices(7),
             ["indices_past_vertex_count.gltf", "meshes[0].primitives[0].indices", "index 7 is past the vertex count 3"])
+    # The first index out of range, the vertex count itself (an off-by-one check lets it through).
+    bad_doc("indices_equal_vertex_count.gltf", out_of_range_indices(3),
+            ["indices_equal_vertex_count.gltf", "meshes[0].primitives[0].indices", "index 3 is past the vertex count 3"])
     bad_doc("indices_float.gltf", lambda d: d["accessors"][2].update(componentType=FLOAT),
             ["indices_float.gltf", "indices", "must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"])
 
