@@ -189,7 +189,7 @@ std::vector<DiffCase> cases() {
     {
         // An orthographic camera: GL's texgen uses the eye position, not the projection, so u
         // still runs from the eye to each vertex (not along -z).
-        DiffCase c{"SphereMapOrthographic", [] { return sphere(1.2f, 64, 48); }, tilt};
+        DiffCase c{"SphereMapOrthographic", [] { return uvSphere(1.2f, 64, 48); }, tilt};
         c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
