@@ -6,20 +6,13 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
 
 namespace obscura::gl_reference {
 namespace {
 
 using scene::GeneratedMap;
-
-// The sky's sun: the reverse of the first directional light's direction, else the contract's
-// default (docs/scene-format.md, "The analytic sky").
-glm::dvec3 sunDirection(const scene::Scene& s) {
-    for (const auto& l : s.lights)
-        if (l.type == scene::Light::Type::Directional) return glm::normalize(-glm::dvec3(l.direction));
-    return glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
-}
 
 // The first light as the Phong map sees it: the unit eye-space direction from the eye to the
 // light (directional: towards it); no light: the headlight (0, 0, 1).
@@ -69,7 +62,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
     std::map<GeneratedMap, MapImages> out;
     const scene::EnvironmentExtension env = s.environment ? *s.environment : scene::EnvironmentExtension{};
     const int k = std::max(env.samples, 1);
-    const glm::dvec3 sun = sunDirection(s);
+    const glm::dvec3 sun(skySunDirection(s)); // the sky's sun, as the map passes take it
     auto sizeOr = [](int size) { return size > 0 ? size : 256; };
     auto needsSky = [&](GeneratedMap map) {
         if (env.sourceKind != scene::EnvironmentSourceKind::ProceduralSky)
