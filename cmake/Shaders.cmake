@@ -4,13 +4,13 @@
 # glslang compiles only the variants a scene needs at run time.
 file(GLOB OBSCURA_SHADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl
      ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag
-     ${CMAKE_SOURCE_DIR}/shaders/*.comp)
+     ${CMAKE_SOURCE_DIR}/shaders/*.comp ${CMAKE_SOURCE_DIR}/shaders/*.h)
 
 set(OBSCURA_SHADER_STAMPS)
 foreach(src ${OBSCURA_SHADER_SOURCES})
   get_filename_component(name ${src} NAME)
   get_filename_component(ext ${src} EXT)
-  if(ext STREQUAL ".glsl")
+  if(ext STREQUAL ".glsl" OR ext STREQUAL ".h")
     continue() # includes are checked through the stages that include them
   endif()
   set(stamp ${CMAKE_BINARY_DIR}/shader-check/${name}.spv)

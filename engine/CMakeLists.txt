@@ -1,15 +1,40 @@
+# The engine in three layers, each its own library; the build enforces the layering: vk/ knows
+# Vulkan and nothing of glTF, scene/ knows glTF and nothing of Vulkan, render/ joins them.
+# Third-party libraries are PRIVATE where no public header exposes them.
+set(OBSCURA_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+
+# util/: errors, logging and files written whole, shared by every layer.
+add_library(obscura_util STATIC util/log.cpp util/atomic_file.cpp)
+target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(obscura_util PRIVATE ${OBSCURA_WARNINGS})
+
+# image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
+# render-test metric); the stb implementation
+# lives here, and scene/ decodes glTF images with it.
+add_library(obscura_image STATIC image/image_io.cpp image/image_compare.cpp)
+target_compile_options(obscura_image PRIVATE ${OBSCURA_WARNINGS})
+target_include_directories(obscura_image SYSTEM PUBLIC ${STB_INCLUDE_DIR})
+target_link_libraries(obscura_image PUBLIC obscura_util PRIVATE PkgConfig::SPNG)
+
+# vk/: Vulkan only (context, resources, commands, pipelines, the glslang compiler, the shaders
+# embedded as text).
 set(OBSCURA_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
 obscura_embed_shaders(${OBSCURA_EMBEDDED_SHADERS})
-
-add_library(obscura_engine STATIC
-  util/log.cpp
-  util/atomic_file.cpp
+add_library(obscura_vk STATIC
   vk/context.cpp
   vk/resources.cpp
   vk/commands.cpp
   vk/pipelines.cpp
   vk/shader_compiler.cpp
-  ${OBSCURA_EMBEDDED_SHADERS}
+  ${OBSCURA_EMBEDDED_SHADERS})
+add_dependencies(obscura_vk obscura_shader_check)
+target_compile_options(obscura_vk PRIVATE ${OBSCURA_WARNINGS})
+target_link_libraries(obscura_vk
+  PUBLIC obscura_util Vulkan::Vulkan glm::glm
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
+
+# scene/: glTF only (tinygltf, the input guard, OBSCURA_* extensions).
+add_library(obscura_scene STATIC
   scene/accessor_reader.cpp
   scene/compressed_geometry.cpp
   scene/extension_support.cpp
@@ -17,15 +42,27 @@ add_library(obscura_engine STATIC
   scene/gltf_loader.cpp
   scene/input_guard.cpp
   scene/obscura_extensions.cpp
-  scene/webp_image.cpp
-  image/image_io.cpp
-  image/image_compare.cpp
+  scene/webp_image.cpp)
+target_compile_options(obscura_scene PRIVATE ${OBSCURA_WARNINGS})
+target_link_libraries(obscura_scene
+  PUBLIC obscura_util glm::glm
+  PRIVATE obscura_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer
+          PkgConfig::WEBP)
+
+# render/ (with raytrace/, texgen/): executes a scene's render plan on a device.
+# shaders/ is on its include path for shaders/shader_interface.h, shared with the GLSL.
+add_library(obscura_render STATIC
   render/camera.cpp
   render/render_plan.cpp
   render/gpu_scene.cpp
   render/render_target.cpp
   render/resource_limits.cpp
   render/renderer.cpp
+  render/maps/map_kinds.cpp
+  render/maps/environment_maps.cpp
+  render/maps/phong_map.cpp
+  render/maps/contour_stripes.cpp
+  render/maps/shading_table.cpp
   render/maps/map_passes.cpp
   render/maps/map_reference.cpp
   render/maps/scene_cube_pass.cpp
@@ -33,13 +70,13 @@ add_library(obscura_engine STATIC
   raytrace/ray_scene.cpp
   raytrace/ray_traced_cube.cpp
   raytrace/reflection_methods.cpp
-  texgen/texgen_reference.cpp
-)
-add_dependencies(obscura_engine obscura_shader_check)
-target_include_directories(obscura_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(obscura_engine SYSTEM PUBLIC ${STB_INCLUDE_DIR})
-target_compile_options(obscura_engine PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-target_link_libraries(obscura_engine PUBLIC
-  Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  PkgConfig::SPNG TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm Threads::Threads)
-target_link_libraries(obscura_engine PRIVATE draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP)
+  texgen/texgen_reference.cpp)
+target_compile_options(obscura_render PRIVATE ${OBSCURA_WARNINGS})
+target_include_directories(obscura_render PUBLIC ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(obscura_render
+  PUBLIC obscura_vk obscura_scene obscura_image nlohmann_json::nlohmann_json glm::glm
+  PRIVATE Threads::Threads)
+
+# What the programs and tests link: the whole engine.
+add_library(obscura_engine INTERFACE)
+target_link_libraries(obscura_engine INTERFACE obscura_render)

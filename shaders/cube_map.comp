@@ -7,7 +7,8 @@
 #include "cube_direction.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, MAP_FORMAT) uniform writeonly image2DArray outputMap;
+layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly image2DArray outputMap;
+layout(push_constant, std430) uniform Push { EnvironmentMapParams params; };
 
 void main() {
     const int N = params.sizes.x, k = params.sizes.y;

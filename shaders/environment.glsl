@@ -1,20 +1,18 @@
 // The environment in a world direction, for the map-building compute passes. ENV_SOURCE picks
-// the source at compile time: 0 analytic sky, 1 equirectangular image, 2 six cube faces.
+// the source at compile time: ENV_SKY, ENV_EQUIRECT or ENV_CUBE (shader_interface.h).
 #ifndef OBSCURA_ENVIRONMENT_GLSL
 #define OBSCURA_ENVIRONMENT_GLSL
 #include "sky.glsl"
 
-#define ENV_SKY 0
-#define ENV_EQUIRECT 1
-#define ENV_CUBE 2
+#include "shader_interface.h" // ENV_* source values
 #ifndef ENV_SOURCE
 #define ENV_SOURCE ENV_SKY
 #endif
 
 #if ENV_SOURCE == ENV_EQUIRECT
-layout(set = 0, binding = 1) uniform sampler2D environmentImage;
+layout(set = 0, binding = BINDING_MAP_ENVIRONMENT) uniform sampler2D environmentImage;
 #elif ENV_SOURCE == ENV_CUBE
-layout(set = 0, binding = 1) uniform samplerCube environmentImage;
+layout(set = 0, binding = BINDING_MAP_ENVIRONMENT) uniform samplerCube environmentImage;
 #endif
 
 const float ENV_PI = 3.14159265358979323846;

@@ -78,7 +78,7 @@ vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, vec3 ks, float shininess
 }
 
 // Texture-shading coordinates (docs/scene-format.md, OBSCURA_texture_shading) for the first
-// light: s = N.L and, for TEXTURE_SHADING 1 (Phong), t = V.R with R = 2 (N.L) N - L, or, for 2
+// light: s = N.L and, for SHADING_MODEL_PHONG, t = V.R with R = 2 (N.L) N - L, or, for SHADING_MODEL_SEELIGER
 // (Seeliger), t = N.V; both clamped to [0, 1]. For Phong, t is 0 where N.L <= 0: as in OpenGL's
 // lighting equation, no highlight on the side facing away from the light.
 vec2 textureShadingCoordinates(vec3 P, vec3 N, int model) {
@@ -88,7 +88,7 @@ vec2 textureShadingCoordinates(vec3 P, vec3 N, int model) {
     float NdotL = dot(N, L);
     float s = clamp(NdotL, 0.0, 1.0);
     float t;
-    if (model == 1) {
+    if (model == SHADING_MODEL_PHONG) {
         vec3 R = 2.0 * NdotL * N - L;
         t = NdotL > 0.0 ? clamp(dot(V, R), 0.0, 1.0) : 0.0;
     } else {

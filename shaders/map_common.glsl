@@ -1,7 +1,8 @@
-// Shared by the map-building compute passes: the push constants, the output image and the
+// Shared by the map-building compute passes: the interface, the output format and the
 // sphere-map texel geometry (docs/scene-format.md, "Texel layout of a sphere map").
 #ifndef OBSCURA_MAP_COMMON_GLSL
 #define OBSCURA_MAP_COMMON_GLSL
+#include "shader_interface.h"
 
 #ifdef OBSCURA_CHECK_ALL_VARIANTS
 #define MAP_FORMAT rgba16f
@@ -10,14 +11,8 @@
 #define MAP_FORMAT rgba16f
 #endif
 
-layout(push_constant, std430) uniform MapParams {
-    vec4 eyeToWorld[3];  // columns of the inverse view's rotation (sphere maps are view-dependent)
-    vec4 sunDirection;   // world, unit: the analytic sky's sun
-    vec4 lightDirection; // eye, unit: towards the first light (Phong map)
-    vec4 specular;       // rgb: Phong map specular colour; a: shininess
-    ivec4 sizes;         // x = map size N, y = k (k*k supersamples per texel)
-    vec4 extra;          // x = stripe width
-} params;
+// Each builder declares its own push constants, one struct per kind of map in
+// shader_interface.h: layout(push_constant, std430) uniform Push { SphereMapParams params; };
 
 // Reflection direction (eye space) stored at sphere-map disc point (x, y): n = (x, y,
 // sqrt(1 - x^2 - y^2)), r = reflect((0,0,-1), n). Outside the disc every point takes the rim's

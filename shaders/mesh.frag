@@ -7,7 +7,7 @@
 #include "lighting.glsl"
 #include "texgen.glsl"
 #ifdef RAY_TRACED
-#define RT_SET 2
+#define RT_SET SET_RAY_TRACE
 #include "raytrace.glsl"
 #endif
 
@@ -34,23 +34,23 @@ layout(location = 9) in vec4 inBackColor;
 #endif
 #endif
 #if defined(BUMP) || defined(NORMAL_TEXTURE)
-layout(set = 1, binding = 3) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
+layout(set = SET_MATERIAL, binding = BINDING_DETAIL_TEXTURE) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
 #endif
 #ifdef TEXTURE_SHADING
-layout(set = 1, binding = 4) uniform sampler2D shadingTable;
+layout(set = SET_MATERIAL, binding = BINDING_SHADING_TABLE) uniform sampler2D shadingTable;
 #endif
 #ifdef BUMP
 #include "bump.glsl"
 #endif
 
 #ifdef HAS_BASE_COLOR_TEXTURE
-layout(set = 1, binding = 1) uniform sampler2D baseColorTexture;
+layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
 #endif
 #ifdef TEXGEN
 #ifdef EFFECT_CUBE
-layout(set = 1, binding = 2) uniform samplerCube effectTexture;
+layout(set = SET_MATERIAL, binding = BINDING_EFFECT_TEXTURE) uniform samplerCube effectTexture;
 #else
-layout(set = 1, binding = 2) uniform sampler2D effectTexture;
+layout(set = SET_MATERIAL, binding = BINDING_EFFECT_TEXTURE) uniform sampler2D effectTexture;
 #endif
 #endif
 

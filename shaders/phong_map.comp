@@ -7,7 +7,8 @@
 #include "map_common.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, MAP_FORMAT) uniform writeonly image2D outputMap;
+layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly image2D outputMap;
+layout(push_constant, std430) uniform Push { PhongMapParams params; };
 
 void main() {
     const int N = params.sizes.x, k = params.sizes.y;
@@ -17,7 +18,7 @@ void main() {
     for (int b = 0; b < k; ++b)
         for (int a = 0; a < k; ++a) {
             vec3 r = sphereMapReflection(sphereMapDiscPoint(texel, uvec2(a, b), k, N));
-            sum += params.specular.rgb * safePow(max(dot(r, params.lightDirection.xyz), 0.0), params.specular.a);
+            sum += params.specularShininess.rgb * safePow(max(dot(r, params.lightDirection.xyz), 0.0), params.specularShininess.a);
         }
     imageStore(outputMap, ivec2(texel), vec4(sum / float(k * k), 1.0));
 }

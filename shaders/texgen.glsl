@@ -5,12 +5,7 @@
 #ifndef OBSCURA_TEXGEN_GLSL
 #define OBSCURA_TEXGEN_GLSL
 
-#define TEXGEN_NONE 0
-#define TEXGEN_OBJECT_LINEAR 1
-#define TEXGEN_EYE_LINEAR 2
-#define TEXGEN_SPHERE_MAP 3
-#define TEXGEN_REFLECTION_MAP 4
-#define TEXGEN_NORMAL_MAP 5
+#include "shader_interface.h" // TEXGEN_* mode values
 
 #ifndef TEXGEN_S
 #define TEXGEN_S TEXGEN_NONE

@@ -13,7 +13,7 @@
 #define TEXGEN_Q 1
 #define COMBINE 0
 #define BUMP 1
-#define TEXTURE_SHADING 1
+#define TEXTURE_SHADING SHADING_MODEL_PHONG
 #define SHADING_PER_VERTEX 1
 #define LIGHTING_GL 1
 #define LIGHTING_GL_TWO_SIDED 1
@@ -21,10 +21,7 @@
 #define LIGHT_KINDS 0, 2, 4
 #endif
 
-#define COMBINE_MODULATE 0
-#define COMBINE_REPLACE 1
-#define COMBINE_DECAL 2
-#define COMBINE_ADD 3
+#include "shader_interface.h" // COMBINE_* values
 #ifndef COMBINE
 #define COMBINE COMBINE_MODULATE
 #endif

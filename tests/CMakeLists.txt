@@ -25,6 +25,7 @@ function(obscura_add_gtest name)
 endfunction()
 
 add_subdirectory(render)
+add_subdirectory(interface) # the C++/GLSL interface check, always built with the tests
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.
 # OBSCURA_TEST_AREAS narrows a developer's build to some of them.
 set(OBSCURA_TEST_AREAS "loader;plan;texgen;lighting;maps;effects;robustness;viewer;bench;scene_environment" CACHE STRING "test areas to build")

@@ -1,47 +1,28 @@
 #pragma once
-// C++ mirrors of the std140 blocks in shaders/common.glsl. Every member is a vec4 or mat4,
-// so the C++ and std140 layouts agree without padding rules.
+// The C++ view of shaders/shader_interface.h: the same structs and values the GLSL sees,
+// with vec4 / ivec4 / mat4 as GLM types. Value-initialise them (`GpuFrameData data{};`): the
+// shared structs carry no default member initialisers, since GLSL has none.
 #include <glm/glm.hpp>
+
+namespace obscura::gpu {
+using vec4 = glm::vec4;
+using ivec4 = glm::ivec4;
+using mat4 = glm::mat4;
+#include "shader_interface.h"
+} // namespace obscura::gpu
 
 namespace obscura {
 
-constexpr int kMaxLights = 8;
+constexpr int kMaxLights = MAX_LIGHTS;
+using GpuLight = gpu::LightData;
+using GpuFrameData = gpu::FrameData;
+using GpuMaterialData = gpu::MaterialData;
+using GpuDrawData = gpu::DrawData;
 
-struct GpuLight {
-    glm::vec4 position{0};      // eye space; w = 0: unit direction towards the light
-    glm::vec4 color{0};
-    glm::vec4 spotDirection{0}; // w = cos(outer)
-    glm::vec4 params{0};        // x = cos(inner), y = range, z = type
-};
-
-struct GpuFrameData {
-    glm::mat4 view{1};
-    glm::mat4 projection{1};
-    glm::mat4 viewInverse{1};
-    glm::vec4 ambientLight{0};
-    GpuLight lights[kMaxLights];
-    glm::ivec4 counts{0};
-};
-
-struct GpuMaterialData {
-    glm::vec4 baseColorFactor{1};
-    glm::vec4 emissiveAlphaCutoff{0};
-    glm::vec4 specularShininess{0};
-    glm::vec4 diffuseMetallic{0};
-    glm::mat4 baseColorUvTransform{1};
-    glm::vec4 texgenPlanes[4]{};
-    glm::mat4 textureMatrix{1};
-    glm::vec4 shadingAmbient{0};
-    glm::vec4 shadingDiffuse{0};
-    glm::vec4 shadingSpecular{0};
-    glm::vec4 bumpParams{0};
-};
-
-struct GpuDrawData {
-    glm::mat4 modelView{1};
-    glm::mat4 normalMatrix{1};
-};
-static_assert(sizeof(GpuDrawData) == 128, "push constants must fit the 128-byte minimum");
+static_assert(sizeof(GpuDrawData) <= 128, "push constants must fit the 128-byte minimum");
+static_assert(sizeof(gpu::EnvironmentMapParams) <= 128 && sizeof(gpu::PhongMapParams) <= 128 &&
+                  sizeof(gpu::ShadingTableParams) <= 128 && sizeof(gpu::ContourStripesParams) <= 128,
+              "push constants must fit the 128-byte minimum");
 
 // One element of the instance-rate vertex buffer (mesh.vert's inInstance*): the instance's
 // transform before the draw's modelView (EXT_mesh_gpu_instancing; identity for ordinary

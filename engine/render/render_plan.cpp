@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/gpu_types.h"
+#include "render/maps/map_kind.h"
 #include "util/error.h"
 #include "util/log.h"
 
@@ -23,6 +24,14 @@ std::optional<LightingMode> lightingModeFromString(const std::string& name) {
     return std::nullopt;
 }
 
+// The scene's enums travel to the shaders as define values; these are the values
+// shaders/shader_interface.h gives the GLSL.
+static_assert(int(TexgenMode::None) == TEXGEN_NONE && int(TexgenMode::ObjectLinear) == TEXGEN_OBJECT_LINEAR &&
+              int(TexgenMode::EyeLinear) == TEXGEN_EYE_LINEAR && int(TexgenMode::SphereMap) == TEXGEN_SPHERE_MAP &&
+              int(TexgenMode::ReflectionMap) == TEXGEN_REFLECTION_MAP && int(TexgenMode::NormalMap) == TEXGEN_NORMAL_MAP);
+static_assert(int(scene::Combine::Modulate) == COMBINE_MODULATE && int(scene::Combine::Replace) == COMBINE_REPLACE &&
+              int(scene::Combine::Decal) == COMBINE_DECAL && int(scene::Combine::Add) == COMBINE_ADD);
+
 ShaderDefines MaterialFeatures::defines() const {
     ShaderDefines d;
     if (lit && !glLighting) d.push_back({"LIT"});
@@ -32,7 +41,7 @@ ShaderDefines MaterialFeatures::defines() const {
     if (alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});
     if (texgen) {
         d.push_back({"TEXGEN"});
-        const char* names[4] = {"TEXGEN_S", "TEXGEN_T", "TEXGEN_R", "TEXGEN_Q"};
+        const char* names[4] = {"TEXGEN_S", "TEXGEN_T", "TEXGEN_R", "TEXGEN_Q"}; // values: shader_interface.h
         for (int c = 0; c < 4; ++c)
             if (texgenModes[c] != TexgenMode::None) d.push_back({names[c], std::to_string(int(texgenModes[c]))});
         if (effectCube) d.push_back({"EFFECT_CUBE"});
@@ -41,7 +50,8 @@ ShaderDefines MaterialFeatures::defines() const {
     if (bump && bumpDifferences > 0) d.push_back({"BUMP_DIFFERENCES", std::to_string(bumpDifferences)});
     if (normalTexture) d.push_back({"NORMAL_TEXTURE"});
     if (shading != ShadingFeature::None) {
-        d.push_back({"TEXTURE_SHADING", shading == ShadingFeature::Phong ? "1" : "2"});
+        d.push_back({"TEXTURE_SHADING",
+                     std::to_string(shading == ShadingFeature::Phong ? SHADING_MODEL_PHONG : SHADING_MODEL_SEELIGER)});
         if (shadingPerVertex) d.push_back({"SHADING_PER_VERTEX"});
     }
     if (texgen || shading != ShadingFeature::None) d.push_back({"COMBINE", std::to_string(int(combine))});
@@ -159,7 +169,6 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
     case GeneratedMap::SphereMap:
         if (!env.sphereMapSize) throw missing("sphereMap");
         map.size = uint32_t(env.sphereMapSize);
-        map.viewDependent = true;
         break;
     case GeneratedMap::CubeMap:
         if (!env.cubeMapSize) throw missing("cubeMap");
@@ -168,8 +177,6 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
     case GeneratedMap::PhongMap:
         if (!env.phongMapSize) throw missing("phongMap");
         map.size = uint32_t(env.phongMapSize);
-        map.viewDependent = true;
-        map.lightDependent = true;
         break;
     case GeneratedMap::Stripes:
         if (!env.stripesSize) throw missing("stripes");
@@ -178,6 +185,8 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
         break;
     case GeneratedMap::RayTraced: return; // traced per pixel, no map (buildRenderPlan)
     }
+    map.viewDependent = mapKindOf(kind).followsViewRotation;
+    map.lightDependent = mapKindOf(kind).followsLight;
     map.materials.push_back(material);
     plan.maps.push_back(map);
 }

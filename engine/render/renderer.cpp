@@ -22,13 +22,6 @@ double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-enum MaterialBinding : uint32_t {
-    kMaterialUniforms = 0,
-    kBaseColorTexture = 1,
-    kEffectTexture = 2,
-    kDetailTexture = 3, // bump height or normal map
-    kLookupTable = 4,
-};
 
 VkFormat targetFormat(const RenderPlan& plan, const RenderOptions& options) {
     if (options.floatTarget) return VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -47,6 +40,7 @@ void convertMaterial(const scene::Material& m, GpuMaterialData& out) {
     const float n = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 1e4f);
     out.specularShininess = glm::vec4(glm::mix(glm::vec3(0.04f), base, m.metallic), n);
     out.baseColorUvTransform = glm::mat4(m.baseColorTexture.uvTransform);
+    out.textureMatrix = glm::mat4(1.0f);
     if (m.texgen)
         for (int c = 0; c < 4; ++c) out.texgenPlanes[c] = glm::vec4(m.texgen->coords[c].plane);
     out.bumpParams.y = m.normalScale;
@@ -92,12 +86,12 @@ Renderer::~Renderer() { vkDeviceWaitIdle(ctx_.device()); }
 
 void Renderer::createLayouts() {
     const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    frameLayout_ = createDescriptorSetLayout(ctx_, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}});
-    materialLayout_ = createDescriptorSetLayout(ctx_, {{kMaterialUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
-                                                       {kBaseColorTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {kEffectTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {kDetailTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {kLookupTable, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf}});
+    frameLayout_ = createDescriptorSetLayout(ctx_, {{BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}});
+    materialLayout_ = createDescriptorSetLayout(ctx_, {{BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
+                                                       {BINDING_BASE_COLOR_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                                       {BINDING_EFFECT_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                                       {BINDING_DETAIL_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                                       {BINDING_SHADING_TABLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf}});
     std::vector<VkDescriptorSetLayout> sets{frameLayout_, materialLayout_};
     if (rayScene_) sets.push_back(rayScene_->layout()); // set 2: the BVH (shaders/raytrace.glsl)
     pipelineLayout_ = createPipelineLayout(ctx_, sets, sizeof(GpuDrawData), VK_SHADER_STAGE_VERTEX_BIT);
@@ -110,19 +104,15 @@ void Renderer::createPipelines() {
 std::vector<Unique<VkPipeline>> Renderer::createMeshPipelines(VkFormat colorFormat, VkFormat depthFormat,
                                                               VkSampleCountFlagBits samples, bool mirroredView) {
     std::vector<Unique<VkPipeline>> out;
-    VkDevice device = ctx_.device();
     for (const auto& planned : plan_.pipelines) {
         const auto vert = compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines);
         const auto frag = compiler_.compile(ShaderStage::Fragment, "mesh.frag", planned.defines);
-        Unique<VkShaderModule> vs = createShaderModule(ctx_, vert), fs = createShaderModule(ctx_, frag);
-
-        VkPipelineShaderStageCreateInfo stages[2]{};
-        stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr};
-        stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr};
-
-        VkVertexInputBindingDescription bindings[2] = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
-                                                       {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
-        VkVertexInputAttributeDescription attributes[12] = {
+        GraphicsPipelineDesc desc;
+        desc.vertexSpirv = &vert;
+        desc.fragmentSpirv = &frag;
+        desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                               {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+        desc.vertexAttributes = {
             {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv0)},
@@ -130,72 +120,21 @@ std::vector<Unique<VkPipeline>> Renderer::createMeshPipelines(VkFormat colorForm
             {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
         };
         for (uint32_t c = 0; c < 7; ++c) // GpuInstance: local (4 columns), then the normal matrix's 3
-            attributes[5 + c] = {5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))};
-        VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-        vertexInput.vertexBindingDescriptionCount = 2;
-        vertexInput.pVertexBindingDescriptions = bindings;
-        vertexInput.vertexAttributeDescriptionCount = 12;
-        vertexInput.pVertexAttributeDescriptions = attributes;
-
-        VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-        assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-        VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-        viewport.viewportCount = 1;
-        viewport.scissorCount = 1;
-        VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-        raster.polygonMode = VK_POLYGON_MODE_FILL;
-        raster.cullMode = VK_CULL_MODE_BACK_BIT; // dynamic: double-sided materials draw with none
+            desc.vertexAttributes.push_back({5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))});
+        desc.layout = pipelineLayout_;
+        desc.colorFormat = colorFormat;
+        desc.depthFormat = depthFormat;
+        desc.samples = samples;
+        desc.cullMode = VK_CULL_MODE_BACK_BIT; // dynamic: double-sided materials draw with none
+        desc.dynamicCullMode = true;
         // glTF fronts are counter-clockwise. Vulkan's front-face test works in framebuffer
         // coordinates (y down) and the projection's Y flip mirrors the image into them, so the
         // two flips cancel and counter-clockwise stays front (checked by the winding test).
-        raster.frontFace = mirroredView ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-        raster.lineWidth = 1.0f;
-        VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-        multisample.rasterizationSamples = samples;
-        VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-        depth.depthTestEnable = VK_TRUE;
-        depth.depthWriteEnable = planned.features.alphaMode == scene::AlphaMode::Blend ? VK_FALSE : VK_TRUE;
-        depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-        VkPipelineColorBlendAttachmentState blendAttachment{};
-        blendAttachment.colorWriteMask = 0xF;
-        if (planned.features.alphaMode == scene::AlphaMode::Blend) {
-            blendAttachment.blendEnable = VK_TRUE;
-            blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-            blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
-            blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
-        }
-        VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-        blend.attachmentCount = 1;
-        blend.pAttachments = &blendAttachment;
-        VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE};
-        VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-        dynamic.dynamicStateCount = 3;
-        dynamic.pDynamicStates = dynamics;
-
-        VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-        rendering.colorAttachmentCount = 1;
-        rendering.pColorAttachmentFormats = &colorFormat;
-        rendering.depthAttachmentFormat = depthFormat;
-
-        VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-        info.pNext = &rendering;
-        info.stageCount = 2;
-        info.pStages = stages;
-        info.pVertexInputState = &vertexInput;
-        info.pInputAssemblyState = &assembly;
-        info.pViewportState = &viewport;
-        info.pRasterizationState = &raster;
-        info.pMultisampleState = &multisample;
-        info.pDepthStencilState = &depth;
-        info.pColorBlendState = &blend;
-        info.pDynamicState = &dynamic;
-        info.layout = pipelineLayout_;
-        VkPipeline pipeline = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-        out.emplace_back(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
+        desc.frontFace = mirroredView ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        const bool blend = planned.features.alphaMode == scene::AlphaMode::Blend;
+        desc.depthWrite = !blend;
+        desc.alphaBlend = blend;
+        out.push_back(createGraphicsPipeline(ctx_, desc));
         counters_.pipelinesCreated++;
     }
     return out;
@@ -209,7 +148,7 @@ void Renderer::createDescriptorSets() {
     frameBuffer_ = createBuffer(ctx_, sizeof(GpuFrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
     frameSet_ = allocateDescriptorSet(ctx_, descriptorPool_, frameLayout_);
     counters_.descriptorSetsAllocated++;
-    writeBufferDescriptor(ctx_, frameSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer_.buffer, 0, sizeof(GpuFrameData));
+    writeBufferDescriptor(ctx_, frameSet_, BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer_.buffer, 0, sizeof(GpuFrameData));
 
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx_.limits().minUniformBufferOffsetAlignment, 16);
     materialStride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
@@ -224,27 +163,27 @@ void Renderer::createDescriptorSets() {
         VkDescriptorSet set = allocateDescriptorSet(ctx_, descriptorPool_, materialLayout_);
         counters_.descriptorSetsAllocated++;
         materialSets_[size_t(material + 1)] = set;
-        for (uint32_t binding : {kBaseColorTexture, kEffectTexture, kDetailTexture, kLookupTable})
+        for (uint32_t binding : {BINDING_BASE_COLOR_TEXTURE, BINDING_EFFECT_TEXTURE, BINDING_DETAIL_TEXTURE, BINDING_SHADING_TABLE})
             writeImageDescriptor(ctx_, set, binding, sampled, gpuScene_->placeholder().view,
                                  gpuScene_->placeholderSampler(), readOnly);
-        writeBufferDescriptor(ctx_, set, kMaterialUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialBuffer_.buffer,
+        writeBufferDescriptor(ctx_, set, BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialBuffer_.buffer,
                               materialStride_ * VkDeviceSize(material + 1), sizeof(GpuMaterialData));
         if (m.baseColorTexture) {
             const scene::Texture& t = scene_.textures[size_t(m.baseColorTexture.texture)];
-            writeImageDescriptor(ctx_, set, kBaseColorTexture, sampled, gpuScene_->texture2D(t.image, true).view,
+            writeImageDescriptor(ctx_, set, BINDING_BASE_COLOR_TEXTURE, sampled, gpuScene_->texture2D(t.image, true).view,
                                  gpuScene_->sampler(t.sampler), readOnly);
         }
         if (m.bump) {
             const scene::Texture& t = scene_.textures[size_t(m.bump->heightTexture)];
-            writeImageDescriptor(ctx_, set, kDetailTexture, sampled, gpuScene_->texture2D(t.image, false).view,
+            writeImageDescriptor(ctx_, set, BINDING_DETAIL_TEXTURE, sampled, gpuScene_->texture2D(t.image, false).view,
                                  gpuScene_->sampler(t.sampler), readOnly);
         } else if (m.normalTexture) {
             const scene::Texture& t = scene_.textures[size_t(m.normalTexture.texture)];
-            writeImageDescriptor(ctx_, set, kDetailTexture, sampled, gpuScene_->texture2D(t.image, false).view,
+            writeImageDescriptor(ctx_, set, BINDING_DETAIL_TEXTURE, sampled, gpuScene_->texture2D(t.image, false).view,
                                  gpuScene_->sampler(t.sampler), readOnly);
         }
         if (const int lut = plan_.lutOf(material); lut >= 0)
-            writeImageDescriptor(ctx_, set, kLookupTable, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut), readOnly);
+            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut), readOnly);
         const bool effectSampled = plan_.pipelines[size_t(plan_.pipelineOf(material))].features.texgen;
         if (m.texgen && effectSampled) { // a ConstantColor plan (the bench's floor) samples nothing
             const auto& src = m.texgen->source;
@@ -252,18 +191,18 @@ void Renderer::createDescriptorSets() {
             switch (src.kind) {
             case scene::TextureSourceKind::Texture2D: {
                 const scene::Texture& t = scene_.textures[size_t(src.texture)];
-                writeImageDescriptor(ctx_, set, kEffectTexture, sampled, gpuScene_->texture2D(t.image, true).view,
+                writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, sampled, gpuScene_->texture2D(t.image, true).view,
                                      gpuScene_->sampler(t.sampler), readOnly);
                 break;
             }
             case scene::TextureSourceKind::Cube:
-                writeImageDescriptor(ctx_, set, kEffectTexture, sampled, gpuScene_->cubeTexture(src.faces, true, where).view,
+                writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, sampled, gpuScene_->cubeTexture(src.faces, true, where).view,
                                      src.cubeSampler >= 0 ? gpuScene_->sampler(src.cubeSampler) : gpuScene_->cubeSampler(),
                                      readOnly);
                 break;
             case scene::TextureSourceKind::Generated:
                 if (src.generated == scene::GeneratedMap::RayTraced) break; // traced per pixel: no map
-                writeImageDescriptor(ctx_, set, kEffectTexture, sampled, maps_->image(src.generated).view,
+                writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, sampled, maps_->image(src.generated).view,
                                      maps_->sampler(src.generated), readOnly);
                 break;
             }
@@ -283,13 +222,12 @@ void Renderer::setLights(const std::vector<scene::Light>& lights) {
 }
 
 void Renderer::updateFrameData() {
-    GpuFrameData data;
+    GpuFrameData data{};
     fillFrameData(view_, data);
     std::memcpy(frameBuffer_.mapped, &data, sizeof(data));
 }
 
 void Renderer::fillFrameData(const ViewSetup& view, GpuFrameData& data) const {
-    data.view = glm::mat4(view.view);
     data.projection = view.projection;
     data.viewInverse = glm::mat4(glm::inverse(view.view));
     data.ambientLight = glm::vec4(0.1f, 0.1f, 0.1f, 0.0f);
@@ -306,9 +244,9 @@ void Renderer::fillFrameData(const ViewSetup& view, GpuFrameData& data) const {
         }
         g.spotDirection = glm::vec4(unitOrZero(rotation * glm::dvec3(light.direction)), std::cos(light.outerConeAngle));
         g.params = glm::vec4(std::cos(light.innerConeAngle), light.range,
-                             light.type == scene::Light::Type::Directional ? 0.0f
-                             : light.type == scene::Light::Type::Point     ? 1.0f
-                                                                           : 2.0f,
+                             float(light.type == scene::Light::Type::Directional ? LIGHT_DIRECTIONAL
+                                   : light.type == scene::Light::Type::Point     ? LIGHT_POINT
+                                                                                 : LIGHT_SPOT),
                              0.0f);
     }
     if (lights_.empty()) { // headlight: a white directional light from the eye
@@ -325,7 +263,7 @@ void Renderer::updateMaterialData() {
     for (int material = -1; material < int(scene_.materials.size()); ++material) {
         if (plan_.pipelineOf(material) < 0) continue;
         const scene::Material& m = scene::materialOf(scene_, material);
-        GpuMaterialData data;
+        GpuMaterialData data{};
         convertMaterial(m, data);
         if (m.texgen) {
             const auto& tg = *m.texgen;
@@ -452,7 +390,7 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
             vkCmdSetCullMode(cmd, scene::materialOf(scene_, d.material).doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
             boundMaterial = d.material;
         }
-        GpuDrawData push;
+        GpuDrawData push{};
         const glm::dmat4 modelView = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)]));
         push.modelView = glm::mat4(modelView);
         push.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(modelView)))));

@@ -1,5 +1,5 @@
 #pragma once
-// Shader modules, pipeline layouts and compute pipelines.
+// Shader modules, pipeline layouts, graphics and compute pipelines, descriptor sets.
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +21,27 @@ Unique<VkDescriptorSetLayout> createDescriptorSetLayout(VulkanContext& ctx, cons
 Unique<VkPipelineLayout> createPipelineLayout(VulkanContext& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                               uint32_t pushConstantBytes, VkShaderStageFlags pushStages);
 Unique<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout, const std::vector<uint32_t>& spirv);
+
+// Everything that varies between the graphics pipelines Obscura makes; the rest is fixed:
+// triangle lists, one colour attachment (dynamic rendering), dynamic viewport and scissor.
+struct GraphicsPipelineDesc {
+    const std::vector<uint32_t>* vertexSpirv = nullptr;
+    const std::vector<uint32_t>* fragmentSpirv = nullptr;
+    std::vector<VkVertexInputBindingDescription> vertexBindings;
+    std::vector<VkVertexInputAttributeDescription> vertexAttributes;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkFormat colorFormat = VK_FORMAT_UNDEFINED;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED; // UNDEFINED: no depth attachment
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
+    bool dynamicCullMode = false; // vkCmdSetCullMode per draw (double-sided materials)
+    bool depthTest = true;
+    bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    bool alphaBlend = false; // premultiplied-free "over": src alpha, one minus src alpha
+};
+Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc);
 
 // A descriptor pool sized for `sets` sets of the given bindings (each binding counted per set).
 Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes);

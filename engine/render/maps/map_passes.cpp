@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "render/gpu_scene.h"
+#include "render/gpu_types.h"
+#include "render/maps/map_kind.h"
 #include "render/maps/scene_cube_pass.h"
 #include "render/renderer.h"
 #include "util/error.h"
@@ -17,15 +19,6 @@ using scene::GeneratedMap;
 using scene::MapFormat;
 
 namespace {
-
-struct MapPushConstants {
-    glm::vec4 eyeToWorld[3]{}; // columns
-    glm::vec4 sunDirection{0};
-    glm::vec4 lightDirection{0};
-    glm::vec4 specular{0};
-    glm::ivec4 sizes{0};
-    glm::vec4 extra{0};
-};
 
 VkFormat vulkanFormat(MapFormat f) {
     switch (f) {
@@ -45,18 +38,6 @@ const char* glslFormat(MapFormat f) {
     return "rgba16f";
 }
 
-const char* shaderFile(GeneratedMap kind) {
-    switch (kind) {
-    case GeneratedMap::SphereMap: return "sphere_map.comp";
-    case GeneratedMap::CubeMap: return "cube_map.comp";
-    case GeneratedMap::PhongMap: return "phong_map.comp";
-    case GeneratedMap::Stripes: return "stripes.comp";
-    case GeneratedMap::RayTraced: break; // no map
-    }
-    return "";
-}
-
-bool usesEnvironment(GeneratedMap kind) { return kind == GeneratedMap::SphereMap || kind == GeneratedMap::CubeMap; }
 
 // Unit direction from the eye to the first light, in eye space (headlight (0,0,1) without one).
 glm::vec3 eyeLightDirection(const ViewSetup& view, const std::vector<scene::Light>& lights) {
@@ -74,8 +55,6 @@ float toSrgb(float linear) {
     return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
 
-static_assert(sizeof(MapPushConstants) <= 128, "push constants must fit the 128-byte minimum");
-
 } // namespace
 
 glm::vec3 skySunDirection(const scene::Scene& scene) {
@@ -85,8 +64,9 @@ glm::vec3 skySunDirection(const scene::Scene& scene) {
 }
 
 struct MapPasses::BuiltMap {
+    const MapKind* kind = nullptr;
     PlannedMap plan;
-    int lutIndex = -1; // >= 0: a texture-shading table (plan.size/format/samples filled from it)
+    int tableIndex = -1; // >= 0: the texture-shading table plan.luts[tableIndex]
     std::string name;
     Image image;
     Unique<VkImageView> storageView;
@@ -98,7 +78,7 @@ struct MapPasses::BuiltMap {
     glm::vec3 builtLight{0};
     bool pendingTiming = false;
     int builtFromSceneCube = 0; // the scene cube's build count this map was built from
-    PlannedLut lutParams;
+    PlannedLut table;
     double lastMs = 0;
     int builds = 0;
 };
@@ -108,14 +88,14 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
     : ctx_(ctx), runner_(runner), scene_(scene), sceneCube_(sceneCube) {
     const auto& env = *scene.environment;
     sunDirection_ = skySunDirection(scene);
-    int envSource = 0;
+    int envSource = ENV_SKY;
     bool needsEnvironment = false;
-    for (const auto& m : plan.maps) needsEnvironment |= usesEnvironment(m.kind);
+    for (const auto& m : plan.maps) needsEnvironment |= mapKindOf(m.kind).samplesEnvironment;
     if (needsEnvironment) {
         switch (env.sourceKind) {
-        case scene::EnvironmentSourceKind::ProceduralSky: envSource = 0; break;
+        case scene::EnvironmentSourceKind::ProceduralSky: envSource = ENV_SKY; break;
         case scene::EnvironmentSourceKind::Equirect: {
-            envSource = 1;
+            envSource = ENV_EQUIRECT;
             environment_ = &gpuScene.texture2D(env.equirectImage, true);
             SamplerDesc desc; // wrap around in longitude, clamp at the poles
             desc.wrapV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -124,22 +104,23 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             break;
         }
         case scene::EnvironmentSourceKind::CubeFaces:
-            envSource = 2;
+            envSource = ENV_CUBE;
             environment_ = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
             environmentSampler_ = gpuScene.cubeSampler();
             break;
         case scene::EnvironmentSourceKind::SceneNode: // the cube rendered from the node (scene_cube_pass.h)
             if (!sceneCube) throw DeviceError("the scene as environment needs the scene cube pass");
-            envSource = 2;
+            envSource = ENV_CUBE;
             environment_ = &sceneCube->image();
             environmentSampler_ = sceneCube->sampler();
             break;
         }
     }
 
-    setLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                                                 {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
-    pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, sizeof(MapPushConstants), VK_SHADER_STAGE_COMPUTE_BIT);
+    setLayout_ = createDescriptorSetLayout(ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                                                 {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                  VK_SHADER_STAGE_COMPUTE_BIT}});
+    pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
     const uint32_t count = uint32_t(plan.maps.size() + plan.luts.size());
     pool_ = createDescriptorPool(ctx, count, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
@@ -151,17 +132,18 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         asMap.format = plan.luts[i].format;
         builds.push_back({asMap, int(i)});
     }
-    for (const auto& [planned, lutIndex] : builds) {
+    for (const auto& [planned, tableIndex] : builds) {
         auto map = std::make_unique<BuiltMap>();
+        const MapKind& kind = tableIndex >= 0 ? shadingTableKind() : mapKindOf(planned.kind);
+        map->kind = &kind;
         map->plan = planned;
-        map->lutIndex = lutIndex;
-        map->name = lutIndex >= 0 ? plan.luts[size_t(lutIndex)].name : planned.name();
-        const bool lut = lutIndex >= 0;
-        const bool cube = !lut && planned.kind == GeneratedMap::CubeMap;
-        const bool stripes = !lut && planned.kind == GeneratedMap::Stripes;
+        map->tableIndex = tableIndex;
+        if (tableIndex >= 0) map->table = plan.luts[size_t(tableIndex)];
+        map->name = tableIndex >= 0 ? map->table.name : planned.name();
+        const bool cube = kind.shape == MapKind::Shape::Cube;
         ImageDesc desc;
         desc.width = planned.size;
-        desc.height = stripes ? 1 : planned.size;
+        desc.height = kind.shape == MapKind::Shape::Row ? 1 : planned.size;
         desc.format = vulkanFormat(planned.format);
         desc.layers = cube ? 6 : 1;
         desc.cube = cube;
@@ -169,33 +151,27 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), desc.format, &props);
         const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-        // Tables are looked up at exact (s, t): no mips.
-        desc.mipLevels = !lut && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
+        desc.mipLevels = kind.mipmapped && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         map->image = createImage(ctx, desc);
         map->storageView = createImageView(ctx, map->image.image, cube ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
                                            desc.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers);
         SamplerDesc sd;
-        sd.wrapU = stripes ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        sd.wrapU = kind.wrapU;
         sd.wrapV = sd.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         map->sampler = createSampler(ctx, sd);
 
-        if (lut) sd.useMips = false;
+        const MapBuildInputs inputs{map->plan, tableIndex >= 0 ? &map->table : nullptr, scene.environment ? &*scene.environment : nullptr};
         ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
-        const bool environmentInput = !lut && usesEnvironment(planned.kind);
-        if (environmentInput) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
-        if (lut)
-            defines.push_back({"TABLE_MODEL", plan.luts[size_t(lutIndex)].model == scene::ShadingModel::Phong ? "1" : "2"});
-        map->pipeline = createComputePipeline(
-            ctx, pipelineLayout_,
-            compiler.compile(ShaderStage::Compute, lut ? "shading_lut.comp" : shaderFile(planned.kind), defines));
-        if (lut) map->lutParams = plan.luts[size_t(lutIndex)];
+        if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
+        if (kind.addDefines) kind.addDefines(inputs, defines);
+        map->pipeline = createComputePipeline(ctx, pipelineLayout_, compiler.compile(ShaderStage::Compute, kind.shader, defines));
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
-        writeImageDescriptor(ctx, map->set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
+        writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
-        const bool sampled = environmentInput && environment_;
-        writeImageDescriptor(ctx, map->set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+        const bool sampled = kind.samplesEnvironment && environment_;
+        writeImageDescriptor(ctx, map->set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                              sampled ? environment_->view : gpuScene.placeholder().view,
                              sampled ? environmentSampler_ : gpuScene.placeholderSampler(),
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -211,28 +187,21 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
     const glm::vec3 light = eyeLightDirection(view, lights);
     for (auto& map : maps_) {
         map->pendingTiming = false;
-        const bool lut = map->lutIndex >= 0;
-        bool stale = !map->built;
-        if (!lut && map->plan.viewDependent && map->builtRotation != eyeToWorld) stale = true;
-        if (!lut && map->plan.kind == GeneratedMap::PhongMap && map->builtLight != light) stale = true;
+        const MapKind& kind = *map->kind;
         const int cubeBuilds = sceneCube_ ? sceneCube_->builds() : 0;
-        if (!lut && usesEnvironment(map->plan.kind) && map->builtFromSceneCube != cubeBuilds) stale = true;
+        bool stale = !map->built;
+        if (kind.followsViewRotation && map->builtRotation != eyeToWorld) stale = true;
+        if (kind.followsLight && map->builtLight != light) stale = true;
+        if (kind.samplesEnvironment && map->builtFromSceneCube != cubeBuilds) stale = true;
         if (!stale) continue;
 
-        MapPushConstants push;
-        for (int c = 0; c < 3; ++c) push.eyeToWorld[c] = glm::vec4(eyeToWorld[c], 0.0f);
-        push.sunDirection = glm::vec4(sunDirection_, 0);
-        push.lightDirection = glm::vec4(light, 0);
-        push.sizes = glm::ivec4(int(map->plan.size), map->plan.samples, 0, 0);
-        if (lut) { // the table's parameters travel in the generic slots (shading_lut.comp)
-            push.sunDirection = glm::vec4(map->lutParams.ambient, 0);
-            push.lightDirection = glm::vec4(map->lutParams.diffuse, 0);
-            push.specular = glm::vec4(map->lutParams.specular, map->lutParams.shininess);
-        }
-        if (!lut && map->plan.kind == GeneratedMap::PhongMap && scene_.environment)
-            push.specular = glm::vec4(scene_.environment->phongSpecular, scene_.environment->phongShininess);
-        if (!lut && map->plan.kind == GeneratedMap::Stripes && scene_.environment)
-            push.extra.x = scene_.environment->stripesWidth;
+        MapBuildInputs inputs{map->plan, map->tableIndex >= 0 ? &map->table : nullptr,
+                              scene_.environment ? &*scene_.environment : nullptr};
+        inputs.eyeToWorld = eyeToWorld;
+        inputs.sunDirection = sunDirection_;
+        inputs.lightDirection = light;
+        alignas(16) unsigned char params[kMaxMapParamsBytes];
+        const uint32_t paramBytes = kind.writeParams(inputs, params);
 
         timer.begin(cmd, interval);
         const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
@@ -242,10 +211,11 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
                         0, 1);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
-        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
         const uint32_t n = map->plan.size;
-        if (!lut && map->plan.kind == GeneratedMap::Stripes) vkCmdDispatch(cmd, (n + 63) / 64, 1, 1);
-        else vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, !lut && map->plan.kind == GeneratedMap::CubeMap ? 6 : 1);
+        const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;
+        vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (rows + kind.localSizeY - 1) / kind.localSizeY,
+                      kind.shape == MapKind::Shape::Cube ? 6 : 1);
         recordMipGeneration(cmd, map->image, VK_IMAGE_LAYOUT_GENERAL);
         timer.end(cmd, interval);
         interval++;
@@ -274,25 +244,25 @@ void MapPasses::noteTimings(const std::vector<PassTiming>& passes) {
 
 const Image& MapPasses::image(GeneratedMap kind) const {
     for (const auto& m : maps_)
-        if (m->lutIndex < 0 && m->plan.kind == kind) return m->image;
+        if (m->tableIndex < 0 && m->plan.kind == kind) return m->image;
     throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
 }
 
 VkSampler MapPasses::sampler(GeneratedMap kind) const {
     for (const auto& m : maps_)
-        if (m->lutIndex < 0 && m->plan.kind == kind) return m->sampler;
+        if (m->tableIndex < 0 && m->plan.kind == kind) return m->sampler;
     throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
 }
 
 const Image& MapPasses::lutImage(int index) const {
     for (const auto& m : maps_)
-        if (m->lutIndex == index) return m->image;
+        if (m->tableIndex == index) return m->image;
     throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");
 }
 
 VkSampler MapPasses::lutSampler(int index) const {
     for (const auto& m : maps_)
-        if (m->lutIndex == index) return m->sampler;
+        if (m->tableIndex == index) return m->sampler;
     throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");
 }
 

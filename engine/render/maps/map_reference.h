@@ -1,6 +1,6 @@
 #pragma once
 // Double-precision CPU twins of the map-building compute shaders (shaders/sky.glsl,
-// map_common.glsl, sphere_map.comp, cube_map.comp, phong_map.comp, stripes.comp,
+// map_common.glsl, sphere_map.comp, cube_map.comp, phong_map.comp, contour_stripes.comp,
 // shading_table.glsl): the exact references the tests and the accuracy bench compare with.
 #include <glm/glm.hpp>
 

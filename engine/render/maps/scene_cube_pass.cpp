@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "render/gpu_types.h"
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
 #include "render/renderer.h"
@@ -13,16 +14,6 @@ namespace {
 
 constexpr VkFormat kCubeFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-
-// Twin of shaders/map_common.glsl's MapParams (cube_map.comp fills the sky).
-struct SkyPushConstants {
-    glm::vec4 eyeToWorld[3]{};
-    glm::vec4 sunDirection{0};
-    glm::vec4 lightDirection{0};
-    glm::vec4 specular{0};
-    glm::ivec4 sizes{0};
-    glm::vec4 extra{0};
-};
 
 } // namespace
 
@@ -83,10 +74,10 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Rende
     sampler_ = createSampler(ctx, sd);
 
     skyLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
-    skyPipelineLayout_ = createPipelineLayout(ctx, {skyLayout_}, sizeof(SkyPushConstants), VK_SHADER_STAGE_COMPUTE_BIT);
+    skyPipelineLayout_ = createPipelineLayout(ctx, {skyLayout_}, sizeof(gpu::EnvironmentMapParams), VK_SHADER_STAGE_COMPUTE_BIT);
     skyPipeline_ = createComputePipeline(ctx, skyPipelineLayout_,
                                          compiler.compile(ShaderStage::Compute, "cube_map.comp",
-                                                          {{"MAP_FORMAT", "rgba16f"}, {"ENV_SOURCE", "0"}}));
+                                                          {{"MAP_FORMAT", "rgba16f"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
     pool_ = createDescriptorPool(ctx, 7, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 6}});
     skySet_ = allocateDescriptorSet(ctx, pool_, skyLayout_);
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
@@ -119,7 +110,7 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
     transitionImage(cmd, cube_,
                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
                      VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
-    SkyPushConstants push;
+    gpu::EnvironmentMapParams push{};
     push.eyeToWorld[0] = {1, 0, 0, 0};
     push.eyeToWorld[1] = {0, 1, 0, 0};
     push.eyeToWorld[2] = {0, 0, 1, 0};

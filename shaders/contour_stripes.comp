@@ -5,14 +5,15 @@
 #include "map_common.glsl"
 
 layout(local_size_x = 64) in;
-layout(set = 0, binding = 0, MAP_FORMAT) uniform writeonly image2D outputMap;
+layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly image2D outputMap;
+layout(push_constant, std430) uniform Push { ContourStripesParams params; };
 
 void main() {
     const int N = params.sizes.x, k = params.sizes.y;
     uint i = gl_GlobalInvocationID.x;
     if (i >= uint(N)) return;
     float white = 0.0;
-    for (int a = 0; a < k; ++a) white += ((float(i) + (float(a) + 0.5) / float(k)) / float(N) < params.extra.x) ? 0.0 : 1.0;
+    for (int a = 0; a < k; ++a) white += ((float(i) + (float(a) + 0.5) / float(k)) / float(N) < params.stripeWidth.x) ? 0.0 : 1.0;
     white /= float(k);
     imageStore(outputMap, ivec2(i, 0), vec4(vec3(white), 1.0));
 }

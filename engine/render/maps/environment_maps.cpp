@@ -1,0 +1,39 @@
+// Sphere map and cube map from the environment (shaders/sphere_map.comp, shaders/cube_map.comp;
+// CPU references reference::sphereMapTexel and reference::cubeMapTexel).
+#include <cstring>
+
+#include "render/gpu_types.h"
+#include "render/maps/map_kind.h"
+
+namespace obscura {
+namespace {
+
+uint32_t writeEnvironmentParams(const MapBuildInputs& in, void* out) {
+    gpu::EnvironmentMapParams p{};
+    for (int c = 0; c < 3; ++c) p.eyeToWorld[c] = glm::vec4(in.eyeToWorld[c], 0.0f);
+    p.sunDirection = glm::vec4(in.sunDirection, 0.0f);
+    p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
+    std::memcpy(out, &p, sizeof(p));
+    return sizeof(p);
+}
+
+} // namespace
+
+const MapKind kSphereMapKind = {
+    .name = "sphereMap",
+    .shader = "sphere_map.comp",
+    .shape = MapKind::Shape::Square,
+    .samplesEnvironment = true,
+    .followsViewRotation = true, // a sphere map is built for the camera's rotation, as in GL
+    .writeParams = writeEnvironmentParams,
+};
+
+const MapKind kCubeMapKind = {
+    .name = "cubeMap",
+    .shader = "cube_map.comp",
+    .shape = MapKind::Shape::Cube,
+    .samplesEnvironment = true,
+    .writeParams = writeEnvironmentParams, // world-fixed: eyeToWorld unused
+};
+
+} // namespace obscura

@@ -1,0 +1,53 @@
+#pragma once
+// One kind of generated map: what the engine needs to know to build it, in one struct, so a
+// new kind is its own file (its MapKind, beside its compute shader in shaders/, its push-constant
+// struct in shaders/shader_interface.h and its CPU reference in map_reference.h) plus one line
+// in map_kinds.cpp. MapPasses builds every kind through this interface alone.
+#include <cstdint>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "render/render_plan.h"
+#include "scene/scene.h"
+#include "vk/shader_compiler.h"
+
+namespace obscura {
+
+// What a map's parameters may be computed from, at build time.
+struct MapBuildInputs {
+    const PlannedMap& plan;
+    const PlannedLut* table = nullptr;                       // texture-shading tables only
+    const scene::EnvironmentExtension* environment = nullptr; // the scene's OBSCURA_environment
+    glm::mat3 eyeToWorld{1};                                  // the current view's rotation, inverted
+    glm::vec3 sunDirection{0};                                // world, unit: the analytic sky's sun
+    glm::vec3 lightDirection{0};                              // eye, unit: towards the first light
+};
+
+constexpr uint32_t kMaxMapParamsBytes = 128; // the guaranteed push-constant minimum
+
+struct MapKind {
+    enum class Shape { Square, Cube, Row }; // N x N, six N x N faces, N x 1
+    const char* name;
+    const char* shader;       // the compute shader in shaders/
+    Shape shape = Shape::Square;
+    bool samplesEnvironment = false; // binds the environment source, compiled with ENV_SOURCE
+    bool mipmapped = true;           // tables are looked up at exact (s, t): no mips
+    VkSamplerAddressMode wrapU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    bool followsViewRotation = false; // rebuilt when the camera turns
+    bool followsLight = false;        // rebuilt when the first light moves
+    uint32_t localSizeX = 8, localSizeY = 8; // the shader's workgroup size
+    // Extra defines of the kind's shader (beyond MAP_FORMAT and ENV_SOURCE); may be null.
+    void (*addDefines)(const MapBuildInputs& in, ShaderDefines& defines) = nullptr;
+    // Writes the kind's push-constant struct (shader_interface.h) to `out`; returns its size.
+    uint32_t (*writeParams)(const MapBuildInputs& in, void* out) = nullptr;
+};
+
+// The kinds of scene::GeneratedMap that are maps (not RayTraced), and the texture-shading table.
+const MapKind& mapKindOf(scene::GeneratedMap kind);
+const MapKind& shadingTableKind();
+
+// Each kind's entry, defined in its own file (sphere_map.cpp, ...), listed in map_kinds.cpp.
+extern const MapKind kSphereMapKind, kCubeMapKind, kPhongMapKind, kContourStripesKind, kShadingTableKind;
+
+} // namespace obscura

@@ -1,0 +1,21 @@
+// The table of map kinds: the one place that lists them.
+#include "render/maps/map_kind.h"
+
+#include "util/error.h"
+
+namespace obscura {
+
+const MapKind& mapKindOf(scene::GeneratedMap kind) {
+    switch (kind) {
+    case scene::GeneratedMap::SphereMap: return kSphereMapKind;
+    case scene::GeneratedMap::CubeMap: return kCubeMapKind;
+    case scene::GeneratedMap::PhongMap: return kPhongMapKind;
+    case scene::GeneratedMap::Stripes: return kContourStripesKind;
+    case scene::GeneratedMap::RayTraced: break; // traced per pixel: no map
+    }
+    throw DeviceError(std::string("no map kind for \"") + scene::toString(kind) + "\"");
+}
+
+const MapKind& shadingTableKind() { return kShadingTableKind; }
+
+} // namespace obscura
