@@ -838,7 +838,8 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
     const CompressedParts compressed = prepareCompressed(doc, name);
     const bool retyped = retypeImageDataUris(doc);
     const bool rewrite = !compressed.empty() || retyped;
-    const std::vector<unsigned char> rewritten = rewrite ? replaceJson(bytes, binary, doc.dump()) : std::vector<unsigned char>();
+    const std::string text = rewrite ? doc.dump(-1, ' ', false, json::error_handler_t::replace) : std::string();
+    const std::vector<unsigned char> rewritten = rewrite ? replaceJson(bytes, binary, text) : std::vector<unsigned char>();
     const std::vector<unsigned char>& input = rewrite ? rewritten : bytes;
 
     ImageLimits limits{options.maxImageDimension, options.maxImagePixels, options.memoryBudget,
