@@ -292,6 +292,24 @@ TEST_F(Viewer, PrintsTheFrameRate) {
     EXPECT_NE(r.output.find("obscura-view: fps "), std::string::npos) << r.output;
 }
 
+// A view-dependent map is rebuilt only when the view turns: none a frame while the camera is
+// still, at least the showcase's sphere map every frame while it orbits (--print-fps counts them).
+TEST_F(Viewer, RebuildsViewDependentMapsOnlyWhenTheViewTurns) {
+    auto rebuildsPerFrame = [&](const std::string& name, const std::string& extra) {
+        const auto r = view(name, "--width 160 --height 120 --frames 12 --print-fps --no-overlay" + extra);
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        const size_t at = r.output.find(" rebuilds a frame");
+        const size_t start = at == std::string::npos ? at : r.output.rfind(", ", at);
+        if (start == std::string::npos) {
+            ADD_FAILURE() << "no rebuild count in the output:\n" << r.output;
+            return -1.0;
+        }
+        return std::stod(r.output.substr(start + 2, at - start - 2));
+    };
+    EXPECT_EQ(rebuildsPerFrame("maps_still", ""), 0.0) << "a still camera rebuilt a map";
+    EXPECT_GE(rebuildsPerFrame("maps_orbit", " --spin 2"), 1.0) << "the sphere map did not follow the orbiting camera";
+}
+
 // The screenshot is read back from the swapchain image; this checks that the same pixels
 // reach the X server's screen (Xvfb keeps it as an XWD file), i.e. that presenting works.
 TEST(ViewerOnScreen, PresentedPixelsReachTheXServer) {

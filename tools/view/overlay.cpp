@@ -1,5 +1,7 @@
 #include "overlay.h"
 
+#include <algorithm>
+
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
@@ -77,6 +79,8 @@ void Overlay::build(const OverlayContent& c) {
         ImGui::Begin("obscura-view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
         ImGui::Text("%.2f ms/frame  %.1f fps", c.frameMs, c.fps);
         ImGui::Text("renderFrame %.2f ms, overlay + blit + present %.2f ms", c.renderMs, c.presentMs);
+        ImGui::Text("  of renderFrame (device): maps %.2f ms (%d rebuilt), scene %.2f ms, rest %.2f ms", c.mapsMs, c.mapBuilds,
+                    c.sceneMs, std::max(0.0, c.renderMs - c.mapsMs - c.sceneMs));
         ImGui::TextUnformatted(c.device.c_str());
         ImGui::TextUnformatted(c.status.c_str());
         if (ImGui::CollapsingHeader("render plan", ImGuiTreeNodeFlags_DefaultOpen)) ImGui::TextUnformatted(c.plan.c_str());

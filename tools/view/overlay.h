@@ -20,6 +20,10 @@ namespace obscura::view {
 struct OverlayContent {
     double frameMs = 0, fps = 0;
     double renderMs = 0, presentMs = 0; // the last frame's renderFrame() and overlay + blit + present
+    // Inside renderFrame, device time of the last frame: map and table (re)builds, the scene
+    // pass, and how many maps were rebuilt (a view-dependent map only when the view turned).
+    double mapsMs = 0, sceneMs = 0;
+    int mapBuilds = 0;
     std::string device;
     std::string status; // window size, present mode, camera, light
     std::string plan;   // RenderPlan::describe()

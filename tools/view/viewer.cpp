@@ -219,6 +219,14 @@ OverlayContent Viewer::overlayContent() const {
     c.frameMs = smoothedMs_;
     c.renderMs = lastRenderMs_;
     c.presentMs = lastPresentMs_;
+    for (const auto& pass : renderer_->lastPasses()) {
+        if (pass.kind == "compute") {
+            c.mapsMs += pass.ms;
+            ++c.mapBuilds;
+        } else {
+            c.sceneMs += pass.ms;
+        }
+    }
     c.fps = smoothedMs_ > 0 ? 1000.0 / smoothedMs_ : 0;
     c.device = ctx_.deviceName();
     std::ostringstream status;
@@ -257,6 +265,10 @@ void Viewer::noteFrameTime(double ms) {
         frameMs_.push_back(ms);
         renderMsSum_ += lastRenderMs_;
         presentMsSum_ += lastPresentMs_;
+        for (const auto& pass : renderer_->lastPasses()) {
+            if (pass.kind == "compute") mapsMsSum_ += pass.ms, ++mapBuildsSum_;
+            else sceneMsSum_ += pass.ms;
+        }
     }
     const auto now = Clock::now();
     if (now - lastTitle_ > std::chrono::milliseconds(500)) {
@@ -371,9 +383,11 @@ ViewerResult Viewer::run() {
             const double mean = std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / double(frameMs_.size());
             const double n = double(frameMs_.size());
             std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; of which "
-                        "renderFrame %.2f ms, overlay + blit + present %.2f ms; %ux%u, %s, %s)\n",
-                        1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), renderMsSum_ / n, presentMsSum_ / n,
-                        extent.width, extent.height, ctx_.deviceName().c_str(), presentMode);
+                        "renderFrame %.2f ms (device: maps %.2f ms, %.2f rebuilds a frame; scene %.2f ms), overlay + blit + "
+                        "present %.2f ms; %ux%u, %s, %s)\n",
+                        1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), renderMsSum_ / n, mapsMsSum_ / n,
+                        double(mapBuildsSum_) / n, sceneMsSum_ / n, presentMsSum_ / n, extent.width, extent.height,
+                        ctx_.deviceName().c_str(), presentMode);
         }
     }
     ViewerResult r;

@@ -101,6 +101,8 @@ private:
     double smoothedMs_ = 0;
     std::vector<double> frameMs_;
     double renderMsSum_ = 0, presentMsSum_ = 0; // over the frames in frameMs_
+    double mapsMsSum_ = 0, sceneMsSum_ = 0;     // device time of map rebuilds and scene passes, same frames
+    uint64_t mapBuildsSum_ = 0;
     double lastRenderMs_ = 0, lastPresentMs_ = 0;
     uint64_t frames_ = 0;
     uint64_t framesSinceRebuild_ = 0;
