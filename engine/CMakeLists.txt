@@ -63,6 +63,8 @@ add_library(obscura_render STATIC
   render/maps/phong_map.cpp
   render/maps/contour_stripes.cpp
   render/maps/shading_table.cpp
+  render/background_pass.cpp
+  render/maps/environment_source.cpp
   render/maps/map_passes.cpp
   render/maps/map_reference.cpp
   render/maps/scene_cube_pass.cpp

@@ -70,4 +70,18 @@ ViewSetup cameraView(const scene::Scene& scene, int cameraIndex, float aspect) {
     return v;
 }
 
+OutputSize outputSize(const scene::Scene& scene, int cameraIndex, std::optional<uint32_t> width,
+                      std::optional<uint32_t> height) {
+    if (width && height) return {*width, *height};
+    double aspect = 1.0;
+    if (!scene.cameras.empty() && cameraIndex < int(scene.cameras.size())) {
+        const scene::Camera& cam = scene.cameras[size_t(std::max(cameraIndex, 0))];
+        if (cam.type == scene::Camera::Type::Perspective && cam.aspectRatio > 0) aspect = cam.aspectRatio;
+    }
+    auto side = [](double v) { return uint32_t(std::clamp(std::lround(v), 1L, 65536L)); };
+    if (height) return {side(*height * aspect), *height};
+    const uint32_t w = width ? *width : 1024;
+    return {w, side(w / aspect)};
+}
+
 } // namespace obscura

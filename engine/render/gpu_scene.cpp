@@ -139,7 +139,9 @@ VkSampler GpuScene::sampler(int index) {
 
 VkSampler GpuScene::cubeSampler() {
     if (!cubeSampler_) {
-        SamplerDesc desc;
+        SamplerDesc desc; // LINEAR, as a GL program that sets GL_LINEAR: no mip level is sampled
+        desc.useMips = false;
+        desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
         desc.wrapU = desc.wrapV = desc.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         cubeSampler_ = createSampler(ctx_, desc);
     }

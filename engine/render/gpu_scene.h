@@ -43,7 +43,7 @@ public:
     const Image& texture2D(int imageIndex, bool colorData);
     const Image& cubeTexture(const std::array<int, 6>& faces, bool colorData, const std::string& where);
     VkSampler sampler(int glTFSampler); // -1: glTF's default (trilinear, repeat)
-    VkSampler cubeSampler();            // clamp-to-edge, trilinear
+    VkSampler cubeSampler();            // a cubeTexture without sampler: clamp-to-edge, LINEAR, level 0 only
     // A 1x1 white texture for bindings a variant does not sample: lavapipe reads every
     // descriptor of a set, written or not, so none may be left empty.
     const Image& placeholder();

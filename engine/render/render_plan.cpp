@@ -213,6 +213,23 @@ void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::Textur
     plan.luts.push_back(lut);
 }
 
+// The background (docs/scene-format.md): the option, else the scene's, else the colour mode's
+// default: legacy clears to opaque black (GL's clear colour, alpha 1), sRGB shows the
+// environment where a source is given, else 0.05 grey.
+scene::Background resolveBackground(const scene::Scene& scene, const PlanOptions& options) {
+    const auto* env = scene.environment ? &*scene.environment : nullptr;
+    scene::Background b;
+    if (options.background) b = *options.background;
+    else if (env && env->background) b = *env->background;
+    else if (options.color == ColorMode::Legacy) b.color = {0, 0, 0, 1};
+    else if (env && env->hasSource) b.kind = scene::Background::Kind::Environment;
+    else b.color = {0.05f, 0.05f, 0.05f, 1};
+    if (b.kind == scene::Background::Kind::Environment && (!env || !env->hasSource))
+        throw InputError(scene.source.string() + ": --background environment shows the environment, but the scene " +
+                         (env ? "gives no extensions.OBSCURA_environment.source" : "has no OBSCURA_environment"));
+    return b;
+}
+
 } // namespace
 
 std::vector<LightKind> lightKindsOf(const std::vector<scene::Light>& lights) {
@@ -277,11 +294,15 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
                  scene.source.string() + ": " + std::to_string(scene.lights.size()) + " lights; lighting uses the first " +
                      std::to_string(kMaxLights) + " (OpenGL 2.1's guaranteed count)");
 
-    // The scene as environment: its cube is rendered first, when a map is built from it.
+    plan.background = resolveBackground(scene, options);
+    if (scene.environment && scene.environment->hasSource) plan.environmentSource = scene::toString(scene.environment->sourceKind);
+    // The scene as environment: its cube is rendered first, when a map or the background is built from it.
+    const bool sceneSource = scene.environment && scene.environment->hasSource &&
+                             scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode;
     for (const auto& map : plan.maps)
-        if (scene.environment && scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode &&
-            (map.kind == GeneratedMap::SphereMap || map.kind == GeneratedMap::CubeMap))
+        if (sceneSource && (map.kind == GeneratedMap::SphereMap || map.kind == GeneratedMap::CubeMap))
             plan.sceneEnvironment = true;
+    if (sceneSource && plan.drawsEnvironmentBackground()) plan.sceneEnvironment = true;
     if (plan.sceneEnvironment) plan.passes.push_back({"build sceneCube", "graphics"});
     for (const auto& map : plan.maps) plan.passes.push_back({"build " + map.name(), "compute"});
     for (const auto& lut : plan.luts) plan.passes.push_back({"build " + lut.name, "compute"});
@@ -294,6 +315,10 @@ std::string RenderPlan::describe() const {
     out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + luts.size() << " generated map(s), "
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy")
         << ", lighting " << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
+    out << "background: " << scene::describe(background)
+        << (drawsEnvironmentBackground() ? " (" + environmentSource + ", the background pipeline drawn first in the scene pass)"
+                                         : std::string(" (the clear colour)"))
+        << "\n";
     out << "passes:\n";
     for (size_t i = 0; i < passes.size(); ++i) out << "  " << i + 1 << ". " << passes[i].name << " (" << passes[i].kind << ")\n";
     out << "pipelines:\n";
@@ -319,6 +344,8 @@ nlohmann::json RenderPlan::toJson() const {
     j["color"] = options.color == ColorMode::Srgb ? "srgb" : "legacy";
     j["lighting"] = toString(options.lighting);
     j["samples"] = options.samples;
+    if (drawsEnvironmentBackground()) j["background"] = "environment";
+    else j["background"] = {background.color.r, background.color.g, background.color.b, background.color.a};
     for (const auto& p : passes) j["passes"].push_back({{"name", p.name}, {"kind", p.kind}});
     for (const auto& p : pipelines) {
         nlohmann::json defines = nlohmann::json::array();

@@ -34,6 +34,7 @@ struct PlanOptions {
     uint32_t samples = 1; // MSAA
     DebugOutput debug = DebugOutput::None;
     int bumpDifferences = 0; // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
+    std::optional<scene::Background> background; // --background: overrides the scene's
 };
 
 enum class ShadingFeature { None, Phong, Seeliger };
@@ -120,6 +121,12 @@ struct RenderPlan {
     std::vector<LightKind> lights; // the layout the lit pipelines were compiled for
     bool rayTracing = false;       // some material traces the scene: the BVH is built and bound
     bool sceneEnvironment = false; // OBSCURA_environment source "scene": the cube is rendered from a node
+    // What shows where no geometry is drawn. Kind::Environment: the background pipeline
+    // (render/background_pass.h) draws the environment first in the scene pass; a colour is
+    // the clear colour.
+    scene::Background background;
+    std::string environmentSource; // the source's name where one is given ("procedural sky", "equirect", ...)
+    bool drawsEnvironmentBackground() const { return background.kind == scene::Background::Kind::Environment; }
 
     int pipelineOf(int material) const { return materialPipeline[size_t(material + 1)]; }
     int lutOf(int material) const { return materialLut[size_t(material + 1)]; }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raytrace/ray_scene.h"
+#include "render/background_pass.h"
 #include "render/maps/map_passes.h"
 #include "render/maps/scene_cube_pass.h"
 #include "util/error.h"
@@ -59,6 +60,7 @@ glm::vec3 unitOrZero(const glm::dvec3& v) {
 Renderer::Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
                    const RenderOptions& options)
     : ctx_(ctx), compiler_(compiler), scene_(scene), plan_(plan), options_(options), runner_(ctx), timer_(ctx, 16) {
+    if (options.background) plan_.background = {scene::Background::Kind::Color, *options.background};
     lights_ = scene.lights;
     const float aspect = float(options.width) / float(options.height);
     view_ = cameraView(scene, options.camera, aspect);
@@ -75,6 +77,11 @@ Renderer::Renderer(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Sc
     createPipelines();
     pipelineCreateMs_ = msSince(start);
     if (plan.sceneEnvironment) sceneCube_ = std::make_unique<SceneCubePass>(ctx, compiler, *this, scene, plan);
+    if (plan_.drawsEnvironmentBackground()) {
+        background_ = std::make_unique<BackgroundPass>(ctx, compiler, *gpuScene_, scene, sceneCube_.get(), target_.colorFormat(),
+                                                       target_.depth.desc.format, target_.samples);
+        counters_.pipelinesCreated++;
+    }
     if (!plan.maps.empty() || !plan.luts.empty())
         maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan, sceneCube_.get());
     start = Clock::now();
@@ -276,11 +283,12 @@ void Renderer::updateMaterialData() {
                 data.texgenPlanes[c] = glm::vec4(plane);
             }
             glm::dmat4 textureMatrix = tg.textureMatrix;
-            // Cube maps are world-fixed environments: reflection and normal vectors go eye -> world first.
+            // Cube lookups in "world" space (the default) take the eye-space vectors to the world
+            // first, T = textureMatrix * R_view^-1; "eye" is GL's own, T = textureMatrix.
             const bool cube = tg.source.kind == scene::TextureSourceKind::Cube ||
                               (tg.source.kind == scene::TextureSourceKind::Generated &&
                                tg.source.generated == scene::GeneratedMap::CubeMap);
-            if (cube) textureMatrix = textureMatrix * eyeToWorldRotation;
+            if (cube && tg.cubeSpace == scene::CubeSpace::World) textureMatrix = textureMatrix * eyeToWorldRotation;
             data.textureMatrix = glm::mat4(textureMatrix);
         }
         std::memcpy(static_cast<char*>(materialBuffer_.mapped) + materialStride_ * VkDeviceSize(material + 1), &data,
@@ -311,7 +319,8 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{options_.background.r, options_.background.g, options_.background.b, options_.background.a}};
+    const glm::vec4 clear = plan_.background.color; // the environment background covers it
+    color.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
     if (msaa) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
         color.resolveImageView = target_.color.view;
@@ -330,6 +339,7 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
+    if (background_) background_->record(cmd, view_, {target_.width, target_.height});
     recordDraws(cmd, view_, frameSet_, pipelines_, {target_.width, target_.height}, {});
     vkCmdEndRendering(cmd);
     transitionImage(cmd, target_.color,

@@ -3,6 +3,7 @@
 // renders frames of the scene into an offscreen target. Everything expensive happens in
 // the constructor; steady-state frames allocate and create nothing.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 
 namespace obscura {
 
+class BackgroundPass;
 class MapPasses;
 class SceneCubePass;
 namespace raytrace { class RayScene; }
@@ -28,7 +30,9 @@ struct RenderOptions {
     uint32_t width = 1024, height = 1024;
     int camera = -1;            // -1: the scene's first camera (or a framing of the bounds)
     bool floatTarget = false;   // RGBA32F target (for NaN/Inf scans); otherwise 8-bit
-    glm::vec4 background{0.05f, 0.05f, 0.05f, 1.0f}; // linear
+    // A clear colour (linear) replacing the plan's background (the bench masks its clear
+    // colour); unset: the plan's background (render_plan.h).
+    std::optional<glm::vec4> background;
 };
 
 struct PassTiming {
@@ -110,6 +114,7 @@ private:
     std::unique_ptr<MapPasses> maps_;
     std::unique_ptr<raytrace::RayScene> rayScene_;  // plan.rayTracing: the BVH, descriptor set 2
     std::unique_ptr<SceneCubePass> sceneCube_;      // plan.sceneEnvironment
+    std::unique_ptr<BackgroundPass> background_;    // plan.drawsEnvironmentBackground()
     RenderTarget target_;
     ViewSetup view_;
     std::vector<scene::Light> lights_;

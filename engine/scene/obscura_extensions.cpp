@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -124,7 +125,7 @@ std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
 
 TexgenExtension parseTexgen(const json& j, const std::string& path) {
     rejectUnknownFields(j, path, {"s", "t", "r", "q", "eyePlaneSpace", "textureMatrix", "texture", "cubeTexture",
-                                  "generated", "combine"});
+                                  "generated", "combine", "cubeSpace"});
     TexgenExtension ext;
     const char* names[4] = {"s", "t", "r", "q"};
     ext.coords[0].plane = {1, 0, 0, 0};
@@ -192,6 +193,12 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
         ext.source.generated = *map;
     }
     if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
+    if (j.contains("cubeSpace")) {
+        const std::string s = string(j["cubeSpace"], path + ".cubeSpace");
+        if (s == "world") ext.cubeSpace = CubeSpace::World;
+        else if (s == "eye") ext.cubeSpace = CubeSpace::Eye;
+        else fail(path + ".cubeSpace", "expected \"world\" or \"eye\", got \"" + s + "\"");
+    }
     return ext;
 }
 
@@ -233,34 +240,42 @@ TextureShadingExtension parseTextureShading(const json& j, const std::string& pa
 }
 
 EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
-    rejectUnknownFields(j, path, {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format"});
+    rejectUnknownFields(j, path, {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format", "background"});
     EnvironmentExtension env;
-    if (!j.contains("source")) fail(path + ".source", "missing (equirect, cubeFaces, procedural or scene)");
-    const json& src = j["source"];
     const std::string spath = path + ".source";
-    if (!src.is_object() || src.size() != 1) fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
-    if (src.contains("equirect")) {
-        const json& e = src["equirect"];
-        if (!e.is_object() || !e.contains("image")) fail(spath + ".equirect", "expected { \"image\": N }");
-        env.sourceKind = EnvironmentSourceKind::Equirect;
-        env.equirectImage = integer(e["image"], spath + ".equirect.image", 0, 1 << 30);
-    } else if (src.contains("cubeFaces")) {
-        const json& f = src["cubeFaces"];
-        if (!f.is_array() || f.size() != 6) fail(spath + ".cubeFaces", "expected six image indices (+X, -X, +Y, -Y, +Z, -Z)");
-        env.sourceKind = EnvironmentSourceKind::CubeFaces;
-        for (int i = 0; i < 6; ++i) env.cubeFaces[i] = integer(f[i], spath + ".cubeFaces[" + std::to_string(i) + "]", 0, 1 << 30);
-    } else if (src.contains("procedural")) {
-        const std::string p = string(src["procedural"], spath + ".procedural");
-        if (p != "sky") fail(spath + ".procedural", "expected \"sky\", got \"" + p + "\"");
-        env.sourceKind = EnvironmentSourceKind::ProceduralSky;
-    } else if (src.contains("scene")) {
-        const json& s = src["scene"];
-        if (!s.is_object() || !s.contains("node")) fail(spath + ".scene", "expected { \"node\": N }");
-        env.sourceKind = EnvironmentSourceKind::SceneNode;
-        env.sceneNode = integer(s["node"], spath + ".scene.node", 0, 1 << 30);
-    } else {
-        fail(spath, "expected one of equirect, cubeFaces, procedural, scene");
+    env.hasSource = j.contains("source");
+    if (env.hasSource) {
+        const json& src = j["source"];
+        if (!src.is_object() || src.size() != 1) fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
+        if (src.contains("equirect")) {
+            const json& e = src["equirect"];
+            if (!e.is_object() || !e.contains("image")) fail(spath + ".equirect", "expected { \"image\": N }");
+            env.sourceKind = EnvironmentSourceKind::Equirect;
+            env.equirectImage = integer(e["image"], spath + ".equirect.image", 0, 1 << 30);
+        } else if (src.contains("cubeFaces")) {
+            const json& f = src["cubeFaces"];
+            if (!f.is_array() || f.size() != 6) fail(spath + ".cubeFaces", "expected six image indices (+X, -X, +Y, -Y, +Z, -Z)");
+            env.sourceKind = EnvironmentSourceKind::CubeFaces;
+            for (int i = 0; i < 6; ++i) env.cubeFaces[i] = integer(f[i], spath + ".cubeFaces[" + std::to_string(i) + "]", 0, 1 << 30);
+        } else if (src.contains("procedural")) {
+            const std::string p = string(src["procedural"], spath + ".procedural");
+            if (p != "sky") fail(spath + ".procedural", "expected \"sky\", got \"" + p + "\"");
+            env.sourceKind = EnvironmentSourceKind::ProceduralSky;
+        } else if (src.contains("scene")) {
+            const json& s = src["scene"];
+            if (!s.is_object() || !s.contains("node")) fail(spath + ".scene", "expected { \"node\": N }");
+            env.sourceKind = EnvironmentSourceKind::SceneNode;
+            env.sceneNode = integer(s["node"], spath + ".scene.node", 0, 1 << 30);
+        } else {
+            fail(spath, "expected one of equirect, cubeFaces, procedural, scene");
+        }
     }
+    // Maps sampled from the environment (and a background showing it) need a source; stripes
+    // and the Phong map do not.
+    for (const char* map : {"sphereMap", "cubeMap"})
+        if (j.contains(map) && !env.hasSource)
+            fail(path + "." + map, std::string("the ") + map + " is built from the environment, but " + path +
+                                       " has no \"source\" (equirect, cubeFaces, procedural or scene)");
     if (j.contains("sphereMap")) {
         rejectUnknownFields(j["sphereMap"], path + ".sphereMap", {"size"});
         env.sphereMapSize = mapSize(j["sphereMap"], path + ".sphereMap");
@@ -296,7 +311,69 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
         else if (f == "rgba32f") env.format = MapFormat::RGBA32F;
         else fail(path + ".format", "expected \"rgba8\", \"rgba16f\" or \"rgba32f\", got \"" + f + "\"");
     }
+    if (j.contains("background")) {
+        const json& b = j["background"];
+        const std::string bpath = path + ".background";
+        Background background;
+        if (b.is_string()) {
+            if (b.get<std::string>() != "environment")
+                fail(bpath, "expected [r, g, b, a] or \"environment\", got " + b.dump());
+            if (!env.hasSource)
+                fail(bpath, "\"environment\" shows the environment, but " + path + " has no \"source\"");
+            background.kind = Background::Kind::Environment;
+        } else {
+            if (!b.is_array() || b.size() != 4) fail(bpath, "expected [r, g, b, a] (linear) or \"environment\"");
+            for (int i = 0; i < 4; ++i) {
+                const std::string cpath = bpath + "[" + std::to_string(i) + "]";
+                background.color[i] = float(number(b[i], cpath));
+                if (background.color[i] < 0 || (i == 3 && background.color[i] > 1))
+                    fail(cpath, i == 3 ? "expected an alpha in 0..1" : "expected a colour component >= 0");
+            }
+        }
+        env.background = background;
+    }
     return env;
+}
+
+const char* toString(EnvironmentSourceKind kind) {
+    switch (kind) {
+    case EnvironmentSourceKind::Equirect: return "equirect";
+    case EnvironmentSourceKind::CubeFaces: return "cubeFaces";
+    case EnvironmentSourceKind::ProceduralSky: return "procedural sky";
+    case EnvironmentSourceKind::SceneNode: return "scene";
+    }
+    return "?";
+}
+
+Background parseBackgroundOption(const std::string& text, const std::string& what) {
+    Background background;
+    if (text == "environment") {
+        background.kind = Background::Kind::Environment;
+        return background;
+    }
+    std::string numbers = text;
+    if (numbers.size() >= 2 && numbers.front() == '[' && numbers.back() == ']') numbers = numbers.substr(1, numbers.size() - 2);
+    for (char& c : numbers)
+        if (c == ',') c = ' ';
+    std::istringstream in(numbers);
+    int count = 0;
+    double v = 0;
+    while (in >> v) {
+        if (count == 4 || !std::isfinite(v) || v < 0 || (count == 3 && v > 1)) { count = -1; break; }
+        background.color[count++] = float(v);
+    }
+    if (count != 4 || !in.eof())
+        throw InputError(what + ": expected \"environment\" or four linear numbers r,g,b,a (each >= 0, alpha <= 1), got \"" +
+                         text + "\"");
+    return background;
+}
+
+std::string describe(const Background& background) {
+    if (background.kind == Background::Kind::Environment) return "environment";
+    std::ostringstream out;
+    out << "[" << background.color.r << ", " << background.color.g << ", " << background.color.b << ", "
+        << background.color.a << "]";
+    return out.str();
 }
 
 } // namespace obscura::scene

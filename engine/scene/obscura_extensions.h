@@ -14,6 +14,9 @@ enum class TexgenMode { None, ObjectLinear, EyeLinear, SphereMap, ReflectionMap,
 const char* toString(TexgenMode mode);
 
 enum class EyePlaneSpace { Eye, World };
+// The space of cube lookups: "world" takes the coordinates from eye to world first
+// (T = textureMatrix * R_view^-1), "eye" is GL's own (T = textureMatrix).
+enum class CubeSpace { World, Eye };
 enum class Combine { Modulate, Replace, Decal, Add };
 const char* toString(Combine combine);
 
@@ -44,6 +47,7 @@ struct TexgenExtension {
     glm::dmat4 textureMatrix{1};
     TextureSource source;
     Combine combine = Combine::Modulate;
+    CubeSpace cubeSpace = CubeSpace::World;
 };
 
 struct BumpExtension {
@@ -69,7 +73,23 @@ enum class EnvironmentSourceKind { Equirect, CubeFaces, ProceduralSky, SceneNode
 enum class MapFormat { RGBA8, RGBA16F, RGBA32F };
 const char* toString(MapFormat format);
 
+// What shows where no geometry is drawn: a linear colour, or the environment seen through
+// each pixel (the function the maps are built from).
+struct Background {
+    enum class Kind { Color, Environment };
+    Kind kind = Kind::Color;
+    glm::vec4 color{0, 0, 0, 1}; // linear; Kind::Color only
+    bool operator==(const Background&) const = default;
+};
+// "environment", or "r,g,b,a" / "[r, g, b, a]" (linear): the --background option; throws
+// InputError naming `what` otherwise.
+Background parseBackgroundOption(const std::string& text, const std::string& what);
+std::string describe(const Background& background);
+
 struct EnvironmentExtension {
+    // false where the scene gives no "source" (the parser sets it); needed only by sphereMap,
+    // cubeMap and an "environment" background.
+    bool hasSource = true;
     EnvironmentSourceKind sourceKind = EnvironmentSourceKind::ProceduralSky;
     int equirectImage = -1;
     std::array<int, 6> cubeFaces{};
@@ -84,7 +104,9 @@ struct EnvironmentExtension {
     float stripesWidth = 0.5f;
     int samples = 1; // k: k*k supersamples per texel
     MapFormat format = MapFormat::RGBA16F;
+    std::optional<Background> background; // absent: the defaults of the colour mode (render_plan.h)
 };
+const char* toString(EnvironmentSourceKind kind);
 
 // Parsers. `path` is the JSON path of the object, e.g. "materials[2].extensions.OBSCURA_texgen",
 // used in error messages; they throw InputError.

@@ -1,7 +1,7 @@
 // obscura-render: renders glTF scenes offscreen to PNG, and checks them against expected images.
 //   obscura-render SCENE -o OUT.png [--expect EXPECTED.png] [SCENE -o OUT.png ...] [--list FILE]
 //                  [--suite DIR --out-dir DIR] [--tolerance SPEC] [--update] [--junit FILE] [--html FILE]
-//                  [--width W] [--height H] [--camera N] [--samples N] [--frames N] [--stats OUT.json]
+//                  [--width W] [--height H] [--background environment|R,G,B,A] [--camera N] [--samples N] [--frames N] [--stats OUT.json]
 //                  [--device NAME] [--color srgb|legacy] [--lighting fragment|gl] [--plan] [--dump-maps DIR] [--allow-outside DIR]
 //                  [--memory-budget MB] [--float-output OUT.hdr]
 // Several scenes render in one process (batch mode), sharing the device and the compiled shaders.
@@ -29,8 +29,10 @@ int printPlans(const Arguments& args) {
     for (const auto& job : jobs) {
         if (!job.refused.empty()) throw obscura::InputError(job.refused);
         if (jobs.size() > 1) std::cout << job.scene << ":\n";
-        std::cout << obscura::buildRenderPlan(obscura::scene::loadScene(job.scene, loadOptionsFor(args)), planOptionsFor(args))
-                         .describe();
+        const obscura::scene::Scene scene = obscura::scene::loadScene(job.scene, loadOptionsFor(args));
+        const obscura::OutputSize size = outputSizeFor(args, scene);
+        std::cout << "output: " << size.width << "x" << size.height << "\n"
+                  << obscura::buildRenderPlan(scene, planOptionsFor(args)).describe();
     }
     return kSuccess;
 }
@@ -71,8 +73,12 @@ int main(int argc, char** argv) {
     app.add_option("--out-dir", args.outDir, "folder for the outputs of --suite, and of relative -o / --list outputs");
     app.add_option("--junit", args.junit, "write a JUnit XML report (one test case per scene)");
     app.add_option("--html", args.html, "write an HTML report: expected, actual and difference side by side, failures first");
-    app.add_option("--width", args.width, "image width")->check(CLI::Range(1u, 65536u));
-    app.add_option("--height", args.height, "image height")->check(CLI::Range(1u, 65536u));
+    app.add_option("--width", args.width, "image width (default: 1024, or from --height and the camera's aspectRatio)")
+        ->check(CLI::Range(1u, 65536u));
+    app.add_option("--height", args.height, "image height (default: from the width and the camera's aspectRatio)")
+        ->check(CLI::Range(1u, 65536u));
+    app.add_option("--background", args.background,
+                   "what shows where no geometry is drawn: environment, or linear R,G,B,A (overrides the scene)");
     app.add_option("--camera", args.camera, "camera index (in node order)")->check(CLI::NonNegativeNumber);
     app.add_option("--samples", args.samples, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1u, 2u, 4u, 8u, 16u}));
     app.add_option("--frames", args.frames, "render this many frames (the stats give the steady-state frame time)")

@@ -17,7 +17,8 @@ struct Arguments {
     bool update = false;
     std::string junit;
     std::string html;
-    uint32_t width = 1024, height = 1024;
+    uint32_t width = 0, height = 0; // 0: not given (the camera's aspectRatio decides, width 1024)
+    std::string background;         // --background; empty: the scene's (or the colour mode's default)
     int camera = -1;
     uint32_t samples = 1;
     uint32_t frames = 1;

@@ -39,7 +39,13 @@ PlanOptions planOptionsFor(const Arguments& args) {
     planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
     planOptions.lighting = *lightingModeFromString(args.lighting);
     planOptions.samples = args.samples;
+    if (!args.background.empty()) planOptions.background = scene::parseBackgroundOption(args.background, "--background");
     return planOptions;
+}
+
+OutputSize outputSizeFor(const Arguments& args, const scene::Scene& scene) {
+    auto given = [](uint32_t v) { return v ? std::optional<uint32_t>(v) : std::nullopt; };
+    return outputSize(scene, args.camera, given(args.width), given(args.height));
 }
 
 RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job) {
@@ -52,15 +58,16 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
     const scene::Scene scene = scene::loadScene(job.scene, loadOptionsFor(args));
     const PlanOptions planOptions = planOptionsFor(args);
     const RenderPlan plan = buildRenderPlan(scene, planOptions);
+    const OutputSize size = outputSizeFor(args, scene);
     const double loadMs = msSince(t);
     // Refused before anything is allocated on the device.
-    checkMemoryBudget(estimateResources(scene, plan, args.width, args.height, args.samples, !args.floatOutput.empty()),
+    checkMemoryBudget(estimateResources(scene, plan, size.width, size.height, args.samples, !args.floatOutput.empty()),
                       args.memoryBudgetMb << 20, job.scene);
-    checkDeviceLimits(ctx.limits(), scene, plan, args.width, args.height);
+    checkDeviceLimits(ctx.limits(), scene, plan, size.width, size.height);
 
     RenderOptions renderOptions;
-    renderOptions.width = args.width;
-    renderOptions.height = args.height;
+    renderOptions.width = size.width;
+    renderOptions.height = size.height;
     renderOptions.camera = args.camera;
     renderOptions.floatTarget = !args.floatOutput.empty();
     t = Clock::now();
@@ -94,8 +101,8 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
 
     stats["scene"] = job.scene;
     stats["output"] = job.output;
-    stats["width"] = args.width;
-    stats["height"] = args.height;
+    stats["width"] = size.width;
+    stats["height"] = size.height;
     stats["samples"] = renderer.target().samples;
     stats["passes"] = nlohmann::json::array();
     for (const auto& p : renderer.lastPasses()) stats["passes"].push_back({{"name", p.name}, {"kind", p.kind}, {"ms", p.ms}});

@@ -5,6 +5,7 @@
 #include "image/image_io.h"
 #include "jobs.h"
 #include "options.h"
+#include "render/camera.h"
 #include "render/render_plan.h"
 #include "scene/gltf_loader.h"
 #include "vk/context.h"
@@ -23,5 +24,7 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
 
 scene::LoadOptions loadOptionsFor(const Arguments& args);
 PlanOptions planOptionsFor(const Arguments& args);
+// --width/--height as given; a missing side follows the camera's aspectRatio (width 1024 by default).
+OutputSize outputSizeFor(const Arguments& args, const scene::Scene& scene);
 
 } // namespace obscura::render_tool

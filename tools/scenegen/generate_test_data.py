@@ -864,6 +864,7 @@ def write_bad():
         ("texgen_plane_inf", dict(tex, s={"mode": "EYE_LINEAR", "plane": [1, "__INF__", 0, 0]}), [T + ".s.plane[1]", "expected a finite number"]),
         ("texgen_plane_not_number", dict(tex, t={"mode": "OBJECT_LINEAR", "plane": [1, 0, "z", 0]}), [T + ".t.plane[2]", "expected a number"]),
         ("texgen_eye_plane_space_unknown", dict(tex, eyePlaneSpace="object"), [T + ".eyePlaneSpace", "expected \"eye\" or \"world\""]),
+        ("texgen_cube_space_unknown", dict(tex, cubeSpace="object"), [T + ".cubeSpace", "expected \"world\" or \"eye\""]),
         ("texgen_texture_matrix_size", dict(tex, textureMatrix=[1, 0, 0, 1]), [T + ".textureMatrix", "expected 16 numbers"]),
         ("texgen_texture_matrix_inf", dict(tex, textureMatrix=[1, 0, 0, 0, 0, "__INF__", 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
          [T + ".textureMatrix[5]", "expected a finite number"]),
@@ -911,7 +912,12 @@ def write_bad():
     sky = {"procedural": "sky"}
     for name, env, expect in [
         ("env_not_object", [], [E, "expected an object"]),
-        ("env_no_source", {"sphereMap": {}}, [E + ".source", "missing"]),
+        ("env_no_source", {"sphereMap": {}}, [E + ".sphereMap", "the sphereMap is built from the environment", "no \"source\""]),
+        ("env_cube_map_no_source", {"stripes": {}, "cubeMap": {}}, [E + ".cubeMap", "the cubeMap is built from the environment", "no \"source\""]),
+        ("env_background_environment_no_source", {"phongMap": {}, "background": "environment"}, [E + ".background", "has no \"source\""]),
+        ("env_background_three_numbers", {"source": sky, "background": [0, 0, 0]}, [E + ".background", "expected [r, g, b, a]"]),
+        ("env_background_unknown_word", {"source": sky, "background": "sky"}, [E + ".background", "expected [r, g, b, a] or \"environment\""]),
+        ("env_background_negative", {"source": sky, "background": [0, -1, 0, 1]}, [E + ".background[1]", "expected a colour component >= 0"]),
         ("env_two_sources", {"source": {"procedural": "sky", "equirect": {"image": 0}}}, [E + ".source", "exactly one of"]),
         ("env_source_unknown", {"source": {"hdri": 0}}, [E + ".source", "expected one of equirect, cubeFaces, procedural, scene"]),
         ("env_equirect_without_image", {"source": {"equirect": {}}}, [E + ".source.equirect", "expected { \"image\": N }"]),

@@ -1,5 +1,5 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
-//   obscura-view SCENE [--width W --height H] [--device NAME] [--camera N] [--samples N]
+//   obscura-view SCENE [--width W --height H] [--background environment|R,G,B,A] [--device NAME] [--camera N] [--samples N]
 //                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting fragment|gl]
 //                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
 //                [--validation]
@@ -30,11 +30,15 @@ int main(int argc, char** argv) {
     using namespace obscura;
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
-    std::string color = "srgb", present = "fifo", lighting = "fragment";
+    std::string color = "srgb", present = "fifo", lighting = "fragment", background;
+    uint32_t width = 0, height = 0;
     bool noOverlay = false;
     app.add_option("scene", options.scene, "glTF scene (.gltf or .glb)")->required();
-    app.add_option("--width", options.width, "window width")->check(CLI::Range(1u, 16384u));
-    app.add_option("--height", options.height, "window height")->check(CLI::Range(1u, 16384u));
+    app.add_option("--width", width, "window width (default 1280)")->check(CLI::Range(1u, 16384u));
+    app.add_option("--height", height, "window height (default: from the width and the camera's aspectRatio, else 720)")
+        ->check(CLI::Range(1u, 16384u));
+    app.add_option("--background", background,
+                   "what shows where no geometry is drawn: environment, or linear R,G,B,A (overrides the scene)");
     app.add_option("--device", options.device, "Vulkan device name substring (also OBSCURA_DEVICE)");
     app.add_option("--camera", options.camera, "the scene camera to start from (in node order)")->check(CLI::NonNegativeNumber);
     app.add_option("--samples", options.samples, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1u, 2u, 4u, 8u}));
@@ -75,10 +79,15 @@ int main(int argc, char** argv) {
         options.presentMode = view::presentModeFromString(present);
         // Everything about the input is checked before a window opens.
         scene::Scene scene = scene::loadScene(options.scene);
+        if (!background.empty()) options.background = scene::parseBackgroundOption(background, "--background");
+        const auto [windowWidth, windowHeight] = view::initialWindowSize(scene, options.camera, width, height);
+        options.width = windowWidth;
+        options.height = windowHeight;
         PlanOptions planOptions;
         planOptions.color = options.color;
         planOptions.lighting = options.lighting;
         planOptions.samples = options.samples;
+        planOptions.background = options.background;
         (void)buildRenderPlan(scene, planOptions);
         std::vector<view::ScriptCommand> script;
         if (!options.script.empty()) script = view::loadScript(options.script);

@@ -56,6 +56,17 @@ const char* kHelp =
 
 } // namespace
 
+std::pair<uint32_t, uint32_t> initialWindowSize(const scene::Scene& scene, int camera, uint32_t width, uint32_t height) {
+    if (width && height) return {width, height};
+    const bool cameraAspect = !scene.cameras.empty() && camera < int(scene.cameras.size()) &&
+                              scene.cameras[size_t(std::max(camera, 0))].type == scene::Camera::Type::Perspective &&
+                              scene.cameras[size_t(std::max(camera, 0))].aspectRatio > 0;
+    if (!cameraAspect) return {width ? width : 1280, height ? height : 720};
+    const OutputSize size = height ? outputSize(scene, camera, std::nullopt, height)
+                                   : outputSize(scene, camera, width ? width : 1280u, std::nullopt);
+    return {size.width, size.height};
+}
+
 Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<ScriptCommand> script)
     : options_(options),
       original_(std::move(scene)),
@@ -108,6 +119,7 @@ void Viewer::rebuildRenderer() {
     planOptions.color = options_.color;
     planOptions.lighting = options_.lighting;
     planOptions.samples = options_.samples;
+    planOptions.background = options_.background;
     plan_ = buildRenderPlan(working_, toggles_.planOptions(planOptions));
     RenderOptions renderOptions;
     const VkExtent2D size = renderSize();

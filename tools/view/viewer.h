@@ -4,6 +4,8 @@
 // window's size, renderFrame() into the offscreen target, present it with the overlay.
 #include <chrono>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,12 @@ struct ViewerOptions {
     bool printFps = false;
     double spinDegrees = 0;  // orbit this much per frame (benchmarks)
     double renderScale = 1;  // render at this fraction of the window's size; the blit scales up
+    std::optional<scene::Background> background; // --background: overrides the scene's
 };
+
+// The window's first size: as given; else the missing side follows the camera's aspectRatio
+// (width 1280 by default), as obscura-render's output does; without one, 1280x720. 0: not given.
+std::pair<uint32_t, uint32_t> initialWindowSize(const scene::Scene& scene, int camera, uint32_t width, uint32_t height);
 
 struct ViewerResult {
     uint32_t validationMessages = 0;

@@ -9,6 +9,7 @@
 #include "render/gpu_scene.h"
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
+#include "render/maps/environment_source.h"
 #include "render/maps/scene_cube_pass.h"
 #include "render/renderer.h"
 #include "util/error.h"
@@ -86,36 +87,11 @@ struct MapPasses::BuiltMap {
 MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
                      const scene::Scene& scene, const RenderPlan& plan, const SceneCubePass* sceneCube)
     : ctx_(ctx), runner_(runner), scene_(scene), sceneCube_(sceneCube) {
-    const auto& env = *scene.environment;
     sunDirection_ = skySunDirection(scene);
-    int envSource = ENV_SKY;
     bool needsEnvironment = false;
     for (const auto& m : plan.maps) needsEnvironment |= mapKindOf(m.kind).samplesEnvironment;
-    if (needsEnvironment) {
-        switch (env.sourceKind) {
-        case scene::EnvironmentSourceKind::ProceduralSky: envSource = ENV_SKY; break;
-        case scene::EnvironmentSourceKind::Equirect: {
-            envSource = ENV_EQUIRECT;
-            environment_ = &gpuScene.texture2D(env.equirectImage, true);
-            SamplerDesc desc; // wrap around in longitude, clamp at the poles
-            desc.wrapV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-            equirectSampler_ = createSampler(ctx, desc);
-            environmentSampler_ = equirectSampler_;
-            break;
-        }
-        case scene::EnvironmentSourceKind::CubeFaces:
-            envSource = ENV_CUBE;
-            environment_ = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
-            environmentSampler_ = gpuScene.cubeSampler();
-            break;
-        case scene::EnvironmentSourceKind::SceneNode: // the cube rendered from the node (scene_cube_pass.h)
-            if (!sceneCube) throw DeviceError("the scene as environment needs the scene cube pass");
-            envSource = ENV_CUBE;
-            environment_ = &sceneCube->image();
-            environmentSampler_ = sceneCube->sampler();
-            break;
-        }
-    }
+    if (needsEnvironment) environment_ = resolveEnvironmentSource(ctx, gpuScene, scene, sceneCube);
+    const int envSource = environment_.shaderSource;
 
     setLayout_ = createDescriptorSetLayout(ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                                                  {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -170,10 +146,10 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
         writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
-        const bool sampled = kind.samplesEnvironment && environment_;
+        const bool sampled = kind.samplesEnvironment && environment_.image;
         writeImageDescriptor(ctx, map->set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                             sampled ? environment_->view : gpuScene.placeholder().view,
-                             sampled ? environmentSampler_ : gpuScene.placeholderSampler(),
+                             sampled ? environment_.image->view : gpuScene.placeholder().view,
+                             sampled ? environment_.sampler : gpuScene.placeholderSampler(),
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         maps_.push_back(std::move(map));
     }

@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "render/camera.h"
+#include "render/maps/environment_source.h"
 #include "render/render_plan.h"
 #include "scene/scene.h"
 #include "vk/commands.h"
@@ -56,9 +57,7 @@ private:
     Unique<VkDescriptorSetLayout> setLayout_;
     Unique<VkPipelineLayout> pipelineLayout_;
     Unique<VkDescriptorPool> pool_;
-    const Image* environment_ = nullptr; // source image (equirect or cube faces), if any
-    VkSampler environmentSampler_ = VK_NULL_HANDLE;
-    Unique<VkSampler> equirectSampler_;
+    EnvironmentSource environment_; // what the sphere and cube maps are built from
     glm::vec3 sunDirection_{0};
     const SceneCubePass* sceneCube_ = nullptr; // the environment source "scene": maps follow its rebuilds
 };

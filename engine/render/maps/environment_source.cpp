@@ -1,0 +1,43 @@
+#include "render/maps/environment_source.h"
+
+#include "render/gpu_scene.h"
+#include "render/maps/map_passes.h"
+#include "render/maps/scene_cube_pass.h"
+#include "util/error.h"
+
+namespace obscura {
+
+EnvironmentSource resolveEnvironmentSource(VulkanContext& ctx, GpuScene& gpuScene, const scene::Scene& scene,
+                                           const SceneCubePass* sceneCube) {
+    if (!scene.environment || !scene.environment->hasSource)
+        throw DeviceError("resolveEnvironmentSource: the scene has no environment source (the plan should have refused it)");
+    const auto& env = *scene.environment;
+    EnvironmentSource out;
+    out.sunDirection = skySunDirection(scene);
+    switch (env.sourceKind) {
+    case scene::EnvironmentSourceKind::ProceduralSky: out.shaderSource = 0; break;
+    case scene::EnvironmentSourceKind::Equirect: {
+        out.shaderSource = 1;
+        out.image = &gpuScene.texture2D(env.equirectImage, true);
+        SamplerDesc desc;
+        desc.wrapV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        out.ownedSampler = createSampler(ctx, desc);
+        out.sampler = out.ownedSampler;
+        break;
+    }
+    case scene::EnvironmentSourceKind::CubeFaces:
+        out.shaderSource = 2;
+        out.image = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
+        out.sampler = gpuScene.cubeSampler();
+        break;
+    case scene::EnvironmentSourceKind::SceneNode: // the cube rendered from the node (scene_cube_pass.h)
+        if (!sceneCube) throw DeviceError("the scene as environment needs the scene cube pass");
+        out.shaderSource = 2;
+        out.image = &sceneCube->image();
+        out.sampler = sceneCube->sampler();
+        break;
+    }
+    return out;
+}
+
+} // namespace obscura
