@@ -38,6 +38,7 @@ Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settin
     planOptions.color = settings.color;
     planOptions.lighting = settings.lighting;
     planOptions.samples = settings.samples;
+    planOptions.background = settings.background;
     out.plan = buildRenderPlan(out.scene, planOptions);
     RenderOptions options;
     options.width = settings.width;

@@ -2,6 +2,7 @@
 // A GoogleTest fixture with a lavapipe device under VK_LAYER_KHRONOS_validation: any
 // validation message during a test fails it. render() loads, plans and renders a scene.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,6 +23,7 @@ struct RenderSettings {
     uint32_t samples = 1;
     int camera = -1;
     bool floatTarget = false;
+    std::optional<scene::Background> background; // the --background option
 };
 
 struct Rendered {
