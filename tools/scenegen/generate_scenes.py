@@ -105,7 +105,7 @@ def eye_linear_projection():
     b.node("sphere", b.mesh("sphere", shapes.sphere(0.6), m), translation=(1.0, 0.6, 0.2))
     b.node("floor", b.mesh("floor", shapes.plane(5, 1), m))
     b.light("directional", (1, 1, 1), 2.0, rotation=quat_axis_angle((1, -0.5, 0), 0.9))
-    b.perspective_camera((0.3, 2.2, 4.2), (0, 0.5, 0), yfov=0.7)
+    b.perspective_camera((0.3, 2.2, 4.2), (0, 0.5, 0), yfov=0.7, aspect=16 / 9)
     b.save(os.path.join(SCENES, "texgen_eye_linear_world.gltf"))
 
 
@@ -130,7 +130,7 @@ def cube_map_sphere():
     normals = b.material("normal-mapped", (1, 1, 1, 1), extensions=ext_n)
     b.node("mirror ball", b.mesh("sphere", shapes.sphere(0.8), mirror), translation=(-0.9, 0, 0))
     b.node("normal ball", b.mesh("sphere", shapes.sphere(0.8), normals), translation=(0.9, 0, 0))
-    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7)
+    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7, aspect=16 / 9)
     b.save(os.path.join(SCENES, "texgen_cube_reflection_normal.gltf"))
 
 
@@ -209,7 +209,7 @@ def bump_mapping():
            rotation=quat_axis_angle((1, 0, 0), 1.2))
     b.node("ball", b.mesh("ball", shapes.sphere(0.9, 96, 48), bumped), translation=(1.2, 0, 0))
     b.light("directional", (1, 1, 1), 2.5, rotation=quat_axis_angle((-0.3, -1, 0.0), 1.1))
-    b.perspective_camera((0, 0.6, 4.2), (0, 0, 0), yfov=0.75)
+    b.perspective_camera((0, 0.6, 4.2), (0, 0, 0), yfov=0.75, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_bump_mapping.gltf"))
 
 
@@ -225,7 +225,7 @@ def texture_shading():
         m = b.material("texture shading " + evaluate, extensions=ext)
         b.node(evaluate, b.mesh("coarse sphere " + evaluate, coarse, m), translation=(-1.0 + 2.0 * i, 0, 0))
     b.light("point", (1, 1, 1), 30.0, translation=(1.5, 2.5, 3.0))
-    b.perspective_camera((0, 0, 4.5), (0, 0, 0), yfov=0.6)
+    b.perspective_camera((0, 0, 4.5), (0, 0, 0), yfov=0.6, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_texture_shading.gltf"))
 
 
@@ -263,7 +263,7 @@ def skin_shading():
     b.node("seeliger", b.mesh("body seeliger", body, seeliger), translation=(-1.05, 0, 0))
     b.node("lambert", b.mesh("body lambert", body, lambert), translation=(1.05, 0, 0))
     b.light("directional", (1, 1, 1), 1.0, rotation=quat_axis_angle((-0.2, 1, 0), 0.9))
-    b.perspective_camera((0, 0.5, 4.6), (0, 0, 0), yfov=0.6)
+    b.perspective_camera((0, 0.5, 4.6), (0, 0, 0), yfov=0.6, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_skin_seeliger.gltf"))
 
 
@@ -278,7 +278,7 @@ def phong_map():
     b.node("teapot", b.mesh("teapot", shapes.teapot_body(), m), translation=(-1.05, 0, 0))
     b.node("coarse ball", b.mesh("coarse ball", shapes.sphere(0.8, 12, 6), m), translation=(1.05, 0, 0))
     b.light("directional", (1, 1, 1), 1.2, rotation=quat_axis_angle((1, -1, 0), 0.5))
-    b.perspective_camera((0, 0.4, 4.6), (0, 0, 0), yfov=0.6)
+    b.perspective_camera((0, 0.4, 4.6), (0, 0, 0), yfov=0.6, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_phong_map.gltf"))
 
 
@@ -295,7 +295,7 @@ def environment_maps():
     body = shapes.teapot_body()
     b.node("sphere-mapped teapot", b.mesh("teapot sphere map", body, sm), translation=(-1.05, 0, 0))
     b.node("cube-mapped teapot", b.mesh("teapot cube map", body, cm), translation=(1.05, 0, 0))
-    b.perspective_camera((0, 0.7, 4.6), (0, 0, 0), yfov=0.6)
+    b.perspective_camera((0, 0.7, 4.6), (0, 0, 0), yfov=0.6, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_environment_maps.gltf"))
 
 
@@ -374,7 +374,7 @@ def showcase():
            scale=(0.8, 0.8, 0.8))
     b.node("phong-mapped ball", b.mesh("phong ball", shapes.sphere(0.45, 24, 12), phong), translation=(0.0, 0.45, -3.2))
     b.light("directional", (1, 0.97, 0.9), 2.5, rotation=quat_axis_angle((1, -0.4, 0), 0.8))
-    b.perspective_camera((0.0, 4.2, 9.0), (0.0, 0.3, -0.9), yfov=0.55)
+    b.perspective_camera((0.0, 4.2, 9.0), (0.0, 0.3, -0.9), yfov=0.55, aspect=16 / 9)
     b.save(os.path.join(SCENES, "showcase.gltf"))
 
 

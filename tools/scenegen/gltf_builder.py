@@ -185,8 +185,13 @@ class GltfBuilder:
             self.doc["scenes"][0]["nodes"].append(index)
         return index
 
-    def perspective_camera(self, eye, target, yfov=0.7, znear=0.1, zfar=100.0, name="camera"):
-        self._list("cameras").append({"type": "perspective", "perspective": {"yfov": yfov, "znear": znear, "zfar": zfar}})
+    def perspective_camera(self, eye, target, yfov=0.7, znear=0.1, zfar=100.0, name="camera", aspect=None):
+        """aspect: the width / height the view is framed for (glTF aspectRatio); renderers give
+        the output that shape when its size is not given in full."""
+        perspective = {"yfov": yfov, "znear": znear, "zfar": zfar}
+        if aspect is not None:
+            perspective["aspectRatio"] = aspect
+        self._list("cameras").append({"type": "perspective", "perspective": perspective})
         cam = len(self.doc["cameras"]) - 1
         return self.node(name, camera=cam, matrix=look_at_matrix(eye, target))
 

@@ -45,7 +45,7 @@ def scene_env_mirror(path=os.path.join(SCENES, "scene_env_mirror.gltf")):
     b.light("directional", intensity=2.5, rotation=quat_axis_angle((0.6, 1.0, 0.0), -0.9))
     b.environment({"source": {"scene": {"node": middle}}, "sphereMap": {"size": 512}, "cubeMap": {"size": 256},
                    "samples": 2})
-    b.perspective_camera((0, 2.3, 5.2), (0, 0.45, 0), yfov=0.42)
+    b.perspective_camera((0, 2.3, 5.2), (0, 0.45, 0), yfov=0.42, aspect=16 / 9)
     b.save(path)
 
 
