@@ -4,6 +4,7 @@
 // Screenshots are compared with obscura-render by the render tests' metric
 // (tests/support/image_compare.h: mean |d| <= 0.5, <= 0.2 % of pixels with d > 8).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -155,6 +156,38 @@ TEST_F(Viewer, ScreenshotMatchesTheOffscreenRender) {
     ASSERT_EQ(image.height, 240u);
     EXPECT_GT(nonBackgroundShare(image), 0.2) << "the presented image is (nearly) blank";
     EXPECT_TRUE(matches(image, offscreen(320, 240), "frames"));
+}
+
+// The background (OBSCURA_environment.background, --background) in the window is obscura-render's:
+// the showcase's own (the sky, drawn by the background pipeline in sRGB mode), legacy mode's
+// black, the option's colour and the option's environment.
+TEST_F(Viewer, ScreenshotShowsTheSameBackgroundAsObscuraRender) {
+    struct Case {
+        std::string name, options;
+        std::array<int, 3> topLeft; // expected where the view shows no geometry; -1: from obscura-render only
+    };
+    const Case cases[] = {{"background_default", "", {-1, -1, -1}},
+                          {"background_legacy", "--color legacy", {0, 0, 0}},
+                          {"background_colour", "--color legacy --background 0.2,0.4,0.6,1", {51, 102, 153}},
+                          {"background_environment", "--color legacy --background environment", {-1, -1, -1}}};
+    Rgba8Image black;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const auto r = view(c.name, "--width 320 --height 240 --camera 0 --no-overlay --frames 2 --screenshot " + shot(c.name) +
+                                        " " + c.options);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const Rgba8Image image = readPng(shot(c.name));
+        const std::string out = outputDir() + "/viewer_reference_" + c.name + ".png";
+        const auto o = runCommand(binary("obscura-render") + " " + sourcePath(kScene) + " --camera 0 --width 320 --height 240 " +
+                                  c.options + " -o " + out);
+        ASSERT_EQ(o.exitCode, 0) << o.output;
+        EXPECT_TRUE(matches(image, readPng(out), c.name));
+        if (c.topLeft[0] >= 0)
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.pixels[size_t(k)], c.topLeft[size_t(k)], 1) << "channel " << k;
+        if (c.name == "background_legacy") black = image;
+        if (c.name == "background_environment") // negative control: the sky is not legacy's black
+            EXPECT_TRUE(differs(image, black));
+    }
 }
 
 TEST_F(Viewer, ResizeDuringTheRunLeavesNoValidationMessage) {
