@@ -324,7 +324,9 @@ Rgba8Image renderWithGl(const scene::Scene& s, bool swapEyePlaneSpace = false, C
     o.color = color;
     o.width = o.height = kSize;
     o.view = cameraView(s, -1, 1.0f);
-    o.clearColor = RenderOptions{}.background; // what the renderer clears to
+    // What the renderer clears to without an environment (docs/scene-format.md): legacy GL's
+    // black (the harness's default), sRGB 0.05 grey (linear; the sRGB framebuffer encodes it).
+    if (color == ColorMode::Srgb) o.clearColor = {0.05f, 0.05f, 0.05f, 1.0f};
     o.eyePlanesUnderOtherModelview = swapEyePlaneSpace;
     o.generatedMaps = gl_reference::referenceMaps(s, o.view);
     if (!shiftTextures) return gl_reference::renderWithGl(s, o);

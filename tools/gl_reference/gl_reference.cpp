@@ -197,9 +197,11 @@ struct FixedFunctionGl::Impl {
         }
         if (tex.texgen.name) {
             const scene::TexgenExtension& tg = *m.texgen;
-            // The texture matrix, with the eye-to-world rotation the renderer prepends for world cube maps.
+            // The texture matrix; for cube lookups in "world" space (OBSCURA_texgen.cubeSpace) with the
+            // inverse view rotation appended, as a GL program sets it by hand; "eye" is GL's own.
             glm::dmat4 textureMatrix = tg.textureMatrix;
-            if (tex.texgen.target == GL_TEXTURE_CUBE_MAP) textureMatrix = textureMatrix * glm::dmat4(glm::dmat3(glm::inverse(view)));
+            if (tex.texgen.target == GL_TEXTURE_CUBE_MAP && tg.cubeSpace == scene::CubeSpace::World)
+                textureMatrix = textureMatrix * glm::dmat4(glm::dmat3(glm::inverse(view)));
             bindUnit(unit, tex.texgen, textureMatrix, GLint(glTexEnvMode(tg.combine)));
             const bool world = (tg.eyePlaneSpace == scene::EyePlaneSpace::World) != options.eyePlanesUnderOtherModelview;
             setTexgen(tg, world ? view : identity);

@@ -15,8 +15,9 @@
 //   colour, (s, t) computed per vertex from the first light and given with glTexCoord, lighting
 //   off, combined as `combine` says; per-pixel evaluation has no GL form (refused, or drawn
 //   per vertex under MissingMap::StandIn, for timing).
-// - the eye planes under the modelview `eyePlaneSpace` says; world cube lookups get the
-//   eye-to-world rotation prepended to the texture matrix, as the renderer does.
+// - the eye planes under the modelview `eyePlaneSpace` says; cube lookups in "world" space
+//   (`cubeSpace`, the default) get the inverse view rotation in the texture matrix
+//   (T = textureMatrix * R_view^-1), "eye" ones the texture matrix alone.
 #include <cstdint>
 #include <map>
 #include <memory>

@@ -59,7 +59,7 @@ scene::Image grey(uint32_t w, uint32_t h) {
 
 } // namespace
 
-scene::Sampler defaultCubeSampler() { return scene::Sampler{9729, -1, 33071, 33071}; }
+scene::Sampler defaultCubeSampler() { return scene::Sampler{9729, 9729, 33071, 33071}; } // GL_LINEAR, GL_LINEAR
 
 GlTexture make2D(const scene::Image& image, const scene::Sampler& sampler, bool srgb) {
     GlTexture t = create(GL_TEXTURE_2D);

@@ -21,9 +21,8 @@ GlTexture makeCube(const std::array<const scene::Image*, 6>& faces, const scene:
 GlTexture makeStandIn2D(uint32_t width, uint32_t height, const scene::Sampler& sampler);
 GlTexture makeStandInCube(uint32_t size);
 
-// A cube texture's sampler when the scene gives none: clamp-to-edge, trilinear, what the
-// renderer's GpuScene::cubeSampler() does today (the contract now asks for LINEAR: change
-// both together; tests/texgen's scene comparison fails while they disagree).
+// A cube texture's sampler when the scene gives none (docs/scene-format.md): clamp-to-edge,
+// GL_LINEAR minification and magnification, so no mipmap level is sampled.
 scene::Sampler defaultCubeSampler();
 
 } // namespace obscura::gl_reference
