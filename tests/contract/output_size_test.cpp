@@ -1,4 +1,4 @@
-// The output size when --width/--height are not both given: the missing side follows the
+// obscura-render on the command line. The output size when --width/--height are not both given: the missing side follows the
 // camera's aspectRatio, the width defaulting to 1024 (docs/scene-format.md). Expected sizes
 // are the arithmetic of that rule; the PNG written is read back for its size.
 #include <gtest/gtest.h>
@@ -45,6 +45,40 @@ TEST(OutputSize, TheWrittenImageHasThatSize) {
     const Rgba8Image img = readPng(out);
     EXPECT_EQ(img.width, 96u);
     EXPECT_EQ(img.height, 48u);
+}
+
+} // namespace
+} // namespace obscura::test
+
+namespace obscura::test {
+namespace {
+
+// --plan names the background and whether the background pipeline exists; --background's
+// bad values and an environment without a source are refused with exit 1.
+TEST(BackgroundOnTheCommandLine, PlanShowsItAndBadValuesAreRefused) {
+    ContractScene s("cli_background", glm::dmat3(1.0), 0.8, 1.0, {0, 0, -3});
+    s.environment({{"source", {{"procedural", "sky"}}}});
+    const std::string sky = s.write();
+    auto plan = [&](const std::string& scene, const std::string& options) {
+        return runCommand(binary("obscura-render") + " " + scene + " --plan " + options);
+    };
+    auto r = plan(sky, "");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("background: environment (procedural sky, the background pipeline"), std::string::npos) << r.output;
+    r = plan(sky, "--color legacy");
+    EXPECT_NE(r.output.find("background: [0, 0, 0, 1] (the clear colour)"), std::string::npos) << r.output;
+    r = plan(sky, "--color legacy --background 0.25,0.5,1,1");
+    EXPECT_NE(r.output.find("background: [0.25, 0.5, 1, 1] (the clear colour)"), std::string::npos) << r.output;
+    for (const std::string bad : {"1,2", "green", "0,0,0,2", "-1,0,0,1", "1,1,1,1,1"}) {
+        r = plan(sky, "--background " + bad);
+        EXPECT_EQ(r.exitCode, 1) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("--background"), std::string::npos) << r.output;
+    }
+    ContractScene plainScene("cli_background_plain", glm::dmat3(1.0), 0.8, 1.0, {0, 0, -3});
+    r = plan(plainScene.write(), "--background environment");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("--background environment"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("has no OBSCURA_environment"), std::string::npos) << r.output;
 }
 
 } // namespace
