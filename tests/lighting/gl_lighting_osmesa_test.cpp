@@ -245,11 +245,15 @@ std::vector<LitCase> cases() {
 
 // ---- the two renderers ----
 
+// What legacy renders clear to where the scene sets no background (docs/scene-format.md):
+// GL's black, alpha 1.
+const glm::vec4 kLegacyClear{0.0f, 0.0f, 0.0f, 1.0f};
+
 gl_reference::Options glOptions(const scene::Scene& s) {
     gl_reference::Options o;
     o.width = o.height = kSize;
     o.view = cameraView(s, -1, 1.0f);
-    o.clearColor = RenderOptions{}.background; // what the renderer clears to
+    o.clearColor = kLegacyClear; // what the renderer clears to
     return o;
 }
 
@@ -268,7 +272,7 @@ TEST_P(GlLightingMatchesFixedFunctionGl, PixelByPixel) {
     const scene::Scene s = c.build();
     const Rendered obscura = render(s, obscuraSettings(LightingMode::Gl));
     const Rgba8Image reference = gl_reference::renderWithGl(s, glOptions(s));
-    const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, RenderOptions{}.background);
+    const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, kLegacyClear);
     std::cout << "[gl lighting vs OSMesa] " << c.name << ": PSNR " << cmp.psnr << " dB over " << cmp.pixels
               << " covered pixels (" << compareImages(obscura.image, reference).describe() << ")\n";
     const std::string base = outputDir() + "/gl_lighting_osmesa_" + c.name;
@@ -298,7 +302,7 @@ TEST_F(GlLightingDifferentialTest, PerPixelLightingOfTheSameCoarseMeshesFailsThe
     const scene::Scene s = caseNamed("CoarseSpheres").build();
     const Rendered perPixel = render(s, obscuraSettings(LightingMode::Fragment));
     const Rgba8Image reference = gl_reference::renderWithGl(s, glOptions(s));
-    const CoveredPsnr cmp = coveredPsnr(perPixel.image, reference, RenderOptions{}.background);
+    const CoveredPsnr cmp = coveredPsnr(perPixel.image, reference, kLegacyClear);
     std::cout << "[gl lighting vs OSMesa] CoarseSpheres lit per pixel: PSNR " << cmp.psnr << " dB\n";
     EXPECT_LT(cmp.psnr, kPsnrBound);
 }
@@ -310,7 +314,7 @@ TEST_F(GlLightingDifferentialTest, LightsFivePercentTooBrightFailTheBound) {
         scene::Scene brighter = s;
         for (auto& l : brighter.lights) l.intensity *= 1.05f;
         const CoveredPsnr cmp = coveredPsnr(obscura.image, gl_reference::renderWithGl(brighter, glOptions(s)),
-                                            RenderOptions{}.background);
+                                            kLegacyClear);
         std::cout << "[gl lighting vs OSMesa] " << name << " with GL's lights 5 % brighter: PSNR " << cmp.psnr << " dB\n";
         EXPECT_LT(cmp.psnr, kPsnrBound) << name;
     }
@@ -324,9 +328,9 @@ TEST_P(GlLightingSceneMatchesFixedFunctionGl, PixelByPixel) {
     const scene::Scene s = scene::loadScene(sourcePath("scenes/" + GetParam()));
     const Rendered obscura = render(s, obscuraSettings(LightingMode::Gl));
     const Rgba8Image reference = gl_reference::renderWithGl(s, glOptions(s));
-    const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, RenderOptions{}.background);
+    const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, kLegacyClear);
     const Rendered perPixel = render(s, obscuraSettings(LightingMode::Fragment));
-    const CoveredPsnr fragment = coveredPsnr(perPixel.image, reference, RenderOptions{}.background);
+    const CoveredPsnr fragment = coveredPsnr(perPixel.image, reference, kLegacyClear);
     std::cout << "[gl lighting vs OSMesa] scene " << GetParam() << ": gl mode PSNR " << cmp.psnr << " dB, fragment mode "
               << fragment.psnr << " dB over " << cmp.pixels << " covered pixels\n";
     const std::string base = outputDir() + "/gl_lighting_osmesa_scene_" + std::filesystem::path(GetParam()).stem().string();

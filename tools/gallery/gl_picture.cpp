@@ -83,10 +83,12 @@ int main(int argc, char** argv) {
         options.height = height;
         options.color = color == "srgb" ? obscura::ColorMode::Srgb : obscura::ColorMode::Legacy;
         options.view = obscura::cameraView(scene, -1, float(width) / float(height));
-        options.clearColor = obscura::RenderOptions{}.background;
         obscura::PlanOptions planOptions;
         planOptions.color = options.color;
-        options.generatedMaps = cpuMaps(scene, obscura::buildRenderPlan(scene, planOptions), options.view);
+        const obscura::RenderPlan plan = obscura::buildRenderPlan(scene, planOptions);
+        // The renderer's clear colour (an "environment" background has no GL form: GL shows black there).
+        options.clearColor = plan.drawsEnvironmentBackground() ? glm::vec4(0, 0, 0, 1) : plan.background.color;
+        options.generatedMaps = cpuMaps(scene, plan, options.view);
         obscura::writePng(output, obscura::gl_reference::renderWithGl(scene, options));
         return 0;
     } catch (const obscura::InputError& e) {

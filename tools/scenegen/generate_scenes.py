@@ -313,7 +313,7 @@ def sphere_cube_rim():
     cm = b.material("cube-mapped mirror", (1, 1, 1, 1), metallic=1.0, roughness=0.05, extensions=cube_ext)
     b.node("sphere-mapped ball", b.mesh("sphere sphere map", shapes.sphere(0.8), sm), translation=(-0.9, 0, 0))
     b.node("cube-mapped ball", b.mesh("sphere cube map", shapes.sphere(0.8), cm), translation=(0.9, 0, 0))
-    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7)
+    b.perspective_camera((0, 0.4, 3.6), (0, 0, 0), yfov=0.7, aspect=16 / 9)
     b.save(os.path.join(SCENES, "effect_sphere_cube_rim.gltf"))
 
 
