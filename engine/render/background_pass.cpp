@@ -1,7 +1,7 @@
 #include "render/background_pass.h"
 
 #include "render/gpu_scene.h"
-#include "vk/check.h"
+#include "render/gpu_types.h"
 #include "vk/pipelines.h"
 
 namespace obscura {
@@ -21,11 +21,12 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
                                VkSampleCountFlagBits samples)
     : source_(resolveEnvironmentSource(ctx, gpuScene, scene, sceneCube)) {
     std::vector<VkDescriptorSetLayout> sets;
-    if (source_.image) { // environment.glsl reads its image at set 0, binding 1
-        setLayout_ = createDescriptorSetLayout(ctx, {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    if (source_.image) { // environment.glsl reads its image at set 0, BINDING_MAP_ENVIRONMENT
+        setLayout_ = createDescriptorSetLayout(
+            ctx, {{BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
         pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
         set_ = allocateDescriptorSet(ctx, pool_, setLayout_);
-        writeImageDescriptor(ctx, set_, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source_.image->view, source_.sampler,
+        writeImageDescriptor(ctx, set_, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source_.image->view, source_.sampler,
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         sets.push_back(setLayout_);
     }
@@ -33,56 +34,19 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
 
     const ShaderDefines defines{{"ENV_SOURCE", std::to_string(source_.shaderSource)}};
-    Unique<VkShaderModule> vs = createShaderModule(ctx, compiler.compile(ShaderStage::Vertex, "background.vert", defines));
-    Unique<VkShaderModule> fs = createShaderModule(ctx, compiler.compile(ShaderStage::Fragment, "background.frag", defines));
-    VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr};
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = samples;
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_FALSE; // drawn first, over the cleared depth, which it leaves as it is
-    depth.depthWriteEnable = VK_FALSE;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = 0xF;
-    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
-    VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamics;
-    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &colorFormat;
-    rendering.depthAttachmentFormat = depthFormat;
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    info.pNext = &rendering;
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blend;
-    info.pDynamicState = &dynamic;
-    info.layout = pipelineLayout_;
-    VkDevice device = ctx.device();
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-    pipeline_ = Unique<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
+    const auto vertex = compiler.compile(ShaderStage::Vertex, "background.vert", defines);
+    const auto fragment = compiler.compile(ShaderStage::Fragment, "background.frag", defines);
+    GraphicsPipelineDesc desc; // no vertex input: the triangle comes from gl_VertexIndex
+    desc.vertexSpirv = &vertex;
+    desc.fragmentSpirv = &fragment;
+    desc.layout = pipelineLayout_;
+    desc.colorFormat = colorFormat;
+    desc.depthFormat = depthFormat;
+    desc.samples = samples;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthTest = false; // drawn first, over the cleared depth, which it leaves as it is
+    desc.depthWrite = false;
+    pipeline_ = createGraphicsPipeline(ctx, desc);
 }
 
 void BackgroundPass::record(VkCommandBuffer cmd, const ViewSetup& view, VkExtent2D extent) const {

@@ -1,6 +1,7 @@
 #include "render/maps/environment_source.h"
 
 #include "render/gpu_scene.h"
+#include "render/gpu_types.h"
 #include "render/maps/map_passes.h"
 #include "render/maps/scene_cube_pass.h"
 #include "util/error.h"
@@ -15,9 +16,9 @@ EnvironmentSource resolveEnvironmentSource(VulkanContext& ctx, GpuScene& gpuScen
     EnvironmentSource out;
     out.sunDirection = skySunDirection(scene);
     switch (env.sourceKind) {
-    case scene::EnvironmentSourceKind::ProceduralSky: out.shaderSource = 0; break;
+    case scene::EnvironmentSourceKind::ProceduralSky: out.shaderSource = ENV_SKY; break;
     case scene::EnvironmentSourceKind::Equirect: {
-        out.shaderSource = 1;
+        out.shaderSource = ENV_EQUIRECT;
         out.image = &gpuScene.texture2D(env.equirectImage, true);
         SamplerDesc desc;
         desc.wrapV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -26,13 +27,13 @@ EnvironmentSource resolveEnvironmentSource(VulkanContext& ctx, GpuScene& gpuScen
         break;
     }
     case scene::EnvironmentSourceKind::CubeFaces:
-        out.shaderSource = 2;
+        out.shaderSource = ENV_CUBE;
         out.image = &gpuScene.cubeTexture(env.cubeFaces, true, "extensions.OBSCURA_environment.source.cubeFaces");
         out.sampler = gpuScene.cubeSampler();
         break;
     case scene::EnvironmentSourceKind::SceneNode: // the cube rendered from the node (scene_cube_pass.h)
         if (!sceneCube) throw DeviceError("the scene as environment needs the scene cube pass");
-        out.shaderSource = 2;
+        out.shaderSource = ENV_CUBE;
         out.image = &sceneCube->image();
         out.sampler = sceneCube->sampler();
         break;

@@ -12,7 +12,7 @@ class GpuScene;
 class SceneCubePass;
 
 struct EnvironmentSource {
-    int shaderSource = 0;               // ENV_SOURCE: 0 analytic sky, 1 equirect image, 2 cube
+    int shaderSource = 0;               // ENV_SOURCE: ENV_SKY, ENV_EQUIRECT or ENV_CUBE (shaders/shader_interface.h)
     const Image* image = nullptr;       // the equirect image or cube (null for the sky)
     VkSampler sampler = VK_NULL_HANDLE; // how `image` is read (textureLod 0: no mip level)
     glm::vec3 sunDirection{0};          // world, unit: the sky's sun
