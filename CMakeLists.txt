@@ -47,6 +47,10 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
+# Warnings on every target of the project (third-party code is only included, never built here).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+include(GNUInstallDirs)
 include(cmake/Shaders.cmake)
 add_subdirectory(engine)
 add_subdirectory(tools)

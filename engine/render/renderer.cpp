@@ -221,6 +221,15 @@ void Renderer::setView(const ViewSetup& view) {
     view_ = view;
 }
 
+void Renderer::resizeTarget(uint32_t width, uint32_t height) {
+    if (width == target_.width && height == target_.height) return;
+    vkDeviceWaitIdle(ctx_.device()); // the old target may still be in use by a frame in flight
+    const uint32_t samples = uint32_t(target_.samples);
+    target_ = RenderTarget(ctx_, width, height, target_.colorFormat(), samples);
+    options_.width = width;
+    options_.height = height;
+}
+
 void Renderer::setLights(const std::vector<scene::Light>& lights) {
     if (lightKindsOf(lights) != plan_.lights)
         throw std::invalid_argument("Renderer::setLights: the number or kinds of the lights differ from those the render "

@@ -64,6 +64,9 @@ public:
     // Records, submits and waits for one frame; maps whose inputs (view rotation, first light)
     // changed are rebuilt first.
     void renderFrame();
+    // A new output size: only the target is made again (same formats and sample count), so the
+    // scene, maps, pipelines and descriptor sets are kept and nothing is uploaded.
+    void resizeTarget(uint32_t width, uint32_t height);
     Rgba8Image readRgba8();
     RgbaFloatImage readFloat();
 

@@ -140,5 +140,36 @@ TEST_F(RenderBasics, MsaaSmoothsEdges) {
     EXPECT_GT(nonBackgroundShare(msaa.image), 0.1);
 }
 
+// A viewer resize: the same renderer gives the image a fresh renderer at the new size gives,
+// and the device memory grows by exactly the new target's bytes less the old one's (so
+// nothing of the scene, its textures or its maps was uploaded again), with no new pipeline.
+TEST_F(RenderBasics, ResizeRemakesOnlyTheTarget) {
+    scene::Scene s = scene::loadScene(sourcePath("scenes/showcase.gltf"));
+    RenderPlan plan = buildRenderPlan(s, PlanOptions{});
+    RenderOptions small;
+    small.width = 96;
+    small.height = 64;
+    Renderer renderer(context(), compiler(), s, plan, small);
+    renderer.renderFrame();
+    const uint32_t pipelines = renderer.counters().pipelinesCreated;
+    const int64_t oldTarget = renderer.target().bytes();
+    const int64_t before = context().allocatedBytes();
+    renderer.resizeTarget(160, 120);
+    EXPECT_EQ(context().allocatedBytes() - before, renderer.target().bytes() - oldTarget);
+    EXPECT_EQ(renderer.target().width, 160u);
+    EXPECT_EQ(renderer.target().height, 120u);
+    renderer.setView(cameraView(s, -1, 160.0f / 120.0f));
+    renderer.renderFrame();
+    EXPECT_EQ(renderer.counters().pipelinesCreated, pipelines);
+    const Rgba8Image resized = renderer.readRgba8();
+
+    RenderSettings fresh;
+    fresh.width = 160;
+    fresh.height = 120;
+    const Rendered reference = render(s, fresh);
+    ASSERT_EQ(resized.pixels.size(), reference.image.pixels.size());
+    EXPECT_TRUE(resized.pixels == reference.image.pixels);
+}
+
 } // namespace
 } // namespace obscura::test

@@ -6,3 +6,4 @@ add_executable(obscura-render
   render_job.cpp
   reports.cpp)
 target_link_libraries(obscura-render PRIVATE obscura_engine CLI11::CLI11)
+install(TARGETS obscura-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,3 +17,4 @@ add_executable(obscura-view
   script.cpp)
 target_compile_options(obscura-view PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(obscura-view PRIVATE obscura_engine CLI11::CLI11 glfw PkgConfig::IMGUI)
+install(TARGETS obscura-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

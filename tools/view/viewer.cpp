@@ -143,7 +143,9 @@ void Viewer::followWindowSize() {
         overlay_->setMinImageCount(presenter_->swapchain().minImageCount());
     }
     const VkExtent2D r = renderSize();
-    if (renderer_->target().width != r.width || renderer_->target().height != r.height) rebuildRenderer();
+    if (renderer_->target().width != r.width || renderer_->target().height != r.height) {
+        renderer_->resizeTarget(r.width, r.height); // uploads nothing: the scene and maps stay
+    }
 }
 
 VkExtent2D Viewer::renderSize() const {
