@@ -5,7 +5,7 @@
 // engine/render/shader_interface.h, which first maps vec4 / ivec4 / mat4 onto GLM. It is
 // written in the common subset of the two languages: #define for values, plain structs whose
 // members are all vec4, ivec4 or mat4 (or arrays of them), so that std140, std430 and the C++
-// layout coincide without padding rules. tests/interface/shader_interface_test.cpp checks
+// layout coincide without padding rules. tests/interface/shader_interface_check.cpp checks
 // every member offset and block size against glslang's reflection of the real shaders.
 #ifndef OBSCURA_SHADER_INTERFACE_H
 #define OBSCURA_SHADER_INTERFACE_H

@@ -1,5 +1,5 @@
 #pragma once
-// Environment maps ray traced from a point (issue 11 (a)): the six faces of a cube map, each
+// Environment maps ray traced from a point: the six faces of a cube map, each
 // texel the colour along its direction (shaders/raytrace_cube.comp, shaders/raytrace.glsl),
 // the faces in the order and orientation of shaders/cube_map.comp. The accuracy bench compares
 // it with the rasterised scene cube (render/maps/scene_cube_pass.h), which it should equal up

@@ -1,5 +1,5 @@
 #pragma once
-// What the accuracy bench needs for issue 11: one mirror material reflecting by each method in
+// What the accuracy bench needs for the scene as environment: one mirror material reflecting by each method in
 // turn (sphere map or cube map built from the scene, or the per-pixel ray-traced truth), the
 // mirror's pixels as a mask, and the error of an image against the truth.
 #include <cstdint>

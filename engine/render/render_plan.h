@@ -24,7 +24,7 @@ const char* toString(LightingMode mode); // "fragment", "gl"
 std::optional<LightingMode> lightingModeFromString(const std::string& name);
 
 // Debug outputs replace the fragment colour in every pipeline (tests and the bench use them).
-// ConstantColor: the floor of the bench (issue 10): every material drawn by one trivial unlit
+// ConstantColor: the floor of the bench: every material drawn by one trivial unlit
 // pipeline, no maps, no tables.
 enum class DebugOutput { None, EyeNormal, ConstantColor };
 

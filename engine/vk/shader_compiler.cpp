@@ -14,6 +14,7 @@
 
 #include "util/error.h"
 #include "util/log.h"
+#include "vk/embedded_includer.h"
 #include "vk/embedded_shaders.h"
 
 namespace obscura {
@@ -34,21 +35,6 @@ const std::string& shaderSource(const std::string& name) {
     return it->second;
 }
 
-// Resolves #include "x.glsl" against the embedded shaders/ folder.
-class EmbeddedIncluder : public glslang::TShader::Includer {
-public:
-    IncludeResult* includeLocal(const char* headerName, const char*, size_t) override { return lookup(headerName); }
-    IncludeResult* includeSystem(const char* headerName, const char*, size_t) override { return lookup(headerName); }
-    void releaseInclude(IncludeResult* result) override { delete result; }
-
-private:
-    IncludeResult* lookup(const char* name) {
-        const auto& sources = embeddedShaders();
-        auto it = sources.find(name);
-        if (it == sources.end()) return nullptr; // glslang reports the failed include
-        return new IncludeResult(it->first, it->second.data(), it->second.size(), nullptr);
-    }
-};
 
 std::filesystem::path defaultCacheDir() {
     if (const char* dir = std::getenv("OBSCURA_CACHE_DIR")) return dir;

@@ -14,24 +14,12 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include "render/gpu_types.h"
+#include "vk/embedded_includer.h"
 #include "vk/embedded_shaders.h"
 
 namespace {
 using namespace obscura;
 
-class EmbeddedIncluder : public glslang::TShader::Includer {
-public:
-    IncludeResult* includeLocal(const char* name, const char*, size_t) override { return lookup(name); }
-    IncludeResult* includeSystem(const char* name, const char*, size_t) override { return lookup(name); }
-    void releaseInclude(IncludeResult* r) override { delete r; }
-
-private:
-    IncludeResult* lookup(const char* name) {
-        auto it = embeddedShaders().find(name);
-        if (it == embeddedShaders().end()) return nullptr;
-        return new IncludeResult(it->first, it->second.data(), it->second.size(), nullptr);
-    }
-};
 
 struct Expected {
     std::map<std::string, int> offsets; // reflected member name -> C++ offset

@@ -1,4 +1,4 @@
-"""scenes/scene_env_mirror.gltf: the scene as its own environment (issue 11). Three mirror balls
+"""scenes/scene_env_mirror.gltf: the scene as its own environment. Three mirror balls
 side by side among coloured objects: left, a sphere map; middle, a cube map (the environment's
 node: the scene is rendered into the cube from its centre); right, the reflection ray traced
 per pixel (the truth, with parallax). Run directly or from generate_scenes.py."""

@@ -1,7 +1,5 @@
 // Sphere map and cube map from the environment (shaders/sphere_map.comp, shaders/cube_map.comp;
 // CPU references reference::sphereMapTexel and reference::cubeMapTexel).
-#include <cstring>
-
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 
@@ -13,8 +11,7 @@ uint32_t writeEnvironmentParams(const MapBuildInputs& in, void* out) {
     for (int c = 0; c < 3; ++c) p.eyeToWorld[c] = glm::vec4(in.eyeToWorld[c], 0.0f);
     p.sunDirection = glm::vec4(in.sunDirection, 0.0f);
     p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
-    std::memcpy(out, &p, sizeof(p));
-    return sizeof(p);
+    return copyParams(p, out);
 }
 
 } // namespace

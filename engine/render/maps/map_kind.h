@@ -4,6 +4,7 @@
 // struct in shaders/shader_interface.h and its CPU reference in map_reference.h) plus one line
 // in map_kinds.cpp. MapPasses builds every kind through this interface alone.
 #include <cstdint>
+#include <cstring>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -43,11 +44,18 @@ struct MapKind {
     uint32_t (*writeParams)(const MapBuildInputs& in, void* out) = nullptr;
 };
 
+// writeParams' last step: the kind's struct copied out, its size returned.
+template <class Params> uint32_t copyParams(const Params& params, void* out) {
+    static_assert(sizeof(Params) <= kMaxMapParamsBytes, "push constants must fit the 128-byte minimum");
+    std::memcpy(out, &params, sizeof(Params));
+    return sizeof(Params);
+}
+
 // The kinds of scene::GeneratedMap that are maps (not RayTraced), and the texture-shading table.
 const MapKind& mapKindOf(scene::GeneratedMap kind);
 const MapKind& shadingTableKind();
 
-// Each kind's entry, defined in its own file (sphere_map.cpp, ...), listed in map_kinds.cpp.
+// Each kind's entry, defined in its own file (environment_maps.cpp, phong_map.cpp, ...), listed in map_kinds.cpp.
 extern const MapKind kSphereMapKind, kCubeMapKind, kPhongMapKind, kContourStripesKind, kShadingTableKind;
 
 } // namespace obscura

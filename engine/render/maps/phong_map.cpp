@@ -1,7 +1,5 @@
 // The Phong map: a sphere map of the first light's highlight (shaders/phong_map.comp; CPU
 // reference reference::phongMapTexel).
-#include <cstring>
-
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 
@@ -14,8 +12,7 @@ uint32_t writePhongMapParams(const MapBuildInputs& in, void* out) {
     p.lightDirection = glm::vec4(in.lightDirection, 0.0f);
     if (in.environment) p.specularShininess = glm::vec4(in.environment->phongSpecular, in.environment->phongShininess);
     p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
-    std::memcpy(out, &p, sizeof(p));
-    return sizeof(p);
+    return copyParams(p, out);
 }
 
 } // namespace

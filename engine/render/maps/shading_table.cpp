@@ -1,7 +1,5 @@
 // The texture-shading lookup table of OBSCURA_texture_shading, Phong or Seeliger
 // (shaders/shading_table.comp; CPU references reference::phongTable, reference::seeligerTable).
-#include <cstring>
-
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 
@@ -21,8 +19,7 @@ uint32_t writeShadingTableParams(const MapBuildInputs& in, void* out) {
         p.specularShininess = glm::vec4(in.table->specular, in.table->shininess);
     }
     p.sizes = glm::ivec4(int(in.plan.size), 1, 0, 0);
-    std::memcpy(out, &p, sizeof(p));
-    return sizeof(p);
+    return copyParams(p, out);
 }
 
 } // namespace
