@@ -39,7 +39,8 @@ entries=(
 # Obscura's lighting per pixel against GL's fixed-function equation per vertex (--lighting gl),
 # both in legacy colour, beside Mesa GL's picture: one row.
 lighting_scene="effect_gouraud_lighting.gltf"
-if "$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting" && [ -f "$root/scenes/$lighting_scene" ]; then
+render_help="$("$bin/obscura-render" --help 2>/dev/null || true)"
+if grep -q -- "--lighting" <<<"$render_help" && [ -f "$root/scenes/$lighting_scene" ]; then
   entries+=(
     "lighting_per_pixel|$lighting_scene|--color legacy|-|-"
     "lighting_gl|$lighting_scene|--color legacy --lighting gl|-|-"
@@ -49,7 +50,7 @@ fi
 field() { local IFS='|'; read -r -a f <<<"$1"; echo "${f[$2]}"; }
 
 gl_lighting=""
-"$bin/obscura-render" --help 2>/dev/null | grep -q -- "--lighting" && gl_lighting="--lighting gl"
+grep -q -- "--lighting" <<<"$render_help" && gl_lighting="--lighting gl"
 legacy_options="--color legacy${gl_lighting:+ $gl_lighting}"
 
 add_line() { # folder, options, scene, picture name
