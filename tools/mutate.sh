@@ -99,18 +99,22 @@ report="$scratch/mutation-report.md"
   echo "| # | technique | mutant (one line) | file | tests run | result | s |"
   echo "|---|---|---|---|---|---|---|"
 } >"$report"
-killed=0 survived=0 broken=0 unjudged=0 i=0
+# Each distinct set of tests runs once on the unchanged tree, before any mutant.
 declare -A baseline=()
+b=0
+for m in "${mutants[@]}"; do
+  IFS=$'\x1f' read -r _ _ _ _ _ tests _ <<<"$m"
+  [ -z "${baseline[$tests]:-}" ] || continue
+  b=$((b + 1))
+  if run_tests "$tests" "$scratch/baseline-$b.log"; then baseline[$tests]=pass; else baseline[$tests]="$scratch/baseline-$b.log"; fi
+done
+killed=0 survived=0 broken=0 unjudged=0 i=0
 for m in "${mutants[@]}"; do
   IFS=$'\x1f' read -r name tech file from to tests build <<<"$m"
   i=$((i + 1))
   t0=$(date +%s)
   log="$scratch/mutant-$i.log"
   result=""
-  # Each distinct set of tests runs once on the unchanged tree.
-  if [ -z "${baseline[$tests]:-}" ]; then
-    if run_tests "$tests" "$log.baseline"; then baseline[$tests]=pass; else baseline[$tests]="$log.baseline"; fi
-  fi
   if [ "${baseline[$tests]}" != pass ]; then
     result="not judged: its tests fail on the unchanged tree (${baseline[$tests]})"
     unjudged=$((unjudged + 1))
