@@ -1,4 +1,4 @@
-# obscura-bench (issues 7 and 10). The error arithmetic is a library of its own so that
+# obscura-bench (accuracy against time; performance against floors and GL). The error arithmetic is a library of its own so that
 # tests/bench can check it without a device.
 add_library(obscura_bench_metrics STATIC metrics.cpp)
 target_include_directories(obscura_bench_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

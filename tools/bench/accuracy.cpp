@@ -1,4 +1,4 @@
-// The accuracy suite (issue 7): each case renders an in-memory scene to an RGBA32F target and
+// The accuracy suite: each case renders an in-memory scene to an RGBA32F target and
 // compares it with a per-pixel double-precision reference computed here from the exact geometry
 // (ray against the analytic sphere or plane, for the same camera), then times the frame.
 #include <cmath>
@@ -497,7 +497,7 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
         }
     }
 
-    // ---- the scene as environment (issue 11): sphere map and cube map built from the scene's cube
+    // ---- the scene as environment: sphere map and cube map built from the scene's cube
     //      against the per-pixel ray-traced reflection, the truth (it has parallax); objects near
     //      the mirror, then 8x farther at the same angular size ----
     for (float scale : {1.0f, 8.0f}) {

@@ -1,6 +1,6 @@
 #pragma once
-// obscura-bench: shared pieces of the accuracy suite (issue 7) and the performance suite
-// (issue 10, --perf): results, the timing loop, in-memory test scenes.
+// obscura-bench: shared pieces of the accuracy suite and the performance suite
+// (--perf): results, the timing loop, in-memory test scenes.
 #include <functional>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
-// obscura-bench: what accuracy costs in time (issue 7) and performance against the floor and
-// OpenGL's fixed function (issue 10, --perf). Writes DIR/results.json, results.csv, report.md
+// obscura-bench: what accuracy costs in time and performance against the floor and
+// OpenGL's fixed function (--perf). Writes DIR/results.json, results.csv, report.md
 // and one SVG per technique.
 //   obscura-bench [--out DIR] [--quick] [--perf] [--only NAME]
 #include <sys/resource.h>
@@ -159,7 +159,7 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                 o << "| " << r.name << " | " << fmt(r.oneOff.mapBuildMs.median, 2) << " (" << fmt(r.oneOff.mapBuildMs.iqr(), 2) << ") | "
                   << (r.extra.contains("handwritten_floor_ms") ? fmt(r.extra["handwritten_floor_ms"].get<double>(), 0) : "-") << " | "
                   << (r.extra.contains("ratio_to_floor") ? fmt(r.extra["ratio_to_floor"].get<double>(), 2) : "-") << " |\n";
-        o << "\n### effects on one mesh (issue 6)\n\nA 50k-triangle sphere at 1024x1024, one directional light; compile = glslang "
+        o << "\n### effects on one mesh\n\nA 50k-triangle sphere at 1024x1024, one directional light; compile = glslang "
              "(0 when Obscura's SPIR-V cache has the variant), first frame = lavapipe's JIT of the pipelines + map builds + the "
              "frame; startup = the three.\n\n| material | compile ms | pipeline ms | first frame ms | "
              "startup ms | frame ms (IQR) | pipelines | device bytes besides target and textures (maps, tables, buffers) |\n|---|---|---|---|---|---|---|---|\n";
@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
     uint64_t floorArg = 0;
     app.add_option("--out", c.outDir, "output folder");
     app.add_flag("--quick", c.quick, "the short suite (under 3 minutes on 2 cores)");
-    app.add_flag("--perf", perf, "also the performance suite (issue 10)");
+    app.add_flag("--perf", perf, "also the performance suite");
     app.add_option("--only", c.only, "run only cases whose technique or name contains this");
     std::string lighting = "fragment";
     app.add_option("--lighting", lighting, "perf suite: lighting of plain glTF materials, fragment or gl (per vertex, as GL)")

@@ -1,4 +1,4 @@
-// The performance suite (issue 10, --perf) and the issue-6 effect-cost table: frame time against
+// The performance suite (--perf) and the effect-cost table: frame time against
 // the constant-colour floor and the OpenGL peer in the same run, sweeps over triangles and pixels,
 // whole-process start-up cold and warm (child processes of obscura-render), peak memory, map build
 // times, LP_NUM_THREADS 1 vs 2.
@@ -41,7 +41,7 @@ scene::Image patternImage(uint32_t size) {
     return img;
 }
 
-// The issue-10 reference workload: a sphere with per-vertex sphere-map texgen and one linear
+// The reference workload: a sphere with per-vertex sphere-map texgen and one linear
 // texture sample per fragment (a 256 x 256 2D texture, level 0 only), unlit.
 scene::Scene texgenSphere(int triangles) {
     scene::Material m;
@@ -257,7 +257,7 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
         }
     }
 
-    // ---- issue 6: one mesh, the plain material, then each effect on in turn ----
+    // ---- effect costs: one mesh, the plain material, then each effect on in turn ----
     if (selected(c, "effects", "effects")) {
         const scene::Primitive mesh = uvSphere(1.0f, 224, 112); // ~50k triangles
         scene::Image height;
