@@ -1,13 +1,8 @@
-// The background pipeline's push constants (engine/render/background_pass.cpp mirrors them).
+// The background pipeline's push constants, declared in shader_interface.h for C++ and GLSL.
 #ifndef OBSCURA_BACKGROUND_GLSL
 #define OBSCURA_BACKGROUND_GLSL
+#include "shader_interface.h"
 
-layout(push_constant, std430) uniform BackgroundParams {
-    // Vulkan clip space to world-oriented eye space: the inverse projection, then the
-    // eye-to-world rotation on xyz (w kept), so a clip point maps to a homogeneous point
-    // whose differences are world directions.
-    mat4 clipToWorldDirection;
-    vec4 sunDirection; // world, unit: the analytic sky's sun
-} background;
+layout(push_constant, std430) uniform BackgroundBlock { BackgroundParams background; };
 
 #endif

@@ -117,4 +117,13 @@ struct ContourStripesParams {
     ivec4 sizes;
 };
 
+// ---- Push constants of the background pipeline (background.vert, background.frag).
+struct BackgroundParams {
+    // Vulkan clip space to world-oriented eye space: the inverse projection, then the
+    // eye-to-world rotation on xyz (w kept), so a clip point maps to a homogeneous point
+    // whose differences are world directions.
+    mat4 clipToWorldDirection;
+    vec4 sunDirection; // world, unit: the analytic sky's sun
+};
+
 #endif

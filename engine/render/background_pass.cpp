@@ -5,16 +5,8 @@
 #include "vk/pipelines.h"
 
 namespace obscura {
-namespace {
-
-// Twin of shaders/background.glsl's BackgroundParams.
-struct BackgroundPushConstants {
-    glm::mat4 clipToWorldDirection{1};
-    glm::vec4 sunDirection{0};
-};
+using BackgroundPushConstants = gpu::BackgroundParams; // shaders/shader_interface.h
 static_assert(sizeof(BackgroundPushConstants) <= 128, "push constants must fit the 128-byte minimum");
-
-} // namespace
 
 BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, GpuScene& gpuScene, const scene::Scene& scene,
                                const SceneCubePass* sceneCube, VkFormat colorFormat, VkFormat depthFormat,
@@ -56,7 +48,7 @@ void BackgroundPass::record(VkCommandBuffer cmd, const ViewSetup& view, VkExtent
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     // Composed in double: the inverse of a projection with a tiny near plane loses digits in float.
     const glm::dmat4 eyeToWorldRotation(glm::dmat3(glm::inverse(view.view)));
-    BackgroundPushConstants push;
+    BackgroundPushConstants push{};
     push.clipToWorldDirection = glm::mat4(eyeToWorldRotation * glm::inverse(glm::dmat4(view.projection)));
     push.sunDirection = glm::vec4(source_.sunDirection, 0.0f);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);

@@ -7,25 +7,46 @@
 
 namespace obscura {
 
-CommandRunner::CommandRunner(VulkanContext& ctx) : ctx_(ctx) {
+Unique<VkCommandPool> createCommandPool(VulkanContext& ctx) {
     VkDevice device = ctx.device();
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = ctx.queueFamily();
     VkCommandPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-    pool_ = Unique<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
+    return Unique<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
+}
 
+VkCommandBuffer allocateCommandBuffer(VulkanContext& ctx, VkCommandPool pool) {
     VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     allocInfo.commandPool = pool;
     allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     allocInfo.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &cmd_));
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &allocInfo, &cmd));
+    return cmd; // freed with its pool
+}
 
+Unique<VkFence> createFence(VulkanContext& ctx) {
+    VkDevice device = ctx.device();
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VkFence fence = VK_NULL_HANDLE;
     VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
-    fence_ = Unique<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+    return Unique<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+}
+
+Unique<VkSemaphore> createSemaphore(VulkanContext& ctx) {
+    VkDevice device = ctx.device();
+    VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore semaphore = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &semaphore));
+    return Unique<VkSemaphore>(semaphore, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
+}
+
+CommandRunner::CommandRunner(VulkanContext& ctx) : ctx_(ctx) {
+    pool_ = createCommandPool(ctx);
+    cmd_ = allocateCommandBuffer(ctx, pool_);
+    fence_ = createFence(ctx);
 }
 
 void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
@@ -44,8 +65,8 @@ void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
     VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
 }
 
-void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip,
-                     uint32_t mipCount) {
+namespace {
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t, VkImageSubresourceRange range) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = t.srcStage;
     barrier.srcAccessMask = t.srcAccess;
@@ -55,12 +76,22 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransi
     barrier.newLayout = t.to;
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = image.image;
-    barrier.subresourceRange = {image.aspect, baseMip, mipCount, 0, VK_REMAINING_ARRAY_LAYERS};
+    barrier.image = image;
+    barrier.subresourceRange = range;
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = 1;
     dep.pImageMemoryBarriers = &barrier;
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+} // namespace
+
+void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip,
+                     uint32_t mipCount) {
+    imageBarrier(cmd, image.image, t, {image.aspect, baseMip, mipCount, 0, VK_REMAINING_ARRAY_LAYERS});
+}
+
+void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t) {
+    imageBarrier(cmd, image, t, {VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS});
 }
 
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,

@@ -27,6 +27,12 @@ private:
     Unique<VkFence> fence_;
 };
 
+// The command objects every submitter needs, owned.
+Unique<VkCommandPool> createCommandPool(VulkanContext& ctx); // resettable buffers, the context's queue family
+VkCommandBuffer allocateCommandBuffer(VulkanContext& ctx, VkCommandPool pool);
+Unique<VkFence> createFence(VulkanContext& ctx);
+Unique<VkSemaphore> createSemaphore(VulkanContext& ctx);
+
 struct LayoutTransition {
     VkImageLayout from, to;
     VkPipelineStageFlags2 srcStage, dstStage;
@@ -34,6 +40,8 @@ struct LayoutTransition {
 };
 void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip = 0,
                      uint32_t mipCount = VK_REMAINING_MIP_LEVELS);
+// The same for an image Obscura does not own (a swapchain image): colour, all mips and layers.
+void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t);
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 

@@ -177,6 +177,14 @@ int main() {
                                                  {"sizes", offsetof(gpu::ContourStripesParams, sizes)}});
         cases.push_back({"contour_stripes.comp", EShLangCompute, {}, e});
     }
+    for (const char* stage : {"background.vert", "background.frag"}) {
+        Expected e;
+        e.offsets["background.clipToWorldDirection"] = int(offsetof(gpu::BackgroundParams, clipToWorldDirection));
+        e.offsets["background.sunDirection"] = int(offsetof(gpu::BackgroundParams, sunDirection));
+        e.blockSizes["BackgroundBlock"] = int(sizeof(gpu::BackgroundParams));
+        if (std::string(stage) == "background.vert") e.offsets.erase("background.sunDirection"); // unused there
+        cases.push_back({stage, std::string(stage) == "background.vert" ? EShLangVertex : EShLangFragment, {}, e});
+    }
     int failures = 0;
     size_t members = 0;
     for (const auto& c : cases) {

@@ -182,11 +182,13 @@ TEST_F(Viewer, ScreenshotShowsTheSameBackgroundAsObscuraRender) {
                                   c.options + " -o " + out);
         ASSERT_EQ(o.exitCode, 0) << o.output;
         EXPECT_TRUE(matches(image, readPng(out), c.name));
-        if (c.topLeft[0] >= 0)
+        if (c.topLeft[0] >= 0) {
             for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.pixels[size_t(k)], c.topLeft[size_t(k)], 1) << "channel " << k;
+        }
         if (c.name == "background_legacy") black = image;
-        if (c.name == "background_environment") // negative control: the sky is not legacy's black
+        if (c.name == "background_environment") { // negative control: the sky is not legacy's black
             EXPECT_TRUE(differs(image, black));
+        }
     }
 }
 

@@ -4,26 +4,15 @@
 
 #include "util/error.h"
 #include "vk/check.h"
+#include "vk/commands.h"
 
 namespace obscura::view {
 namespace {
 
+// A colour barrier on a swapchain image, through the engine's transitionImage.
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 srcStage,
                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    transitionImage(cmd, image, {from, to, srcStage, dstStage, srcAccess, dstAccess});
 }
 
 bool isBgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM; }
@@ -65,26 +54,10 @@ Presenter::Presenter(VulkanContext& ctx, VkSurfaceKHR surface, bool srgb, Presen
     VK_CHECK(vkCreateRenderPass(device, &rp, nullptr, &pass));
     renderPass_ = Unique<VkRenderPass>(pass, [device](VkRenderPass p) { vkDestroyRenderPass(device, p, nullptr); });
 
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = ctx.queueFamily();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-    pool_ = Unique<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = pool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd_));
-
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
-    frameDone_ = Unique<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
-    VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VkSemaphore sem = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateSemaphore(device, &semInfo, nullptr, &sem));
-    imageAcquired_ = Unique<VkSemaphore>(sem, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
+    pool_ = createCommandPool(ctx);
+    cmd_ = allocateCommandBuffer(ctx, pool_);
+    frameDone_ = createFence(ctx);
+    imageAcquired_ = createSemaphore(ctx);
 
     swapchain_ = std::make_unique<Swapchain>(ctx, surface, format_, mode, wanted);
     createFramebuffers();
@@ -112,10 +85,7 @@ void Presenter::createFramebuffers() {
         VkFramebuffer fb = VK_NULL_HANDLE;
         VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &fb));
         framebuffers_.emplace_back(fb, [device](VkFramebuffer f) { vkDestroyFramebuffer(device, f, nullptr); });
-        VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore sem = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateSemaphore(device, &semInfo, nullptr, &sem));
-        renderDone_.emplace_back(sem, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); });
+        renderDone_.push_back(createSemaphore(ctx_));
     }
 }
 
