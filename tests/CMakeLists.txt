@@ -47,3 +47,7 @@ if(NODE_EXECUTABLE)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
             ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/tests/data/compressed)
 endif()
+
+# The C++ tree follows .clang-format (tools/format.sh formats it).
+find_program(CLANG_FORMAT_EXECUTABLE clang-format REQUIRED)
+add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_SOURCE_DIR}/tools/format.sh --check)

@@ -48,7 +48,8 @@ CompareTolerance parseTolerance(const std::string& spec) {
         if (field.empty()) continue;
         const size_t eq = field.find('=');
         if (eq == std::string::npos)
-            throw InputError("--tolerance \"" + spec + "\": \"" + field + "\" is not KEY=VALUE (keys: mean, threshold, outliers, psnr)");
+            throw InputError("--tolerance \"" + spec + "\": \"" + field +
+                             "\" is not KEY=VALUE (keys: mean, threshold, outliers, psnr)");
         const std::string key = field.substr(0, eq), value = field.substr(eq + 1);
         const double v = parseNumber(spec, key, value);
         if (key == "mean") {
@@ -84,7 +85,8 @@ std::string CompareResult::explain(const CompareTolerance& t) const {
     std::vector<std::string> over;
     if (meanError > t.meanTolerance) over.push_back("mean above " + format("%g", t.meanTolerance));
     if (outlierShare > t.outlierShare)
-        over.push_back("outliers (> " + std::to_string(t.pixelThreshold) + ") above " + format("%g", t.outlierShare * 100.0) + " %");
+        over.push_back("outliers (> " + std::to_string(t.pixelThreshold) + ") above " + format("%g", t.outlierShare * 100.0) +
+                       " %");
     if (t.minPsnr > 0 && psnr < t.minPsnr) over.push_back("PSNR below " + format("%g", t.minPsnr) + " dB");
     if (over.empty()) return s;
     s += " (";
@@ -99,7 +101,8 @@ CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected
     r.expectedWidth = expected.width;
     r.expectedHeight = expected.height;
     r.sizeMatches = actual.width == expected.width && actual.height == expected.height &&
-                    actual.pixels.size() == expected.pixels.size() && actual.pixels.size() == size_t(actual.width) * actual.height * 4;
+                    actual.pixels.size() == expected.pixels.size() &&
+                    actual.pixels.size() == size_t(actual.width) * actual.height * 4;
     if (!r.sizeMatches || actual.pixels.empty()) {
         r.sizeMatches = r.sizeMatches && !actual.pixels.empty();
         return r;

@@ -39,8 +39,7 @@ std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what)
     ihdr.bit_depth = 8;
     ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
     check(spng_set_ihdr(ctx.get(), &ihdr), "header");
-    check(spng_encode_image(ctx.get(), image.pixels.data(), image.pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE),
-          "encode");
+    check(spng_encode_image(ctx.get(), image.pixels.data(), image.pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE), "encode");
     size_t size = 0;
     int error = 0;
     std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(ctx.get(), &size, &error), std::free);

@@ -10,8 +10,14 @@ namespace {
 
 struct Box {
     glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
-    void grow(const glm::vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
-    void grow(const Box& b) { lo = glm::min(lo, b.lo); hi = glm::max(hi, b.hi); }
+    void grow(const glm::vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void grow(const Box& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
     float area() const {
         const glm::vec3 e = hi - lo;
         return (e.x < 0 || e.y < 0 || e.z < 0) ? 0.0f : e.x * e.y + e.y * e.z + e.z * e.x;
@@ -50,9 +56,17 @@ Bvh buildBvh(const std::vector<RtTriangle>& triangles, int maxLeafSize) {
     bvh.nodes.reserve(n > 0 ? 2 * ((n + size_t(maxLeafSize) - 1) / size_t(maxLeafSize)) + 1 : 1);
     bvh.nodes.push_back({});
 
-    struct Task { int node; uint32_t first, count; int depth; Box bounds, centroids; };
+    struct Task {
+        int node;
+        uint32_t first, count;
+        int depth;
+        Box bounds, centroids;
+    };
     std::vector<Task> stack{{0, 0, uint32_t(n), 1, rootBounds, rootCentroids}};
-    struct Bin { Box box, centroids; uint32_t count = 0; };
+    struct Bin {
+        Box box, centroids;
+        uint32_t count = 0;
+    };
     auto boundsOf = [&](uint32_t first, uint32_t last, Box& bounds, Box& centroids) {
         for (uint32_t i = first; i < last; ++i) {
             bounds.grow(prims[i].box);

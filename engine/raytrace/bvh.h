@@ -18,7 +18,7 @@ struct BvhNode {
     glm::vec3 boundsMin{0};
     int32_t leftOrFirst = 0; // interior: index of the left child (the right one follows it); leaf: first triangle
     glm::vec3 boundsMax{0};
-    int32_t count = 0;       // 0: interior node; > 0: a leaf with `count` triangles
+    int32_t count = 0; // 0: interior node; > 0: a leaf with `count` triangles
 };
 static_assert(sizeof(BvhNode) == 32);
 
@@ -26,7 +26,7 @@ struct RtTriangle {
     glm::vec3 v0{0};
     int32_t material = -1; // glTF material index (-1: the default material)
     glm::vec3 v1{0};
-    int32_t node = -1;     // the glTF node the triangle belongs to (rays may skip one node)
+    int32_t node = -1; // the glTF node the triangle belongs to (rays may skip one node)
     glm::vec3 v2{0};
     int32_t pad = 0;
     glm::vec4 n0{0}, n1{0}, n2{0}; // world-space vertex normals (xyz)
@@ -34,8 +34,8 @@ struct RtTriangle {
 static_assert(sizeof(RtTriangle) == 96);
 
 struct Bvh {
-    std::vector<BvhNode> nodes;         // nodes[0] is the root
-    std::vector<RtTriangle> triangles;  // in leaf order
+    std::vector<BvhNode> nodes;        // nodes[0] is the root
+    std::vector<RtTriangle> triangles; // in leaf order
     int maxDepth = 0;
 };
 

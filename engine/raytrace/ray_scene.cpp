@@ -27,8 +27,7 @@ RayScene::RayScene(VulkanContext& ctx, const scene::Scene& scene, VkShaderStageF
     std::memcpy(nodes_.mapped, bvh_.nodes.data(), bvh_.nodes.size() * sizeof(BvhNode));
     std::memcpy(triangles_.mapped, bvh_.triangles.data(), bvh_.triangles.size() * sizeof(RtTriangle));
     auto* colors = reinterpret_cast<glm::vec4*>(static_cast<char*>(header_.mapped) + sizeof(RtSceneHeader));
-    for (int m = -1; m < int(scene.materials.size()); ++m)
-        colors[m + 1] = scene::materialOf(scene, m).baseColorFactor;
+    for (int m = -1; m < int(scene.materials.size()); ++m) colors[m + 1] = scene::materialOf(scene, m).baseColorFactor;
     update(ViewSetup{}, scene.lights);
 
     layout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages},

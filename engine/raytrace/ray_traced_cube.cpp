@@ -13,8 +13,8 @@ RayTracedCube::RayTracedCube(VulkanContext& ctx, ShaderCompiler& compiler, RaySc
     desc.cube = true;
     desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     cube_ = createImage(ctx, desc);
-    storageView_ = createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, desc.format, VK_IMAGE_ASPECT_COLOR_BIT,
-                                   0, 1, 0, 6);
+    storageView_ =
+        createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, desc.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6);
     outputLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
     layout_ = createPipelineLayout(ctx, {rayScene.layout(), outputLayout_}, 32, VK_SHADER_STAGE_COMPUTE_BIT);
     pipeline_ = createComputePipeline(ctx, layout_, compiler.compile(ShaderStage::Compute, "raytrace_cube.comp", {}));
@@ -35,7 +35,10 @@ double RayTracedCube::build(CommandRunner& runner, glm::vec3 origin, int skipNod
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
         VkDescriptorSet sets[2] = {rayScene_.set(), set_};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 2, sets, 0, nullptr);
-        struct { glm::vec4 origin; glm::ivec4 sizes; } push{glm::vec4(origin, 1.0f), glm::ivec4(int(size_), skipNode, 0, 0)};
+        struct {
+            glm::vec4 origin;
+            glm::ivec4 sizes;
+        } push{glm::vec4(origin, 1.0f), glm::ivec4(int(size_), skipNode, 0, 0)};
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, (size_ + 7) / 8, (size_ + 7) / 8, 6);
         transitionImage(cmd, cube_,

@@ -53,10 +53,10 @@ scene::Scene singleMirrorScene(const scene::Scene& scene, float surroundingsScal
         bool reflects = false;
         for (const auto& p : prims) {
             const auto& tg = scene::materialOf(scene, p.material).texgen;
-            reflects |= tg && tg->source.kind == scene::TextureSourceKind::Generated &&
-                        (tg->source.generated == scene::GeneratedMap::SphereMap ||
-                         tg->source.generated == scene::GeneratedMap::CubeMap ||
-                         tg->source.generated == scene::GeneratedMap::RayTraced);
+            reflects |=
+                tg && tg->source.kind == scene::TextureSourceKind::Generated &&
+                (tg->source.generated == scene::GeneratedMap::SphereMap || tg->source.generated == scene::GeneratedMap::CubeMap ||
+                 tg->source.generated == scene::GeneratedMap::RayTraced);
         }
         if (reflects) continue;
         scene::MeshInstance scaled = inst;

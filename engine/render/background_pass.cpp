@@ -18,8 +18,8 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
             ctx, {{BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
         pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
         set_ = allocateDescriptorSet(ctx, pool_, setLayout_);
-        writeImageDescriptor(ctx, set_, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source_.image->view, source_.sampler,
-                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        writeImageDescriptor(ctx, set_, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source_.image->view,
+                             source_.sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         sets.push_back(setLayout_);
     }
     pipelineLayout_ = createPipelineLayout(ctx, sets, sizeof(BackgroundPushConstants),

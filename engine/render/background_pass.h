@@ -17,8 +17,7 @@ class SceneCubePass;
 class BackgroundPass {
 public:
     BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, GpuScene& gpuScene, const scene::Scene& scene,
-                   const SceneCubePass* sceneCube, VkFormat colorFormat, VkFormat depthFormat,
-                   VkSampleCountFlagBits samples);
+                   const SceneCubePass* sceneCube, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples);
     // Inside the scene pass's dynamic rendering, before the meshes (it sets viewport and scissor).
     void record(VkCommandBuffer cmd, const ViewSetup& view, VkExtent2D extent) const;
 

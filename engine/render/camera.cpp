@@ -45,8 +45,8 @@ ViewSetup framingView(const scene::Scene& scene, float aspect, glm::vec3 fromDir
     const glm::vec3 up = std::fabs(dir.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
     ViewSetup v;
     v.view = glm::lookAtRH(glm::dvec3(eye), glm::dvec3(center), glm::dvec3(up));
-    v.projection = vulkanPerspective(yfov, aspect, std::max(distance - radius * 1.5f, distance * 1e-3f),
-                                     distance + radius * 1.5f);
+    v.projection =
+        vulkanPerspective(yfov, aspect, std::max(distance - radius * 1.5f, distance * 1e-3f), distance + radius * 1.5f);
     return v;
 }
 
@@ -70,8 +70,7 @@ ViewSetup cameraView(const scene::Scene& scene, int cameraIndex, float aspect) {
     return v;
 }
 
-OutputSize outputSize(const scene::Scene& scene, int cameraIndex, std::optional<uint32_t> width,
-                      std::optional<uint32_t> height) {
+OutputSize outputSize(const scene::Scene& scene, int cameraIndex, std::optional<uint32_t> width, std::optional<uint32_t> height) {
     if (width && height) return {*width, *height};
     double aspect = 1.0;
     if (!scene.cameras.empty() && cameraIndex < int(scene.cameras.size())) {

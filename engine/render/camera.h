@@ -30,8 +30,7 @@ ViewSetup framingView(const scene::Scene& scene, float aspect, glm::vec3 fromDir
 struct OutputSize {
     uint32_t width = 1024, height = 1024;
 };
-OutputSize outputSize(const scene::Scene& scene, int cameraIndex, std::optional<uint32_t> width,
-                      std::optional<uint32_t> height);
+OutputSize outputSize(const scene::Scene& scene, int cameraIndex, std::optional<uint32_t> width, std::optional<uint32_t> height);
 
 glm::mat4 vulkanPerspective(float yfov, float aspect, float znear, float zfar); // zfar 0: infinite
 glm::mat4 vulkanOrthographic(float xmag, float ymag, float znear, float zfar);

@@ -13,7 +13,10 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
     // Every primitive of every mesh once; instances share them.
     std::vector<scene::Vertex> vertices;
     std::vector<uint32_t> indices;
-    struct Range { uint32_t firstIndex, indexCount; int32_t vertexOffset; };
+    struct Range {
+        uint32_t firstIndex, indexCount;
+        int32_t vertexOffset;
+    };
     std::vector<std::vector<Range>> ranges(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m)
         for (const auto& prim : scene.meshes[m].primitives) {
@@ -55,10 +58,12 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
                                  MemoryUse::DeviceLocal);
     uploadBuffer(runner, instanceData_, instanceData.data(), instanceBytes);
     const size_t vbytes = vertices.size() * sizeof(scene::Vertex), ibytes = indices.size() * sizeof(uint32_t);
-    vertices_ = createBuffer(ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
-    indices_ = createBuffer(ctx, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    vertices_ = createBuffer(
+        ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        MemoryUse::DeviceLocal);
+    indices_ = createBuffer(
+        ctx, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        MemoryUse::DeviceLocal);
     uploadBuffer(runner, vertices_, vertices.data(), vbytes);
     uploadBuffer(runner, indices_, indices.data(), ibytes);
 }
@@ -75,8 +80,10 @@ const Image& GpuScene::texture2D(int imageIndex, bool colorData) {
     desc.mipLevels = mipLevelCount(src.width, src.height);
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Image image = createImage(ctx_, desc);
-    if (src.isHdr()) uploadImage(runner_, image, src.rgba32f.data(), src.rgba32f.size() * sizeof(float));
-    else uploadImage(runner_, image, src.rgba8.data(), src.rgba8.size());
+    if (src.isHdr())
+        uploadImage(runner_, image, src.rgba32f.data(), src.rgba32f.size() * sizeof(float));
+    else
+        uploadImage(runner_, image, src.rgba8.data(), src.rgba8.size());
     return textures_.emplace(key, std::move(image)).first->second;
 }
 
@@ -124,12 +131,30 @@ VkSampler GpuScene::sampler(int index) {
         const scene::Sampler& s = scene_.samplers.at(size_t(index));
         desc.magFilter = s.magFilter == 9728 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
         switch (s.minFilter) {
-        case 9728: desc.minFilter = VK_FILTER_NEAREST; desc.useMips = false; break;
-        case 9729: desc.minFilter = VK_FILTER_LINEAR; desc.useMips = false; break;
-        case 9984: desc.minFilter = VK_FILTER_NEAREST; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST; break;
-        case 9985: desc.minFilter = VK_FILTER_LINEAR; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST; break;
-        case 9986: desc.minFilter = VK_FILTER_NEAREST; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR; break;
-        default: desc.minFilter = VK_FILTER_LINEAR; desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR; break;
+        case 9728:
+            desc.minFilter = VK_FILTER_NEAREST;
+            desc.useMips = false;
+            break;
+        case 9729:
+            desc.minFilter = VK_FILTER_LINEAR;
+            desc.useMips = false;
+            break;
+        case 9984:
+            desc.minFilter = VK_FILTER_NEAREST;
+            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+            break;
+        case 9985:
+            desc.minFilter = VK_FILTER_LINEAR;
+            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+            break;
+        case 9986:
+            desc.minFilter = VK_FILTER_NEAREST;
+            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+            break;
+        default:
+            desc.minFilter = VK_FILTER_LINEAR;
+            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+            break;
         }
         desc.wrapU = wrapMode(s.wrapS);
         desc.wrapV = wrapMode(s.wrapT);

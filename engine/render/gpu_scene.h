@@ -17,9 +17,9 @@ struct DrawItem {
     uint32_t firstIndex = 0, indexCount = 0;
     int32_t vertexOffset = 0;
     int material = -1;
-    int instance = 0;          // Scene::instances index (the first of an instanced batch)
+    int instance = 0;                              // Scene::instances index (the first of an instanced batch)
     uint32_t instanceCount = 1, firstInstance = 0; // elements of instanceBuffer()
-    glm::vec3 localCenter{0}; // for back-to-front sorting of blended draws
+    glm::vec3 localCenter{0};                      // for back-to-front sorting of blended draws
 };
 
 // The matrix a draw's modelView starts from: the node's, for an instanced batch (each
@@ -35,7 +35,7 @@ public:
     VkBuffer vertexBuffer() const { return vertices_.buffer; }
     VkBuffer indexBuffer() const { return indices_.buffer; }
     VkBuffer instanceBuffer() const { return instanceData_.buffer; } // GpuInstance per instance
-    uint32_t instancedDraws() const { return instancedDraws_; }     // draws with instanceCount > 1
+    uint32_t instancedDraws() const { return instancedDraws_; }      // draws with instanceCount > 1
     uint32_t instancesInInstancedDraws() const { return instancesInInstancedDraws_; }
     const std::vector<DrawItem>& draws() const { return draws_; }
 

@@ -50,8 +50,8 @@ ShaderDefines MaterialFeatures::defines() const {
     if (bump && bumpDifferences > 0) d.push_back({"BUMP_DIFFERENCES", std::to_string(bumpDifferences)});
     if (normalTexture) d.push_back({"NORMAL_TEXTURE"});
     if (shading != ShadingFeature::None) {
-        d.push_back({"TEXTURE_SHADING",
-                     std::to_string(shading == ShadingFeature::Phong ? SHADING_MODEL_PHONG : SHADING_MODEL_SEELIGER)});
+        d.push_back(
+            {"TEXTURE_SHADING", std::to_string(shading == ShadingFeature::Phong ? SHADING_MODEL_PHONG : SHADING_MODEL_SEELIGER)});
         if (shadingPerVertex) d.push_back({"SHADING_PER_VERTEX"});
     }
     if (texgen || shading != ShadingFeature::None) d.push_back({"COMBINE", std::to_string(int(combine))});
@@ -102,7 +102,8 @@ namespace {
 void checkCombination(const scene::Scene& scene, const scene::Material& m, int material) {
     const std::string where = scene.source.string() + ": materials[" + std::to_string(material) + "]";
     if (m.bump && m.normalTexture)
-        throw InputError(where + ": OBSCURA_bump and normalTexture together are not supported (both perturb the normal); keep one");
+        throw InputError(where +
+                         ": OBSCURA_bump and normalTexture together are not supported (both perturb the normal); keep one");
     if (m.bump && m.textureShading && m.textureShading->evaluate == scene::Evaluate::Vertex)
         throw InputError(where + ": OBSCURA_bump with OBSCURA_texture_shading evaluate \"vertex\" is not supported "
                                  "(per-vertex s, t cannot see a per-pixel normal); use evaluate \"fragment\"");
@@ -206,8 +207,8 @@ void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::Textur
             plan.materialLut[size_t(material + 1)] = int(i);
             return;
         }
-    lut.name = std::string(ts.model == scene::ShadingModel::Phong ? "phongTable" : "seeligerTable") +
-               std::to_string(plan.luts.size());
+    lut.name =
+        std::string(ts.model == scene::ShadingModel::Phong ? "phongTable" : "seeligerTable") + std::to_string(plan.luts.size());
     lut.materials.push_back(material);
     plan.materialLut[size_t(material + 1)] = int(plan.luts.size());
     plan.luts.push_back(lut);
@@ -219,11 +220,16 @@ void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::Textur
 scene::Background resolveBackground(const scene::Scene& scene, const PlanOptions& options) {
     const auto* env = scene.environment ? &*scene.environment : nullptr;
     scene::Background b;
-    if (options.background) b = *options.background;
-    else if (env && env->background) b = *env->background;
-    else if (options.color == ColorMode::Legacy) b.color = {0, 0, 0, 1};
-    else if (env && env->hasSource) b.kind = scene::Background::Kind::Environment;
-    else b.color = {0.05f, 0.05f, 0.05f, 1};
+    if (options.background)
+        b = *options.background;
+    else if (env && env->background)
+        b = *env->background;
+    else if (options.color == ColorMode::Legacy)
+        b.color = {0, 0, 0, 1};
+    else if (env && env->hasSource)
+        b.kind = scene::Background::Kind::Environment;
+    else
+        b.color = {0.05f, 0.05f, 0.05f, 1};
     if (b.kind == scene::Background::Kind::Environment && (!env || !env->hasSource))
         throw InputError(scene.source.string() + ": --background environment shows the environment, but the scene " +
                          (env ? "gives no extensions.OBSCURA_environment.source" : "has no OBSCURA_environment"));
@@ -281,21 +287,23 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
 
         if (features.debug == DebugOutput::ConstantColor) continue; // no maps, no tables
         const std::string where = "materials[" + std::to_string(material) + "]";
-        if (features.rayTraced) plan.rayTracing = true;
+        if (features.rayTraced)
+            plan.rayTracing = true;
         else if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");
         if (m.textureShading) requestLut(plan, scene, *m.textureShading, material);
     }
 
-    const bool anyLit = std::any_of(plan.pipelines.begin(), plan.pipelines.end(),
-                                    [](const PlannedPipeline& p) { return p.features.lit; });
+    const bool anyLit =
+        std::any_of(plan.pipelines.begin(), plan.pipelines.end(), [](const PlannedPipeline& p) { return p.features.lit; });
     if (anyLit && scene.lights.size() > size_t(kMaxLights))
-        warnOnce("too many lights " + scene.source.string(),
-                 scene.source.string() + ": " + std::to_string(scene.lights.size()) + " lights; lighting uses the first " +
-                     std::to_string(kMaxLights) + " (OpenGL 2.1's guaranteed count)");
+        warnOnce("too many lights " + scene.source.string(), scene.source.string() + ": " + std::to_string(scene.lights.size()) +
+                                                                 " lights; lighting uses the first " +
+                                                                 std::to_string(kMaxLights) + " (OpenGL 2.1's guaranteed count)");
 
     plan.background = resolveBackground(scene, options);
-    if (scene.environment && scene.environment->hasSource) plan.environmentSource = scene::toString(scene.environment->sourceKind);
+    if (scene.environment && scene.environment->hasSource)
+        plan.environmentSource = scene::toString(scene.environment->sourceKind);
     // The scene as environment: its cube is rendered first, when a map or the background is built from it.
     const bool sceneSource = scene.environment && scene.environment->hasSource &&
                              scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode;
@@ -313,8 +321,8 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
 std::string RenderPlan::describe() const {
     std::ostringstream out;
     out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + luts.size() << " generated map(s), "
-        << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy")
-        << ", lighting " << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
+        << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy") << ", lighting "
+        << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
     out << "background: " << scene::describe(background)
         << (drawsEnvironmentBackground() ? " (" + environmentSource + ", the background pipeline drawn first in the scene pass)"
                                          : std::string(" (the clear colour)"))
@@ -344,8 +352,10 @@ nlohmann::json RenderPlan::toJson() const {
     j["color"] = options.color == ColorMode::Srgb ? "srgb" : "legacy";
     j["lighting"] = toString(options.lighting);
     j["samples"] = options.samples;
-    if (drawsEnvironmentBackground()) j["background"] = "environment";
-    else j["background"] = {background.color.r, background.color.g, background.color.b, background.color.a};
+    if (drawsEnvironmentBackground())
+        j["background"] = "environment";
+    else
+        j["background"] = {background.color.r, background.color.g, background.color.b, background.color.a};
     for (const auto& p : passes) j["passes"].push_back({{"name", p.name}, {"kind", p.kind}});
     for (const auto& p : pipelines) {
         nlohmann::json defines = nlohmann::json::array();
@@ -354,12 +364,21 @@ nlohmann::json RenderPlan::toJson() const {
     }
     j["maps"] = nlohmann::json::array();
     for (const auto& m : maps)
-        j["maps"].push_back({{"name", m.name()}, {"size", m.size}, {"format", scene::toString(m.format)},
-                             {"samples", m.samples}, {"viewDependent", m.viewDependent},
-                             {"lightDependent", m.lightDependent}, {"materials", m.materials}});
+        j["maps"].push_back({{"name", m.name()},
+                             {"size", m.size},
+                             {"format", scene::toString(m.format)},
+                             {"samples", m.samples},
+                             {"viewDependent", m.viewDependent},
+                             {"lightDependent", m.lightDependent},
+                             {"materials", m.materials}});
     for (const auto& l : luts)
-        j["maps"].push_back({{"name", l.name}, {"size", l.size}, {"format", scene::toString(l.format)}, {"samples", 1},
-                             {"viewDependent", false}, {"lightDependent", false}, {"materials", l.materials}});
+        j["maps"].push_back({{"name", l.name},
+                             {"size", l.size},
+                             {"format", scene::toString(l.format)},
+                             {"samples", 1},
+                             {"viewDependent", false},
+                             {"lightDependent", false},
+                             {"materials", l.materials}});
     return j;
 }
 

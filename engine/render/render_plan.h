@@ -33,7 +33,7 @@ struct PlanOptions {
     LightingMode lighting = LightingMode::Fragment;
     uint32_t samples = 1; // MSAA
     DebugOutput debug = DebugOutput::None;
-    int bumpDifferences = 0; // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
+    int bumpDifferences = 0;                     // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
     std::optional<scene::Background> background; // --background: overrides the scene's
 };
 
@@ -52,8 +52,8 @@ struct MaterialFeatures {
     std::array<scene::TexgenMode, 4> texgenModes{};
     bool effectCube = false;
     scene::Combine combine = scene::Combine::Modulate;
-    bool bump = false;          // OBSCURA_bump: Blinn's perturbed normal from a height texture
-    bool normalTexture = false; // glTF normalTexture (tangent space)
+    bool bump = false;                             // OBSCURA_bump: Blinn's perturbed normal from a height texture
+    bool normalTexture = false;                    // glTF normalTexture (tangent space)
     ShadingFeature shading = ShadingFeature::None; // OBSCURA_texture_shading
     bool shadingPerVertex = false;
     bool rayTraced = false; // OBSCURA_texgen generated "rayTraced": the reflection traced per pixel
@@ -93,8 +93,8 @@ struct PlannedLut {
     std::vector<int> materials;
     std::string name;
     bool sameTable(const PlannedLut& o) const {
-        return model == o.model && size == o.size && ambient == o.ambient && diffuse == o.diffuse &&
-               specular == o.specular && shininess == o.shininess && format == o.format;
+        return model == o.model && size == o.size && ambient == o.ambient && diffuse == o.diffuse && specular == o.specular &&
+               shininess == o.shininess && format == o.format;
     }
 };
 

@@ -7,8 +7,8 @@
 namespace obscura {
 
 struct RenderTarget {
-    Image color;        // single-sample, what is read back or presented
-    Image colorMsaa;    // only when samples > 1
+    Image color;     // single-sample, what is read back or presented
+    Image colorMsaa; // only when samples > 1
     Image depth;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     uint32_t width = 0, height = 0;

@@ -19,10 +19,7 @@ namespace obscura {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 VkFormat targetFormat(const RenderPlan& plan, const RenderOptions& options) {
     if (options.floatTarget) return VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -94,11 +91,12 @@ Renderer::~Renderer() { vkDeviceWaitIdle(ctx_.device()); }
 void Renderer::createLayouts() {
     const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     frameLayout_ = createDescriptorSetLayout(ctx_, {{BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}});
-    materialLayout_ = createDescriptorSetLayout(ctx_, {{BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
-                                                       {BINDING_BASE_COLOR_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {BINDING_EFFECT_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {BINDING_DETAIL_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
-                                                       {BINDING_SHADING_TABLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf}});
+    materialLayout_ =
+        createDescriptorSetLayout(ctx_, {{BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
+                                         {BINDING_BASE_COLOR_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                         {BINDING_EFFECT_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                         {BINDING_DETAIL_TEXTURE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf},
+                                         {BINDING_SHADING_TABLE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, vf}});
     std::vector<VkDescriptorSetLayout> sets{frameLayout_, materialLayout_};
     if (rayScene_) sets.push_back(rayScene_->layout()); // set 2: the BVH (shaders/raytrace.glsl)
     pipelineLayout_ = createPipelineLayout(ctx_, sets, sizeof(GpuDrawData), VK_SHADER_STAGE_VERTEX_BIT);
@@ -149,18 +147,19 @@ std::vector<Unique<VkPipeline>> Renderer::createMeshPipelines(VkFormat colorForm
 
 void Renderer::createDescriptorSets() {
     const uint32_t materialSlots = uint32_t(scene_.materials.size() + 1);
-    descriptorPool_ = createDescriptorPool(ctx_, materialSlots + 1,
-                                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots + 1},
-                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSlots * 4}});
+    descriptorPool_ = createDescriptorPool(
+        ctx_, materialSlots + 1,
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots + 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSlots * 4}});
     frameBuffer_ = createBuffer(ctx_, sizeof(GpuFrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
     frameSet_ = allocateDescriptorSet(ctx_, descriptorPool_, frameLayout_);
     counters_.descriptorSetsAllocated++;
-    writeBufferDescriptor(ctx_, frameSet_, BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer_.buffer, 0, sizeof(GpuFrameData));
+    writeBufferDescriptor(ctx_, frameSet_, BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer_.buffer, 0,
+                          sizeof(GpuFrameData));
 
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx_.limits().minUniformBufferOffsetAlignment, 16);
     materialStride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
-    materialBuffer_ = createBuffer(ctx_, materialStride_ * materialSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                   MemoryUse::HostVisible);
+    materialBuffer_ =
+        createBuffer(ctx_, materialStride_ * materialSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
     materialSets_.assign(materialSlots, VK_NULL_HANDLE);
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -170,9 +169,10 @@ void Renderer::createDescriptorSets() {
         VkDescriptorSet set = allocateDescriptorSet(ctx_, descriptorPool_, materialLayout_);
         counters_.descriptorSetsAllocated++;
         materialSets_[size_t(material + 1)] = set;
-        for (uint32_t binding : {BINDING_BASE_COLOR_TEXTURE, BINDING_EFFECT_TEXTURE, BINDING_DETAIL_TEXTURE, BINDING_SHADING_TABLE})
-            writeImageDescriptor(ctx_, set, binding, sampled, gpuScene_->placeholder().view,
-                                 gpuScene_->placeholderSampler(), readOnly);
+        for (uint32_t binding :
+             {BINDING_BASE_COLOR_TEXTURE, BINDING_EFFECT_TEXTURE, BINDING_DETAIL_TEXTURE, BINDING_SHADING_TABLE})
+            writeImageDescriptor(ctx_, set, binding, sampled, gpuScene_->placeholder().view, gpuScene_->placeholderSampler(),
+                                 readOnly);
         writeBufferDescriptor(ctx_, set, BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialBuffer_.buffer,
                               materialStride_ * VkDeviceSize(material + 1), sizeof(GpuMaterialData));
         if (m.baseColorTexture) {
@@ -190,7 +190,8 @@ void Renderer::createDescriptorSets() {
                                  gpuScene_->sampler(t.sampler), readOnly);
         }
         if (const int lut = plan_.lutOf(material); lut >= 0)
-            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut), readOnly);
+            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, sampled, maps_->lutImage(lut).view, maps_->lutSampler(lut),
+                                 readOnly);
         const bool effectSampled = plan_.pipelines[size_t(plan_.pipelineOf(material))].features.texgen;
         if (m.texgen && effectSampled) { // a ConstantColor plan (the bench's floor) samples nothing
             const auto& src = m.texgen->source;
@@ -203,9 +204,9 @@ void Renderer::createDescriptorSets() {
                 break;
             }
             case scene::TextureSourceKind::Cube:
-                writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, sampled, gpuScene_->cubeTexture(src.faces, true, where).view,
-                                     src.cubeSampler >= 0 ? gpuScene_->sampler(src.cubeSampler) : gpuScene_->cubeSampler(),
-                                     readOnly);
+                writeImageDescriptor(
+                    ctx_, set, BINDING_EFFECT_TEXTURE, sampled, gpuScene_->cubeTexture(src.faces, true, where).view,
+                    src.cubeSampler >= 0 ? gpuScene_->sampler(src.cubeSampler) : gpuScene_->cubeSampler(), readOnly);
                 break;
             case scene::TextureSourceKind::Generated:
                 if (src.generated == scene::GeneratedMap::RayTraced) break; // traced per pixel: no map
@@ -217,9 +218,7 @@ void Renderer::createDescriptorSets() {
     }
 }
 
-void Renderer::setView(const ViewSetup& view) {
-    view_ = view;
-}
+void Renderer::setView(const ViewSetup& view) { view_ = view; }
 
 void Renderer::resizeTarget(uint32_t width, uint32_t height) {
     if (width == target_.width && height == target_.height) return;
@@ -294,9 +293,9 @@ void Renderer::updateMaterialData() {
             glm::dmat4 textureMatrix = tg.textureMatrix;
             // Cube lookups in "world" space (the default) take the eye-space vectors to the world
             // first, T = textureMatrix * R_view^-1; "eye" is GL's own, T = textureMatrix.
-            const bool cube = tg.source.kind == scene::TextureSourceKind::Cube ||
-                              (tg.source.kind == scene::TextureSourceKind::Generated &&
-                               tg.source.generated == scene::GeneratedMap::CubeMap);
+            const bool cube =
+                tg.source.kind == scene::TextureSourceKind::Cube ||
+                (tg.source.kind == scene::TextureSourceKind::Generated && tg.source.generated == scene::GeneratedMap::CubeMap);
             if (cube && tg.cubeSpace == scene::CubeSpace::World) textureMatrix = textureMatrix * eyeToWorldRotation;
             data.textureMatrix = glm::mat4(textureMatrix);
         }
@@ -311,9 +310,8 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     const bool msaa = target_.samples != VK_SAMPLE_COUNT_1_BIT;
     transitionImage(cmd, target_.color,
-                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, colorOut, VK_ACCESS_2_MEMORY_READ_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                     colorOut, VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
     if (msaa)
         transitionImage(cmd, target_.colorMsaa,
                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorOut, colorOut,
@@ -357,8 +355,7 @@ void Renderer::recordScene(VkCommandBuffer cmd) {
 }
 
 void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet,
-                           const std::vector<Unique<VkPipeline>>& pipelines, VkExtent2D extent,
-                           const DrawFilter& filter) {
+                           const std::vector<Unique<VkPipeline>>& pipelines, VkExtent2D extent, const DrawFilter& filter) {
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -374,7 +371,12 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
     }
 
     // Opaque and masked first, grouped by pipeline; blended last, back to front.
-    struct Ordered { const DrawItem* item; double depth; bool blend; int pipeline; };
+    struct Ordered {
+        const DrawItem* item;
+        double depth;
+        bool blend;
+        int pipeline;
+    };
     std::vector<Ordered> order;
     order.reserve(gpuScene_->draws().size());
     for (const auto& d : gpuScene_->draws()) {
@@ -387,8 +389,8 @@ void Renderer::recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescrip
         }
         const int pipeline = plan_.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
-        const glm::dvec4 eye = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) *
-                               glm::dvec4(glm::dvec3(d.localCenter), 1.0);
+        const glm::dvec4 eye =
+            view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
     }
     std::stable_sort(order.begin(), order.end(), [](const Ordered& a, const Ordered& b) {

@@ -24,12 +24,14 @@ namespace obscura {
 class BackgroundPass;
 class MapPasses;
 class SceneCubePass;
-namespace raytrace { class RayScene; }
+namespace raytrace {
+class RayScene;
+}
 
 struct RenderOptions {
     uint32_t width = 1024, height = 1024;
-    int camera = -1;            // -1: the scene's first camera (or a framing of the bounds)
-    bool floatTarget = false;   // RGBA32F target (for NaN/Inf scans); otherwise 8-bit
+    int camera = -1;          // -1: the scene's first camera (or a framing of the bounds)
+    bool floatTarget = false; // RGBA32F target (for NaN/Inf scans); otherwise 8-bit
     // A clear colour (linear) replacing the plan's background (the bench masks its clear
     // colour); unset: the plan's background (render_plan.h).
     std::optional<glm::vec4> background;
@@ -90,8 +92,8 @@ public:
         bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment
     };
     // mirroredView: for views that flip handedness (det -1, as cube faces): fronts are clockwise.
-    std::vector<Unique<VkPipeline>> createMeshPipelines(VkFormat colorFormat, VkFormat depthFormat,
-                                                        VkSampleCountFlagBits samples, bool mirroredView = false);
+    std::vector<Unique<VkPipeline>> createMeshPipelines(VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples,
+                                                        bool mirroredView = false);
     void recordDraws(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet,
                      const std::vector<Unique<VkPipeline>>& pipelines, VkExtent2D extent, const DrawFilter& filter);
     void fillFrameData(const ViewSetup& view, GpuFrameData& data) const;
@@ -115,9 +117,9 @@ private:
     CommandRunner runner_;
     std::unique_ptr<GpuScene> gpuScene_;
     std::unique_ptr<MapPasses> maps_;
-    std::unique_ptr<raytrace::RayScene> rayScene_;  // plan.rayTracing: the BVH, descriptor set 2
-    std::unique_ptr<SceneCubePass> sceneCube_;      // plan.sceneEnvironment
-    std::unique_ptr<BackgroundPass> background_;    // plan.drawsEnvironmentBackground()
+    std::unique_ptr<raytrace::RayScene> rayScene_; // plan.rayTracing: the BVH, descriptor set 2
+    std::unique_ptr<SceneCubePass> sceneCube_;     // plan.sceneEnvironment
+    std::unique_ptr<BackgroundPass> background_;   // plan.drawsEnvironmentBackground()
     RenderTarget target_;
     ViewSetup view_;
     std::vector<scene::Light> lights_;

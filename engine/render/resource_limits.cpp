@@ -39,7 +39,7 @@ ResourceEstimate estimateResources(const scene::Scene& scene, const RenderPlan& 
         e.images += withMips(bytes) + bytes;
     }
     for (const auto& map : plan.maps) {
-        const uint64_t texels = map.kind == scene::GeneratedMap::Stripes ? uint64_t(map.size)
+        const uint64_t texels = map.kind == scene::GeneratedMap::Stripes   ? uint64_t(map.size)
                                 : map.kind == scene::GeneratedMap::CubeMap ? uint64_t(map.size) * map.size * 6
                                                                            : uint64_t(map.size) * map.size;
         e.maps += withMips(texels * texelBytes(map.format));
@@ -55,8 +55,8 @@ void checkMemoryBudget(const ResourceEstimate& estimate, uint64_t budgetBytes, c
                          std::to_string(mib(budgetBytes)) + " MiB (--memory-budget MB raises it)");
 }
 
-void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene& scene, const RenderPlan& plan,
-                       uint32_t width, uint32_t height) {
+void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene& scene, const RenderPlan& plan, uint32_t width,
+                       uint32_t height) {
     const uint32_t maxW = std::min(limits.maxFramebufferWidth, limits.maxImageDimension2D);
     const uint32_t maxH = std::min(limits.maxFramebufferHeight, limits.maxImageDimension2D);
     if (width == 0 || height == 0 || width > maxW || height > maxH)
@@ -65,8 +65,8 @@ void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene&
     for (size_t i = 0; i < scene.images.size(); ++i) {
         const auto& image = scene.images[i];
         if (image.width > limits.maxImageDimension2D || image.height > limits.maxImageDimension2D)
-            throw InputError(scene.source.string() + ": images[" + std::to_string(i) + "]: " + std::to_string(image.width) +
-                             "x" + std::to_string(image.height) + " exceeds this device's maxImageDimension2D " +
+            throw InputError(scene.source.string() + ": images[" + std::to_string(i) + "]: " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " exceeds this device's maxImageDimension2D " +
                              std::to_string(limits.maxImageDimension2D));
     }
     for (const auto& map : plan.maps) {

@@ -28,7 +28,7 @@ ResourceEstimate estimateResources(const scene::Scene& scene, const RenderPlan& 
 void checkMemoryBudget(const ResourceEstimate& estimate, uint64_t budgetBytes, const std::string& name);
 
 // Refuses an output size, image or map beyond the device's image and framebuffer limits.
-void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene& scene, const RenderPlan& plan,
-                       uint32_t width, uint32_t height);
+void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene& scene, const RenderPlan& plan, uint32_t width,
+                       uint32_t height);
 
 } // namespace obscura

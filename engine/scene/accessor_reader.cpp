@@ -100,15 +100,15 @@ ElementRange checkedRange(const tinygltf::Model& model, int bufferViewIndex, uin
     if (count > maxCount) fail(what, "count " + std::to_string(count) + " is too large");
     const uint64_t end = byteOffset + stride * (count - 1) + elementBytes;
     if (byteOffset > viewLength || end > viewLength)
-        fail(what, "needs bytes " + std::to_string(byteOffset) + ".." + std::to_string(end) + " of " + viewName +
-                       ", which has " + std::to_string(viewLength));
+        fail(what, "needs bytes " + std::to_string(byteOffset) + ".." + std::to_string(end) + " of " + viewName + ", which has " +
+                       std::to_string(viewLength));
     return {buffer.data.data() + viewOffset + byteOffset, stride};
 }
 
 const tinygltf::Accessor& accessorAt(const tinygltf::Model& model, int index, const std::string& what) {
     if (index < 0 || size_t(index) >= model.accessors.size())
-        fail(what, "accessor " + std::to_string(index) + " does not exist (there are " +
-                       std::to_string(model.accessors.size()) + ")");
+        fail(what,
+             "accessor " + std::to_string(index) + " does not exist (there are " + std::to_string(model.accessors.size()) + ")");
     return model.accessors[index];
 }
 
@@ -127,15 +127,13 @@ std::vector<float> readAccessorFloats(const tinygltf::Model& model, int index, i
     const int n = typeComponents(a.type);
     const int size = componentSize(a.componentType);
     if (!n || !size) fail(name, "unknown type or componentType " + std::to_string(a.componentType));
-    if (n != components)
-        fail(name, "has " + std::to_string(n) + " components, expected " + std::to_string(components));
+    if (n != components) fail(name, "has " + std::to_string(n) + " components, expected " + std::to_string(components));
     const uint64_t count = a.count;
     if (count > (uint64_t(1) << 28)) fail(name, "count " + std::to_string(count) + " exceeds the supported 2^28");
     std::vector<float> out(size_t(count) * n, 0.0f);
     if (a.bufferView >= 0) {
-        const uint64_t declaredStride = model.bufferViews.size() > size_t(a.bufferView)
-                                            ? model.bufferViews[a.bufferView].byteStride
-                                            : 0;
+        const uint64_t declaredStride =
+            model.bufferViews.size() > size_t(a.bufferView) ? model.bufferViews[a.bufferView].byteStride : 0;
         ElementRange r = checkedRange(model, a.bufferView, a.byteOffset, count, uint64_t(size) * n, declaredStride, name);
         for (uint64_t i = 0; i < count; ++i)
             for (int c = 0; c < n; ++c)
@@ -151,15 +149,15 @@ std::vector<float> readAccessorFloats(const tinygltf::Model& model, int index, i
             fail(name, "sparse.indices.componentType must be an unsigned integer type");
         ElementRange ri = checkedRange(model, s.indices.bufferView, uint64_t(std::max(0, s.indices.byteOffset)),
                                        uint64_t(s.count), indexSize, 0, name + " sparse.indices");
-        ElementRange rv = checkedRange(model, s.values.bufferView, uint64_t(std::max(0, s.values.byteOffset)),
-                                       uint64_t(s.count), uint64_t(size) * n, 0, name + " sparse.values");
+        ElementRange rv = checkedRange(model, s.values.bufferView, uint64_t(std::max(0, s.values.byteOffset)), uint64_t(s.count),
+                                       uint64_t(size) * n, 0, name + " sparse.values");
         for (int i = 0; i < s.count; ++i) {
             const uint64_t target = uint64_t(readComponent(ri.base + uint64_t(i) * indexSize, s.indices.componentType, false));
             if (target >= count)
                 fail(name, "sparse index " + std::to_string(target) + " is past the accessor's count " + std::to_string(count));
             for (int c = 0; c < n; ++c)
-                out[target * n + c] = float(readComponent(rv.base + uint64_t(i) * rv.stride + uint64_t(c) * size,
-                                                          a.componentType, a.normalized));
+                out[target * n + c] =
+                    float(readComponent(rv.base + uint64_t(i) * rv.stride + uint64_t(c) * size, a.componentType, a.normalized));
         }
     }
     return out;
@@ -169,8 +167,7 @@ std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int inde
     const auto& a = accessorAt(model, index, what);
     const std::string name = what + " (accessors[" + std::to_string(index) + "])";
     if (a.type != TINYGLTF_TYPE_SCALAR) fail(name, "indices must be SCALAR");
-    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         fail(name, "indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, got componentType " +
                        std::to_string(a.componentType));
@@ -181,12 +178,10 @@ std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int inde
     std::vector<uint32_t> out(count, 0);
     const int size = componentSize(a.componentType);
     if (a.bufferView >= 0) {
-        const uint64_t declaredStride = model.bufferViews.size() > size_t(a.bufferView)
-                                            ? model.bufferViews[a.bufferView].byteStride
-                                            : 0;
+        const uint64_t declaredStride =
+            model.bufferViews.size() > size_t(a.bufferView) ? model.bufferViews[a.bufferView].byteStride : 0;
         ElementRange r = checkedRange(model, a.bufferView, a.byteOffset, count, size, declaredStride, name);
-        for (uint64_t i = 0; i < count; ++i)
-            out[i] = uint32_t(readComponent(r.base + i * r.stride, a.componentType, false));
+        for (uint64_t i = 0; i < count; ++i) out[i] = uint32_t(readComponent(r.base + i * r.stride, a.componentType, false));
     }
     if (a.sparse.isSparse) {
         const auto& s = a.sparse;
@@ -196,8 +191,8 @@ std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int inde
             fail(name, "sparse.indices.componentType must be an unsigned integer type");
         ElementRange ri = checkedRange(model, s.indices.bufferView, uint64_t(std::max(0, s.indices.byteOffset)),
                                        uint64_t(s.count), indexSize, 0, name + " sparse.indices");
-        ElementRange rv = checkedRange(model, s.values.bufferView, uint64_t(std::max(0, s.values.byteOffset)),
-                                       uint64_t(s.count), size, 0, name + " sparse.values");
+        ElementRange rv = checkedRange(model, s.values.bufferView, uint64_t(std::max(0, s.values.byteOffset)), uint64_t(s.count),
+                                       size, 0, name + " sparse.values");
         for (int i = 0; i < s.count; ++i) {
             const uint64_t target = uint64_t(readComponent(ri.base + uint64_t(i) * indexSize, s.indices.componentType, false));
             if (target >= count) fail(name, "sparse index past the accessor's count");

@@ -14,8 +14,7 @@ namespace obscura::scene {
 
 // Returns count * components floats. Normalized integers map to [0,1] or [-1,1] as glTF
 // says; other integers convert to their value. `what` names the attribute for errors.
-std::vector<float> readAccessorFloats(const tinygltf::Model& model, int accessor, int components,
-                                      const std::string& what);
+std::vector<float> readAccessorFloats(const tinygltf::Model& model, int accessor, int components, const std::string& what);
 // Index data (unsigned byte, short or int); values are not checked against a vertex count.
 std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int accessor, const std::string& what);
 // Number of components of the accessor's type (1 SCALAR .. 16 MAT4); throws if unknown.

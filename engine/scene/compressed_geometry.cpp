@@ -50,8 +50,9 @@ const json* extensionOf(const json& object, const char* extension) {
 
 void charge(uint64_t& budget, uint64_t bytes, const std::string& name, const std::string& where) {
     if (bytes > budget)
-        fail(name, where, "decodes to " + std::to_string(bytes >> 20) + " MiB, beyond the memory budget left (" +
-                              std::to_string(budget >> 20) + " MiB; --memory-budget)");
+        fail(name, where,
+             "decodes to " + std::to_string(bytes >> 20) + " MiB, beyond the memory budget left (" +
+                 std::to_string(budget >> 20) + " MiB; --memory-budget)");
     budget -= bytes;
 }
 
@@ -71,8 +72,8 @@ MeshoptView meshoptView(const json& doc, size_t index, const json& ext, const st
     v.filter = stringField(ext, "filter", name, where, "NONE");
     const size_t buffers = doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"].size() : 0;
     if (size_t(v.buffer) >= buffers)
-        fail(name, where + ".buffer", "buffer " + std::to_string(v.buffer) + " does not exist (there are " +
-                                          std::to_string(buffers) + ")");
+        fail(name, where + ".buffer",
+             "buffer " + std::to_string(v.buffer) + " does not exist (there are " + std::to_string(buffers) + ")");
     if (v.count > (uint64_t(1) << 28)) fail(name, where + ".count", std::to_string(v.count) + " exceeds the supported 2^28");
     const std::string stride = std::to_string(v.byteStride);
     if (v.mode == "ATTRIBUTES") {
@@ -97,8 +98,8 @@ MeshoptView meshoptView(const json& doc, size_t index, const json& ext, const st
 }
 
 DracoPrimitive dracoPrimitive(const json& primitive, const json& ext, int m, int p, const std::string& name) {
-    const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) +
-                              "].extensions.KHR_draco_mesh_compression";
+    const std::string where =
+        "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "].extensions.KHR_draco_mesh_compression";
     if (!ext.is_object()) fail(name, where, "expected an object");
     DracoPrimitive d;
     d.mesh = m;
@@ -106,7 +107,8 @@ DracoPrimitive dracoPrimitive(const json& primitive, const json& ext, int m, int
     d.bufferView = int(unsignedField(ext, "bufferView", name, where, true));
     if (!ext.contains("attributes") || !ext["attributes"].is_object())
         fail(name, where + ".attributes", "expected an object of attribute name -> Draco attribute id");
-    const json* attributes = primitive.contains("attributes") && primitive["attributes"].is_object() ? &primitive["attributes"] : nullptr;
+    const json* attributes =
+        primitive.contains("attributes") && primitive["attributes"].is_object() ? &primitive["attributes"] : nullptr;
     for (const auto& [attribute, id] : ext["attributes"].items()) {
         if (!id.is_number_integer() || id.get<int64_t>() < 0 || id.get<int64_t>() > std::numeric_limits<int32_t>::max())
             fail(name, where + ".attributes." + attribute, "expected a Draco attribute id (a non-negative integer)");
@@ -115,7 +117,9 @@ DracoPrimitive dracoPrimitive(const json& primitive, const json& ext, int m, int
         d.attributes.push_back({attribute, id.get<int>()});
     }
     const int mode = primitive.contains("mode") && primitive["mode"].is_number_integer() ? primitive["mode"].get<int>() : 4;
-    if (mode != 4) fail(name, where, "Draco streams hold triangles; the primitive's mode is " + std::to_string(mode) + ", not 4 (TRIANGLES)");
+    if (mode != 4)
+        fail(name, where,
+             "Draco streams hold triangles; the primitive's mode is " + std::to_string(mode) + ", not 4 (TRIANGLES)");
     if (primitive.contains("indices")) {
         if (!primitive["indices"].is_number_integer() || primitive["indices"].get<int64_t>() < 0)
             fail(name, where, "the primitive's indices is not an accessor index");
@@ -170,7 +174,8 @@ bool convertAll(const draco::PointAttribute& attribute, uint32_t points, int com
     return true;
 }
 
-bool convertAttribute(const draco::PointAttribute& attribute, int componentType, uint32_t points, int components, unsigned char* out) {
+bool convertAttribute(const draco::PointAttribute& attribute, int componentType, uint32_t points, int components,
+                      unsigned char* out) {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_FLOAT: return convertAll<float>(attribute, points, components, out);
     case TINYGLTF_COMPONENT_TYPE_BYTE: return convertAll<int8_t>(attribute, points, components, out);
@@ -189,8 +194,9 @@ const unsigned char* storedRange(const tinygltf::Model& model, int buffer, uint6
         fail(name, where, "buffer " + std::to_string(buffer) + " does not exist");
     const auto& data = model.buffers[size_t(buffer)].data;
     if (offset > data.size() || length > data.size() - offset)
-        fail(name, where, "bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) + " run past the end of buffers[" +
-                              std::to_string(buffer) + "] (" + std::to_string(data.size()) + " bytes)");
+        fail(name, where,
+             "bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) + " run past the end of buffers[" +
+                 std::to_string(buffer) + "] (" + std::to_string(data.size()) + " bytes)");
     return data.data() + offset;
 }
 
@@ -200,11 +206,13 @@ void decodeMeshopt(tinygltf::Model& model, const MeshoptView& v, const std::stri
     const auto& view = model.bufferViews[size_t(v.view)];
     const uint64_t decodedBytes = v.count * v.byteStride;
     if (decodedBytes > view.byteLength)
-        fail(name, where, std::to_string(v.count) + " elements of " + std::to_string(v.byteStride) + " bytes need " +
-                              std::to_string(decodedBytes) + " bytes; bufferViews[" + std::to_string(v.view) + "].byteLength is " +
-                              std::to_string(view.byteLength));
+        fail(name, where,
+             std::to_string(v.count) + " elements of " + std::to_string(v.byteStride) + " bytes need " +
+                 std::to_string(decodedBytes) + " bytes; bufferViews[" + std::to_string(v.view) + "].byteLength is " +
+                 std::to_string(view.byteLength));
     const unsigned char* source = storedRange(model, v.buffer, v.byteOffset, v.byteLength, name, where);
-    if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size()) fail(name, where, "the bufferView's buffer does not exist");
+    if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
+        fail(name, where, "the bufferView's buffer does not exist");
     auto& target = model.buffers[size_t(view.buffer)].data;
     if (view.byteOffset > target.size() || decodedBytes > target.size() - view.byteOffset)
         fail(name, where, "the decoded bytes run past the end of buffers[" + std::to_string(view.buffer) + "]");
@@ -212,15 +220,22 @@ void decodeMeshopt(tinygltf::Model& model, const MeshoptView& v, const std::stri
     if (view.buffer == v.buffer && out < source + v.byteLength && source < out + decodedBytes)
         fail(name, where, "the compressed bytes overlap the bytes they decode to");
     int status = 0;
-    if (v.mode == "ATTRIBUTES") status = meshopt_decodeVertexBuffer(out, v.count, v.byteStride, source, v.byteLength);
-    else if (v.mode == "TRIANGLES") status = meshopt_decodeIndexBuffer(out, v.count, v.byteStride, source, v.byteLength);
-    else status = meshopt_decodeIndexSequence(out, v.count, v.byteStride, source, v.byteLength);
+    if (v.mode == "ATTRIBUTES")
+        status = meshopt_decodeVertexBuffer(out, v.count, v.byteStride, source, v.byteLength);
+    else if (v.mode == "TRIANGLES")
+        status = meshopt_decodeIndexBuffer(out, v.count, v.byteStride, source, v.byteLength);
+    else
+        status = meshopt_decodeIndexSequence(out, v.count, v.byteStride, source, v.byteLength);
     if (status != 0)
-        fail(name, where, "the " + v.mode + " stream does not decode (meshoptimizer error " + std::to_string(status) +
-                              ": truncated, corrupt or of an unknown version)");
-    if (v.filter == "OCTAHEDRAL") meshopt_decodeFilterOct(out, v.count, v.byteStride);
-    else if (v.filter == "QUATERNION") meshopt_decodeFilterQuat(out, v.count, v.byteStride);
-    else if (v.filter == "EXPONENTIAL") meshopt_decodeFilterExp(out, v.count, v.byteStride);
+        fail(name, where,
+             "the " + v.mode + " stream does not decode (meshoptimizer error " + std::to_string(status) +
+                 ": truncated, corrupt or of an unknown version)");
+    if (v.filter == "OCTAHEDRAL")
+        meshopt_decodeFilterOct(out, v.count, v.byteStride);
+    else if (v.filter == "QUATERNION")
+        meshopt_decodeFilterQuat(out, v.count, v.byteStride);
+    else if (v.filter == "EXPONENTIAL")
+        meshopt_decodeFilterExp(out, v.count, v.byteStride);
 }
 
 void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budget, const std::string& name) {
@@ -228,14 +243,21 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
     const std::string where = primPath + ".extensions.KHR_draco_mesh_compression";
     auto& primitive = model.meshes.at(size_t(d.mesh)).primitives.at(size_t(d.primitive));
     if (size_t(d.bufferView) >= model.bufferViews.size())
-        fail(name, where + ".bufferView", "bufferView " + std::to_string(d.bufferView) + " does not exist (there are " +
-                                              std::to_string(model.bufferViews.size()) + ")");
+        fail(name, where + ".bufferView",
+             "bufferView " + std::to_string(d.bufferView) + " does not exist (there are " +
+                 std::to_string(model.bufferViews.size()) + ")");
     const auto& view = model.bufferViews[size_t(d.bufferView)];
     const unsigned char* stream = storedRange(model, view.buffer, view.byteOffset, view.byteLength, name,
                                               where + ".bufferView (bufferViews[" + std::to_string(d.bufferView) + "])");
 
     // The accessors the stream fills, and their sizes charged before anything is decoded.
-    struct Target { std::string attribute; int id; int accessor; int components; int bytes; };
+    struct Target {
+        std::string attribute;
+        int id;
+        int accessor;
+        int components;
+        int bytes;
+    };
     std::vector<Target> targets;
     for (const auto& [attribute, id] : d.attributes) {
         const int accessor = primitive.attributes.at(attribute);
@@ -243,8 +265,11 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
             fail(name, primPath + ".attributes." + attribute, "accessor " + std::to_string(accessor) + " does not exist");
         const auto& a = model.accessors[size_t(accessor)];
         const int components = typeComponents(a.type), bytes = componentBytes(a.componentType);
-        if (!components || !bytes) fail(name, primPath + ".attributes." + attribute, "a Draco attribute must be SCALAR or VECn of a known componentType");
-        if (a.count > (size_t(1) << 28)) fail(name, primPath + ".attributes." + attribute, "count " + std::to_string(a.count) + " exceeds the supported 2^28");
+        if (!components || !bytes)
+            fail(name, primPath + ".attributes." + attribute,
+                 "a Draco attribute must be SCALAR or VECn of a known componentType");
+        if (a.count > (size_t(1) << 28))
+            fail(name, primPath + ".attributes." + attribute, "count " + std::to_string(a.count) + " exceeds the supported 2^28");
         charge(budget, uint64_t(a.count) * components * bytes, name, primPath + ".attributes." + attribute);
         targets.push_back({attribute, id, accessor, components, bytes});
     }
@@ -252,7 +277,8 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
         if (size_t(d.indices) >= model.accessors.size())
             fail(name, primPath + ".indices", "accessor " + std::to_string(d.indices) + " does not exist");
         const auto& a = model.accessors[size_t(d.indices)];
-        if (a.count > (size_t(1) << 28)) fail(name, primPath + ".indices", "count " + std::to_string(a.count) + " exceeds the supported 2^28");
+        if (a.count > (size_t(1) << 28))
+            fail(name, primPath + ".indices", "count " + std::to_string(a.count) + " exceeds the supported 2^28");
         charge(budget, uint64_t(a.count) * 4, name, primPath + ".indices");
     }
 
@@ -276,11 +302,13 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
         const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(t.id));
         if (!attribute) fail(name, at, "the Draco stream has no attribute with id " + std::to_string(t.id));
         if (accessor.count != points)
-            fail(name, at, "the Draco stream decodes " + std::to_string(points) + " vertices; accessors[" + std::to_string(t.accessor) +
-                               "].count is " + std::to_string(accessor.count));
+            fail(name, at,
+                 "the Draco stream decodes " + std::to_string(points) + " vertices; accessors[" + std::to_string(t.accessor) +
+                     "].count is " + std::to_string(accessor.count));
         if (attribute->num_components() != t.components)
-            fail(name, at, "the Draco attribute has " + std::to_string(int(attribute->num_components())) + " components; accessors[" +
-                               std::to_string(t.accessor) + "] has " + std::to_string(t.components));
+            fail(name, at,
+                 "the Draco attribute has " + std::to_string(int(attribute->num_components())) + " components; accessors[" +
+                     std::to_string(t.accessor) + "] has " + std::to_string(t.components));
         if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
             (attribute->data_type() == draco::DT_FLOAT32 || attribute->data_type() == draco::DT_FLOAT64))
             fail(name, at, "the Draco attribute holds floats; accessors[" + std::to_string(t.accessor) + "] declares integers");
@@ -306,8 +334,9 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
     }
     auto& accessor = model.accessors[size_t(indices)];
     if (accessor.count != indexCount)
-        fail(name, where, "the Draco stream decodes " + std::to_string(mesh->num_faces()) + " triangles (" + std::to_string(indexCount) +
-                              " indices); accessors[" + std::to_string(indices) + "].count is " + std::to_string(accessor.count));
+        fail(name, where,
+             "the Draco stream decodes " + std::to_string(mesh->num_faces()) + " triangles (" + std::to_string(indexCount) +
+                 " indices); accessors[" + std::to_string(indices) + "].count is " + std::to_string(accessor.count));
     std::vector<unsigned char> bytes(size_t(indexCount) * 4);
     for (uint32_t f = 0; f < mesh->num_faces(); ++f) {
         const auto& face = mesh->face(draco::FaceIndex(f));
@@ -330,7 +359,8 @@ CompressedParts prepareCompressed(json& doc, const std::string& name) {
     if (doc.contains("bufferViews") && doc["bufferViews"].is_array()) {
         json& views = doc["bufferViews"];
         for (size_t i = 0; i < views.size(); ++i)
-            if (const json* ext = extensionOf(views[i], "EXT_meshopt_compression")) parts.meshopt.push_back(meshoptView(doc, i, *ext, name));
+            if (const json* ext = extensionOf(views[i], "EXT_meshopt_compression"))
+                parts.meshopt.push_back(meshoptView(doc, i, *ext, name));
     }
     if (doc.contains("buffers") && doc["buffers"].is_array()) {
         json& buffers = doc["buffers"];
@@ -351,8 +381,9 @@ CompressedParts prepareCompressed(json& doc, const std::string& name) {
                 if (views[i].is_object() && views[i].contains("buffer") && views[i]["buffer"] == buffer &&
                     !extensionOf(views[i], "EXT_meshopt_compression"))
                     fail(name, "bufferViews[" + std::to_string(i) + "]",
-                         "reads buffers[" + std::to_string(buffer) + "], a meshopt fallback buffer whose bytes are not stored, "
-                         "without EXT_meshopt_compression");
+                         "reads buffers[" + std::to_string(buffer) +
+                             "], a meshopt fallback buffer whose bytes are not stored, "
+                             "without EXT_meshopt_compression");
             for (const auto& m : parts.meshopt)
                 if (m.buffer == buffer)
                     fail(name, "bufferViews[" + std::to_string(m.view) + "].extensions.EXT_meshopt_compression.buffer",

@@ -21,14 +21,14 @@ namespace obscura::scene {
 
 struct DracoPrimitive {
     int mesh = 0, primitive = 0;
-    int indices = -1;    // the index accessor (taken out of the JSON tinygltf sees)
-    int bufferView = -1; // the compressed stream
+    int indices = -1;                                    // the index accessor (taken out of the JSON tinygltf sees)
+    int bufferView = -1;                                 // the compressed stream
     std::vector<std::pair<std::string, int>> attributes; // glTF attribute name -> Draco unique id
 };
 
 struct MeshoptView {
-    int view = 0;            // the bufferView the decoded bytes fill
-    int buffer = 0;          // where the compressed bytes are
+    int view = 0;   // the bufferView the decoded bytes fill
+    int buffer = 0; // where the compressed bytes are
     uint64_t byteOffset = 0, byteLength = 0;
     uint64_t byteStride = 0, count = 0;
     std::string mode, filter; // ATTRIBUTES / TRIANGLES / INDICES; NONE / OCTAHEDRAL / QUATERNION / EXPONENTIAL

@@ -11,9 +11,10 @@ using nlohmann::json;
 
 const std::vector<std::string>& implementedExtensions() {
     static const std::vector<std::string> list = {
-        "KHR_lights_punctual",     "KHR_materials_unlit",     "KHR_texture_transform", "KHR_mesh_quantization",
-        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_texture_webp",    "EXT_mesh_gpu_instancing",
-        "OBSCURA_texgen",          "OBSCURA_bump",            "OBSCURA_texture_shading", "OBSCURA_environment"};
+        "KHR_lights_punctual",   "KHR_materials_unlit",        "KHR_texture_transform",
+        "KHR_mesh_quantization", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
+        "EXT_texture_webp",      "EXT_mesh_gpu_instancing",    "OBSCURA_texgen",
+        "OBSCURA_bump",          "OBSCURA_texture_shading",    "OBSCURA_environment"};
     return list;
 }
 
@@ -128,7 +129,8 @@ std::vector<int> imagesOfIgnoredTextureExtensions(const json& doc) {
     for (const json& texture : doc["textures"]) {
         if (!texture.is_object() || !texture.contains("extensions") || !texture["extensions"].is_object()) continue;
         for (const auto& [extension, value] : texture["extensions"].items())
-            if (hasTextureFallback(extension) && value.is_object() && value.contains("source") && value["source"].is_number_integer())
+            if (hasTextureFallback(extension) && value.is_object() && value.contains("source") &&
+                value["source"].is_number_integer())
                 out.push_back(value["source"].get<int>());
     }
     return out;
@@ -141,7 +143,8 @@ bool allowedImageMediaType(const json& doc, const std::string& mediaType) {
                                               : std::vector<std::string>();
     auto uses = [&](const char* e) { return std::find(used.begin(), used.end(), e) != used.end(); };
     return (mediaType == "image/webp" && uses("EXT_texture_webp")) || (mediaType == "image/ktx2" && uses("KHR_texture_basisu")) ||
-           (mediaType == "image/avif" && uses("EXT_texture_avif")) || (mediaType == "image/vnd-ms.dds" && uses("MSFT_texture_dds"));
+           (mediaType == "image/avif" && uses("EXT_texture_avif")) ||
+           (mediaType == "image/vnd-ms.dds" && uses("MSFT_texture_dds"));
 }
 
 } // namespace obscura::scene

@@ -11,8 +11,10 @@ std::vector<uint32_t> triangulate(const std::vector<uint32_t>& in, int mode) {
     out.reserve((in.size() - 2) * 3);
     for (size_t i = 2; i < in.size(); ++i) {
         if (mode == 5) { // strip: keep the winding of the first triangle (glTF spec, 3.7.2.1)
-            if (i % 2 == 0) out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
-            else out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
+            if (i % 2 == 0)
+                out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+            else
+                out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
         } else { // fan
             out.insert(out.end(), {in[0], in[i - 1], in[i]});
         }

@@ -63,7 +63,8 @@ bool readConfined(std::vector<unsigned char>* out, std::string* err, const std::
     }
     const uint64_t size = fs::is_regular_file(real, ec) ? fs::file_size(real, ec) : 0;
     if (ec || size > guard->maxFileBytes) {
-        *err = "cannot read '" + path + "' (not a regular file, or larger than " + std::to_string(guard->maxFileBytes) + " bytes)";
+        *err =
+            "cannot read '" + path + "' (not a regular file, or larger than " + std::to_string(guard->maxFileBytes) + " bytes)";
         return false;
     }
     std::ifstream in(real, std::ios::binary);
@@ -88,7 +89,7 @@ bool writeNothing(std::string* err, const std::string&, const std::vector<unsign
 struct ImageLimits {
     uint32_t maxDimension;
     uint64_t maxPixels;
-    uint64_t budget; // bytes left for decoded images
+    uint64_t budget;            // bytes left for decoded images
     std::vector<int> undecoded; // images of ignored texture extensions (a PNG/JPEG fallback is drawn)
 };
 
@@ -124,8 +125,8 @@ bool decodeWebpImage(tinygltf::Image* image, const std::string& name, std::strin
 }
 
 // Decodes PNG/JPEG to RGBA8 and Radiance .hdr to RGBA32F, after checking the declared size.
-bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                 const unsigned char* bytes, int size, void* user) {
+bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+                 int size, void* user) {
     auto* limits = static_cast<ImageLimits*>(user);
     const std::string name = "images[" + std::to_string(index) + "]";
     int w = 0, h = 0, comp = 0;
@@ -260,8 +261,8 @@ struct Loader {
 
     int checkIndex(int index, size_t size, const std::string& where, const char* what) const {
         if (index < 0 || size_t(index) >= size)
-            fail(where, std::string(what) + " " + std::to_string(index) + " does not exist (there are " +
-                            std::to_string(size) + ")");
+            fail(where,
+                 std::string(what) + " " + std::to_string(index) + " does not exist (there are " + std::to_string(size) + ")");
         return index;
     }
 
@@ -317,7 +318,8 @@ struct Loader {
             Material out;
             out.name = m.name;
             const auto& pbr = m.pbrMetallicRoughness;
-            for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c) out.baseColorFactor[c] = narrow(pbr.baseColorFactor[c]);
+            for (int c = 0; c < 4 && c < int(pbr.baseColorFactor.size()); ++c)
+                out.baseColorFactor[c] = narrow(pbr.baseColorFactor[c]);
             checkFinite(&out.baseColorFactor[0], 4, where + ".pbrMetallicRoughness.baseColorFactor");
             out.baseColorTexture = textureRef(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture");
             out.metallic = float(std::clamp(pbr.metallicFactor, 0.0, 1.0));
@@ -325,10 +327,14 @@ struct Loader {
             for (int c = 0; c < 3 && c < int(m.emissiveFactor.size()); ++c) out.emissiveFactor[c] = narrow(m.emissiveFactor[c]);
             out.normalTexture = textureRef(m.normalTexture, where + ".normalTexture");
             out.normalScale = narrow(m.normalTexture.scale);
-            if (m.alphaMode == "MASK") out.alphaMode = AlphaMode::Mask;
-            else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
-            else if (m.alphaMode == "OPAQUE" || m.alphaMode.empty()) out.alphaMode = AlphaMode::Opaque;
-            else fail(where + ".alphaMode", "expected OPAQUE, MASK or BLEND, got \"" + m.alphaMode + "\"");
+            if (m.alphaMode == "MASK")
+                out.alphaMode = AlphaMode::Mask;
+            else if (m.alphaMode == "BLEND")
+                out.alphaMode = AlphaMode::Blend;
+            else if (m.alphaMode == "OPAQUE" || m.alphaMode.empty())
+                out.alphaMode = AlphaMode::Opaque;
+            else
+                fail(where + ".alphaMode", "expected OPAQUE, MASK or BLEND, got \"" + m.alphaMode + "\"");
             out.alphaCutoff = narrow(m.alphaCutoff);
             checkFinite(&out.emissiveFactor[0], 3, where + ".emissiveFactor");
             checkFinite(&out.normalScale, 1, where + ".normalTexture.scale");
@@ -353,11 +359,14 @@ struct Loader {
                     checkIndex(out.texgen->source.faces[f], model.images.size(),
                                epath + "OBSCURA_texgen.cubeTexture.faces[" + std::to_string(f) + "]", "image");
                 if (out.texgen->source.cubeSampler >= 0)
-                    checkIndex(out.texgen->source.cubeSampler, model.samplers.size(), epath + "OBSCURA_texgen.cubeTexture.sampler", "sampler");
+                    checkIndex(out.texgen->source.cubeSampler, model.samplers.size(),
+                               epath + "OBSCURA_texgen.cubeTexture.sampler", "sampler");
             }
-            if (out.bump) checkIndex(out.bump->heightTexture, model.textures.size(), epath + "OBSCURA_bump.heightTexture.index", "texture");
+            if (out.bump)
+                checkIndex(out.bump->heightTexture, model.textures.size(), epath + "OBSCURA_bump.heightTexture.index", "texture");
             if (out.texgen && out.textureShading)
-                fail(epath + "OBSCURA_texture_shading", "cannot be combined with OBSCURA_texgen on one material (both generate texture coordinates for the one effect texture unit)");
+                fail(epath + "OBSCURA_texture_shading", "cannot be combined with OBSCURA_texgen on one material (both generate "
+                                                        "texture coordinates for the one effect texture unit)");
             scene.materials.push_back(std::move(out));
         }
     }
@@ -369,7 +378,8 @@ struct Loader {
             const std::string where = "samplers[" + std::to_string(i) + "]";
             for (int wrap : {s.wrapS, s.wrapT})
                 if (wrap != 33071 && wrap != 33648 && wrap != 10497) fail(where, "unknown wrap mode " + std::to_string(wrap));
-            if (s.magFilter != -1 && s.magFilter != 9728 && s.magFilter != 9729) fail(where + ".magFilter", "unknown filter " + std::to_string(s.magFilter));
+            if (s.magFilter != -1 && s.magFilter != 9728 && s.magFilter != 9729)
+                fail(where + ".magFilter", "unknown filter " + std::to_string(s.magFilter));
             if (s.minFilter != -1 && (s.minFilter < 9728 || s.minFilter > 9987 || (s.minFilter > 9729 && s.minFilter < 9984)))
                 fail(where + ".minFilter", "unknown filter " + std::to_string(s.minFilter));
             scene.samplers.push_back(out);
@@ -478,7 +488,8 @@ struct Loader {
         if (p.indices >= 0) {
             indices = readAccessorIndices(model, p.indices, file + ": " + where + ".indices");
             for (uint32_t index : indices)
-                if (index >= n) fail(where + ".indices", "index " + std::to_string(index) + " is past the vertex count " + std::to_string(n));
+                if (index >= n)
+                    fail(where + ".indices", "index " + std::to_string(index) + " is past the vertex count " + std::to_string(n));
         } else {
             indices.resize(n);
             for (size_t i = 0; i < n; ++i) indices[i] = uint32_t(i);
@@ -492,7 +503,7 @@ struct Loader {
             makeFlatNormals(out);
         } else if (size_t fixed = repairZeroNormals(out)) {
             warnOnce(file + where + "zero-normals", file + ": " + apath + "NORMAL: " + std::to_string(fixed) +
-                                                         " zero-length normals replaced by the adjacent face normals");
+                                                        " zero-length normals replaced by the adjacent face normals");
         }
         const Material& material = materialOf(scene, out.material);
         if (!out.hasTangents && (material.bump || material.normalTexture)) computeTangents(out);
@@ -515,7 +526,8 @@ struct Loader {
                 const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(i) + "]";
                 if (p.mode != 4 && p.mode != 5 && p.mode != 6) {
                     if (p.mode < 0 || p.mode > 6) fail(where + ".mode", "unknown mode " + std::to_string(p.mode));
-                    warnOnce(file + where, file + ": " + where + ": points and lines are not rendered (mode " + std::to_string(p.mode) + ")");
+                    warnOnce(file + where,
+                             file + ": " + where + ": points and lines are not rendered (mode " + std::to_string(p.mode) + ")");
                     continue;
                 }
                 Primitive prim = loadPrimitive(p, where);
@@ -535,7 +547,8 @@ struct Loader {
             glm::dquat r(1, 0, 0, 0);
             // tinygltf keeps arrays of any length (found by the fuzzer: a heap over-read).
             if (!node.translation.empty() && node.translation.size() != 3) fail(where + ".translation", "expected 3 numbers");
-            if (!node.rotation.empty() && node.rotation.size() != 4) fail(where + ".rotation", "expected 4 numbers (a quaternion x, y, z, w)");
+            if (!node.rotation.empty() && node.rotation.size() != 4)
+                fail(where + ".rotation", "expected 4 numbers (a quaternion x, y, z, w)");
             if (!node.scale.empty() && node.scale.size() != 3) fail(where + ".scale", "expected 3 numbers");
             if (!node.translation.empty()) t = {node.translation[0], node.translation[1], node.translation[2]};
             if (!node.rotation.empty()) r = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
@@ -571,8 +584,10 @@ struct Loader {
             const json& l = ext["KHR_lights_punctual"];
             if (!l.contains("light") || !l["light"].is_number_integer())
                 fail(nodePath + ".extensions.KHR_lights_punctual", "expected { \"light\": N }");
-            const int li = checkIndex(l["light"].get<int>(), model.lights.size(), nodePath + ".extensions.KHR_lights_punctual.light", "light");
-            lights.push_back({index, light(model.lights[li], world, "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]")});
+            const int li = checkIndex(l["light"].get<int>(), model.lights.size(),
+                                      nodePath + ".extensions.KHR_lights_punctual.light", "light");
+            lights.push_back(
+                {index, light(model.lights[li], world, "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]")});
         }
     }
     // EXT_mesh_gpu_instancing: one instance per element of the TRANSLATION, ROTATION and SCALE
@@ -582,7 +597,11 @@ struct Loader {
             fail(where, "expected { \"attributes\": { TRANSLATION, ROTATION, SCALE } }");
         const json& attributes = ext["attributes"];
         const int mesh = model.nodes[size_t(index)].mesh;
-        struct Channel { const char* name; int components; std::vector<float> values; };
+        struct Channel {
+            const char* name;
+            int components;
+            std::vector<float> values;
+        };
         Channel channels[3] = {{"TRANSLATION", 3, {}}, {"ROTATION", 4, {}}, {"SCALE", 3, {}}};
         size_t count = 0;
         bool any = false;
@@ -595,13 +614,15 @@ struct Loader {
             c.values = readAccessorFloats(model, accessor, c.components, file + ": " + path);
             checkFinite(c.values.data(), c.values.size(), path);
             const size_t n = c.values.size() / size_t(c.components);
-            if (any && n != count) fail(path, "has " + std::to_string(n) + " elements; the other attributes have " + std::to_string(count));
+            if (any && n != count)
+                fail(path, "has " + std::to_string(n) + " elements; the other attributes have " + std::to_string(count));
             count = n;
             any = true;
         }
         for (const auto& [key, value] : attributes.items())
             if (key != "TRANSLATION" && key != "ROTATION" && key != "SCALE" && key.rfind("_", 0) != 0)
-                fail(where + ".attributes." + key, "unknown instance attribute (expected TRANSLATION, ROTATION, SCALE or _CUSTOM)");
+                fail(where + ".attributes." + key,
+                     "unknown instance attribute (expected TRANSLATION, ROTATION, SCALE or _CUSTOM)");
         if (!any || count == 0) fail(where + ".attributes", "no TRANSLATION, ROTATION or SCALE elements: nothing to draw");
         charge(uint64_t(count) * sizeof(MeshInstance), where);
         const int batch = int(scene.instances.size());
@@ -615,7 +636,8 @@ struct Loader {
             if (!R.empty()) {
                 r = glm::dquat(R[i * 4 + 3], R[i * 4], R[i * 4 + 1], R[i * 4 + 2]);
                 const double length = glm::length(r);
-                if (!(length > 1e-6)) fail(where + ".attributes.ROTATION", "element " + std::to_string(i) + " is not a rotation (zero quaternion)");
+                if (!(length > 1e-6))
+                    fail(where + ".attributes.ROTATION", "element " + std::to_string(i) + " is not a rotation (zero quaternion)");
                 r /= length; // quantized rotations are close to, not exactly, unit length
             }
             if (!S.empty()) s = {S[i * 3], S[i * 3 + 1], S[i * 3 + 2]};
@@ -646,8 +668,9 @@ struct Loader {
                 const int c = checkIndex(children[k], count, where, "node");
                 if (size_t(c) == i) fail(where, "nodes[" + std::to_string(i) + "] is its own child (cycle in the node graph)");
                 if (parent[c] >= 0)
-                    fail("nodes[" + std::to_string(c) + "]", "has two parents, nodes[" + std::to_string(parent[c]) + "] and nodes[" +
-                                                                  std::to_string(i) + "] (glTF nodes form disjoint trees)");
+                    fail("nodes[" + std::to_string(c) + "]", "has two parents, nodes[" + std::to_string(parent[c]) +
+                                                                 "] and nodes[" + std::to_string(i) +
+                                                                 "] (glTF nodes form disjoint trees)");
                 parent[c] = int(i);
             }
         }
@@ -745,10 +768,14 @@ struct Loader {
 
     Light light(const tinygltf::Light& l, const glm::mat4& world, const std::string& where) const {
         Light out;
-        if (l.type == "directional") out.type = Light::Type::Directional;
-        else if (l.type == "point") out.type = Light::Type::Point;
-        else if (l.type == "spot") out.type = Light::Type::Spot;
-        else fail(where + ".type", "expected directional, point or spot, got \"" + l.type + "\"");
+        if (l.type == "directional")
+            out.type = Light::Type::Directional;
+        else if (l.type == "point")
+            out.type = Light::Type::Point;
+        else if (l.type == "spot")
+            out.type = Light::Type::Spot;
+        else
+            fail(where + ".type", "expected directional, point or spot, got \"" + l.type + "\"");
         for (int c = 0; c < 3 && c < int(l.color.size()); ++c) out.color[c] = narrow(l.color[c]);
         out.intensity = narrow(l.intensity);
         out.range = narrow(l.range);

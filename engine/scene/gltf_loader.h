@@ -24,8 +24,8 @@ Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = 
 // The same from bytes in memory (fuzzing, tests). `name` names the file in messages (and a
 // ".glb" ending selects the binary container, as does the magic); relative URIs resolve
 // against, and are confined to, `folder`.
-Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::string& name,
-                          const std::filesystem::path& folder, const LoadOptions& options = {});
+Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::string& name, const std::filesystem::path& folder,
+                          const LoadOptions& options = {});
 
 // The extensions this loader understands (anything else in extensionsRequired is refused).
 const std::vector<std::string>& supportedExtensions();

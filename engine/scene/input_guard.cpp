@@ -23,7 +23,8 @@ std::string fourcc(const unsigned char* p) {
     std::string s;
     for (int i = 0; i < 4; ++i) {
         const unsigned char c = p[i];
-        if (c >= 32 && c < 127) s += char(c);
+        if (c >= 32 && c < 127)
+            s += char(c);
         else {
             static const char* hex = "0123456789abcdef";
             s += "\\x";
@@ -41,8 +42,10 @@ int nestingDepth(const std::string& text, int limit) {
     for (size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (inString) {
-            if (c == '\\') ++i;
-            else if (c == '"') inString = false;
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
         } else if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {
@@ -159,7 +162,8 @@ fs::path InputGuard::resolveUri(const std::string& uri, const std::string& where
     if (decoded.find('\0') != std::string::npos) throw InputError(name + ": " + where + ": the URI contains a NUL byte");
     const size_t colon = decoded.find(':'), slash = decoded.find('/');
     if (colon != std::string::npos && colon > 1 && (slash == std::string::npos || colon < slash))
-        throw InputError(name + ": " + where + ": \"" + uri + "\" has a URI scheme; only relative paths and data: URIs are supported");
+        throw InputError(name + ": " + where + ": \"" + uri +
+                         "\" has a URI scheme; only relative paths and data: URIs are supported");
     const fs::path given(decoded);
     std::error_code ec;
     fs::path real = fs::weakly_canonical(given.is_absolute() ? given : folder / given, ec);
@@ -175,16 +179,15 @@ fs::path InputGuard::resolveUri(const std::string& uri, const std::string& where
     const uint64_t bytes = fs::file_size(real, ec);
     if (ec) throw InputError(name + ": " + where + ": cannot read \"" + uri + "\": " + ec.message());
     if (bytes > maxFileBytes)
-        throw InputError(name + ": " + where + ": \"" + uri + "\" has " + std::to_string(bytes) + " bytes, more than the limit of " +
-                         std::to_string(maxFileBytes));
+        throw InputError(name + ": " + where + ": \"" + uri + "\" has " + std::to_string(bytes) +
+                         " bytes, more than the limit of " + std::to_string(maxFileBytes));
     if (access(real.c_str(), R_OK) != 0) throw InputError(name + ": " + where + ": \"" + uri + "\" is not readable");
     return real;
 }
 
 json InputGuard::checkDocument(const std::string& text) const {
     const int depth = nestingDepth(text, maxJsonDepth);
-    if (depth > maxJsonDepth)
-        throw InputError(name + ": JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels");
+    if (depth > maxJsonDepth) throw InputError(name + ": JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels");
     json doc;
     try {
         doc = json::parse(text);
@@ -207,7 +210,8 @@ json InputGuard::checkDocument(const std::string& text) const {
             if (isImage && item.contains("mimeType")) {
                 const json& m = item["mimeType"];
                 if (!m.is_string() || !allowedImageMediaType(doc, m.get<std::string>()))
-                    throw InputError(name + ": " + where + ".mimeType: " + m.dump() + ", glTF allows \"image/png\" and \"image/jpeg\"" +
+                    throw InputError(name + ": " + where + ".mimeType: " + m.dump() +
+                                     ", glTF allows \"image/png\" and \"image/jpeg\"" +
                                      " (and \"image/webp\" with EXT_texture_webp in extensionsUsed)");
             }
             if (!item.contains("uri")) continue;
@@ -219,8 +223,9 @@ json InputGuard::checkDocument(const std::string& text) const {
                 const bool ok = isImage ? allowedImageMediaType(doc, media)
                                         : (media == "application/octet-stream" || media == "application/gltf-buffer");
                 if (!ok)
-                    throw InputError(name + ": " + where + ".uri: a data URI of media type \"" + media + "\"; glTF allows " +
-                                     (isImage ? "image/png and image/jpeg" : "application/octet-stream and application/gltf-buffer"));
+                    throw InputError(
+                        name + ": " + where + ".uri: a data URI of media type \"" + media + "\"; glTF allows " +
+                        (isImage ? "image/png and image/jpeg" : "application/octet-stream and application/gltf-buffer"));
                 if (!base64) throw InputError(name + ": " + where + ".uri: data URIs must be base64-encoded");
             } else {
                 resolveUri(uri, where + ".uri");
@@ -255,14 +260,14 @@ json InputGuard::checkDocument(const std::string& text) const {
                 throw InputError(name + ": " + where + ": expected an object with \"buffer\" and \"byteLength\"");
             const uint64_t buffer = nonNegative(v["buffer"], where + ".buffer");
             if (buffer >= bufferLengths.size())
-                throw InputError(name + ": " + where + ".buffer: buffer " + std::to_string(buffer) + " does not exist (there are " +
-                                 std::to_string(bufferLengths.size()) + ")");
+                throw InputError(name + ": " + where + ".buffer: buffer " + std::to_string(buffer) +
+                                 " does not exist (there are " + std::to_string(bufferLengths.size()) + ")");
             const uint64_t offset = v.contains("byteOffset") ? nonNegative(v["byteOffset"], where + ".byteOffset") : 0;
             const uint64_t length = nonNegative(v["byteLength"], where + ".byteLength");
             if (length == 0) throw InputError(name + ": " + where + ".byteLength: must be at least 1");
             if (offset > bufferLengths[buffer] || length > bufferLengths[buffer] - offset)
-                throw InputError(name + ": " + where + " (offset " + std::to_string(offset) + ", length " + std::to_string(length) +
-                                 ") runs past the end of buffers[" + std::to_string(buffer) + "] (" +
+                throw InputError(name + ": " + where + " (offset " + std::to_string(offset) + ", length " +
+                                 std::to_string(length) + ") runs past the end of buffers[" + std::to_string(buffer) + "] (" +
                                  std::to_string(bufferLengths[buffer]) + " bytes)");
         }
     }

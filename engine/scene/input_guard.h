@@ -14,10 +14,10 @@
 namespace obscura::scene {
 
 struct InputGuard {
-    std::string name;                               // the file, as messages name it
-    std::filesystem::path folder;                   // the scene's folder (canonical)
-    std::vector<std::filesystem::path> allowed;     // canonical folders URIs may reach (folder first)
-    uint64_t maxFileBytes = uint64_t(2) << 30;      // per external file
+    std::string name;                           // the file, as messages name it
+    std::filesystem::path folder;               // the scene's folder (canonical)
+    std::vector<std::filesystem::path> allowed; // canonical folders URIs may reach (folder first)
+    uint64_t maxFileBytes = uint64_t(2) << 30;  // per external file
     int maxJsonDepth = 64;
 
     // The JSON text of `bytes`: the whole file, or a .glb's JSON chunk after the container

@@ -36,8 +36,8 @@ int integer(const json& j, const std::string& path, int lo, int hi) {
     if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
         fail(path, "expected an integer");
     const double v = j.get<double>();
-    if (v < lo || v > hi) fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                         ", got " + j.dump());
+    if (v < lo || v > hi)
+        fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + j.dump());
     return int(v);
 }
 
@@ -117,15 +117,16 @@ const char* toString(MapFormat format) {
 }
 
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
-    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes,
-                           GeneratedMap::RayTraced})
+    for (GeneratedMap m :
+         {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes, GeneratedMap::RayTraced})
         if (name == toString(m)) return m;
     return std::nullopt;
 }
 
 TexgenExtension parseTexgen(const json& j, const std::string& path) {
-    rejectUnknownFields(j, path, {"s", "t", "r", "q", "eyePlaneSpace", "textureMatrix", "texture", "cubeTexture",
-                                  "generated", "combine", "cubeSpace"});
+    rejectUnknownFields(
+        j, path,
+        {"s", "t", "r", "q", "eyePlaneSpace", "textureMatrix", "texture", "cubeTexture", "generated", "combine", "cubeSpace"});
     TexgenExtension ext;
     const char* names[4] = {"s", "t", "r", "q"};
     ext.coords[0].plane = {1, 0, 0, 0};
@@ -138,13 +139,19 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
         if (!cj.contains("mode")) fail(cpath, "missing \"mode\"");
         const std::string mode = string(cj["mode"], cpath + ".mode");
         TexgenMode m;
-        if (mode == "OBJECT_LINEAR") m = TexgenMode::ObjectLinear;
-        else if (mode == "EYE_LINEAR") m = TexgenMode::EyeLinear;
-        else if (mode == "SPHERE_MAP") m = TexgenMode::SphereMap;
-        else if (mode == "REFLECTION_MAP") m = TexgenMode::ReflectionMap;
-        else if (mode == "NORMAL_MAP") m = TexgenMode::NormalMap;
-        else fail(cpath + ".mode", "expected OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP, got \"" +
-                                       mode + "\"");
+        if (mode == "OBJECT_LINEAR")
+            m = TexgenMode::ObjectLinear;
+        else if (mode == "EYE_LINEAR")
+            m = TexgenMode::EyeLinear;
+        else if (mode == "SPHERE_MAP")
+            m = TexgenMode::SphereMap;
+        else if (mode == "REFLECTION_MAP")
+            m = TexgenMode::ReflectionMap;
+        else if (mode == "NORMAL_MAP")
+            m = TexgenMode::NormalMap;
+        else
+            fail(cpath + ".mode",
+                 "expected OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP, got \"" + mode + "\"");
         // GL 2.1, 2.12.4: SPHERE_MAP only for s and t; REFLECTION_MAP and NORMAL_MAP not for q.
         if (m == TexgenMode::SphereMap && c >= 2) fail(cpath + ".mode", "SPHERE_MAP is allowed only for s and t");
         if ((m == TexgenMode::ReflectionMap || m == TexgenMode::NormalMap) && c == 3)
@@ -158,9 +165,12 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
     }
     if (j.contains("eyePlaneSpace")) {
         const std::string s = string(j["eyePlaneSpace"], path + ".eyePlaneSpace");
-        if (s == "eye") ext.eyePlaneSpace = EyePlaneSpace::Eye;
-        else if (s == "world") ext.eyePlaneSpace = EyePlaneSpace::World;
-        else fail(path + ".eyePlaneSpace", "expected \"eye\" or \"world\", got \"" + s + "\"");
+        if (s == "eye")
+            ext.eyePlaneSpace = EyePlaneSpace::Eye;
+        else if (s == "world")
+            ext.eyePlaneSpace = EyePlaneSpace::World;
+        else
+            fail(path + ".eyePlaneSpace", "expected \"eye\" or \"world\", got \"" + s + "\"");
     }
     if (j.contains("textureMatrix")) {
         const json& m = j["textureMatrix"];
@@ -188,16 +198,21 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
     } else {
         const std::string name = string(j["generated"], path + ".generated");
         auto map = generatedMapFromString(name);
-        if (!map) fail(path + ".generated", "expected \"sphereMap\", \"cubeMap\", \"phongMap\", \"stripes\" or \"rayTraced\", got \"" + name + "\"");
+        if (!map)
+            fail(path + ".generated",
+                 "expected \"sphereMap\", \"cubeMap\", \"phongMap\", \"stripes\" or \"rayTraced\", got \"" + name + "\"");
         ext.source.kind = TextureSourceKind::Generated;
         ext.source.generated = *map;
     }
     if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
     if (j.contains("cubeSpace")) {
         const std::string s = string(j["cubeSpace"], path + ".cubeSpace");
-        if (s == "world") ext.cubeSpace = CubeSpace::World;
-        else if (s == "eye") ext.cubeSpace = CubeSpace::Eye;
-        else fail(path + ".cubeSpace", "expected \"world\" or \"eye\", got \"" + s + "\"");
+        if (s == "world")
+            ext.cubeSpace = CubeSpace::World;
+        else if (s == "eye")
+            ext.cubeSpace = CubeSpace::Eye;
+        else
+            fail(path + ".cubeSpace", "expected \"world\" or \"eye\", got \"" + s + "\"");
     }
     return ext;
 }
@@ -217,16 +232,22 @@ TextureShadingExtension parseTextureShading(const json& j, const std::string& pa
     TextureShadingExtension ext;
     if (j.contains("model")) {
         const std::string m = string(j["model"], path + ".model");
-        if (m == "phong") ext.model = ShadingModel::Phong;
-        else if (m == "seeliger") ext.model = ShadingModel::Seeliger;
-        else fail(path + ".model", "expected \"phong\" or \"seeliger\", got \"" + m + "\"");
+        if (m == "phong")
+            ext.model = ShadingModel::Phong;
+        else if (m == "seeliger")
+            ext.model = ShadingModel::Seeliger;
+        else
+            fail(path + ".model", "expected \"phong\" or \"seeliger\", got \"" + m + "\"");
     }
     if (j.contains("lutSize")) ext.lutSize = integer(j["lutSize"], path + ".lutSize", 2, kMaxMapSize);
     if (j.contains("evaluate")) {
         const std::string e = string(j["evaluate"], path + ".evaluate");
-        if (e == "vertex") ext.evaluate = Evaluate::Vertex;
-        else if (e == "fragment") ext.evaluate = Evaluate::Fragment;
-        else fail(path + ".evaluate", "expected \"vertex\" or \"fragment\", got \"" + e + "\"");
+        if (e == "vertex")
+            ext.evaluate = Evaluate::Vertex;
+        else if (e == "fragment")
+            ext.evaluate = Evaluate::Fragment;
+        else
+            fail(path + ".evaluate", "expected \"vertex\" or \"fragment\", got \"" + e + "\"");
     }
     if (j.contains("ambient")) ext.ambient = rgb(j["ambient"], path + ".ambient");
     if (j.contains("diffuse")) ext.diffuse = rgb(j["diffuse"], path + ".diffuse");
@@ -246,7 +267,8 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
     env.hasSource = j.contains("source");
     if (env.hasSource) {
         const json& src = j["source"];
-        if (!src.is_object() || src.size() != 1) fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
+        if (!src.is_object() || src.size() != 1)
+            fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
         if (src.contains("equirect")) {
             const json& e = src["equirect"];
             if (!e.is_object() || !e.contains("image")) fail(spath + ".equirect", "expected { \"image\": N }");
@@ -256,7 +278,8 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
             const json& f = src["cubeFaces"];
             if (!f.is_array() || f.size() != 6) fail(spath + ".cubeFaces", "expected six image indices (+X, -X, +Y, -Y, +Z, -Z)");
             env.sourceKind = EnvironmentSourceKind::CubeFaces;
-            for (int i = 0; i < 6; ++i) env.cubeFaces[i] = integer(f[i], spath + ".cubeFaces[" + std::to_string(i) + "]", 0, 1 << 30);
+            for (int i = 0; i < 6; ++i)
+                env.cubeFaces[i] = integer(f[i], spath + ".cubeFaces[" + std::to_string(i) + "]", 0, 1 << 30);
         } else if (src.contains("procedural")) {
             const std::string p = string(src["procedural"], spath + ".procedural");
             if (p != "sky") fail(spath + ".procedural", "expected \"sky\", got \"" + p + "\"");
@@ -290,7 +313,8 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
         env.phongMapSize = mapSize(p, path + ".phongMap");
         if (p.contains("shininess")) {
             env.phongShininess = float(number(p["shininess"], path + ".phongMap.shininess"));
-            if (env.phongShininess < 0 || env.phongShininess > 1e4f) fail(path + ".phongMap.shininess", "expected a number in 0..10000");
+            if (env.phongShininess < 0 || env.phongShininess > 1e4f)
+                fail(path + ".phongMap.shininess", "expected a number in 0..10000");
         }
         if (p.contains("specular")) env.phongSpecular = rgb(p["specular"], path + ".phongMap.specular");
     }
@@ -306,20 +330,22 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
     if (j.contains("samples")) env.samples = integer(j["samples"], path + ".samples", 1, 64);
     if (j.contains("format")) {
         const std::string f = string(j["format"], path + ".format");
-        if (f == "rgba8") env.format = MapFormat::RGBA8;
-        else if (f == "rgba16f") env.format = MapFormat::RGBA16F;
-        else if (f == "rgba32f") env.format = MapFormat::RGBA32F;
-        else fail(path + ".format", "expected \"rgba8\", \"rgba16f\" or \"rgba32f\", got \"" + f + "\"");
+        if (f == "rgba8")
+            env.format = MapFormat::RGBA8;
+        else if (f == "rgba16f")
+            env.format = MapFormat::RGBA16F;
+        else if (f == "rgba32f")
+            env.format = MapFormat::RGBA32F;
+        else
+            fail(path + ".format", "expected \"rgba8\", \"rgba16f\" or \"rgba32f\", got \"" + f + "\"");
     }
     if (j.contains("background")) {
         const json& b = j["background"];
         const std::string bpath = path + ".background";
         Background background;
         if (b.is_string()) {
-            if (b.get<std::string>() != "environment")
-                fail(bpath, "expected [r, g, b, a] or \"environment\", got " + b.dump());
-            if (!env.hasSource)
-                fail(bpath, "\"environment\" shows the environment, but " + path + " has no \"source\"");
+            if (b.get<std::string>() != "environment") fail(bpath, "expected [r, g, b, a] or \"environment\", got " + b.dump());
+            if (!env.hasSource) fail(bpath, "\"environment\" shows the environment, but " + path + " has no \"source\"");
             background.kind = Background::Kind::Environment;
         } else {
             if (!b.is_array() || b.size() != 4) fail(bpath, "expected [r, g, b, a] (linear) or \"environment\"");
@@ -359,7 +385,10 @@ Background parseBackgroundOption(const std::string& text, const std::string& wha
     int count = 0;
     double v = 0;
     while (in >> v) {
-        if (count == 4 || !std::isfinite(v) || v < 0 || (count == 3 && v > 1)) { count = -1; break; }
+        if (count == 4 || !std::isfinite(v) || v < 0 || (count == 3 && v > 1)) {
+            count = -1;
+            break;
+        }
         background.color[count++] = float(v);
     }
     if (count != 4 || !in.eof())
@@ -371,8 +400,8 @@ Background parseBackgroundOption(const std::string& text, const std::string& wha
 std::string describe(const Background& background) {
     if (background.kind == Background::Kind::Environment) return "environment";
     std::ostringstream out;
-    out << "[" << background.color.r << ", " << background.color.g << ", " << background.color.b << ", "
-        << background.color.a << "]";
+    out << "[" << background.color.r << ", " << background.color.g << ", " << background.color.b << ", " << background.color.a
+        << "]";
     return out.str();
 }
 

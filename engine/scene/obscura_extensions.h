@@ -35,9 +35,9 @@ std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
 
 struct TextureSource {
     TextureSourceKind kind = TextureSourceKind::Texture2D;
-    int texture = -1;             // Texture2D: glTF texture index
-    std::array<int, 6> faces{};   // Cube: glTF image indices +X -X +Y -Y +Z -Z
-    int cubeSampler = -1;         // Cube: optional glTF sampler
+    int texture = -1;           // Texture2D: glTF texture index
+    std::array<int, 6> faces{}; // Cube: glTF image indices +X -X +Y -Y +Z -Z
+    int cubeSampler = -1;       // Cube: optional glTF sampler
     GeneratedMap generated = GeneratedMap::SphereMap;
 };
 

@@ -81,8 +81,8 @@ struct Material {
 struct Image {
     std::string name;
     uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba8;  // 8-bit images (PNG, JPEG)
-    std::vector<float> rgba32f;  // high dynamic range images (Radiance .hdr)
+    std::vector<uint8_t> rgba8; // 8-bit images (PNG, JPEG)
+    std::vector<float> rgba32f; // high dynamic range images (Radiance .hdr)
     bool isHdr() const { return !rgba32f.empty(); }
 };
 
@@ -115,8 +115,8 @@ struct Light {
     float intensity = 1.0f;
     float range = 0.0f; // 0: infinite
     float innerConeAngle = 0.0f, outerConeAngle = 0.7853982f;
-    glm::vec3 position{0};          // world
-    glm::vec3 direction{0, 0, -1};  // world, the direction the light travels
+    glm::vec3 position{0};         // world
+    glm::vec3 direction{0, 0, -1}; // world, the direction the light travels
 };
 
 struct Scene {

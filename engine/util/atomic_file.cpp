@@ -15,8 +15,7 @@ namespace {
 std::filesystem::path temporaryBeside(const std::filesystem::path& file) {
     static std::atomic<unsigned> counter{0};
     std::filesystem::path tmp = file;
-    tmp.replace_filename("." + file.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                         std::to_string(counter++));
+    tmp.replace_filename("." + file.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
     return tmp;
 }
 

@@ -10,8 +10,7 @@
 namespace obscura {
 
 [[noreturn]] inline void throwVulkanError(const char* call, VkResult result, const char* file, int line) {
-    std::string what = std::string(call) + " failed with " + string_VkResult(result) + " at " + file + ":" +
-                       std::to_string(line);
+    std::string what = std::string(call) + " failed with " + string_VkResult(result) + " at " + file + ":" + std::to_string(line);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
         what += " (out of memory: try a smaller output or map size)";
     if (result == VK_ERROR_DEVICE_LOST) what += " (device lost)";
@@ -20,9 +19,8 @@ namespace obscura {
 
 } // namespace obscura
 
-#define VK_CHECK(call)                                                                   \
-    do {                                                                                 \
-        VkResult obscuraResult_ = (call);                                                \
-        if (obscuraResult_ != VK_SUCCESS)                                                \
-            ::obscura::throwVulkanError(#call, obscuraResult_, __FILE__, __LINE__);      \
+#define VK_CHECK(call)                                                                                                           \
+    do {                                                                                                                         \
+        VkResult obscuraResult_ = (call);                                                                                        \
+        if (obscuraResult_ != VK_SUCCESS) ::obscura::throwVulkanError(#call, obscuraResult_, __FILE__, __LINE__);                \
     } while (0)

@@ -85,8 +85,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t,
 }
 } // namespace
 
-void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip,
-                     uint32_t mipCount) {
+void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransition& t, uint32_t baseMip, uint32_t mipCount) {
     imageBarrier(cmd, image.image, t, {image.aspect, baseMip, mipCount, 0, VK_REMAINING_ARRAY_LAYERS});
 }
 
@@ -94,8 +93,8 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition&
     imageBarrier(cmd, image, t, {VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS});
 }
 
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                   VkAccessFlags2 dstAccess) {
     VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     barrier.srcStageMask = srcStage;
     barrier.srcAccessMask = srcAccess;
@@ -113,8 +112,8 @@ void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0
     const VkPipelineStageFlags2 allCommands = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     // Level 0 becomes a blit source; the other levels start undefined.
     transitionImage(cmd, image,
-                    {level0Layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, allCommands, transfer,
-                     VK_ACCESS_2_MEMORY_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
+                    {level0Layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, allCommands, transfer, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                     VK_ACCESS_2_TRANSFER_READ_BIT},
                     0, 1);
     if (levels > 1)
         transitionImage(cmd, image,
@@ -129,8 +128,8 @@ void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0
         blit.srcOffsets[1] = {w, h, 1};
         blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, image.desc.layers};
         blit.dstOffsets[1] = {nw, nh, 1};
-        vkCmdBlitImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+        vkCmdBlitImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       1, &blit, VK_FILTER_LINEAR);
         transitionImage(cmd, image,
                         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, transfer, transfer,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
@@ -139,8 +138,8 @@ void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0
         h = nh;
     }
     transitionImage(cmd, image,
-                    {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer,
-                     allCommands, VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_SHADER_READ_BIT});
+                    {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, allCommands,
+                     VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_SHADER_READ_BIT});
 }
 
 void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes) {
@@ -149,9 +148,8 @@ void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t b
     std::memcpy(staging.mapped, data, bytes);
     runner.run([&](VkCommandBuffer cmd) {
         transitionImage(cmd, image,
-                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT,
+                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_ACCESS_2_TRANSFER_WRITE_BIT},
                         0, 1);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, image.desc.layers};
@@ -175,8 +173,7 @@ void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t b
     });
 }
 
-std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer,
-                               uint32_t mip) {
+std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer, uint32_t mip) {
     const uint32_t w = std::max(1u, image.desc.width >> mip), h = std::max(1u, image.desc.height >> mip);
     const size_t bytes = size_t(w) * h * bytesPerTexel(image.desc.format);
     Buffer staging = createBuffer(runner.context(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
@@ -223,8 +220,8 @@ void GpuTimer::end(VkCommandBuffer cmd, uint32_t interval) {
 double GpuTimer::ms(uint32_t interval) {
     if (!supported_) return -1.0;
     uint64_t t[2] = {0, 0};
-    VkResult r = vkGetQueryPoolResults(ctx_.device(), pool_, interval * 2, 2, sizeof(t), t, sizeof(uint64_t),
-                                       VK_QUERY_RESULT_64_BIT);
+    VkResult r =
+        vkGetQueryPoolResults(ctx_.device(), pool_, interval * 2, 2, sizeof(t), t, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
     if (r != VK_SUCCESS) return -1.0;
     return double(t[1] - t[0]) * ctx_.limits().timestampPeriod * 1e-6;
 }

@@ -42,8 +42,8 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, const LayoutTransi
                      uint32_t mipCount = VK_REMAINING_MIP_LEVELS);
 // The same for an image Obscura does not own (a swapchain image): colour, all mips and layers.
 void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t);
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                   VkAccessFlags2 dstAccess);
 
 // Copies `data` (every layer's mip 0, tightly packed, layer after layer) into the image,
 // generates the remaining mips by linear blits, and leaves it SHADER_READ_ONLY_OPTIMAL.

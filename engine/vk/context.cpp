@@ -78,10 +78,9 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     try {
         if (validation_) {
             VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-            info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-            info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+            info.messageSeverity =
+                VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+            info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
             info.pfnUserCallback = &VulkanContext::onValidationMessage;
             info.pUserData = this;
@@ -102,14 +101,14 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
             if ((families[i].queueFlags & need) == need) {
                 queueFamily_ = i;
-                timestampsSupported_ = families[i].timestampValidBits > 0 &&
-                                       properties_.limits.timestampComputeAndGraphics;
+                timestampsSupported_ = families[i].timestampValidBits > 0 && properties_.limits.timestampComputeAndGraphics;
                 found = true;
                 break;
             }
         }
-        if (!found) throw DeviceError(std::string("device '") + properties_.deviceName +
-                                      "' has no queue family with graphics and compute");
+        if (!found)
+            throw DeviceError(std::string("device '") + properties_.deviceName +
+                              "' has no queue family with graphics and compute");
 
         float priority = 1.0f;
         VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -190,8 +189,7 @@ std::vector<std::string> VulkanContext::listDevices() {
 void VulkanContext::choosePhysicalDevice(const std::string& filter) {
     uint32_t count = 0;
     VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
-    if (count == 0)
-        throw DeviceError("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
+    if (count == 0) throw DeviceError("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
     std::vector<VkPhysicalDevice> devices(count);
     VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
 
@@ -216,8 +214,7 @@ void VulkanContext::choosePhysicalDevice(const std::string& filter) {
     }
     if (!physicalDevice_) {
         if (!filter.empty())
-            throw DeviceError("no Vulkan 1.3 device matches '" + filter + "'; devices: " +
-                              (names.empty() ? "none" : names));
+            throw DeviceError("no Vulkan 1.3 device matches '" + filter + "'; devices: " + (names.empty() ? "none" : names));
         throw DeviceError("no Vulkan 1.3 device found; devices: " + (names.empty() ? "none" : names));
     }
     vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
@@ -225,14 +222,12 @@ void VulkanContext::choosePhysicalDevice(const std::string& filter) {
 
 uint32_t VulkanContext::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags wanted) const {
     for (uint32_t i = 0; i < memoryProperties_.memoryTypeCount; ++i)
-        if ((typeBits & (1u << i)) && (memoryProperties_.memoryTypes[i].propertyFlags & wanted) == wanted)
-            return i;
+        if ((typeBits & (1u << i)) && (memoryProperties_.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
     throw DeviceError("no memory type with the wanted properties (flags " + std::to_string(wanted) + ")");
 }
 
 VkSampleCountFlagBits VulkanContext::supportedSampleCount(uint32_t requested) const {
-    VkSampleCountFlags counts =
-        properties_.limits.framebufferColorSampleCounts & properties_.limits.framebufferDepthSampleCounts;
+    VkSampleCountFlags counts = properties_.limits.framebufferColorSampleCounts & properties_.limits.framebufferDepthSampleCounts;
     for (uint32_t s = 64; s >= 1; s /= 2)
         if (s <= requested && (counts & s)) return VkSampleCountFlagBits(s);
     return VK_SAMPLE_COUNT_1_BIT;
@@ -240,13 +235,12 @@ VkSampleCountFlagBits VulkanContext::supportedSampleCount(uint32_t requested) co
 
 VkBool32 VKAPI_PTR VulkanContext::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                       VkDebugUtilsMessageTypeFlagsEXT,
-                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                      void* self) {
+                                                      const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
     auto* context = static_cast<VulkanContext*>(self);
     context->validationMessages_++;
     const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-    logMessage(LogLevel::Error, std::string("validation ") + level + ": " +
-                                    (data && data->pMessage ? data->pMessage : "(no message)"));
+    logMessage(LogLevel::Error,
+               std::string("validation ") + level + ": " + (data && data->pMessage ? data->pMessage : "(no message)"));
     return VK_FALSE;
 }
 

@@ -14,11 +14,11 @@
 namespace obscura {
 
 struct ContextOptions {
-    bool validation = false;              // VK_LAYER_KHRONOS_validation
+    bool validation = false; // VK_LAYER_KHRONOS_validation
     bool synchronizationValidation = false;
-    std::string deviceFilter;             // substring of the device name; empty: best device
+    std::string deviceFilter;                    // substring of the device name; empty: best device
     std::vector<std::string> instanceExtensions; // e.g. what GLFW needs for a surface
-    bool swapchain = false;               // enable VK_KHR_swapchain on the device
+    bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };
 
 class VulkanContext {
@@ -40,7 +40,10 @@ public:
     bool validationEnabled() const { return validation_; }
 
     // Device memory bytes currently allocated through this context (for --stats).
-    void noteAllocation(int64_t bytes) { allocatedBytes_ += bytes; peakBytes_ = std::max<int64_t>(peakBytes_, allocatedBytes_); }
+    void noteAllocation(int64_t bytes) {
+        allocatedBytes_ += bytes;
+        peakBytes_ = std::max<int64_t>(peakBytes_, allocatedBytes_);
+    }
     int64_t allocatedBytes() const { return allocatedBytes_; }
     int64_t peakAllocatedBytes() const { return peakBytes_; }
 
@@ -56,8 +59,7 @@ public:
 private:
     static VkBool32 VKAPI_PTR onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT types,
-                                                  const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                  void* self);
+                                                  const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
     void choosePhysicalDevice(const std::string& filter);
     void release();
 

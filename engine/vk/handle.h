@@ -7,8 +7,7 @@
 
 namespace obscura {
 
-template <typename T>
-class Unique {
+template <typename T> class Unique {
 public:
     Unique() = default;
     Unique(T handle, std::function<void(T)> destroy) : handle_(handle), destroy_(std::move(destroy)) {}

@@ -26,7 +26,8 @@ Unique<VkDescriptorSetLayout> createDescriptorSetLayout(VulkanContext& ctx, cons
     info.pBindings = vkBindings.data();
     VkDescriptorSetLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-    return Unique<VkDescriptorSetLayout>(layout, [device](VkDescriptorSetLayout l) { vkDestroyDescriptorSetLayout(device, l, nullptr); });
+    return Unique<VkDescriptorSetLayout>(layout,
+                                         [device](VkDescriptorSetLayout l) { vkDestroyDescriptorSetLayout(device, l, nullptr); });
 }
 
 Unique<VkPipelineLayout> createPipelineLayout(VulkanContext& ctx, const std::vector<VkDescriptorSetLayout>& sets,
@@ -59,11 +60,14 @@ Unique<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
 
 Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc) {
     VkDevice device = ctx.device();
-    if (!desc.vertexSpirv || !desc.fragmentSpirv) throw DeviceError("createGraphicsPipeline: a vertex and a fragment shader are needed");
+    if (!desc.vertexSpirv || !desc.fragmentSpirv)
+        throw DeviceError("createGraphicsPipeline: a vertex and a fragment shader are needed");
     Unique<VkShaderModule> vs = createShaderModule(ctx, *desc.vertexSpirv), fs = createShaderModule(ctx, *desc.fragmentSpirv);
     VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr};
+    stages[0] = {
+        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr};
+    stages[1] = {
+        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr};
 
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = uint32_t(desc.vertexBindings.size());
@@ -150,8 +154,8 @@ VkDescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorPool pool,
     return set;
 }
 
-void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                          VkImageView view, VkSampler sampler, VkImageLayout layout) {
+void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,
+                          VkSampler sampler, VkImageLayout layout) {
     VkDescriptorImageInfo image{sampler, view, layout};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
@@ -162,8 +166,8 @@ void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t bind
     vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
 }
 
-void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                           VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
+void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                           VkDeviceSize offset, VkDeviceSize range) {
     VkDescriptorBufferInfo info{buffer, offset, range};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;

@@ -48,9 +48,9 @@ Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets,
 VkDescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
 // Writes one descriptor; imageView/sampler for image types, buffer for buffer types.
-void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                          VkImageView view, VkSampler sampler, VkImageLayout layout);
-void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                           VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,
+                          VkSampler sampler, VkImageLayout layout);
+void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                           VkDeviceSize offset, VkDeviceSize range);
 
 } // namespace obscura

@@ -49,8 +49,8 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
 }
 
 bool isDepthFormat(VkFormat format) {
-    return format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D24_UNORM_S8_UINT ||
-           format == VK_FORMAT_D16_UNORM || format == VK_FORMAT_D32_SFLOAT_S8_UINT;
+    return format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D16_UNORM ||
+           format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
 uint32_t bytesPerTexel(VkFormat format) {
@@ -68,13 +68,11 @@ uint32_t bytesPerTexel(VkFormat format) {
     }
 }
 
-uint32_t mipLevelCount(uint32_t width, uint32_t height) {
-    return uint32_t(std::bit_width(std::max(width, height)));
-}
+uint32_t mipLevelCount(uint32_t width, uint32_t height) { return uint32_t(std::bit_width(std::max(width, height))); }
 
 Unique<VkImageView> createImageView(VulkanContext& ctx, VkImage image, VkImageViewType type, VkFormat format,
-                                    VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount,
-                                    uint32_t baseLayer, uint32_t layerCount) {
+                                    VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount, uint32_t baseLayer,
+                                    uint32_t layerCount) {
     VkDevice device = ctx.device();
     VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     info.image = image;
@@ -115,8 +113,8 @@ Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
     image.memory = allocate(ctx, req, MemoryUse::DeviceLocal);
     image.bytes = req.size;
     VK_CHECK(vkBindImageMemory(device, raw, image.memory, 0));
-    VkImageViewType type = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE
-                                     : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
+    VkImageViewType type =
+        desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
     image.view = createImageView(ctx, raw, type, desc.format, image.aspect, 0, desc.mipLevels, 0, desc.layers);
     return image;
 }

@@ -40,8 +40,8 @@ struct Image {
 
 Image createImage(VulkanContext& ctx, const ImageDesc& desc);
 Unique<VkImageView> createImageView(VulkanContext& ctx, VkImage image, VkImageViewType type, VkFormat format,
-                                    VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount,
-                                    uint32_t baseLayer, uint32_t layerCount);
+                                    VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount, uint32_t baseLayer,
+                                    uint32_t layerCount);
 
 struct SamplerDesc {
     VkFilter magFilter = VK_FILTER_LINEAR;

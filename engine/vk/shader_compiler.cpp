@@ -35,7 +35,6 @@ const std::string& shaderSource(const std::string& name) {
     return it->second;
 }
 
-
 std::filesystem::path defaultCacheDir() {
     if (const char* dir = std::getenv("OBSCURA_CACHE_DIR")) return dir;
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "obscura";
@@ -65,12 +64,9 @@ ShaderCompiler::ShaderCompiler(std::filesystem::path cacheDir) {
 
 ShaderCompiler::~ShaderCompiler() = default;
 
-std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::string& file,
-                                              const ShaderDefines& defines) {
+std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::string& file, const ShaderDefines& defines) {
     const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    };
+    auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(); };
     std::string key = file + "|" + std::to_string(int(stage)) + "|" + describeDefines(defines);
     char name[40];
     std::snprintf(name, sizeof(name), "%016llx.spv", (unsigned long long)fnv1a(key, sourcesHash_));
@@ -143,13 +139,11 @@ std::vector<uint32_t> ShaderCompiler::compileWithGlslang(ShaderStage stage, cons
     EmbeddedIncluder includer;
     const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 460, false, messages, includer))
-        throw DeviceError("GLSL compile of " + file + " [" + describeDefines(defines) + "] failed:\n" +
-                          shader.getInfoLog());
+        throw DeviceError("GLSL compile of " + file + " [" + describeDefines(defines) + "] failed:\n" + shader.getInfoLog());
     glslang::TProgram program;
     program.addShader(&shader);
     if (!program.link(messages))
-        throw DeviceError("GLSL link of " + file + " [" + describeDefines(defines) + "] failed:\n" +
-                          program.getInfoLog());
+        throw DeviceError("GLSL link of " + file + " [" + describeDefines(defines) + "] failed:\n" + program.getInfoLog());
     std::vector<uint32_t> spirv;
     glslang::SpvOptions options;
     options.disableOptimizer = true; // spirv-opt adds compile time; lavapipe's own compiler optimises

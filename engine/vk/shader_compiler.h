@@ -38,8 +38,7 @@ public:
     const std::filesystem::path& cacheDir() const { return cacheDir_; }
 
 private:
-    std::vector<uint32_t> compileWithGlslang(ShaderStage stage, const std::string& file,
-                                             const ShaderDefines& defines);
+    std::vector<uint32_t> compileWithGlslang(ShaderStage stage, const std::string& file, const ShaderDefines& defines);
     std::map<std::string, std::vector<uint32_t>> inMemory_; // by cache key, for batch mode
     std::filesystem::path cacheDir_;
     bool cacheEnabled_ = true;

@@ -161,8 +161,8 @@ TEST_F(Background, EnvironmentFollowsTheFirstDirectionalLightsSun) {
     s.doc["extensions"]["KHR_lights_punctual"] = {{"lights", {{{"type", "directional"}}}}};
     // glTF directional lights shine along their node's -Z: rotate -Z onto -sun.
     const glm::dvec3 z = sun, x = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), z)), y = glm::cross(z, x);
-    s.doc["nodes"].push_back({{"matrix", matrixJson(glm::dmat3(x, y, z), {0, 0, 0})},
-                              {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    s.doc["nodes"].push_back(
+        {{"matrix", matrixJson(glm::dmat3(x, y, z), {0, 0, 0})}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
     s.doc["scenes"][0]["nodes"].push_back(int(s.doc["nodes"].size() - 1));
     const Rendered r = renderScene(s.write(), ColorMode::Legacy);
     const Agreement a = compare(r.image, kTilted, skyReference(sun, false), 2.0);

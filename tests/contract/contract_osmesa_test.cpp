@@ -111,13 +111,14 @@ Rgba8Image cubeFace(int face) {
     img.width = img.height = 32;
     img.pixels.resize(32 * 32 * 4);
     const std::array<glm::vec3, 6> hue{glm::vec3(0.9f, 0.2f, 0.2f), {0.2f, 0.8f, 0.8f}, {0.2f, 0.9f, 0.2f},
-                                       {0.8f, 0.2f, 0.8f}, {0.2f, 0.3f, 0.9f}, {0.9f, 0.8f, 0.2f}};
+                                       {0.8f, 0.2f, 0.8f},          {0.2f, 0.3f, 0.9f}, {0.9f, 0.8f, 0.2f}};
     for (uint32_t y = 0; y < 32; ++y)
         for (uint32_t x = 0; x < 32; ++x) {
             const bool dark = ((x / 8) + (y / 8)) % 2 == 1;
             const float ramp = 0.55f + 0.45f * float(x + y) / 62.0f;
             for (int c = 0; c < 3; ++c)
-                img.pixels[(y * 32 + x) * 4 + uint32_t(c)] = uint8_t(std::lround(255 * hue[size_t(face)][c] * ramp * (dark ? 0.45f : 1.0f)));
+                img.pixels[(y * 32 + x) * 4 + uint32_t(c)] =
+                    uint8_t(std::lround(255 * hue[size_t(face)][c] * ramp * (dark ? 0.45f : 1.0f)));
             img.pixels[(y * 32 + x) * 4 + 3] = 255;
         }
     return img;
@@ -147,10 +148,12 @@ struct CubeScene {
 };
 
 CubeScene cubeScene(CubeSource source, const std::string& space) {
-    ContractScene s(std::string("cube_") + (source == CubeSource::SixFaces ? "faces_" : "generated_") + space, kRotated, 0.8,
-                    1.0, kRotated * glm::dvec3(0, 0, -3));
-    nlohmann::json texgen = {{"s", {{"mode", "REFLECTION_MAP"}}}, {"t", {{"mode", "REFLECTION_MAP"}}},
-                             {"r", {{"mode", "REFLECTION_MAP"}}}, {"combine", "REPLACE"}};
+    ContractScene s(std::string("cube_") + (source == CubeSource::SixFaces ? "faces_" : "generated_") + space, kRotated, 0.8, 1.0,
+                    kRotated * glm::dvec3(0, 0, -3));
+    nlohmann::json texgen = {{"s", {{"mode", "REFLECTION_MAP"}}},
+                             {"t", {{"mode", "REFLECTION_MAP"}}},
+                             {"r", {{"mode", "REFLECTION_MAP"}}},
+                             {"combine", "REPLACE"}};
     if (space != "default") texgen["cubeSpace"] = space;
     // A texture matrix of the program's own (a turn about y) on top of the space's rotation.
     const glm::dmat3 turn = cameraRotation(40.0, 0.0, 0.0);
@@ -172,9 +175,8 @@ CubeScene cubeScene(CubeSource source, const std::string& space) {
         gl_reference::MapImages faces;
         const glm::dvec3 sun = glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
         for (int f = 0; f < 6; ++f)
-            faces.images.push_back(floatImage(64, 64, [&](uint32_t i, uint32_t j) {
-                return reference::cubeMapTexel(f, int(i), int(j), 64, 1, sun);
-            }));
+            faces.images.push_back(floatImage(
+                64, 64, [&](uint32_t i, uint32_t j) { return reference::cubeMapTexel(f, int(i), int(j), 64, 1, sun); }));
         faces.sampler = kTrilinearClamp;
         out.gl.generatedMaps[scene::GeneratedMap::CubeMap] = faces;
     }
@@ -199,7 +201,8 @@ TEST_F(ContractAgainstGl, CubeLookupsInWorldAndEyeSpace) {
 
             // Negative control: GL given the other space must not match.
             scene::Scene other = c.scene;
-            other.materials[0].texgen->cubeSpace = tg.cubeSpace == scene::CubeSpace::Eye ? scene::CubeSpace::World : scene::CubeSpace::Eye;
+            other.materials[0].texgen->cubeSpace =
+                tg.cubeSpace == scene::CubeSpace::Eye ? scene::CubeSpace::World : scene::CubeSpace::Eye;
             const CompareResult wrong = compareWithGl(obscura, gl_reference::renderWithGl(other, c.gl), name + "_other_space");
             EXPECT_FALSE(wrong.passed) << wrong.describe();
             EXPECT_LT(wrong.psnr, kPsnrBound) << wrong.describe();
@@ -221,14 +224,15 @@ TEST_F(ContractAgainstGl, CubeTextureWithoutSamplerIsLinearNotTrilinear) {
     trilinear.materials[0].texgen->source.cubeSampler = int(trilinear.samplers.size() - 1);
     const CompareResult wrong = compareWithGl(obscura, gl_reference::renderWithGl(trilinear, c.gl), "cube_sampler_trilinear");
     EXPECT_FALSE(wrong.passed) << wrong.describe();
-    EXPECT_LT(wrong.psnr, linear.psnr - 6.0) << "trilinear should be visibly further from Obscura's default: " << wrong.describe();
+    EXPECT_LT(wrong.psnr, linear.psnr - 6.0)
+        << "trilinear should be visibly further from Obscura's default: " << wrong.describe();
 }
 
 TEST_F(ContractAgainstGl, StripesWithoutAnEnvironmentSource) {
     ContractScene s("stripes_only", kRotated, 0.8, 1.0, kRotated * glm::dvec3(0, 0, -3));
     s.environment({{"stripes", {{"size", 64}, {"width", 0.3}}}}); // no source: none needed
-    const nlohmann::json texgen = {{"s", {{"mode", "OBJECT_LINEAR"}, {"plane", {1.5, 0.8, 0.0, 0.25}}}},
-                                   {"generated", "stripes"}, {"combine", "REPLACE"}};
+    const nlohmann::json texgen = {
+        {"s", {{"mode", "OBJECT_LINEAR"}, {"plane", {1.5, 0.8, 0.0, 0.25}}}}, {"generated", "stripes"}, {"combine", "REPLACE"}};
     const scene::Scene scene = sphereScene(s, texgen);
     ASSERT_FALSE(scene.environment->hasSource);
     const Rgba8Image obscura = renderLegacy(scene);
@@ -264,11 +268,11 @@ TEST_F(ContractAgainstGl, PhongMapWithoutAnEnvironmentSource) {
     const glm::dvec3 z = -travel, x = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), z)), y = glm::cross(z, x);
     s.doc["extensionsUsed"].push_back("KHR_lights_punctual");
     s.doc["extensions"]["KHR_lights_punctual"] = {{"lights", {{{"type", "directional"}}}}};
-    s.doc["nodes"].push_back({{"matrix", matrixJson(glm::dmat3(x, y, z), {0, 0, 0})},
-                              {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    s.doc["nodes"].push_back(
+        {{"matrix", matrixJson(glm::dmat3(x, y, z), {0, 0, 0})}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
     s.doc["scenes"][0]["nodes"].push_back(int(s.doc["nodes"].size() - 1));
-    const nlohmann::json texgen = {{"s", {{"mode", "SPHERE_MAP"}}}, {"t", {{"mode", "SPHERE_MAP"}}},
-                                   {"generated", "phongMap"}, {"combine", "REPLACE"}};
+    const nlohmann::json texgen = {
+        {"s", {{"mode", "SPHERE_MAP"}}}, {"t", {{"mode", "SPHERE_MAP"}}}, {"generated", "phongMap"}, {"combine", "REPLACE"}};
     const scene::Scene scene = sphereScene(s, texgen);
     ASSERT_FALSE(scene.environment->hasSource);
     const Rgba8Image obscura = renderLegacy(scene);
@@ -337,7 +341,8 @@ TEST_F(ContractAgainstGl, LegacyPlainGltfShowsGlsDefaultClearColour) {
     EXPECT_EQ(mismatches(renderLegacy(scene, w, h), compared), 0u) << "background pixels differ from GL's default clear";
     EXPECT_GT(compared, size_t(w * h / 5)) << "the view should show much background";
     // Negative control: the grey that every render cleared to before.
-    const size_t grey = mismatches(renderLegacy(scene, w, h, scene::Background{scene::Background::Kind::Color, {0.05f, 0.05f, 0.05f, 1}}), compared);
+    const size_t grey = mismatches(
+        renderLegacy(scene, w, h, scene::Background{scene::Background::Kind::Color, {0.05f, 0.05f, 0.05f, 1}}), compared);
     EXPECT_EQ(grey, compared);
 }
 

@@ -26,7 +26,7 @@ std::string plannedSize(const std::string& scene, const std::string& options) {
 
 TEST(OutputSize, MissingSideFollowsTheCamerasAspectRatio) {
     const std::string wide = sceneWithAspect("size_wide", 16.0 / 9.0);
-    EXPECT_EQ(plannedSize(wide, ""), "1024x576");            // 1024 / (16/9)
+    EXPECT_EQ(plannedSize(wide, ""), "1024x576"); // 1024 / (16/9)
     EXPECT_EQ(plannedSize(wide, "--width 640"), "640x360");
     EXPECT_EQ(plannedSize(wide, "--height 90"), "160x90");
     EXPECT_EQ(plannedSize(wide, "--width 100 --height 100"), "100x100"); // given in full: as given

@@ -99,7 +99,8 @@ TEST_F(BumpMapping, RaisedHeightMatchesTheDisplacedSurfacesNormals) {
     const double error = meanAngle(bump.floatImage, truth.floatImage);
     const double invertedError = meanAngle(inverted.floatImage, truth.floatImage);
     const double flatError = meanAngle(flat.floatImage, truth.floatImage);
-    std::printf("mean normal error: bump %.5f deg, inverted height %.3f deg, no bump %.3f deg\n", error, invertedError, flatError);
+    std::printf("mean normal error: bump %.5f deg, inverted height %.3f deg, no bump %.3f deg\n", error, invertedError,
+                flatError);
     EXPECT_LT(error, 0.5) << "bump-mapped normals should match the displaced surface";
     EXPECT_GT(flatError, 3.0) << "the height field must tilt normals noticeably for this test to mean anything";
     EXPECT_GT(invertedError, 1.8 * flatError) << "an inverted height must tilt the normal the other way";
@@ -165,7 +166,8 @@ TEST_F(BumpMapping, ABumpyMirrorReflectsItsBumps) {
         int n = 0;
         for (uint32_t y = 8; y < a.height - 8; ++y)
             for (uint32_t x = 8; x < a.width - 8; ++x)
-                for (int c = 0; c < 3; ++c, ++n) sum += std::fabs(a.pixels[(size_t(y) * a.width + x) * 4 + c] - b.pixels[(size_t(y) * a.width + x) * 4 + c]);
+                for (int c = 0; c < 3; ++c, ++n)
+                    sum += std::fabs(a.pixels[(size_t(y) * a.width + x) * 4 + c] - b.pixels[(size_t(y) * a.width + x) * 4 + c]);
         return sum / n;
     };
     const double error = meanColourError(bumped, truth), invertedError = meanColourError(inverted, truth),

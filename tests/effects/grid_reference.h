@@ -32,8 +32,8 @@ struct GridPoint {
 
 // The grid point seen through image point (px, py) (pixels, row 0 at the top), or none where
 // the ray misses the grid or lands within `margin` (in UV units) of its border.
-inline std::optional<GridPoint> gridPointAt(const scene::Scene& s, int n, double px, double py, uint32_t width,
-                                            uint32_t height, double margin) {
+inline std::optional<GridPoint> gridPointAt(const scene::Scene& s, int n, double px, double py, uint32_t width, uint32_t height,
+                                            double margin) {
     const scene::Camera& cam = s.cameras.at(0);
     const glm::dvec3 camPos(glm::dvec4(cam.world[3]));
     const glm::dvec3 objPos(glm::dvec4(s.instances.at(0).world[3]));
@@ -107,9 +107,9 @@ struct IntervalCheck {
     std::string firstOutside;
     bool passed() const { return outside == 0 && nonFinite == 0 && checked > 0; }
     std::string describe() const {
-        return std::to_string(checked) + " pixels checked, " + std::to_string(outside) + " outside their reference interval (worst by " +
-               std::to_string(worstExcess) + "), " + std::to_string(nonFinite) + " non-finite" +
-               (firstOutside.empty() ? "" : "; first: " + firstOutside);
+        return std::to_string(checked) + " pixels checked, " + std::to_string(outside) +
+               " outside their reference interval (worst by " + std::to_string(worstExcess) + "), " + std::to_string(nonFinite) +
+               " non-finite" + (firstOutside.empty() ? "" : "; first: " + firstOutside);
     }
 };
 
@@ -127,7 +127,8 @@ inline IntervalCheck checkAgainstGrid(const RgbaFloatImage& image, const scene::
             bool all = true;
             for (int a = -1; a <= 1 && all; ++a)
                 for (int b = -1; b <= 1 && all; ++b) {
-                    const auto gp = gridPointAt(s, n, x + 0.5 + a * kJitter, y + 0.5 + b * kJitter, image.width, image.height, margin);
+                    const auto gp =
+                        gridPointAt(s, n, x + 0.5 + a * kJitter, y + 0.5 + b * kJitter, image.width, image.height, margin);
                     if (!gp) {
                         all = false;
                         break;
@@ -157,9 +158,9 @@ inline IntervalCheck checkAgainstGrid(const RgbaFloatImage& image, const scene::
             }
             if (bad) {
                 if (out.outside == 0)
-                    out.firstOutside = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") = (" + std::to_string(px[0]) + ", " +
-                                       std::to_string(px[1]) + ", " + std::to_string(px[2]) + "), reference red in [" +
-                                       std::to_string(lo[0]) + ", " + std::to_string(hi[0]) + "]";
+                    out.firstOutside = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") = (" +
+                                       std::to_string(px[0]) + ", " + std::to_string(px[1]) + ", " + std::to_string(px[2]) +
+                                       "), reference red in [" + std::to_string(lo[0]) + ", " + std::to_string(hi[0]) + "]";
                 out.outside++;
                 out.worstExcess = std::max(out.worstExcess, excess);
             }

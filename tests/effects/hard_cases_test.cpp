@@ -88,11 +88,12 @@ protected:
 
 // A grid carrying a sphere's normals: all N.L, V.R signs occur, including grazing angles.
 scene::Primitive sphereNormalGrid() {
-    return grid(kGrid, [](float, float) { return 0.0f; },
-                [](float u, float v) {
-                    const float th = u * 6.2831853f, ph = v * 3.14159265f;
-                    return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
-                });
+    return grid(
+        kGrid, [](float, float) { return 0.0f; },
+        [](float u, float v) {
+            const float th = u * 6.2831853f, ph = v * 3.14159265f;
+            return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
+        });
 }
 
 TEST_F(HardCases, SeeligerZeroOverZeroStaysFinite) {

@@ -58,7 +58,8 @@ protected:
             if (light.range > 0) att *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
             std::pair<double, double> spot{1, 1};
             if (light.type == scene::Light::Type::Spot)
-                spot = spotFactorRange(glm::dot(-L, axis), std::cos(double(light.innerConeAngle)), std::cos(double(light.outerConeAngle)));
+                spot = spotFactorRange(glm::dot(-L, axis), std::cos(double(light.innerConeAngle)),
+                                       std::cos(double(light.outerConeAngle)));
             const glm::dvec3 ambient(0.1); // ka La
             const double NL = glm::dot(N, L);
             if (NL <= 0) return ambient;
@@ -66,8 +67,8 @@ protected:
             return ColorRange(ambient + att * spot.first * lit, ambient + att * spot.second * lit);
         };
         // Float rounding of d, N.L and the window: relative 1e-5 of the value.
-        const IntervalCheck check = checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade,
-                                                     [](double, double hi) { return 1e-5 + 1e-5 * hi; });
+        const IntervalCheck check =
+            checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade, [](double, double hi) { return 1e-5 + 1e-5 * hi; });
         std::cout << "[light falloff] " << check.describe() << "\n";
         return check;
     }

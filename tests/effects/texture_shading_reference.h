@@ -15,7 +15,8 @@ namespace obscura::test {
 // The table's C(s, t) for `ts`.
 inline glm::dvec3 textureShadingTable(const scene::TextureShadingExtension& ts, double s, double t) {
     const glm::dvec3 a(ts.ambient), d(ts.diffuse), sp(ts.specular);
-    if (ts.model == scene::ShadingModel::Phong) return a + d * s + sp * (ts.shininess == 0.0f ? 1.0 : std::pow(t, double(ts.shininess))); // t^0 = 1, 0^0 too
+    if (ts.model == scene::ShadingModel::Phong)
+        return a + d * s + sp * (ts.shininess == 0.0f ? 1.0 : std::pow(t, double(ts.shininess))); // t^0 = 1, 0^0 too
     return s + t > 0 ? a + d * (s / (s + t)) : a;
 }
 
@@ -25,12 +26,14 @@ inline double tableQuantum(scene::MapFormat format) {
 }
 
 // The colour range at one grid point, the light towards unit eye-space direction L.
-inline ColorRange textureShadingRange(const scene::TextureShadingExtension& ts, const PlannedLut& lut, glm::dvec3 L, const GridPoint& g) {
+inline ColorRange textureShadingRange(const scene::TextureShadingExtension& ts, const PlannedLut& lut, glm::dvec3 L,
+                                      const GridPoint& g) {
     const glm::dvec3 N = unitOr(g.normal, {0, 0, 1}), V = unitOr(-g.eyePosition, {0, 0, 1});
     const double NL = glm::dot(N, L);
     const double sc = std::clamp(NL, 0.0, 1.0);
-    const double tc = ts.model == scene::ShadingModel::Phong ? (NL > 0 ? std::clamp(glm::dot(V, 2.0 * NL * N - L), 0.0, 1.0) : 0.0)
-                                                             : std::clamp(glm::dot(N, V), 0.0, 1.0);
+    const double tc = ts.model == scene::ShadingModel::Phong
+                          ? (NL > 0 ? std::clamp(glm::dot(V, 2.0 * NL * N - L), 0.0, 1.0) : 0.0)
+                          : std::clamp(glm::dot(N, V), 0.0, 1.0);
     return tableLookupRange(sc, tc, int(lut.size), tableQuantum(lut.format),
                             [&](double s, double t) { return textureShadingTable(ts, s, t); });
 }

@@ -80,10 +80,13 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     ts.evaluate = scene::Evaluate::Fragment;
     ts.shininess = 8;
     m.textureShading = ts;
-    scene::Scene s = singlePrimitiveScene(grid(kGrid, nullptr, [](float u, float v) {
-        const float th = u * 6.2831853f, ph = v * 3.14159265f;
-        return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
-    }), m);
+    scene::Scene s =
+        singlePrimitiveScene(grid(kGrid, nullptr,
+                                  [](float u, float v) {
+                                      const float th = u * 6.2831853f, ph = v * 3.14159265f;
+                                      return glm::vec3(std::sin(ph) * std::cos(th), std::cos(ph), std::sin(ph) * std::sin(th));
+                                  }),
+                             m);
     scene::Light light; // directional; `direction` is where it travels (world = eye: camera unrotated)
     light.direction = -glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
     s.lights.push_back(light);
@@ -96,8 +99,9 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     Renderer renderer(context(), compiler(), s, plan, ro);
     auto check = [&](const RgbaFloatImage& img, glm::vec3 travel) {
         const glm::dvec3 L = -glm::normalize(glm::dvec3(travel));
-        return checkAgainstGrid(img, s, kGrid, 1.5 / kSize, [&](const GridPoint& g) { return textureShadingRange(ts, plan.luts[0], L, g); },
-                                [](double, double) { return 1e-5; });
+        return checkAgainstGrid(
+            img, s, kGrid, 1.5 / kSize, [&](const GridPoint& g) { return textureShadingRange(ts, plan.luts[0], L, g); },
+            [](double, double) { return 1e-5; });
     };
     renderer.renderFrame();
     const RgbaFloatImage before = renderer.readFloat();

@@ -25,8 +25,8 @@ const std::filesystem::path& folder() {
         const char* given = std::getenv("OBSCURA_FUZZ_FOLDER");
         if (given && *given) return std::filesystem::path(given);
         const char* tmp = std::getenv("TMPDIR");
-        std::filesystem::path p = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
-                                  ("obscura-fuzz-" + std::to_string(getpid()));
+        std::filesystem::path p =
+            std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / ("obscura-fuzz-" + std::to_string(getpid()));
         std::filesystem::create_directories(p);
         return p;
     }();

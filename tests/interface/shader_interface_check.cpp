@@ -20,29 +20,37 @@
 namespace {
 using namespace obscura;
 
-
 struct Expected {
     std::map<std::string, int> offsets; // reflected member name -> C++ offset
     std::map<std::string, int> blockSizes;
 };
 
-#define MEMBER(block, type, member) {std::string(block) + "." #member, int(offsetof(type, member))}
+#define MEMBER(block, type, member)                                                                                              \
+    { std::string(block) + "." #member, int(offsetof(type, member)) }
 
 Expected meshExpectations() {
     Expected e;
     e.offsets = {
-        MEMBER("frame", GpuFrameData, projection), MEMBER("frame", GpuFrameData, viewInverse),
-        MEMBER("frame", GpuFrameData, ambientLight), MEMBER("frame", GpuFrameData, counts),
+        MEMBER("frame", GpuFrameData, projection),
+        MEMBER("frame", GpuFrameData, viewInverse),
+        MEMBER("frame", GpuFrameData, ambientLight),
+        MEMBER("frame", GpuFrameData, counts),
         {"frame.lights[0].position", int(offsetof(GpuFrameData, lights) + offsetof(GpuLight, position))},
         {"frame.lights[0].color", int(offsetof(GpuFrameData, lights) + offsetof(GpuLight, color))},
         {"frame.lights[0].spotDirection", int(offsetof(GpuFrameData, lights) + offsetof(GpuLight, spotDirection))},
         {"frame.lights[0].params", int(offsetof(GpuFrameData, lights) + offsetof(GpuLight, params))},
-        MEMBER("material", GpuMaterialData, baseColorFactor), MEMBER("material", GpuMaterialData, emissiveAlphaCutoff),
-        MEMBER("material", GpuMaterialData, specularShininess), MEMBER("material", GpuMaterialData, diffuseMetallic),
-        MEMBER("material", GpuMaterialData, baseColorUvTransform), MEMBER("material", GpuMaterialData, texgenPlanes),
-        MEMBER("material", GpuMaterialData, textureMatrix), MEMBER("material", GpuMaterialData, shadingAmbient),
-        MEMBER("material", GpuMaterialData, shadingDiffuse), MEMBER("material", GpuMaterialData, shadingSpecular),
-        MEMBER("material", GpuMaterialData, bumpParams), MEMBER("draw", GpuDrawData, modelView),
+        MEMBER("material", GpuMaterialData, baseColorFactor),
+        MEMBER("material", GpuMaterialData, emissiveAlphaCutoff),
+        MEMBER("material", GpuMaterialData, specularShininess),
+        MEMBER("material", GpuMaterialData, diffuseMetallic),
+        MEMBER("material", GpuMaterialData, baseColorUvTransform),
+        MEMBER("material", GpuMaterialData, texgenPlanes),
+        MEMBER("material", GpuMaterialData, textureMatrix),
+        MEMBER("material", GpuMaterialData, shadingAmbient),
+        MEMBER("material", GpuMaterialData, shadingDiffuse),
+        MEMBER("material", GpuMaterialData, shadingSpecular),
+        MEMBER("material", GpuMaterialData, bumpParams),
+        MEMBER("draw", GpuDrawData, modelView),
         MEMBER("draw", GpuDrawData, normalMatrix),
     };
     e.blockSizes = {{"FrameBlock", int(sizeof(GpuFrameData))},
@@ -99,8 +107,8 @@ int check(const Case& c) {
         if (e == c.expected.offsets.end()) continue;
         seen[u.name] = true;
         if (u.offset != e->second) {
-            std::fprintf(stderr, "shader_interface_check: %s: %s is at byte %d in GLSL but %d in C++\n", c.file,
-                         u.name.c_str(), u.offset, e->second);
+            std::fprintf(stderr, "shader_interface_check: %s: %s is at byte %d in GLSL but %d in C++\n", c.file, u.name.c_str(),
+                         u.offset, e->second);
             ++failures;
         }
     }

@@ -33,8 +33,8 @@ glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback) {
 }
 
 // The contract's gl-mode colour of one vertex, in double, eye space.
-glm::dvec4 glVertexColor(const scene::Material& m, const glm::dvec4& vertexColor, const glm::dvec3& P,
-                         const glm::dvec3& normal, const std::vector<scene::Light>& lights, const glm::dmat4& view) {
+glm::dvec4 glVertexColor(const scene::Material& m, const glm::dvec4& vertexColor, const glm::dvec3& P, const glm::dvec3& normal,
+                         const std::vector<scene::Light>& lights, const glm::dmat4& view) {
     const glm::dvec4 base = glm::dvec4(m.baseColorFactor) * vertexColor;
     const glm::dvec3 rgb(base);
     const double metallic = m.metallic;
@@ -128,7 +128,8 @@ scene::Light pointAt(glm::vec3 p, float intensity) {
 }
 
 std::vector<HardCase> cases() {
-    const std::array<glm::vec3, 3> tri = {glm::vec3(-0.8f, -0.7f, 0), glm::vec3(0.8f, -0.6f, 0.2f), glm::vec3(-0.1f, 0.8f, -0.3f)};
+    const std::array<glm::vec3, 3> tri = {glm::vec3(-0.8f, -0.7f, 0), glm::vec3(0.8f, -0.6f, 0.2f),
+                                          glm::vec3(-0.1f, 0.8f, -0.3f)};
     const glm::vec3 zero(0);
     const glm::vec3 up = glm::normalize(glm::vec3(0.1f, 0.2f, 1.0f));
     std::vector<HardCase> out;
@@ -138,8 +139,8 @@ std::vector<HardCase> cases() {
     {
         // The other two vertices face the light, so it lights them and only vertex 0 is the limit.
         auto towards = [&](int i) { return glm::normalize(tri[0] - tri[size_t(i)] + glm::vec3(0, 0, 0.4f)); };
-        out.push_back({"LightExactlyAtAVertex", tri, {up, towards(1), towards(2)}, material(0.4f, 0.5f),
-                       {pointAt(tri[0], 1.0f), sun}});
+        out.push_back(
+            {"LightExactlyAtAVertex", tri, {up, towards(1), towards(2)}, material(0.4f, 0.5f), {pointAt(tri[0], 1.0f), sun}});
     }
     {
         scene::Light s = pointAt({0.0f, 0.0f, 1.5f}, 2.0f);
@@ -182,7 +183,8 @@ TEST_P(GlLightingHardCase, FiniteAndEqualToTheDoublePrecisionFormula) {
     const glm::dmat4 clip = glm::dmat4(view.projection) * view.view;
     for (int i = 0; i < 3; ++i) {
         const glm::dvec3 eye = glm::dvec3(view.view * glm::dvec4(glm::dvec3(c.positions[size_t(i)]), 1.0));
-        const glm::dvec3 eyeNormal = glm::dmat3(view.view) * glm::dvec3(c.normals[size_t(i)]); // no scale: inverse transpose = itself
+        const glm::dvec3 eyeNormal =
+            glm::dmat3(view.view) * glm::dvec3(c.normals[size_t(i)]); // no scale: inverse transpose = itself
         colors[size_t(i)] = glVertexColor(c.material, glm::dvec4(1), eye, eyeNormal, c.lights, view.view);
         const glm::dvec4 p = clip * glm::dvec4(glm::dvec3(c.positions[size_t(i)]), 1.0);
         screen[size_t(i)] = {(p.x / p.w * 0.5 + 0.5) * kSize, (p.y / p.w * 0.5 + 0.5) * kSize}; // Vulkan: y down already
@@ -202,10 +204,9 @@ TEST_P(GlLightingHardCase, FiniteAndEqualToTheDoublePrecisionFormula) {
             for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(double(got[k]) - expected[k]));
             ++checked;
         }
-    std::cout << "[gl lighting hard case] " << c.name << ": " << checked << " pixels, worst |d| " << worst
-              << "; vertex colours (" << colors[0].r << " " << colors[0].g << " " << colors[0].b << ") ("
-              << colors[1].r << " " << colors[1].g << " " << colors[1].b << ") (" << colors[2].r << " " << colors[2].g
-              << " " << colors[2].b << ")\n";
+    std::cout << "[gl lighting hard case] " << c.name << ": " << checked << " pixels, worst |d| " << worst << "; vertex colours ("
+              << colors[0].r << " " << colors[0].g << " " << colors[0].b << ") (" << colors[1].r << " " << colors[1].g << " "
+              << colors[1].b << ") (" << colors[2].r << " " << colors[2].g << " " << colors[2].b << ")\n";
     EXPECT_GT(checked, 300u) << "the triangle should cover the image's middle";
     EXPECT_LE(worst, kTolerance) << c.name;
 }

@@ -147,7 +147,8 @@ scene::Image checkerImage(uint32_t size) {
     for (uint32_t y = 0; y < size; ++y)
         for (uint32_t x = 0; x < size; ++x) {
             const bool dark = ((x / 8) + (y / 8)) % 2 == 0;
-            img.rgba8.insert(img.rgba8.end(), {uint8_t(dark ? 90 : 250), uint8_t(dark ? 120 : 230), uint8_t(dark ? 200 : 160), 255});
+            img.rgba8.insert(img.rgba8.end(),
+                             {uint8_t(dark ? 90 : 250), uint8_t(dark ? 120 : 230), uint8_t(dark ? 200 : 160), 255});
         }
     return img;
 }
@@ -170,76 +171,83 @@ void PrintTo(const LitCase& c, std::ostream* os) { *os << c.name; }
 std::vector<LitCase> cases() {
     std::vector<LitCase> out;
     out.push_back({"CoarseSpheres", [] {
-        return SceneBuilder("CoarseSpheres")
-            .add(uvSphere(0.9f, 10, 6), plastic({0.8f, 0.2f, 0.15f}, 0.5f), glm::translate(glm::mat4(1), {-1.05f, 0, 0}))
-            .add(uvSphere(0.9f, 12, 8), plastic({0.3f, 0.5f, 0.95f}, 0.3f, 0.9f), glm::translate(glm::mat4(1), {1.05f, 0, 0}))
-            .light(directional({-0.3f, -0.4f, -0.9f}))
-            .camera({0, 0.6f, 4.6f}, {0, 0, 0});
-    }});
+                       return SceneBuilder("CoarseSpheres")
+                           .add(uvSphere(0.9f, 10, 6), plastic({0.8f, 0.2f, 0.15f}, 0.5f),
+                                glm::translate(glm::mat4(1), {-1.05f, 0, 0}))
+                           .add(uvSphere(0.9f, 12, 8), plastic({0.3f, 0.5f, 0.95f}, 0.3f, 0.9f),
+                                glm::translate(glm::mat4(1), {1.05f, 0, 0}))
+                           .light(directional({-0.3f, -0.4f, -0.9f}))
+                           .camera({0, 0.6f, 4.6f}, {0, 0, 0});
+                   }});
     out.push_back({"PointLightNearPlane", [] {
-        return SceneBuilder("PointLightNearPlane")
-            .add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 16), plastic({0.7f, 0.7f, 0.65f}, 0.6f))
-            .light(point({0.3f, 0.35f, 0.2f}, 0.6f))
-            .camera({0, 3.0f, 3.2f}, {0, 0, 0});
-    }});
+                       return SceneBuilder("PointLightNearPlane")
+                           .add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 16), plastic({0.7f, 0.7f, 0.65f}, 0.6f))
+                           .light(point({0.3f, 0.35f, 0.2f}, 0.6f))
+                           .camera({0, 3.0f, 3.2f}, {0, 0, 0});
+                   }});
     out.push_back({"SpotConeEdgeOnFloor", [] {
-        return SceneBuilder("SpotConeEdgeOnFloor")
-            .add(gridQuad({-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 40), plastic({0.8f, 0.75f, 0.6f}, 0.7f))
-            .light(spot({0.2f, 2.0f, 0.1f}, {0.1f, -1.0f, 0.05f}, 0.45f, 0.3f, 6.0f))
-            .light(directional({0.3f, -1.0f, 0.2f}, 0.15f))
-            .camera({0, 4.0f, 3.5f}, {0, 0, 0});
-    }});
+                       return SceneBuilder("SpotConeEdgeOnFloor")
+                           .add(gridQuad({-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 40), plastic({0.8f, 0.75f, 0.6f}, 0.7f))
+                           .light(spot({0.2f, 2.0f, 0.1f}, {0.1f, -1.0f, 0.05f}, 0.45f, 0.3f, 6.0f))
+                           .light(directional({0.3f, -1.0f, 0.2f}, 0.15f))
+                           .camera({0, 4.0f, 3.5f}, {0, 0, 0});
+                   }});
     out.push_back({"DoubleSidedQuadFromBehindWithVertexColors", [] {
-        scene::Primitive quad = gridQuad({-1.5f, -1.5f, 0}, {3, 0, 0}, {0, 3, 0}, 4); // front faces +z
-        for (auto& v : quad.vertices)
-            v.color = glm::vec4(0.3f + 0.7f * (v.position.x + 1.5f) / 3.0f, 0.3f + 0.7f * (v.position.y + 1.5f) / 3.0f,
-                                1.0f - 0.6f * (v.position.x + 1.5f) / 3.0f, 1.0f);
-        quad.hasVertexColors = true;
-        scene::Material m = plastic({1, 1, 1}, 0.4f, 0.3f);
-        m.doubleSided = true;
-        return SceneBuilder("DoubleSidedQuadFromBehind")
-            .add(quad, m)
-            .light(point({0.6f, 0.4f, -1.2f}, 1.2f))              // behind: lights the back side
-            .light(directional({0, 0, -1}, 0.8f, {1, 0.3f, 0.3f})) // from the front: must not show
-            .camera({0.4f, 0.3f, -4.0f}, {0, 0, 0});
-    }});
+                       scene::Primitive quad = gridQuad({-1.5f, -1.5f, 0}, {3, 0, 0}, {0, 3, 0}, 4); // front faces +z
+                       for (auto& v : quad.vertices)
+                           v.color =
+                               glm::vec4(0.3f + 0.7f * (v.position.x + 1.5f) / 3.0f, 0.3f + 0.7f * (v.position.y + 1.5f) / 3.0f,
+                                         1.0f - 0.6f * (v.position.x + 1.5f) / 3.0f, 1.0f);
+                       quad.hasVertexColors = true;
+                       scene::Material m = plastic({1, 1, 1}, 0.4f, 0.3f);
+                       m.doubleSided = true;
+                       return SceneBuilder("DoubleSidedQuadFromBehind")
+                           .add(quad, m)
+                           .light(point({0.6f, 0.4f, -1.2f}, 1.2f))               // behind: lights the back side
+                           .light(directional({0, 0, -1}, 0.8f, {1, 0.3f, 0.3f})) // from the front: must not show
+                           .camera({0.4f, 0.3f, -4.0f}, {0, 0, 0});
+                   }});
     out.push_back({"MaterialVarietyUnderTheHeadlight", [] {
-        SceneBuilder b("MaterialVariety");
-        scene::Material emissive = plastic({0.2f, 0.2f, 0.25f}, 0.9f);
-        emissive.emissiveFactor = {0.35f, 0.15f, 0.0f};
-        scene::Material textured = plastic({1, 1, 1}, 0.05f, 0.5f); // shininess far above GL's 128
-        const scene::Material materials[6] = {plastic({0.8f, 0.3f, 0.2f}, 0.5f), plastic({1.0f, 0.78f, 0.34f}, 0.3f, 1.0f),
-                                              plastic({0.2f, 0.7f, 0.3f}, 0.1f), emissive,
-                                              textured, plastic({0.6f, 0.6f, 0.9f}, 1.0f)}; // roughness 1: n = 0 -> 1
-        for (int i = 0; i < 6; ++i)
-            b.add(uvSphere(0.55f, 16, 10), materials[i],
-                  glm::translate(glm::mat4(1), {-1.3f + 1.3f * float(i % 3), i < 3 ? 0.65f : -0.65f, 0}));
-        const int tex = addTexture(b.s, checkerImage(64), 10497);
-        b.s.materials[4].baseColorTexture.texture = tex;
-        return b.camera({0, 0, 4.8f}, {0, 0, 0}); // no light: the headlight
-    }});
+                       SceneBuilder b("MaterialVariety");
+                       scene::Material emissive = plastic({0.2f, 0.2f, 0.25f}, 0.9f);
+                       emissive.emissiveFactor = {0.35f, 0.15f, 0.0f};
+                       scene::Material textured = plastic({1, 1, 1}, 0.05f, 0.5f); // shininess far above GL's 128
+                       const scene::Material materials[6] = {plastic({0.8f, 0.3f, 0.2f}, 0.5f),
+                                                             plastic({1.0f, 0.78f, 0.34f}, 0.3f, 1.0f),
+                                                             plastic({0.2f, 0.7f, 0.3f}, 0.1f),
+                                                             emissive,
+                                                             textured,
+                                                             plastic({0.6f, 0.6f, 0.9f}, 1.0f)}; // roughness 1: n = 0 -> 1
+                       for (int i = 0; i < 6; ++i)
+                           b.add(uvSphere(0.55f, 16, 10), materials[i],
+                                 glm::translate(glm::mat4(1), {-1.3f + 1.3f * float(i % 3), i < 3 ? 0.65f : -0.65f, 0}));
+                       const int tex = addTexture(b.s, checkerImage(64), 10497);
+                       b.s.materials[4].baseColorTexture.texture = tex;
+                       return b.camera({0, 0, 4.8f}, {0, 0, 0}); // no light: the headlight
+                   }});
     out.push_back({"LightingWithSphereMapTexgen", [] {
-        SceneBuilder b("LightingWithSphereMapTexgen");
-        scene::Material m = plastic({0.9f, 0.9f, 0.9f}, 0.4f);
-        scene::TexgenExtension tg;
-        tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
-        tg.combine = scene::Combine::Modulate;
-        m.texgen = tg;
-        b.add(uvSphere(1.2f, 20, 14), m, glm::rotate(glm::mat4(1), 0.5f, glm::vec3(1, 0, 0.2f)));
-        b.s.materials[0].texgen->source.kind = scene::TextureSourceKind::Texture2D;
-        b.s.materials[0].texgen->source.texture = addTexture(b.s, ringImage(128), 33071);
-        return b.light(directional({-0.5f, -0.4f, -0.8f}, 0.9f)).light(point({1.5f, 1.2f, 1.8f}, 2.0f, {0.4f, 0.6f, 1.0f}))
-            .camera({0.3f, 0.5f, 4.2f}, {0, 0, 0});
-    }});
+                       SceneBuilder b("LightingWithSphereMapTexgen");
+                       scene::Material m = plastic({0.9f, 0.9f, 0.9f}, 0.4f);
+                       scene::TexgenExtension tg;
+                       tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
+                       tg.combine = scene::Combine::Modulate;
+                       m.texgen = tg;
+                       b.add(uvSphere(1.2f, 20, 14), m, glm::rotate(glm::mat4(1), 0.5f, glm::vec3(1, 0, 0.2f)));
+                       b.s.materials[0].texgen->source.kind = scene::TextureSourceKind::Texture2D;
+                       b.s.materials[0].texgen->source.texture = addTexture(b.s, ringImage(128), 33071);
+                       return b.light(directional({-0.5f, -0.4f, -0.8f}, 0.9f))
+                           .light(point({1.5f, 1.2f, 1.8f}, 2.0f, {0.4f, 0.6f, 1.0f}))
+                           .camera({0.3f, 0.5f, 4.2f}, {0, 0, 0});
+                   }});
     out.push_back({"NineLightsUseTheFirstEight", [] {
-        SceneBuilder b("NineLights");
-        b.add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 24), plastic({0.8f, 0.8f, 0.8f}, 0.8f));
-        for (int i = 0; i < 8; ++i)
-            b.light(point({-1.6f + 0.45f * float(i), 0.6f, -1.0f + 0.25f * float(i)}, 0.08f,
-                          {0.5f + 0.5f * float(i % 2), 0.5f + 0.5f * float(i % 3 == 0), 1.0f}));
-        b.light(point({1.5f, 0.4f, 1.5f}, 3.0f)); // the ninth: bright, and dropped
-        return b.camera({0, 3.2f, 3.4f}, {0, 0, 0});
-    }});
+                       SceneBuilder b("NineLights");
+                       b.add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 24), plastic({0.8f, 0.8f, 0.8f}, 0.8f));
+                       for (int i = 0; i < 8; ++i)
+                           b.light(point({-1.6f + 0.45f * float(i), 0.6f, -1.0f + 0.25f * float(i)}, 0.08f,
+                                         {0.5f + 0.5f * float(i % 2), 0.5f + 0.5f * float(i % 3 == 0), 1.0f}));
+                       b.light(point({1.5f, 0.4f, 1.5f}, 3.0f)); // the ninth: bright, and dropped
+                       return b.camera({0, 3.2f, 3.4f}, {0, 0, 0});
+                   }});
     return out;
 }
 
@@ -273,8 +281,8 @@ TEST_P(GlLightingMatchesFixedFunctionGl, PixelByPixel) {
     const Rendered obscura = render(s, obscuraSettings(LightingMode::Gl));
     const Rgba8Image reference = gl_reference::renderWithGl(s, glOptions(s));
     const CoveredPsnr cmp = coveredPsnr(obscura.image, reference, kLegacyClear);
-    std::cout << "[gl lighting vs OSMesa] " << c.name << ": PSNR " << cmp.psnr << " dB over " << cmp.pixels
-              << " covered pixels (" << compareImages(obscura.image, reference).describe() << ")\n";
+    std::cout << "[gl lighting vs OSMesa] " << c.name << ": PSNR " << cmp.psnr << " dB over " << cmp.pixels << " covered pixels ("
+              << compareImages(obscura.image, reference).describe() << ")\n";
     const std::string base = outputDir() + "/gl_lighting_osmesa_" + c.name;
     writePng(base + "_obscura.png", obscura.image);
     writePng(base + "_gl.png", reference);
@@ -313,8 +321,7 @@ TEST_F(GlLightingDifferentialTest, LightsFivePercentTooBrightFailTheBound) {
         const Rendered obscura = render(s, obscuraSettings(LightingMode::Gl));
         scene::Scene brighter = s;
         for (auto& l : brighter.lights) l.intensity *= 1.05f;
-        const CoveredPsnr cmp = coveredPsnr(obscura.image, gl_reference::renderWithGl(brighter, glOptions(s)),
-                                            kLegacyClear);
+        const CoveredPsnr cmp = coveredPsnr(obscura.image, gl_reference::renderWithGl(brighter, glOptions(s)), kLegacyClear);
         std::cout << "[gl lighting vs OSMesa] " << name << " with GL's lights 5 % brighter: PSNR " << cmp.psnr << " dB\n";
         EXPECT_LT(cmp.psnr, kPsnrBound) << name;
     }

@@ -163,17 +163,19 @@ TEST_P(CompressedEffectScene, RendersLikeTheUncompressedScene) {
     std::cout << compressed << ": " << r.describe() << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Compressed, CompressedEffectScene,
-                         ::testing::Values(std::make_pair("effect_compressed_texgen.glb", "texgen_object_linear_contours.gltf"),
-                                           std::make_pair("effect_compressed_texture_shading.glb", "effect_texture_shading.gltf")),
-                         [](const auto& info) { return info.index == 0 ? std::string("texgen_draco") : std::string("texture_shading_meshopt"); });
+INSTANTIATE_TEST_SUITE_P(
+    Compressed, CompressedEffectScene,
+    ::testing::Values(std::make_pair("effect_compressed_texgen.glb", "texgen_object_linear_contours.gltf"),
+                      std::make_pair("effect_compressed_texture_shading.glb", "effect_texture_shading.gltf")),
+    [](const auto& info) { return info.index == 0 ? std::string("texgen_draco") : std::string("texture_shading_meshopt"); });
 
 // --stats counts the instanced draws: gt_instance.glb draws three spheres and three tori
 // (tools/make-compressed-corpus.sh) as one instanced draw each.
 TEST(CompressedCorpusStats, InstancedDrawsAreCountedInStats) {
     const std::string stats = outputDir() + "/compressed_instance_stats.json";
-    const CommandResult r = runCommand(binary("obscura-render") + " --width 64 --height 48 " + sourcePath(kFolder + "gt_instance.glb") +
-                                       " -o " + outputDir() + "/compressed_instance.png --stats " + stats);
+    const CommandResult r =
+        runCommand(binary("obscura-render") + " --width 64 --height 48 " + sourcePath(kFolder + "gt_instance.glb") + " -o " +
+                   outputDir() + "/compressed_instance.png --stats " + stats);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     std::ifstream in(stats);
     const json j = json::parse(in);

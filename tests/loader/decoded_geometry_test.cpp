@@ -107,7 +107,8 @@ TEST(DecodedGeometry, OptionalBasisuTextureFallsBackToItsPng) {
     const std::string png = "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8DwHwAFBQIAX8jx0gAAAABJRU5ErkJggg==";
     const std::string ktx2 = "q0tUWCAyMLsNChoK"; // the KTX2 magic, and nothing else
     const std::string text = R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_texture_basisu"],
-      "images": [{"uri": "data:image/png;base64,)" + png + R"("}, {"uri": "data:image/ktx2;base64,)" + ktx2 + R"("}],
+      "images": [{"uri": "data:image/png;base64,)" +
+                             png + R"("}, {"uri": "data:image/ktx2;base64,)" + ktx2 + R"("}],
       "textures": [{"source": 0, "extensions": {"KHR_texture_basisu": {"source": 1}}}],
       "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]})";
     const std::vector<unsigned char> bytes(text.begin(), text.end());

@@ -28,12 +28,16 @@ constexpr float kEps = 1e-6f;
 ::testing::AssertionResult near(glm::vec4 a, glm::vec4 b, float eps = kEps) {
     for (int i = 0; i < 4; ++i)
         if (!(std::fabs(a[i] - b[i]) <= eps))
-            return ::testing::AssertionFailure() << "(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs ("
-                                                 << b.x << ", " << b.y << ", " << b.z << ", " << b.w << ")";
+            return ::testing::AssertionFailure() << "(" << a.x << ", " << a.y << ", " << a.z << ", " << a.w << ") vs (" << b.x
+                                                 << ", " << b.y << ", " << b.z << ", " << b.w << ")";
     return ::testing::AssertionSuccess();
 }
-::testing::AssertionResult near(glm::vec3 a, glm::vec3 b, float eps = kEps) { return near(glm::vec4(a, 0), glm::vec4(b, 0), eps); }
-::testing::AssertionResult near(glm::vec2 a, glm::vec2 b, float eps = kEps) { return near(glm::vec4(a, 0, 0), glm::vec4(b, 0, 0), eps); }
+::testing::AssertionResult near(glm::vec3 a, glm::vec3 b, float eps = kEps) {
+    return near(glm::vec4(a, 0), glm::vec4(b, 0), eps);
+}
+::testing::AssertionResult near(glm::vec2 a, glm::vec2 b, float eps = kEps) {
+    return near(glm::vec4(a, 0, 0), glm::vec4(b, 0, 0), eps);
+}
 ::testing::AssertionResult near(const glm::mat4& a, const glm::mat4& b, float eps = 1e-5f) {
     for (int c = 0; c < 4; ++c) {
         auto r = near(a[c], b[c], eps);
@@ -148,14 +152,14 @@ TEST(Loader, NormalizedUbyteAndUshortVertexColorsVec3AndVec4) {
     ASSERT_EQ(prims.size(), 5u);
     // flat normals keep the vertex order of a 3-vertex non-indexed triangle
     const float third = 51.0f / 255.0f, third16 = 13107.0f / 65535.0f;
-    EXPECT_TRUE(near(prims[0].vertices[0].color, {1, 0, 0, 1}));       // UNSIGNED_BYTE VEC3: alpha 1
+    EXPECT_TRUE(near(prims[0].vertices[0].color, {1, 0, 0, 1})); // UNSIGNED_BYTE VEC3: alpha 1
     EXPECT_TRUE(near(prims[0].vertices[2].color, {0, 0, third, 1}));
     EXPECT_TRUE(near(prims[1].vertices[1].color, {0, 1, 0, 128.0f / 255.0f})); // UNSIGNED_BYTE VEC4
     EXPECT_TRUE(near(prims[1].vertices[2].color, {0, 0, third, 0}));
-    EXPECT_TRUE(near(prims[2].vertices[1].color, {0, 1, 0, 1}));       // UNSIGNED_SHORT VEC3
+    EXPECT_TRUE(near(prims[2].vertices[1].color, {0, 1, 0, 1})); // UNSIGNED_SHORT VEC3
     EXPECT_TRUE(near(prims[2].vertices[2].color, {0, 0, third16, 1}));
     EXPECT_TRUE(near(prims[3].vertices[1].color, {0, 1, 0, 32768.0f / 65535.0f})); // UNSIGNED_SHORT VEC4
-    EXPECT_TRUE(near(prims[4].vertices[2].color, {0, 0, 0.2f, 1}));    // FLOAT VEC3
+    EXPECT_TRUE(near(prims[4].vertices[2].color, {0, 0, 0.2f, 1}));                // FLOAT VEC3
     for (const auto& p : prims) EXPECT_TRUE(p.hasVertexColors);
 }
 
@@ -249,7 +253,8 @@ TEST(Loader, StripsAndFansBecomeListsThatKeepTheWinding) {
             const glm::vec3 expected = prim < 2 ? strip[stripOrder[k]] : fan[fanOrder[k]];
             EXPECT_TRUE(near(positions[k], expected)) << "primitive " << prim << " index " << k;
         }
-        for (size_t t = 0; t < 9; t += 3) EXPECT_TRUE(near(faceNormal(prims[prim], t), {0, 0, 1})) << "primitive " << prim << " triangle " << t / 3;
+        for (size_t t = 0; t < 9; t += 3)
+            EXPECT_TRUE(near(faceNormal(prims[prim], t), {0, 0, 1})) << "primitive " << prim << " triangle " << t / 3;
     }
 }
 

@@ -68,8 +68,9 @@ protected:
 const glm::dvec3 kSun = glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
 
 TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
-    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "samples": 2, "format": "rgba32f"})",
-                                     "sphereMap", false));
+    Built b = build(
+        environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "samples": 2, "format": "rgba32f"})",
+                         "sphereMap", false));
     const Image& map = b.renderer->maps()->image(scene::GeneratedMap::SphereMap);
     const auto texels = b.renderer->maps()->readTexels(map, 0);
     const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
@@ -95,8 +96,8 @@ TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
 }
 
 TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
-    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})",
-                                     "cubeMap", true));
+    Built b = build(
+        environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})", "cubeMap", true));
     const Image& map = b.renderer->maps()->image(scene::GeneratedMap::CubeMap);
     std::vector<std::vector<float>> faces;
     for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.renderer->maps()->readTexels(map, f));
@@ -106,7 +107,8 @@ TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
                 const glm::dvec3 expected = reference::cubeMapTexel(f, i, j, 32, 1, kSun);
                 if (expected.r > 1.0) continue; // the sun disc: exact membership is a coin toss at its edge
                 for (int c = 0; c < 3; ++c)
-                    ASSERT_NEAR(faces[f][(size_t(j) * 32 + i) * 4 + c], expected[c], 2e-5) << "face " << f << " texel " << i << "," << j;
+                    ASSERT_NEAR(faces[f][(size_t(j) * 32 + i) * 4 + c], expected[c], 2e-5)
+                        << "face " << f << " texel " << i << "," << j;
             }
     // Seam: the last column of +Z (face 4) and the first column of +X (face 0) look at directions
     // one texel apart across the shared edge; away from the sun their colours differ only by the
@@ -114,7 +116,8 @@ TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
     double worstSeam = 0;
     for (int j = 0; j < 32; ++j)
         for (int c = 0; c < 3; ++c)
-            worstSeam = std::max(worstSeam, double(std::fabs(faces[4][(size_t(j) * 32 + 31) * 4 + c] - faces[0][(size_t(j) * 32 + 0) * 4 + c])));
+            worstSeam = std::max(
+                worstSeam, double(std::fabs(faces[4][(size_t(j) * 32 + 31) * 4 + c] - faces[0][(size_t(j) * 32 + 0) * 4 + c])));
     EXPECT_LT(worstSeam, 0.05);
     // Corners are finite and continuous too: the three texels meeting at (+1,+1,+1).
     const float a = faces[0][(0 * 32 + 0) * 4], bb = faces[2][(31 * 32 + 31) * 4], c = faces[4][(0 * 32 + 31) * 4];
@@ -141,7 +144,8 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(phong[(size_t(j) * 32 + i) * 4 + c], e[c], 1e-5);
         }
     const auto stripeTexels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::Stripes), 0);
-    for (int i = 0; i < 64; ++i) ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
+    for (int i = 0; i < 64; ++i)
+        ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
 }
 
 // The same sky as an equirectangular float image and as six cube faces: the sphere map built
@@ -172,7 +176,8 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
         face.width = face.height = 64;
         for (int j = 0; j < 64; ++j)
             for (int i = 0; i < 64; ++i) {
-                const glm::dvec3 d = glm::normalize(reference::cubeDirection(f, glm::dvec2((i + 0.5) / 32 - 1, (j + 0.5) / 32 - 1)));
+                const glm::dvec3 d =
+                    glm::normalize(reference::cubeDirection(f, glm::dvec2((i + 0.5) / 32 - 1, (j + 0.5) / 32 - 1)));
                 const glm::dvec3 c = reference::skyColor(d, glm::dvec3(0.0));
                 for (int k = 0; k < 3; ++k) face.rgba8.push_back(uint8_t(std::lround(std::clamp(c[k], 0.0, 1.0) * 255)));
                 face.rgba8.push_back(255);
@@ -184,7 +189,8 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
     // Bounds: the sky's steepest gradient (8 (G - H) = 4.4 per unit of y just below the horizon)
     // times half a source texel (pi/256 for the equirect, 1/32 for a 64-texel face): 0.03 and
     // 0.07, which the measured errors (0.033, 0.067) reach; the bounds below leave 50 % headroom.
-    for (auto [scene, tolerance, label] : {std::tuple{&fromEquirect, 0.05, "equirect"}, std::tuple{&fromFaces, 0.1, "cube faces"}}) {
+    for (auto [scene, tolerance, label] :
+         {std::tuple{&fromEquirect, 0.05, "equirect"}, std::tuple{&fromFaces, 0.1, "cube faces"}}) {
         Built b;
         b.scene = *scene;
         PlanOptions options;
@@ -215,8 +221,8 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
 // (0.5/255) and float rounding of the direction (1e-4 allowed).
 TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
     constexpr uint32_t N = 32;
-    scene::Scene s = environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})",
-                                      "cubeMap", true);
+    scene::Scene s =
+        environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})", "cubeMap", true);
     for (int f = 0; f < 6; ++f) {
         s.images.push_back(directionCubeFace(N, f));
         s.environment->cubeFaces[size_t(f)] = f;
@@ -238,7 +244,8 @@ TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
         std::string where;
         for (uint32_t j = 0; j < N; ++j)
             for (uint32_t i = 0; i < N; ++i) {
-                const glm::dvec3 e = directionColor(glCubeFaceDirection(int(f), 2.0 * (i + 0.5) / N - 1.0, 2.0 * (j + 0.5) / N - 1.0));
+                const glm::dvec3 e =
+                    directionColor(glCubeFaceDirection(int(f), 2.0 * (i + 0.5) / N - 1.0, 2.0 * (j + 0.5) / N - 1.0));
                 for (int c = 0; c < 3; ++c) {
                     const double d = std::fabs(texels[(size_t(j) * N + i) * 4 + size_t(c)] - e[c]);
                     if (d > worst) worst = d, where = "texel " + std::to_string(i) + "," + std::to_string(j);

@@ -29,29 +29,28 @@ TEST_P(GoldenScene, MatchesGolden) {
     EXPECT_TRUE(matchesGolden(c.golden, r.image));
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScene,
-                         ::testing::Values(GoldenCase{"showcase.gltf", "showcase"}, GoldenCase{"gltf_plain.gltf", "gltf_plain"},
-                                           GoldenCase{"texgen_object_linear_contours.gltf", "texgen_object_linear_contours"},
-                                           GoldenCase{"texgen_eye_linear_world.gltf", "texgen_eye_linear_world"},
-                                           GoldenCase{"texgen_sphere_map_chrome.gltf", "texgen_sphere_map_chrome"},
-                                           GoldenCase{"texgen_cube_reflection_normal.gltf", "texgen_cube_reflection_normal"},
-                                           GoldenCase{"texgen_projective.gltf", "texgen_projective"},
-                                           GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment"},
-                                           GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment_legacy",
-                                                      ColorMode::Legacy},
-                                           GoldenCase{"effect_bump_mapping.gltf", "effect_bump_mapping"},
-                                           GoldenCase{"effect_texture_shading.gltf", "effect_texture_shading"},
-                                           GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting"},
-                                           GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting_gl",
-                                                      ColorMode::Srgb, LightingMode::Gl},
-                                           GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
-                                           GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
-                                           GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},
-                                           GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"},
-                                           // effects on decoded meshes (tools/make-compressed-corpus.sh)
-                                           GoldenCase{"effect_compressed_texgen.glb", "effect_compressed_texgen"},
-                                           GoldenCase{"effect_compressed_texture_shading.glb", "effect_compressed_texture_shading"}),
-                         [](const auto& info) { return std::string(info.param.golden); });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, GoldenScene,
+    ::testing::Values(GoldenCase{"showcase.gltf", "showcase"}, GoldenCase{"gltf_plain.gltf", "gltf_plain"},
+                      GoldenCase{"texgen_object_linear_contours.gltf", "texgen_object_linear_contours"},
+                      GoldenCase{"texgen_eye_linear_world.gltf", "texgen_eye_linear_world"},
+                      GoldenCase{"texgen_sphere_map_chrome.gltf", "texgen_sphere_map_chrome"},
+                      GoldenCase{"texgen_cube_reflection_normal.gltf", "texgen_cube_reflection_normal"},
+                      GoldenCase{"texgen_projective.gltf", "texgen_projective"},
+                      GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment"},
+                      GoldenCase{"texgen_texture_environment.gltf", "texgen_texture_environment_legacy", ColorMode::Legacy},
+                      GoldenCase{"effect_bump_mapping.gltf", "effect_bump_mapping"},
+                      GoldenCase{"effect_texture_shading.gltf", "effect_texture_shading"},
+                      GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting"},
+                      GoldenCase{"effect_gouraud_lighting.gltf", "effect_gouraud_lighting_gl", ColorMode::Srgb, LightingMode::Gl},
+                      GoldenCase{"effect_skin_seeliger.gltf", "effect_skin_seeliger"},
+                      GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
+                      GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},
+                      GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"},
+                      // effects on decoded meshes (tools/make-compressed-corpus.sh)
+                      GoldenCase{"effect_compressed_texgen.glb", "effect_compressed_texgen"},
+                      GoldenCase{"effect_compressed_texture_shading.glb", "effect_compressed_texture_shading"}),
+    [](const auto& info) { return std::string(info.param.golden); });
 
 } // namespace
 } // namespace obscura::test

@@ -28,8 +28,8 @@ Rgba8Image frameLikeImage(uint32_t width, uint32_t height) {
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
             uint8_t* p = &image.pixels[(size_t(y) * width + x) * 4];
-            const bool disc = (x - width / 2.0) * (x - width / 2.0) + (y - height / 2.0) * (y - height / 2.0) <
-                              width * height / 9.0;
+            const bool disc =
+                (x - width / 2.0) * (x - width / 2.0) + (y - height / 2.0) * (y - height / 2.0) < width * height / 9.0;
             p[0] = disc ? uint8_t(x * 255 / width) : 40;
             p[1] = disc ? uint8_t(y * 255 / height) : 40;
             p[2] = uint8_t((x / 8 + y / 8) % 2 ? 200 : 20);

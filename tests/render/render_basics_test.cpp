@@ -14,8 +14,10 @@ namespace {
 scene::Primitive quad(float size, bool clockwise = false) {
     scene::Primitive p;
     const float h = size / 2;
-    p.vertices = {{{-h, h, 0}, {0, 0, 1}, {0, 0}}, {{h, h, 0}, {0, 0, 1}, {1, 0}},
-                  {{-h, -h, 0}, {0, 0, 1}, {0, 1}}, {{h, -h, 0}, {0, 0, 1}, {1, 1}}};
+    p.vertices = {{{-h, h, 0}, {0, 0, 1}, {0, 0}},
+                  {{h, h, 0}, {0, 0, 1}, {1, 0}},
+                  {{-h, -h, 0}, {0, 0, 1}, {0, 1}},
+                  {{h, -h, 0}, {0, 0, 1}, {1, 1}}};
     p.indices = clockwise ? std::vector<uint32_t>{0, 1, 2, 1, 3, 2} : std::vector<uint32_t>{0, 2, 1, 1, 2, 3};
     p.material = 0;
     p.boundsMin = {-h, -h, 0};
@@ -132,7 +134,8 @@ TEST_F(RenderBasics, MsaaSmoothsEdges) {
     Rendered smooth = render(rotated, s);
     auto intermediate = [](const Rgba8Image& img) {
         size_t n = 0;
-        for (size_t p = 0; p < img.pixels.size(); p += 4) n += img.pixels[p] > 70 && img.pixels[p] < 245; // background is 63 (sRGB of 0.05)
+        for (size_t p = 0; p < img.pixels.size(); p += 4)
+            n += img.pixels[p] > 70 && img.pixels[p] < 245; // background is 63 (sRGB of 0.05)
         return n;
     };
     EXPECT_EQ(intermediate(plain.image), 0u);

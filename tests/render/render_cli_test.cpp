@@ -15,7 +15,8 @@ std::string render() { return binary("obscura-render"); }
 
 TEST(RenderCli, WritesPngAndStatsWithTheDocumentedKeys) {
     const std::string out = outputDir() + "/cli_showcase.png", stats = outputDir() + "/cli_showcase.json";
-    auto r = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + out + " --width 320 --height 240 --stats " + stats);
+    auto r = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + out +
+                        " --width 320 --height 240 --stats " + stats);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const Rgba8Image image = readPng(out);
     EXPECT_EQ(image.width, 320u);
@@ -23,8 +24,10 @@ TEST(RenderCli, WritesPngAndStatsWithTheDocumentedKeys) {
     EXPECT_GT(nonBackgroundShare(image), 0.2);
     std::ifstream in(stats);
     const auto j = nlohmann::json::parse(in);
-    for (const char* key : {"device", "passes", "pipelines", "maps", "shaders", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
-    for (const char* key : {"load", "compile", "upload", "render", "readback", "total"}) EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
+    for (const char* key : {"device", "passes", "pipelines", "maps", "shaders", "timings_ms"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* key : {"load", "compile", "upload", "render", "readback", "total"})
+        EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
     EXPECT_TRUE(j["shaders"].contains("compiled") && j["shaders"].contains("cached"));
     ASSERT_FALSE(j["passes"].empty());
     EXPECT_EQ(j["passes"].back()["name"], "scene");
@@ -36,8 +39,8 @@ TEST(RenderCli, WritesPngAndStatsWithTheDocumentedKeys) {
 TEST(RenderCli, SecondRunTakesShadersFromTheCache) {
     const std::string cache = outputDir() + "/cli_cache";
     runCommand("rm -rf " + cache);
-    const std::string cmd = "OBSCURA_CACHE_DIR=" + cache + " " + render() + " " + sourcePath("scenes/showcase.gltf") +
-                            " -o " + outputDir() + "/cli_cache.png --width 64 --height 64 --stats " + outputDir() + "/cli_cache.json";
+    const std::string cmd = "OBSCURA_CACHE_DIR=" + cache + " " + render() + " " + sourcePath("scenes/showcase.gltf") + " -o " +
+                            outputDir() + "/cli_cache.png --width 64 --height 64 --stats " + outputDir() + "/cli_cache.json";
     ASSERT_EQ(runCommand(cmd).exitCode, 0);
     auto first = nlohmann::json::parse(std::ifstream(outputDir() + "/cli_cache.json"));
     ASSERT_EQ(runCommand(cmd).exitCode, 0);
@@ -56,7 +59,8 @@ TEST(RenderCli, ExitCodesForBadInputAndUsage) {
     EXPECT_EQ(usage.exitCode, 2) << usage.output;
     auto noOutput = runCommand(render() + " " + sourcePath("scenes/showcase.gltf"));
     EXPECT_EQ(noOutput.exitCode, 2) << noOutput.output;
-    auto badDevice = runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + outputDir() + "/x.png --device no-such-gpu");
+    auto badDevice =
+        runCommand(render() + " " + sourcePath("scenes/showcase.gltf") + " -o " + outputDir() + "/x.png --device no-such-gpu");
     EXPECT_EQ(badDevice.exitCode, 3) << badDevice.output;
     EXPECT_NE(badDevice.output.find("no-such-gpu"), std::string::npos) << badDevice.output;
 }

@@ -137,7 +137,8 @@ TEST(RenderTestCommand, UpdateWritesTheExpectedImagesThatTheNextRunPasses) {
     for (const char* scene : {"gltf_plain", "effect_skin_seeliger"})
         fs::copy_file(sourcePath(std::string("scenes/") + scene + ".gltf"), dir + "/" + scene + ".gltf");
     fs::create_directories(dir + "/textures");
-    for (const auto& e : fs::directory_iterator(sourcePath("scenes/textures"))) fs::copy_file(e.path(), dir + "/textures/" + e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(sourcePath("scenes/textures")))
+        fs::copy_file(e.path(), dir + "/textures/" + e.path().filename().string());
     const std::string run = render() + " --suite " + dir + " --out-dir " + dir + "/out" + kSmall;
     const auto missing = runCommand(run);
     EXPECT_EQ(missing.exitCode, 1) << missing.output;
@@ -190,7 +191,8 @@ TEST(RenderTestCommand, ReportsValidateAsJUnitAndShowFailuresFirst) {
     EXPECT_NE(xml.find("<error type=\"BadInput\" message=\"/no/such/scene.gltf"), std::string::npos) << xml;
 
     const std::string html = readText(dir + "/report/index.html");
-    const size_t error = html.find("ERROR</span> /no/such/scene.gltf"), fail = html.find("FAIL</span> " + sourcePath("scenes/effect_skin_seeliger.gltf")),
+    const size_t error = html.find("ERROR</span> /no/such/scene.gltf"),
+                 fail = html.find("FAIL</span> " + sourcePath("scenes/effect_skin_seeliger.gltf")),
                  pass = html.find("PASS</span> " + sourcePath("scenes/gltf_plain.gltf"));
     ASSERT_NE(error, std::string::npos);
     ASSERT_NE(fail, std::string::npos);
@@ -202,7 +204,8 @@ TEST(RenderTestCommand, ReportsValidateAsJUnitAndShowFailuresFirst) {
     size_t images = 0;
     for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it, ++images)
         EXPECT_TRUE(fs::exists(dir + "/report/" + (*it)[1].str())) << (*it)[1].str();
-    EXPECT_EQ(images, 7u) << "expected, actual and difference of the two scenes that rendered, and the expected image of the one that did not";
+    EXPECT_EQ(images, 7u)
+        << "expected, actual and difference of the two scenes that rendered, and the expected image of the one that did not";
 }
 
 } // namespace

@@ -40,7 +40,8 @@ std::vector<BadCase> loadCases() {
     std::vector<BadCase> cases;
     std::set<std::string> names;
     for (const auto& c : j) {
-        BadCase b{c["file"], c["expect"].get<std::vector<std::string>>(), c["args"].get<std::vector<std::string>>(), c["stage"], ""};
+        BadCase b{c["file"], c["expect"].get<std::vector<std::string>>(), c["args"].get<std::vector<std::string>>(), c["stage"],
+                  ""};
         std::string name = std::filesystem::path(b.file).stem().string();
         for (char& ch : name)
             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
@@ -109,7 +110,8 @@ TEST_P(BadInputAtLoad, LoadSceneThrowsInputErrorWithTheSameMessage) {
         FAIL() << c.file << " loaded and planned without an error";
     } catch (const InputError& e) {
         const std::string message = e.what();
-        for (const auto& s : c.expect) EXPECT_NE(message.find(s), std::string::npos) << "expected \"" << s << "\" in:\n" << message;
+        for (const auto& s : c.expect)
+            EXPECT_NE(message.find(s), std::string::npos) << "expected \"" << s << "\" in:\n" << message;
     }
     // Any other exception type escapes and fails the test: only InputError means "bad input".
 }

@@ -52,15 +52,16 @@ TEST(Confinement, DotDotUriIsRefusedWithoutAllowOutsideAndLoadsWithIt) {
 TEST(Confinement, AllowOutsideRendersTheScene) {
     const std::string out = outputDir() + "/confinement_allowed.png";
     fs::remove(out);
-    const CommandResult r = runCommand(quoted(binary("obscura-render")) + " " + quoted(sourcePath("tests/data/bad/uri_dotdot.gltf")) +
-                                       " -o " + quoted(out) + " --width 32 --height 32 --allow-outside " +
-                                       quoted(sourcePath("tests/data/textures")));
+    const CommandResult r =
+        runCommand(quoted(binary("obscura-render")) + " " + quoted(sourcePath("tests/data/bad/uri_dotdot.gltf")) + " -o " +
+                   quoted(out) + " --width 32 --height 32 --allow-outside " + quoted(sourcePath("tests/data/textures")));
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(Confinement, AnotherAllowedFolderDoesNotLetThisOneIn) {
-    const CommandResult r = plan(sourcePath("tests/data/bad/uri_dotdot.gltf"), "--allow-outside " + quoted(sourcePath("tests/data/bad")));
+    const CommandResult r =
+        plan(sourcePath("tests/data/bad/uri_dotdot.gltf"), "--allow-outside " + quoted(sourcePath("tests/data/bad")));
     EXPECT_EQ(r.exitCode, 1) << r.output;
 }
 
@@ -95,7 +96,8 @@ TEST(Confinement, LoadOptionsAllowedFoldersIsWhatAllowOutsideSets) {
 TEST(Confinement, UrisAreNeverShellExpanded) {
     const fs::path marker = fs::path(outputDir()) / "confinement_shell_marker";
     fs::remove(marker);
-    for (const std::string& uri : std::vector<std::string>{"~/box_external.bin", "$HOME/box_external.bin", "$(touch " + marker.string() + ").bin",
+    for (const std::string& uri :
+         std::vector<std::string>{"~/box_external.bin", "$HOME/box_external.bin", "$(touch " + marker.string() + ").bin",
                                   "`touch " + marker.string() + "`.bin", "box_*.bin"}) {
         const std::string scene = boxWithBufferUri("confinement_shell", uri);
         fs::copy_file(sourcePath("tests/data/box_external.bin"), fs::path(scene).parent_path() / "box_external.bin");
@@ -113,8 +115,10 @@ TEST(Robustness, NodeChainOfAHundredThousandLevelsLoadsWithoutOverflowingTheStac
     doc["nodes"] = nlohmann::json::array();
     for (int i = 0; i < depth; ++i) {
         nlohmann::json node = {{"translation", {0.001, 0, 0}}};
-        if (i + 1 < depth) node["children"] = {i + 1};
-        else node["mesh"] = 0;
+        if (i + 1 < depth)
+            node["children"] = {i + 1};
+        else
+            node["mesh"] = 0;
         doc["nodes"].push_back(node);
     }
     doc["scenes"] = {{{"nodes", {0}}}};

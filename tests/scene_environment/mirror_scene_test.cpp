@@ -47,7 +47,8 @@ double shiftedError(const RgbaFloatImage& truth, const std::vector<uint8_t>& mas
     for (uint32_t y = 0; y < truth.height; ++y)
         for (uint32_t x = 0; x < truth.width; ++x) {
             const size_t from = (size_t(y) * truth.width + std::min(truth.width - 1, x + uint32_t(k))) * 4;
-            for (int c = 0; c < 4; ++c) shifted.pixels[(size_t(y) * truth.width + x) * 4 + size_t(c)] = truth.pixels[from + size_t(c)];
+            for (int c = 0; c < 4; ++c)
+                shifted.pixels[(size_t(y) * truth.width + x) * 4 + size_t(c)] = truth.pixels[from + size_t(c)];
         }
     return raytrace::imageError(shifted, truth, &mask).mean;
 }
@@ -57,8 +58,8 @@ double shiftedError(const RgbaFloatImage& truth, const std::vector<uint8_t>& mas
 // the objects keep their angular size but parallax nearly vanishes.
 std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& compiler, bool far) {
     int material = -1;
-    const scene::Scene s = raytrace::singleMirrorScene(scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf")),
-                                                       far ? 8.0f : 1.0f, material);
+    const scene::Scene s =
+        raytrace::singleMirrorScene(scene::loadScene(sourcePath("scenes/scene_env_mirror.gltf")), far ? 8.0f : 1.0f, material);
     EXPECT_GE(material, 0);
     if (material < 0) return {};
     auto renderFloat = [&](const scene::Scene& sc, double* frameMs, double* mapMs) {
@@ -77,13 +78,15 @@ std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& com
         if (mapMs) *mapMs = maps;
         return renderer.readFloat();
     };
-    const auto mask = raytrace::reflectionMask(renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(0)), nullptr, nullptr),
-                                               renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(1)), nullptr, nullptr));
+    const auto mask =
+        raytrace::reflectionMask(renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(0)), nullptr, nullptr),
+                                 renderFloat(raytrace::withFlatMaterial(s, material, glm::vec3(1)), nullptr, nullptr));
     double truthMs = 0;
     const RgbaFloatImage truth =
         renderFloat(raytrace::withReflectionMethod(s, material, raytrace::ReflectionMethod::RayTraced), &truthMs, nullptr);
     std::printf("[bench] reflection accuracy, %s objects, 256x256, %zu mirror pixels; truth: per-pixel ray traced, "
-                "scene pass %.1f ms\n", far ? "far (x8)" : "near", size_t(std::count(mask.begin(), mask.end(), 1)), truthMs);
+                "scene pass %.1f ms\n",
+                far ? "far (x8)" : "near", size_t(std::count(mask.begin(), mask.end(), 1)), truthMs);
     std::array<double, 2> errors{};
     int i = 0;
     for (auto method : {raytrace::ReflectionMethod::SphereMap, raytrace::ReflectionMethod::CubeMap}) {
@@ -91,7 +94,8 @@ std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& com
         const RgbaFloatImage img = renderFloat(raytrace::withReflectionMethod(s, material, method), &frameMs, &mapMs);
         const raytrace::ImageError e = raytrace::imageError(img, truth, &mask);
         std::printf("[bench]   %-9s mean |error| %.4f, rmse %.4f, max %.3f (linear, clamped to [0,1]); scene pass %.1f ms, "
-                    "scene cube + map builds %.1f ms\n", raytrace::toString(method), e.mean, e.rmse, e.max, frameMs, mapMs);
+                    "scene cube + map builds %.1f ms\n",
+                    raytrace::toString(method), e.mean, e.rmse, e.max, frameMs, mapMs);
         errors[size_t(i++)] = e.mean;
     }
     // The yardstick, from the truth itself: the error of the truth displaced by k pixels
@@ -106,8 +110,7 @@ std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& com
     std::printf("[bench]   bound: the truth displaced by %d pixels, mean |error| %.4f; control (%d pixels) %.4f\n", far ? 2 : 6,
                 bound, far ? 3 : 8, control);
     EXPECT_GT(control, bound) << "the displaced truth must fail the bound";
-    for (size_t m = 0; m < 2; ++m)
-        EXPECT_LT(errors[m], bound) << (m ? "cube map" : "sphere map") << (far ? ", far" : ", near");
+    for (size_t m = 0; m < 2; ++m) EXPECT_LT(errors[m], bound) << (m ? "cube map" : "sphere map") << (far ? ", far" : ", near");
     EXPECT_GT(std::count(mask.begin(), mask.end(), 1), 1000);
     return errors;
 }

@@ -39,8 +39,10 @@ protected:
         auto pipeline = createComputePipeline(ctx, layout, compiler().compile(ShaderStage::Compute, "raytrace_probe.comp", {}));
         auto pool = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
         VkDescriptorSet set = allocateDescriptorSet(ctx, pool, probeLayout);
-        Buffer rayBuffer = createBuffer(ctx, rays.size() * sizeof(ProbeRay), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible);
-        Buffer hitBuffer = createBuffer(ctx, rays.size() * sizeof(ProbeHit), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible);
+        Buffer rayBuffer =
+            createBuffer(ctx, rays.size() * sizeof(ProbeRay), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible);
+        Buffer hitBuffer =
+            createBuffer(ctx, rays.size() * sizeof(ProbeHit), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible);
         auto* in = static_cast<ProbeRay*>(rayBuffer.mapped);
         for (size_t i = 0; i < rays.size(); ++i)
             in[i] = {glm::vec4(rays[i].origin, rays[i].tMin), glm::vec4(rays[i].direction, rays[i].tMax)};

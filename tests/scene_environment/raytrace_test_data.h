@@ -34,8 +34,8 @@ inline std::vector<raytrace::Ray> randomRays(int count, unsigned seed) {
         raytrace::Ray r;
         r.origin = {pos(rng), pos(rng), pos(rng)};
         const glm::vec3 target(pos(rng) * 0.6f, pos(rng) * 0.6f, pos(rng) * 0.6f);
-        r.direction = target - r.origin;                       // not unit: t is in its units
-        if (i % 7 == 0) r.direction = {dir(rng), 0.0f, 0.0f};  // axis-parallel rays: zero components
+        r.direction = target - r.origin;                      // not unit: t is in its units
+        if (i % 7 == 0) r.direction = {dir(rng), 0.0f, 0.0f}; // axis-parallel rays: zero components
         out.push_back(r);
     }
     return out;

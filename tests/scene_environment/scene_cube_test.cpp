@@ -64,10 +64,10 @@ RoomScene roomScene(glm::vec3 mirrorAt, int cubeSize = 96) {
     sun.type = scene::Light::Type::Directional;
     sun.direction = glm::normalize(glm::vec3(-0.3f, -1.0f, -0.5f));
     s.lights.push_back(sun);
-    s.environment = scene::parseEnvironment(
-        nlohmann::json::parse(R"({"source": {"scene": {"node": )" + std::to_string(r.mirrorNode) +
-                              R"(}}, "cubeMap": {"size": )" + std::to_string(cubeSize) + "}}"),
-        "test");
+    s.environment =
+        scene::parseEnvironment(nlohmann::json::parse(R"({"source": {"scene": {"node": )" + std::to_string(r.mirrorNode) +
+                                                      R"(}}, "cubeMap": {"size": )" + std::to_string(cubeSize) + "}}"),
+                                "test");
     return r;
 }
 
@@ -130,8 +130,8 @@ TEST_F(SceneCubeTest, EachFaceMatchesAnOrdinaryNinetyDegreeRenderOfTheSameView) 
         const Rgba8Image actual = faceImage(renderer, f);
         structure += nonBackgroundShare(actual); // not blank: some faces see objects and edges
         CompareTolerance tolerance;
-        tolerance.meanTolerance = 1.0;   // half-float texels, then sRGB-encoded here
-        tolerance.outlierShare = 0.01;   // edge pixels: the mirrored raster flips tie-breaking
+        tolerance.meanTolerance = 1.0; // half-float texels, then sRGB-encoded here
+        tolerance.outlierShare = 0.01; // edge pixels: the mirrored raster flips tie-breaking
         const CompareResult result = compareImages(actual, expected, tolerance);
         EXPECT_TRUE(result.passed) << "face " << names[f] << ": " << result.describe();
         if (!result.passed) {
@@ -164,7 +164,8 @@ TEST_F(SceneCubeTest, FaceCentresSeeTheWallOnTheirAxis) {
         const float brightness = c.r + c.g + c.b;
         ASSERT_GT(brightness, 0.0f) << "face " << f;
         const glm::vec3 expectedShare = w / (w.r + w.g + w.b), share = c / brightness;
-        EXPECT_LT(glm::length(expectedShare - share), 0.08f) << "face " << f << " sees (" << c.r << ", " << c.g << ", " << c.b << ")";
+        EXPECT_LT(glm::length(expectedShare - share), 0.08f)
+            << "face " << f << " sees (" << c.r << ", " << c.g << ", " << c.b << ")";
     }
 }
 

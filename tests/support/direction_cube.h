@@ -17,11 +17,11 @@ namespace obscura::test {
 // grows with the texel column, tc with the row (row 0 first, as images are uploaded).
 inline glm::dvec3 glCubeFaceDirection(int face, double sc, double tc) {
     switch (face) {
-    case 0: return {1, -tc, -sc};  // +X: sc = -rz, tc = -ry
-    case 1: return {-1, -tc, sc};  // -X: sc = +rz, tc = -ry
-    case 2: return {sc, 1, tc};    // +Y: sc = +rx, tc = +rz
-    case 3: return {sc, -1, -tc};  // -Y: sc = +rx, tc = -rz
-    case 4: return {sc, -tc, 1};   // +Z: sc = +rx, tc = -ry
+    case 0: return {1, -tc, -sc};   // +X: sc = -rz, tc = -ry
+    case 1: return {-1, -tc, sc};   // -X: sc = +rz, tc = -ry
+    case 2: return {sc, 1, tc};     // +Y: sc = +rx, tc = +rz
+    case 3: return {sc, -1, -tc};   // -Y: sc = +rx, tc = -rz
+    case 4: return {sc, -tc, 1};    // +Z: sc = +rx, tc = -ry
     default: return {-sc, -tc, -1}; // -Z: sc = -rx, tc = -ry
     }
 }
@@ -34,7 +34,8 @@ inline scene::Image directionCubeFace(uint32_t size, int face, bool hdr = false)
     img.width = img.height = size;
     for (uint32_t j = 0; j < size; ++j)
         for (uint32_t i = 0; i < size; ++i) {
-            const glm::dvec3 c = directionColor(glCubeFaceDirection(face, 2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0));
+            const glm::dvec3 c =
+                directionColor(glCubeFaceDirection(face, 2.0 * (i + 0.5) / size - 1.0, 2.0 * (j + 0.5) / size - 1.0));
             if (hdr) {
                 img.rgba32f.insert(img.rgba32f.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
             } else {

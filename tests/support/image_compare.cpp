@@ -25,8 +25,8 @@ std::string sourcePath(const std::string& relative) { return std::string(OBSCURA
     }
     if (!std::filesystem::exists(golden)) {
         writePng(outputDir() + "/" + name + ".actual.png", actual);
-        return ::testing::AssertionFailure() << "no golden " << golden
-                                             << " (OBSCURA_UPDATE_GOLDENS=1 creates it; review it by eye)";
+        return ::testing::AssertionFailure()
+               << "no golden " << golden << " (OBSCURA_UPDATE_GOLDENS=1 creates it; review it by eye)";
     }
     const Rgba8Image expected = readPng(golden);
     const CompareResult r = compareImages(actual, expected, tol);
@@ -34,8 +34,9 @@ std::string sourcePath(const std::string& relative) { return std::string(OBSCURA
     const std::string base = outputDir() + "/" + name;
     writePng(base + ".actual.png", actual);
     writePng(base + ".diff.png", diffImage(actual, expected));
-    return ::testing::AssertionFailure() << name << " differs from its golden: " << r.explain(tol) << " (tolerance: "
-                                         << tol.describe() << "); wrote " << base << ".actual.png and .diff.png";
+    return ::testing::AssertionFailure() << name << " differs from its golden: " << r.explain(tol)
+                                         << " (tolerance: " << tol.describe() << "); wrote " << base
+                                         << ".actual.png and .diff.png";
 }
 
 } // namespace obscura::test

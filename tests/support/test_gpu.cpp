@@ -47,8 +47,10 @@ Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settin
     options.floatTarget = settings.floatTarget;
     Renderer renderer(context(), compiler(), out.scene, out.plan, options);
     renderer.renderFrame();
-    if (settings.floatTarget) out.floatImage = renderer.readFloat();
-    else out.image = renderer.readRgba8();
+    if (settings.floatTarget)
+        out.floatImage = renderer.readFloat();
+    else
+        out.image = renderer.readRgba8();
     out.passes = renderer.lastPasses();
     return out;
 }

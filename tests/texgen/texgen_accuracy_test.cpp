@@ -92,12 +92,12 @@ double generatedBound(TexgenMode mode, int c, const texgen::TexgenVertex& v, con
     case TexgenMode::ObjectLinear:
     case TexgenMode::EyeLinear: {
         const glm::dvec4 x = mode == TexgenMode::ObjectLinear ? v.objectPosition : v.eyePosition;
-        return kLinearRelative * (std::fabs(plane.x * x.x) + std::fabs(plane.y * x.y) + std::fabs(plane.z * x.z) +
-                                  std::fabs(plane.w * x.w));
+        return kLinearRelative *
+               (std::fabs(plane.x * x.x) + std::fabs(plane.y * x.y) + std::fabs(plane.z * x.z) + std::fabs(plane.w * x.w));
     }
     case TexgenMode::SphereMap: {
-        const double m = texgen::sphereMapM(texgen::reflection(texgen::eyeDirection(v.eyePosition),
-                                                               texgen::unitNormal(v.eyeNormal)));
+        const double m =
+            texgen::sphereMapM(texgen::reflection(texgen::eyeDirection(v.eyePosition), texgen::unitNormal(v.eyeNormal)));
         return kUnitAbsolute * std::max(1.0, 1.0 / m);
     }
     case TexgenMode::ReflectionMap:
@@ -493,10 +493,13 @@ TEST_F(TexgenHardCases, VertexAtTheEyeLooksDownMinusZ) {
 TEST_F(TexgenHardCases, ProjectiveDivideStaysFiniteAsQGoesToZero) {
     // q -> 0 after the texture matrix: q is held at +-1e-20 (sign kept, +0 and -0 positive) and
     // s/q, t/q clamped to +-1e6, so the lookup stays finite (GL divides by zero).
-    struct Case { float q; glm::vec2 expect; };
+    struct Case {
+        float q;
+        glm::vec2 expect;
+    };
     // baseVertex with NotGenerated: (s,t) = (0.25, 0.75).
-    for (Case c : {Case{0.0f, {1e6f, 1e6f}}, Case{-0.0f, {1e6f, 1e6f}}, Case{-1e-25f, {-1e6f, -1e6f}},
-                   Case{1e-7f, {1e6f, 1e6f}}, Case{0.5f, {0.5f, 1.5f}}}) {
+    for (Case c : {Case{0.0f, {1e6f, 1e6f}}, Case{-0.0f, {1e6f, 1e6f}}, Case{-1e-25f, {-1e6f, -1e6f}}, Case{1e-7f, {1e6f, 1e6f}},
+                   Case{0.5f, {0.5f, 1.5f}}}) {
         ProbeVertex v = baseVertex();
         for (int col = 0; col < 4; ++col) v.textureMatrix[col][3] = 0.0f;
         v.textureMatrix[3][3] = c.q;
@@ -517,7 +520,7 @@ TEST_F(TexgenHardCases, CubeLookupDirectionFollowsTheSignOfQ) {
     // function does; checked against OSMesa in ReflectionMapCubeNegativeQ). q = 0 keeps (s,t,r).
     for (float q : {1.0f, 0.25f, 0.0f, -0.0f, -1e-30f, -3.0f}) {
         ProbeVertex v = baseVertex();
-        v.textureMatrix[3][3] = q; // q = q33 * 1, (s,t,r) = TEXCOORD_0's (0.25, 0.75) and r = 0
+        v.textureMatrix[3][3] = q;    // q = q33 * 1, (s,t,r) = TEXCOORD_0's (0.25, 0.75) and r = 0
         v.textureMatrix[3][2] = 0.5f; // r = 0.5
         const ProbeResult r = runOne(modes(TexgenMode::None, TexgenMode::None, TexgenMode::None, TexgenMode::None), v);
         const glm::vec3 want = q < 0.0f ? -glm::vec3(0.25f, 0.75f, 0.5f) : glm::vec3(0.25f, 0.75f, 0.5f);
@@ -622,7 +625,8 @@ TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
     };
     const double bound = 1.0 / (256.0 * kRamp) + 1e-5;
     const IntervalCheck check = checkAgainstGrid(r.floatImage, s, 4, 1.5 / kImage, shade, [&](double, double) { return bound; });
-    std::cout << "[texgen accuracy] eye-linear world plane 1e5 from the origin, through the renderer: " << check.describe() << "\n";
+    std::cout << "[texgen accuracy] eye-linear world plane 1e5 from the origin, through the renderer: " << check.describe()
+              << "\n";
     EXPECT_GT(check.checked, 2000u);
     EXPECT_TRUE(check.passed()) << check.describe();
 }
@@ -641,7 +645,11 @@ TEST_F(TexgenHardCases, HandDerivedGl21AnswersForTheEyeDirectionReflectionWAndOr
     const double h = std::sqrt(0.5), mOrtho = 2.0 * std::sqrt(0.5 + (1.0 + h) * (1.0 + h));
     const Case cases[] = {
         // e = (3, 4, -12): u = (3, 4, -12) / 13; n = +z: r = (3, 4, 12) / 13, m = 2 sqrt(650) / 13.
-        {"u = (3,4,-12)/13, n = +z", {3, 4, -12, 1}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
+        {"u = (3,4,-12)/13, n = +z",
+         {3, 4, -12, 1},
+         {0, 0, 1},
+         {3 / 13.0, 4 / 13.0, 12 / 13.0},
+         {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
         // The same point with w = 2 and w = -2: the direction is that of (x, y, z) / w.
         {"w = 2", {6, 8, -24, 2}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
         {"w = -2", {-6, -8, 24, -2}, {0, 0, 1}, {3 / 13.0, 4 / 13.0, 12 / 13.0}, {0.5 + 3 / (2 * k650), 0.5 + 4 / (2 * k650)}},
@@ -707,8 +715,10 @@ TEST(TexgenComparison, FlagsResultsJustOutsideTheBoundAndPassesThoseInside) {
             }
             const Comparison cmp = compare(mc.modes, inputs, fake);
             // (rounding the moved value to float changes it by under 0.15x the bound)
-            if (factor < 1) EXPECT_EQ(cmp.failures, 0u) << mc.name << "\n" << cmp.report();
-            else EXPECT_EQ(cmp.failures, inputs.size()) << mc.name << "\n" << cmp.report();
+            if (factor < 1)
+                EXPECT_EQ(cmp.failures, 0u) << mc.name << "\n" << cmp.report();
+            else
+                EXPECT_EQ(cmp.failures, inputs.size()) << mc.name << "\n" << cmp.report();
         }
     }
 }

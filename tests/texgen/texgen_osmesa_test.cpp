@@ -71,7 +71,8 @@ scene::Image patternImage(uint32_t size) {
         for (uint32_t x = 0; x < size; ++x) {
             const bool line = x % 16 == 0 || y % 16 == 0;
             const bool mark = x < size / 4 && y < size / 8; // top-left marker: shows orientation
-            uint8_t r = uint8_t(40 + 200 * x / size), g = uint8_t(40 + 200 * y / size), b = uint8_t(((x / 8 + y / 8) % 2) ? 200 : 90);
+            uint8_t r = uint8_t(40 + 200 * x / size), g = uint8_t(40 + 200 * y / size),
+                    b = uint8_t(((x / 8 + y / 8) % 2) ? 200 : 90);
             if (line) r = g = b = 20;
             if (mark) r = 255, g = 255, b = 255;
             img.rgba8.insert(img.rgba8.end(), {r, g, b, uint8_t(line ? 128 : 255)});
@@ -96,7 +97,8 @@ scene::Image sphereMapImage(uint32_t size) {
 }
 
 scene::Image cubeFaceImage(uint32_t size, int face) {
-    static const uint8_t colors[6][3] = {{230, 60, 60}, {60, 230, 230}, {60, 230, 60}, {230, 60, 230}, {60, 60, 230}, {230, 230, 60}};
+    static const uint8_t colors[6][3] = {{230, 60, 60},  {60, 230, 230}, {60, 230, 60},
+                                         {230, 60, 230}, {60, 60, 230},  {230, 230, 60}};
     scene::Image img;
     img.width = img.height = size;
     for (uint32_t y = 0; y < size; ++y)
@@ -157,16 +159,16 @@ std::vector<DiffCase> cases() {
         DiffCase c{"EyeLinearEyeSpace", [] { return uvSphere(1.2f, 48, 32); },
                    glm::rotate(glm::mat4(1), 0.8f, glm::vec3(0, 1, 0))};
         c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
-                            {glm::dvec4(0.5, 0.1, 0, 0.5), glm::dvec4(-0.1, 0.5, 0.2, 0.5), none, none},
-                            EyePlaneSpace::Eye, Combine::Replace);
+                            {glm::dvec4(0.5, 0.1, 0, 0.5), glm::dvec4(-0.1, 0.5, 0.2, 0.5), none, none}, EyePlaneSpace::Eye,
+                            Combine::Replace);
         out.push_back(c);
     }
     {
         DiffCase c{"EyeLinearWorldSpace", [] { return torus(1.0f, 0.45f, 64, 32); },
                    glm::translate(glm::mat4(1), glm::vec3(0.2f, -0.1f, 0.1f)) * tilt};
         c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
-                            {glm::dvec4(0.8, 0, 0.3, 0.25), glm::dvec4(0, 0.2, 0.9, -0.1), none, none},
-                            EyePlaneSpace::World, Combine::Decal);
+                            {glm::dvec4(0.8, 0, 0.3, 0.25), glm::dvec4(0, 0.2, 0.9, -0.1), none, none}, EyePlaneSpace::World,
+                            Combine::Decal);
         c.baseColor = {0.3f, 0.5f, 0.9f, 1.0f};
         out.push_back(c);
     }
@@ -179,8 +181,8 @@ std::vector<DiffCase> cases() {
     }
     {
         DiffCase c{"SphereMapOnTorusAdd", [] { return torus(1.0f, 0.45f, 96, 48); }, tilt};
-        c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none},
-                            EyePlaneSpace::Eye, Combine::Add);
+        c.texgen =
+            texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none}, EyePlaneSpace::Eye, Combine::Add);
         c.baseColor = {0.2f, 0.1f, 0.0f, 1.0f};
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
@@ -223,17 +225,16 @@ std::vector<DiffCase> cases() {
         // Non-uniform scale: the normal matrix must be the inverse transpose (GL's).
         DiffCase c{"NormalMapCubeNonUniformScale", [] { return uvSphere(1.0f, 64, 48); },
                    tilt * glm::scale(glm::mat4(1), glm::vec3(1.5f, 0.7f, 1.0f))};
-        c.texgen = texgenOf({M::NormalMap, M::NormalMap, M::NormalMap, M::None}, {none, none, none, none},
-                            EyePlaneSpace::Eye, Combine::Modulate,
-                            glm::rotate(glm::dmat4(1), 0.4, glm::dvec3(0, 0, 1)));
+        c.texgen = texgenOf({M::NormalMap, M::NormalMap, M::NormalMap, M::None}, {none, none, none, none}, EyePlaneSpace::Eye,
+                            Combine::Modulate, glm::rotate(glm::dmat4(1), 0.4, glm::dvec3(0, 0, 1)));
         c.texture = DiffCase::Texture::Cube;
         out.push_back(c);
     }
     {
         // A projector: (s,t,r,q) = the world position (eye-linear, world planes), and the texture
         // matrix bias * projection * projectorView makes q the projector's depth.
-        const glm::dmat4 bias = glm::translate(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5)) *
-                                glm::scale(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5));
+        const glm::dmat4 bias =
+            glm::translate(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5)) * glm::scale(glm::dmat4(1), glm::dvec3(0.5, 0.5, 0.5));
         const glm::dmat4 projector = bias * glm::perspectiveRH_NO(0.7, 1.0, 0.5, 20.0) *
                                      glm::lookAtRH(glm::dvec3(2.5, 3.0, 2.0), glm::dvec3(0), glm::dvec3(0, 1, 0));
         DiffCase c{"ProjectiveQ", [] { return torus(1.0f, 0.5f, 96, 48); }, tilt};
@@ -305,8 +306,10 @@ scene::Image shiftedByAQuarter(const scene::Image& img) {
             for (int c = 0; c < 4; ++c) {
                 const size_t to = (size_t(y) * img.width + x) * 4 + size_t(c),
                              from = (size_t((y + dy) % img.height) * img.width + (x + dx) % img.width) * 4 + size_t(c);
-                if (img.isHdr()) out.rgba32f[to] = img.rgba32f[from];
-                else out.rgba8[to] = img.rgba8[from];
+                if (img.isHdr())
+                    out.rgba32f[to] = img.rgba32f[from];
+                else
+                    out.rgba8[to] = img.rgba8[from];
             }
     return out;
 }
@@ -367,8 +370,8 @@ TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     writePng(base + "_diff.png", diffImage(obscura.image, reference));
     EXPECT_GT(nonBackgroundShare(reference), 0.15) << "the GL render should show the object";
     EXPECT_GT(nonBackgroundShare(obscura.image), 0.15) << "the Obscura render should show the object";
-    EXPECT_TRUE(cmp.passed) << cmp.describe() << " (bound: mean <= " << kMeanBound << ", outliers <= "
-                            << kOutlierBound * 100 << " %); images in " << base << "_*.png";
+    EXPECT_TRUE(cmp.passed) << cmp.describe() << " (bound: mean <= " << kMeanBound << ", outliers <= " << kOutlierBound * 100
+                            << " %); images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
 }
 
@@ -482,7 +485,8 @@ TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
     // Negative control: GL's textures (the CPU-made maps included) shifted by a quarter.
     const CompareResult wrong = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
-    std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures shifted by a quarter: " << wrong.describe() << "\n";
+    std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures shifted by a quarter: " << wrong.describe()
+              << "\n";
     EXPECT_FALSE(wrong.passed) << "the shifted control must fail: " << wrong.describe();
 }
 

@@ -20,8 +20,7 @@ ShaderDefines texgenDefines(const texgen::TexgenModes& modes) {
 std::string describe(const texgen::TexgenModes& modes) {
     std::string out;
     const char* coords = "strq";
-    for (int c = 0; c < 4; ++c)
-        out += std::string(c ? " " : "") + coords[c] + "=" + scene::toString(modes.mode[size_t(c)]);
+    for (int c = 0; c < 4; ++c) out += std::string(c ? " " : "") + coords[c] + "=" + scene::toString(modes.mode[size_t(c)]);
     return out;
 }
 
@@ -32,8 +31,8 @@ std::vector<ProbeResult> runTexgenProbe(VulkanContext& ctx, ShaderCompiler& comp
     const auto spirv = compiler.compile(ShaderStage::Compute, "texgen_probe.comp", texgenDefines(modes));
 
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-    Unique<VkDescriptorSetLayout> setLayout = createDescriptorSetLayout(
-        ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}});
+    Unique<VkDescriptorSetLayout> setLayout =
+        createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}});
     Unique<VkPipelineLayout> layout = createPipelineLayout(ctx, {setLayout.get()}, 16, cs);
     Unique<VkPipeline> pipeline = createComputePipeline(ctx, layout, spirv);
     Unique<VkDescriptorPool> pool = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
@@ -51,8 +50,8 @@ std::vector<ProbeResult> runTexgenProbe(VulkanContext& ctx, ShaderCompiler& comp
 
     CommandRunner runner(ctx);
     runner.run([&](VkCommandBuffer cmd) {
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         const uint32_t push[4] = {count, 0, 0, 0};

@@ -59,7 +59,8 @@ protected:
 
     // Renders and screenshots a scripted run at 320x240 without the overlay.
     Rgba8Image scripted(const std::string& name, const std::string& script, const std::string& extra = "") {
-        const auto r = view(name, "--width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot(name) + " " + extra, script);
+        const auto r =
+            view(name, "--width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot(name) + " " + extra, script);
         EXPECT_EQ(r.exitCode, 0) << r.output;
         EXPECT_EQ(r.output.find("validation error"), std::string::npos) << r.output;
         return r.exitCode == 0 ? readPng(shot(name)) : Rgba8Image{};
@@ -90,8 +91,10 @@ protected:
                         const uint8_t t = image.pixels[(size_t(j) * image.width + size_t(i)) * 4 + size_t(c)];
                         return c == 3 ? t / 255.0 : decode(t);
                     };
-                    const double value = (1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv)) + fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1));
-                    out.pixels[(size_t(y) * width + x) * 4 + size_t(c)] = c == 3 ? uint8_t(std::lround(255.0 * value)) : encode(value);
+                    const double value = (1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv)) +
+                                         fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1));
+                    out.pixels[(size_t(y) * width + x) * 4 + size_t(c)] =
+                        c == 3 ? uint8_t(std::lround(255.0 * value)) : encode(value);
                 }
             }
         return out;
@@ -150,7 +153,7 @@ TEST_F(Viewer, ScreenshotMatchesTheOffscreenRender) {
     const auto r = view("frames", "--width 320 --height 240 --camera 0 --no-overlay --frames 3 --screenshot " + shot("frames"));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("validation messages: 0"), std::string::npos) << "the suite runs the viewer with validation on\n"
-                                                                         << r.output;
+                                                                          << r.output;
     const Rgba8Image image = readPng(shot("frames"));
     ASSERT_EQ(image.width, 320u);
     ASSERT_EQ(image.height, 240u);
@@ -300,7 +303,8 @@ TEST_F(Viewer, OverlayIsDrawnOverThePicture) {
         for (uint32_t x = 0; x < 320; ++x) {
             int d = 0;
             for (int c = 0; c < 3; ++c)
-                d = std::max(d, std::abs(int(shotImage.pixels[(size_t(y) * 320 + x) * 4 + c]) - int(reference.pixels[(size_t(y) * 320 + x) * 4 + c])));
+                d = std::max(d, std::abs(int(shotImage.pixels[(size_t(y) * 320 + x) * 4 + c]) -
+                                         int(reference.pixels[(size_t(y) * 320 + x) * 4 + c])));
             if (d > 24) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
         }
     ASSERT_LT(x0, x1) << "the ImGui overlay drew nothing";
@@ -403,14 +407,15 @@ TEST(ViewerCli, BadInputAndUsageExitBeforeOpeningAWindow) {
     const auto badScript = runCommand(viewer + " " + sourcePath(kScene) + " --script " + script);
     EXPECT_EQ(badScript.exitCode, 1) << badScript.output;
     EXPECT_NE(badScript.output.find("viewer_bad.script:2"), std::string::npos) << "the message names file and line\n"
-                                                                              << badScript.output;
+                                                                               << badScript.output;
 
     EXPECT_EQ(runCommand(viewer + " " + sourcePath(kScene) + " --width banana").exitCode, 2);
     EXPECT_EQ(runCommand(viewer + " " + sourcePath(kScene) + " --screenshot x.png").exitCode, 2);
 }
 
 TEST(ViewerCli, NoDisplayIsADeviceFailure) {
-    const auto r = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + binary("obscura-view") + " " + sourcePath(kScene) + " --frames 1");
+    const auto r =
+        runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + binary("obscura-view") + " " + sourcePath(kScene) + " --frames 1");
     EXPECT_EQ(r.exitCode, 3) << r.output;
     EXPECT_NE(r.output.find("DISPLAY"), std::string::npos) << "the message should say what is missing\n" << r.output;
 }

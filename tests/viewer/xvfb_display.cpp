@@ -34,8 +34,8 @@ XvfbDisplay::XvfbDisplay(const std::string& framebufferDir) : framebufferDir_(fr
             dup2(null, STDERR_FILENO);
         }
         const std::string fd = std::to_string(fds[1]);
-        std::vector<const char*> args = {"Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
-                                         "-noreset"};
+        std::vector<const char*> args = {"Xvfb",         "-displayfd", fd.c_str(), "-screen", "0",
+                                         "1280x1024x24", "-nolisten",  "tcp",      "-noreset"};
         if (!framebufferDir.empty()) {
             args.push_back("-fbdir");
             args.push_back(framebufferDir.c_str());
@@ -83,8 +83,8 @@ Rgba8Image XvfbDisplay::screen() const {
         if (o + 4 > file.size()) return 0;
         return uint32_t(file[o]) << 24 | uint32_t(file[o + 1]) << 16 | uint32_t(file[o + 2]) << 8 | uint32_t(file[o + 3]);
     };
-    const uint32_t headerSize = field(0), width = field(4), height = field(5), byteOrder = field(7),
-                   bitsPerPixel = field(11), bytesPerLine = field(12), ncolors = field(19);
+    const uint32_t headerSize = field(0), width = field(4), height = field(5), byteOrder = field(7), bitsPerPixel = field(11),
+                   bytesPerLine = field(12), ncolors = field(19);
     if (field(1) != 7 || bitsPerPixel != 32 || byteOrder != 0) return out; // 24-bit TrueColor in LSB-first order
     const size_t pixels = size_t(headerSize) + size_t(ncolors) * 12;
     if (pixels + size_t(bytesPerLine) * height > file.size()) return out;

@@ -19,7 +19,7 @@ public:
 
     bool running() const { return !display_.empty(); }
     const std::string& display() const { return display_; } // ":N"
-    const std::string& error() const { return error_; }      // why it did not start
+    const std::string& error() const { return error_; }     // why it did not start
     // "DISPLAY=:N " to put in front of a command line.
     std::string environment() const { return "DISPLAY=" + display_ + " "; }
     // What the X server shows now (RGB, alpha 255), read from the -fbdir file; empty on failure.

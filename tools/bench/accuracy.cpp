@@ -26,8 +26,8 @@ const char* formatName(MapFormat f) { return f == MapFormat::RGBA8 ? "rgba8" : f
 
 struct Reference {
     uint32_t width = 0, height = 0;
-    std::vector<double> rgb;    // 3 a pixel
-    std::vector<uint8_t> mask;  // where the reference is defined (before the rendered-coverage test)
+    std::vector<double> rgb;      // 3 a pixel
+    std::vector<uint8_t> mask;    // where the reference is defined (before the rendered-coverage test)
     std::vector<uint8_t> nearSun; // environment: some sub-sample reflects to within 4 degrees of the sun
 };
 
@@ -226,7 +226,9 @@ Reference stripesReference(const scene::Scene& s, uint32_t w, uint32_t h, int ss
 // derivatives of h (shaders/bump.glsl's formula with analytic B_u, B_v), output as N/2 + 1/2.
 constexpr double kBumpFrequency = 3, kBumpScale = 0.1;
 
-double bumpHeight(double u, double v) { return 0.5 + 0.5 * std::sin(2 * M_PI * kBumpFrequency * u) * std::sin(2 * M_PI * kBumpFrequency * v); }
+double bumpHeight(double u, double v) {
+    return 0.5 + 0.5 * std::sin(2 * M_PI * kBumpFrequency * u) * std::sin(2 * M_PI * kBumpFrequency * v);
+}
 
 scene::Scene bumpScene(int size, bool floatHeights) {
     scene::Material m;
@@ -344,7 +346,8 @@ struct Runner {
                     // The sun disc (radiance 10, a hard edge) gets its own figures: filtering HDR texels
                     // before the clamp widens it, and the point-sampled frame cannot match its box-filtered edge.
                     const ErrorStats all = compareImages(image.pixels, use->rgb, mask, use->width, use->height, space);
-                    r.extra["with_sun"] = {{"rmse", all.rmse}, {"max", all.maxError}, {"over_1_255", all.over1}, {"over_3_255", all.over3}};
+                    r.extra["with_sun"] = {
+                        {"rmse", all.rmse}, {"max", all.maxError}, {"over_1_255", all.over1}, {"over_3_255", all.over3}};
                     for (size_t p = 0; p < mask.size(); ++p)
                         if (use->nearSun[p]) mask[p] = 0;
                 }
@@ -360,8 +363,9 @@ struct Runner {
             return;
         }
         char line[320];
-        std::snprintf(line, sizeof line, "[accuracy %3d] %-18s %-34s rmse %.5f max %.4f >3/255 %5.2f%%  frame %.2f ms (dev %.2f) map %.2f ms",
-                      index, r.technique.c_str(), r.name.c_str(), r.error.rmse, r.error.maxError, 100 * r.error.over3,
+        std::snprintf(line, sizeof line,
+                      "[accuracy %3d] %-18s %-34s rmse %.5f max %.4f >3/255 %5.2f%%  frame %.2f ms (dev %.2f) map %.2f ms", index,
+                      r.technique.c_str(), r.name.c_str(), r.error.rmse, r.error.maxError, 100 * r.error.over3,
                       r.frame.wallMs.median, r.frame.deviceMs.median, r.oneOff.mapBuildMs.median);
         progress(line);
         results.push_back(r);
@@ -381,8 +385,11 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
     // ---- environment maps: sphere map vs cube map, size, supersamples, texel format ----
     {
         const int slices = 256;
-        LazyReference ref{[&] { return mirrorSphereReference(mirrorSphereScene(false, 64, 1, MapFormat::RGBA16F, slices), W, W, 4, false, {}); }};
-        const std::vector<int> sizes = config.quick ? std::vector<int>{32, 128, 512, 2048} : std::vector<int>{32, 64, 128, 256, 512, 1024, 2048};
+        LazyReference ref{[&] {
+            return mirrorSphereReference(mirrorSphereScene(false, 64, 1, MapFormat::RGBA16F, slices), W, W, 4, false, {});
+        }};
+        const std::vector<int> sizes =
+            config.quick ? std::vector<int>{32, 128, 512, 2048} : std::vector<int>{32, 64, 128, 256, 512, 1024, 2048};
         const std::vector<int> ks = config.quick ? std::vector<int>{1, 4} : std::vector<int>{1, 2, 4, 8};
         for (bool cube : {false, true}) {
             const std::string map = cube ? "cube map" : "sphere map";
@@ -391,9 +398,16 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 r.technique = "environment";
                 r.name = map + " " + std::to_string(size) + " k=" + std::to_string(k) + " " + formatName(f) +
                          (meshSlices != slices ? " sphere " + std::to_string(meshSlices) : "");
-                r.settings = {{"map", map}, {"size", size}, {"samples_k", k}, {"supersamples", k * k},
-                              {"format", formatName(f)}, {"knob", knob}, {"sphere_slices", meshSlices}};
-                run.run(r, [&] { return mirrorSphereScene(cube, size, k, f, meshSlices); }, plan, render, ref, ErrorSpace::Display, true);
+                r.settings = {{"map", map},
+                              {"size", size},
+                              {"samples_k", k},
+                              {"supersamples", k * k},
+                              {"format", formatName(f)},
+                              {"knob", knob},
+                              {"sphere_slices", meshSlices}};
+                run.run(
+                    r, [&] { return mirrorSphereScene(cube, size, k, f, meshSlices); }, plan, render, ref, ErrorSpace::Display,
+                    true);
             };
             for (int size : sizes) one(size, 1, MapFormat::RGBA16F, "size");
             for (int k : ks)
@@ -408,32 +422,46 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
     // ---- texture shading: per vertex vs per pixel on several densities, table size and format ----
     {
         LazyReference ref{[&] { return phongReference(shadingScene(32, 256, true, MapFormat::RGBA16F), W, W); }};
-        const std::vector<int> densities = config.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{8, 16, 32, 64, 128, 256, 512};
+        const std::vector<int> densities =
+            config.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{8, 16, 32, 64, 128, 256, 512};
         for (bool perVertex : {true, false})
             for (int slices : densities) {
                 CaseResult r;
                 r.technique = "texture_shading";
                 r.name = std::string(perVertex ? "per vertex" : "per pixel") + " sphere " + std::to_string(slices) + " table 256";
                 const auto s = shadingScene(slices, 256, perVertex, MapFormat::RGBA16F);
-                r.settings = {{"evaluate", perVertex ? "vertex" : "fragment"}, {"sphere_slices", slices},
-                              {"triangles", s.meshes[0].primitives[0].indices.size() / 3}, {"lut_size", 256},
-                              {"format", "rgba16f"}, {"knob", "density"}};
-                run.run(r, [&] { return s; }, plan, render, ref, ErrorSpace::Display, true);
+                r.settings = {{"evaluate", perVertex ? "vertex" : "fragment"},
+                              {"sphere_slices", slices},
+                              {"triangles", s.meshes[0].primitives[0].indices.size() / 3},
+                              {"lut_size", 256},
+                              {"format", "rgba16f"},
+                              {"knob", "density"}};
+                run.run(
+                    r, [&] { return s; }, plan, render, ref, ErrorSpace::Display, true);
             }
-        const std::vector<int> luts = config.quick ? std::vector<int>{16, 64, 1024} : std::vector<int>{8, 16, 32, 64, 128, 512, 1024};
+        const std::vector<int> luts =
+            config.quick ? std::vector<int>{16, 64, 1024} : std::vector<int>{8, 16, 32, 64, 128, 512, 1024};
         for (int lut : luts) {
             CaseResult r;
             r.technique = "texture_shading";
             r.name = "per pixel sphere 256 table " + std::to_string(lut);
-            r.settings = {{"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", lut}, {"format", "rgba16f"}, {"knob", "lut_size"}};
-            run.run(r, [&] { return shadingScene(256, lut, false, MapFormat::RGBA16F); }, plan, render, ref, ErrorSpace::Display, true);
+            r.settings = {
+                {"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", lut}, {"format", "rgba16f"}, {"knob", "lut_size"}};
+            run.run(
+                r, [&] { return shadingScene(256, lut, false, MapFormat::RGBA16F); }, plan, render, ref, ErrorSpace::Display,
+                true);
         }
         for (MapFormat f : {MapFormat::RGBA8, MapFormat::RGBA32F}) {
             CaseResult r;
             r.technique = "texture_shading";
             r.name = std::string("per pixel sphere 256 table 256 ") + formatName(f);
-            r.settings = {{"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", 256}, {"format", formatName(f)}, {"knob", "format"}};
-            run.run(r, [&] { return shadingScene(256, 256, false, f); }, plan, render, ref, ErrorSpace::Display, true);
+            r.settings = {{"evaluate", "fragment"},
+                          {"sphere_slices", 256},
+                          {"lut_size", 256},
+                          {"format", formatName(f)},
+                          {"knob", "format"}};
+            run.run(
+                r, [&] { return shadingScene(256, 256, false, f); }, plan, render, ref, ErrorSpace::Display, true);
         }
     }
 
@@ -447,7 +475,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 r.technique = "stripes";
                 r.name = std::string(mips ? "trilinear mips" : "no mips") + " stripe texture " + std::to_string(size);
                 r.settings = {{"mipmaps", mips}, {"size", size}, {"knob", "mipmaps/size"}};
-                run.run(r, [&] { return stripesScene(size, mips); }, plan, render, ref, ErrorSpace::Display, false);
+                run.run(
+                    r, [&] { return stripesScene(size, mips); }, plan, render, ref, ErrorSpace::Display, false);
             }
     }
 
@@ -456,7 +485,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
         LazyReference ref{[&] { return bumpReference(bumpScene(16, false), W, W); }};
         PlanOptions bumpPlan;
         bumpPlan.debug = DebugOutput::EyeNormal;
-        const std::vector<int> sizes = config.quick ? std::vector<int>{32, 128, 512} : std::vector<int>{32, 64, 128, 256, 512, 1024};
+        const std::vector<int> sizes =
+            config.quick ? std::vector<int>{32, 128, 512} : std::vector<int>{32, 64, 128, 256, 512, 1024};
         for (int differences : {1, 2})
             for (bool floatHeights : {false, true})
                 for (int size : sizes) {
@@ -465,16 +495,20 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                     r.technique = "bump";
                     r.name = std::string(differences == 1 ? "forward" : "central") + " " + std::to_string(size) +
                              (floatHeights ? " float heights" : " 8-bit heights");
-                    r.settings = {{"differences", differences == 1 ? "forward" : "central"}, {"height_size", size},
-                                  {"height_format", floatHeights ? "rgba32f" : "rgba8"}, {"knob", "differences/size"}};
+                    r.settings = {{"differences", differences == 1 ? "forward" : "central"},
+                                  {"height_size", size},
+                                  {"height_format", floatHeights ? "rgba32f" : "rgba8"},
+                                  {"knob", "differences/size"}};
                     bumpPlan.bumpDifferences = differences;
-                    run.run(r, [&] { return bumpScene(size, floatHeights); }, bumpPlan, render, ref, ErrorSpace::Raw, false);
+                    run.run(
+                        r, [&] { return bumpScene(size, floatHeights); }, bumpPlan, render, ref, ErrorSpace::Raw, false);
                 }
     }
 
     // ---- image resolution and MSAA: silhouette pixels of the mirror sphere (cube map 512) ----
     {
-        const std::vector<uint32_t> sizes = config.quick ? std::vector<uint32_t>{256, 512} : std::vector<uint32_t>{256, 512, 1024};
+        const std::vector<uint32_t> sizes =
+            config.quick ? std::vector<uint32_t>{256, 512} : std::vector<uint32_t>{256, 512, 1024};
         const std::vector<uint32_t> msaa = {1, 4, 8};
         const glm::dvec3 background(0.05);
         for (uint32_t size : sizes) {
@@ -492,7 +526,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 ro.background = glm::vec4(glm::vec3(background), 1.0f);
                 PlanOptions po;
                 po.samples = samples;
-                run.run(r, [&] { return s; }, po, ro, ref, ErrorSpace::Display, false);
+                run.run(
+                    r, [&] { return s; }, po, ro, ref, ErrorSpace::Display, false);
             }
         }
     }
@@ -502,8 +537,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
     //      the mirror, then 8x farther at the same angular size ----
     for (float scale : {1.0f, 8.0f}) {
         int material = -1;
-        const scene::Scene s = raytrace::singleMirrorScene(
-            scene::loadScene(config.sourceDir + "/scenes/scene_env_mirror.gltf"), scale, material);
+        const scene::Scene s =
+            raytrace::singleMirrorScene(scene::loadScene(config.sourceDir + "/scenes/scene_env_mirror.gltf"), scale, material);
         auto renderFloat = [&](const scene::Scene& sc) {
             const RenderPlan p = buildRenderPlan(sc, plan);
             RenderOptions ro = render;
@@ -513,7 +548,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
             return renderer.readFloat();
         };
         LazyReference ref{[&] {
-            const RgbaFloatImage truth = renderFloat(raytrace::withReflectionMethod(s, material, raytrace::ReflectionMethod::RayTraced));
+            const RgbaFloatImage truth =
+                renderFloat(raytrace::withReflectionMethod(s, material, raytrace::ReflectionMethod::RayTraced));
             Reference r{truth.width, truth.height, std::vector<double>(size_t(truth.width) * truth.height * 3), {}};
             for (size_t p = 0; p < size_t(truth.width) * truth.height; ++p)
                 for (int c = 0; c < 3; ++c) r.rgb[p * 3 + c] = truth.pixels[p * 4 + c];
@@ -528,8 +564,9 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
             r.technique = "scene environment";
             r.name = std::string(raytrace::toString(method)) + " " + where;
             r.settings = {{"method", raytrace::toString(method)}, {"objects", where}, {"surroundings_scale", scale}};
-            run.run(r, [&] { return raytrace::withReflectionMethod(s, material, method); }, plan, render, ref,
-                    ErrorSpace::Display, true);
+            run.run(
+                r, [&] { return raytrace::withReflectionMethod(s, material, method); }, plan, render, ref, ErrorSpace::Display,
+                true);
         }
     }
 }

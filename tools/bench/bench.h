@@ -17,11 +17,11 @@ namespace obscura::bench {
 
 struct Config {
     bool quick = false;
-    std::string only;      // run only cases whose technique or name contains this
+    std::string only; // run only cases whose technique or name contains this
     std::string outDir;
-    std::string selfPath;  // this executable (child processes)
+    std::string selfPath;   // this executable (child processes)
     std::string renderPath; // obscura-render, next to it
-    std::string sourceDir; // the repository (scenes/)
+    std::string sourceDir;  // the repository (scenes/)
     int warmup = 2, runs = 7;
     LightingMode lighting = LightingMode::Fragment; // --lighting: the perf suite's plan option
 };
@@ -33,11 +33,11 @@ struct FrameTiming {
 };
 
 struct OneOff {
-    double compileMs = 0;        // glslang, this renderer's shaders
-    double pipelineMs = 0;       // vkCreate*Pipelines
-    double firstFrameMs = 0;     // the first renderFrame: lavapipe's JIT of every pipeline + map builds
-    double firstMapsMs = 0;      // device time of the map passes in the first frame
-    Spread mapBuildMs;           // steady map (re)builds, device time, after invalidate()
+    double compileMs = 0;    // glslang, this renderer's shaders
+    double pipelineMs = 0;   // vkCreate*Pipelines
+    double firstFrameMs = 0; // the first renderFrame: lavapipe's JIT of every pipeline + map builds
+    double firstMapsMs = 0;  // device time of the map passes in the first frame
+    Spread mapBuildMs;       // steady map (re)builds, device time, after invalidate()
 };
 
 struct CaseResult {
@@ -68,8 +68,7 @@ void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s
 scene::Primitive uvSphere(float radius, int slices, int stacks);
 scene::Primitive gridQuad(glm::vec3 origin, glm::vec3 edgeU, glm::vec3 edgeV, int cells); // uv (0,0) at origin
 // A scene with one mesh instance, one material, a camera looking from `eye` at `target`.
-scene::Scene singleMeshScene(scene::Primitive mesh, const scene::Material& material, glm::vec3 eye, glm::vec3 target,
-                             float yfov);
+scene::Scene singleMeshScene(scene::Primitive mesh, const scene::Material& material, glm::vec3 eye, glm::vec3 target, float yfov);
 int sphereSlicesForTriangles(int triangles); // slices (stacks = slices / 2) giving about that many
 
 // Eye-space ray direction through the point (px, py) of the image (pixels, y down).
@@ -88,8 +87,8 @@ int runFloorChild(const std::string& phase, uint64_t bytes);
 struct GlPeer {
     static bool available();
     // Frame wall times (glClear + draws + glFinish) of the scene's texgen materials, ms.
-    static Spread frameTimes(const scene::Scene& scene, const ViewSetup& view, uint32_t width, uint32_t height,
-                             int warmup, int runs, std::string& note);
+    static Spread frameTimes(const scene::Scene& scene, const ViewSetup& view, uint32_t width, uint32_t height, int warmup,
+                             int runs, std::string& note);
 };
 int runGlChild(const std::string& scenePath, uint32_t size); // whole-process GL render (RSS, time)
 

@@ -31,12 +31,15 @@ nlohmann::json toJson(const CaseResult& r) {
     j["name"] = r.name;
     j["settings"] = r.settings;
     if (r.hasError)
-        j["error"] = {{"space", r.errorSpace}, {"rmse", r.error.rmse}, {"max", r.error.maxError},
+        j["error"] = {{"space", r.errorSpace},       {"rmse", r.error.rmse},        {"max", r.error.maxError},
                       {"over_1_255", r.error.over1}, {"over_3_255", r.error.over3}, {"pixels", r.error.pixels}};
-    j["frame_ms"] = {{"wall", spreadJson(r.frame.wallMs)}, {"device", spreadJson(r.frame.deviceMs)},
+    j["frame_ms"] = {{"wall", spreadJson(r.frame.wallMs)},
+                     {"device", spreadJson(r.frame.deviceMs)},
                      {"scene_pass_device", spreadJson(r.frame.sceneMs)}};
-    j["one_off_ms"] = {{"compile", r.oneOff.compileMs},       {"pipeline_create", r.oneOff.pipelineMs},
-                       {"first_frame", r.oneOff.firstFrameMs}, {"first_frame_map_passes", r.oneOff.firstMapsMs},
+    j["one_off_ms"] = {{"compile", r.oneOff.compileMs},
+                       {"pipeline_create", r.oneOff.pipelineMs},
+                       {"first_frame", r.oneOff.firstFrameMs},
+                       {"first_frame_map_passes", r.oneOff.firstMapsMs},
                        {"map_build_steady", spreadJson(r.oneOff.mapBuildMs)}};
     if (!r.extra.empty()) j["extra"] = r.extra;
     return j;

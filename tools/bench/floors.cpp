@@ -183,8 +183,8 @@ void floorUpload(MinimalDevice& d, uint64_t bytes, bool mips) {
     std::vector<uint8_t> pixels(size, 128);
     void* mapped = nullptr;
     VkBuffer staging = d.buffer(size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &mapped);
-    VkImage image = d.image(side, side, levels, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    VkImage image = d.image(side, side, levels,
+                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     std::memcpy(mapped, pixels.data(), size);
     d.begin();
     barrier(d.cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);

@@ -38,8 +38,15 @@ struct Goal {
 };
 
 nlohmann::json toJson(const Goal& g) {
-    nlohmann::json j{{"goal", g.id}, {"what", g.what}, {"peer", g.peer}, {"measured", g.measured}, {"reference", g.reference},
-                     {"ratio", g.ratio}, {"target_ratio", g.target}, {"measured_ok", g.measuredOk}, {"note", g.note}};
+    nlohmann::json j{{"goal", g.id},
+                     {"what", g.what},
+                     {"peer", g.peer},
+                     {"measured", g.measured},
+                     {"reference", g.reference},
+                     {"ratio", g.ratio},
+                     {"target_ratio", g.target},
+                     {"measured_ok", g.measuredOk},
+                     {"note", g.note}};
     j["met"] = g.measuredOk && g.ratio <= g.target;
     return j;
 }
@@ -47,7 +54,10 @@ nlohmann::json toJson(const Goal& g) {
 void report(const Goal& g) {
     char b[400];
     std::snprintf(b, sizeof b, "[goals] %-28s %-44s %9.2f / %9.2f = x%.2f (target <= %.2f) %s%s%s", g.id.c_str(), g.what.c_str(),
-                  g.measured, g.reference, g.ratio, g.target, !g.measuredOk ? "NOT MEASURED" : g.ratio <= g.target ? "met" : "not met",
+                  g.measured, g.reference, g.ratio, g.target,
+                  !g.measuredOk         ? "NOT MEASURED"
+                  : g.ratio <= g.target ? "met"
+                                        : "not met",
                   g.note.empty() ? "" : ": ", g.note.c_str());
     progress(b);
 }
@@ -122,7 +132,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
     std::sort(texgenScenes.begin(), texgenScenes.end());
     nlohmann::json process = nlohmann::json::array();
     nlohmann::json phaseStats;
-    auto renderProcess = [&](const std::string& sceneName, std::vector<double>& wall, std::vector<double>& rss, nlohmann::json* phases) {
+    auto renderProcess = [&](const std::string& sceneName, std::vector<double>& wall, std::vector<double>& rss,
+                             nlohmann::json* phases) {
         const fs::path stats = tmp / "stats.json";
         const ChildResult r = runChild({c.renderPath, scenesDir + "/" + sceneName, "-o", (tmp / "out.png").string(), "--color",
                                         "legacy", "--stats", stats.string()},
@@ -153,11 +164,13 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         const double w = least(wall), gw = least(glWall), m = least(rss), gm = least(glRss);
         process.push_back({{"scene", sceneName}, {"obscura_ms", w}, {"gl_ms", gw}, {"obscura_rss_mb", m}, {"gl_rss_mb", gm}});
         char b[300];
-        std::snprintf(b, sizeof b, "[goals] whole process %-36s Obscura %.0f ms (%.1f MB), GL %.0f ms (%.1f MB)", sceneName.c_str(), w, m,
-                      gw, gm);
+        std::snprintf(b, sizeof b, "[goals] whole process %-36s Obscura %.0f ms (%.1f MB), GL %.0f ms (%.1f MB)",
+                      sceneName.c_str(), w, m, gw, gm);
         progress(b);
-        if (w <= 0 || gw <= 0) processMeasured = false;
-        else if (w / gw > worstProcess) worstProcess = w / gw, worstProcessScene = sceneName;
+        if (w <= 0 || gw <= 0)
+            processMeasured = false;
+        else if (w / gw > worstProcess)
+            worstProcess = w / gw, worstProcessScene = sceneName;
         if (m > 0 && gm > 0 && m / gm > worstRss) worstRss = m / gm, worstRssScene = sceneName;
     }
     detail["whole_process"] = process;
@@ -208,25 +221,27 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         size_t pipelines = phaseStats["pipelines"].size();
         for (const auto& p : phaseStats["passes"])
             if (p.value("kind", std::string()) == "compute") ++pipelines;
-        detail["phase_floors"] = {{"scene", kPhaseScene},
-                                  {"phases_ms", t},
-                                  {"pipelines_first_drawn", pipelines},
-                                  {"floor_init", {{"wall_ms", init.wallMs}, {"cpu_ms", init.cpuMs}}},
-                                  {"floor_upload", {{"wall_ms", upload.wallMs}, {"cpu_ms", upload.cpuMs}, {"bytes", textureBytes}}},
-                                  {"floor_upload_mips", {{"wall_ms", uploadMips.wallMs}, {"cpu_ms", uploadMips.cpuMs}}},
-                                  {"floor_draw", {{"wall_ms", draw.wallMs}, {"cpu_ms", draw.cpuMs}}},
-                                  {"floor_readback", {{"wall_ms", readback.wallMs}, {"cpu_ms", readback.cpuMs}, {"png_ms", readback.pngMs}}}};
+        detail["phase_floors"] = {
+            {"scene", kPhaseScene},
+            {"phases_ms", t},
+            {"pipelines_first_drawn", pipelines},
+            {"floor_init", {{"wall_ms", init.wallMs}, {"cpu_ms", init.cpuMs}}},
+            {"floor_upload", {{"wall_ms", upload.wallMs}, {"cpu_ms", upload.cpuMs}, {"bytes", textureBytes}}},
+            {"floor_upload_mips", {{"wall_ms", uploadMips.wallMs}, {"cpu_ms", uploadMips.cpuMs}}},
+            {"floor_draw", {{"wall_ms", draw.wallMs}, {"cpu_ms", draw.cpuMs}}},
+            {"floor_readback", {{"wall_ms", readback.wallMs}, {"cpu_ms", readback.cpuMs}, {"png_ms", readback.pngMs}}}};
         const std::string scene = " (" + kPhaseScene.substr(0, kPhaseScene.size() - 5) + ")";
         for (const Goal& g : {
                  ratioGoal("phase-init", "init" + scene, "instance + device program", t.value("init", 0.0), init.wallMs, 1.5),
                  ratioGoal("phase-upload", "upload" + scene + ", " + std::to_string(textureBytes) + " B textures",
                            "copy of the same bytes", t.value("upload", 0.0), upload.wallMs, 1.5,
                            "with mips by blit the floor program takes " + std::to_string(int(uploadMips.wallMs)) + " ms"),
-                 ratioGoal("phase-first-frame", "setup + first frame" + scene, std::to_string(pipelines) + " x one pipeline's first draw",
+                 ratioGoal("phase-first-frame", "setup + first frame" + scene,
+                           std::to_string(pipelines) + " x one pipeline's first draw",
                            t.value("setup", 0.0) + t.value("render", 0.0), double(pipelines) * draw.wallMs, 1.5,
                            "includes the map builds"),
-                 ratioGoal("phase-readback", "readback + PNG" + scene, "copy-out + libspng of an even frame", t.value("readback", 0.0),
-                           readback.wallMs + readback.pngMs, 1.5),
+                 ratioGoal("phase-readback", "readback + PNG" + scene, "copy-out + libspng of an even frame",
+                           t.value("readback", 0.0), readback.wallMs + readback.pngMs, 1.5),
              }) {
             goals.push_back(g);
             report(g);
@@ -262,11 +277,12 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             stbBytes = int(png.size());
             stb.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
         }
-        detail["png"] = {{"libspng_ms", least(spng)}, {"libspng_bytes", spngBytes}, {"stb_ms", least(stb)}, {"stb_bytes", stbBytes}};
+        detail["png"] = {
+            {"libspng_ms", least(spng)}, {"libspng_bytes", spngBytes}, {"stb_ms", least(stb)}, {"stb_bytes", stbBytes}};
         for (const Goal& g : {ratioGoal("png-encode", "libspng, showcase frame 1024x1024 / 25 ms", "budget", least(spng), 25, 1.0,
                                         std::to_string(spngBytes) + " B"),
-                              ratioGoal("png-vs-stb", "libspng / stb_image_write, same frame", "stb_image_write", least(spng), least(stb),
-                                        1.0, "stb " + std::to_string(stbBytes) + " B")}) {
+                              ratioGoal("png-vs-stb", "libspng / stb_image_write, same frame", "stb_image_write", least(spng),
+                                        least(stb), 1.0, "stb " + std::to_string(stbBytes) + " B")}) {
             goals.push_back(g);
             report(g);
         }
@@ -305,15 +321,21 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
                 measure(ctx, compiler, s, {}, ro, mo, fragment);
                 measure(ctx, compiler, s, glOptions, ro, mo, glLit);
                 measure(ctx, compiler, withAllUnlit(s), {}, ro, mo, unlit);
-                if (GlPeer::available()) gl = GlPeer::frameTimes(s, cameraView(s, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote);
+                if (GlPeer::available())
+                    gl = GlPeer::frameTimes(s, cameraView(s, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote);
             } catch (const std::exception& ex) {
                 progress("[goals] frames " + name + " FAILED: " + ex.what());
                 continue;
             }
             const double f = fragment.frame.wallMs.min, g = glLit.frame.wallMs.min, u = unlit.frame.wallMs.min;
             const bool lit = hasLitMaterial(s);
-            rows.push_back({{"scene", name}, {"lit", lit}, {"fragment_lighting_ms", f}, {"gl_lighting_ms", g}, {"unlit_ms", u},
-                            {"gl_ms", gl.min}, {"gl_note", glNote}});
+            rows.push_back({{"scene", name},
+                            {"lit", lit},
+                            {"fragment_lighting_ms", f},
+                            {"gl_lighting_ms", g},
+                            {"unlit_ms", u},
+                            {"gl_ms", gl.min},
+                            {"gl_note", glNote}});
             char b[400];
             std::snprintf(b, sizeof b, "[goals] frames %-32s per-pixel %.2f ms, --lighting gl %.2f ms, unlit %.2f ms, GL %.2f ms",
                           name.c_str(), f, g, u, gl.min);
@@ -325,7 +347,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             if (lit && u > 0) litUnlit.note(f / u, name);
         }
         detail["frames"] = rows;
-        auto worstGoal = [&](const char* id, const std::string& what, const char* peer, const Worst& w, double target, std::string note) {
+        auto worstGoal = [&](const char* id, const std::string& what, const char* peer, const Worst& w, double target,
+                             std::string note) {
             Goal g;
             g.id = id;
             g.what = what;
@@ -339,12 +362,12 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             report(g);
         };
         const std::string n = std::to_string(rows.size());
-        worstGoal("steady-frame", "worst of " + n + " texgen scenes, frame Obscura --lighting gl / GL", "GL frame (glClear + draws + glFinish)",
-                  likeForLike, 0.8, "");
-        worstGoal("steady-frame-per-pixel", "the same with per-pixel lighting / GL", "GL frame (per-vertex lighting)", perPixel, 0.8,
-                  " (not like for like: GL lights per vertex)");
-        worstGoal("lit-vs-unlit", "worst lit texgen scene, per-pixel lit / unlit frame", "same scene, every material unlit", litUnlit,
-                  1.5, "");
+        worstGoal("steady-frame", "worst of " + n + " texgen scenes, frame Obscura --lighting gl / GL",
+                  "GL frame (glClear + draws + glFinish)", likeForLike, 0.8, "");
+        worstGoal("steady-frame-per-pixel", "the same with per-pixel lighting / GL", "GL frame (per-vertex lighting)", perPixel,
+                  0.8, " (not like for like: GL lights per vertex)");
+        worstGoal("lit-vs-unlit", "worst lit texgen scene, per-pixel lit / unlit frame", "same scene, every material unlit",
+                  litUnlit, 1.5, "");
     }
 
     // ---- viewer under Xvfb, showcase at 1280x720, still and orbiting ----
@@ -356,9 +379,21 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             double fps = 0;
             std::string split;
             if (canRun) {
-                std::vector<std::string> argv = {"/usr/bin/xvfb-run", "-a", "-s", "-screen 0 1280x720x24", viewer,
-                                                 scenesDir + "/showcase.gltf", "--width", "1280", "--height", "720", "--frames",
-                                                 c.quick ? "60" : "120", "--print-fps", "--present", "immediate"};
+                std::vector<std::string> argv = {"/usr/bin/xvfb-run",
+                                                 "-a",
+                                                 "-s",
+                                                 "-screen 0 1280x720x24",
+                                                 viewer,
+                                                 scenesDir + "/showcase.gltf",
+                                                 "--width",
+                                                 "1280",
+                                                 "--height",
+                                                 "720",
+                                                 "--frames",
+                                                 c.quick ? "60" : "120",
+                                                 "--print-fps",
+                                                 "--present",
+                                                 "immediate"};
                 if (mode == "orbiting") argv.insert(argv.end(), {"--spin", "1.5"});
                 const ChildResult r = runChild(argv, warmEnv);
                 std::smatch m;
@@ -401,8 +436,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         nlohmann::json phaseSums = nlohmann::json::object();
         for (int i = 0; i < (c.quick ? 3 : 4); ++i) {
             const fs::path stats = tmp / "batch.json";
-            const ChildResult r = runChild({c.renderPath, "--list", list.string(), "--width", "512", "--height", "512", "--stats", stats.string()},
-                                           warmEnv);
+            const ChildResult r = runChild(
+                {c.renderPath, "--list", list.string(), "--width", "512", "--height", "512", "--stats", stats.string()}, warmEnv);
             if (r.status != 0) {
                 progress("[goals] batch: obscura-render exit " + std::to_string(r.status));
                 continue;
@@ -415,7 +450,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             nlohmann::json sums = {{"init", j["timings_ms"].value("init", 0.0)}};
             for (const auto& job : j["jobs"])
                 for (const auto& [k, v] : job["timings_ms"].items())
-                    if (v.is_number() && k != "total" && k.rfind("steady", 0) != 0) sums[k] = sums.value(k, 0.0) + v.get<double>();
+                    if (v.is_number() && k != "total" && k.rfind("steady", 0) != 0)
+                        sums[k] = sums.value(k, 0.0) + v.get<double>();
             phaseSums = sums;
         }
         std::string dominant;
@@ -423,8 +459,9 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         for (const auto& [k, v] : phaseSums.items())
             if (v.get<double>() > most && k != "compile") most = v.get<double>(), dominant = k;
         detail["batch"] = {{"scenes", scenes}, {"wall_ms", least(wall)}, {"phase_sums_ms_last_run", phaseSums}};
-        const Goal g = ratioGoal("batch", std::to_string(scenes) + " scenes 512x512, one process / 1000 ms", "budget", least(wall), 1000, 1.0,
-                                 dominant.empty() ? "" : "largest phase: " + dominant + " " + std::to_string(int(most)) + " ms");
+        const Goal g =
+            ratioGoal("batch", std::to_string(scenes) + " scenes 512x512, one process / 1000 ms", "budget", least(wall), 1000,
+                      1.0, dominant.empty() ? "" : "largest phase: " + dominant + " " + std::to_string(int(most)) + " ms");
         goals.push_back(g);
         report(g);
     }

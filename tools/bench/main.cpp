@@ -66,16 +66,18 @@ void writeCsv(const fs::path& path, const std::vector<CaseResult>& results) {
           << (r.hasError ? sci(r.error.maxError) : "") << "," << (r.hasError ? fmt(r.error.over1, 5) : "") << ","
           << (r.hasError ? fmt(r.error.over3, 5) : "") << "," << (r.hasError ? std::to_string(r.error.pixels) : "") << ","
           << fmt(r.frame.wallMs.median, 4) << "," << fmt(r.frame.wallMs.iqr(), 4) << "," << fmt(r.frame.deviceMs.median, 4) << ","
-          << fmt(r.frame.sceneMs.median, 4) << "," << fmt(r.oneOff.mapBuildMs.median, 4) << "," << fmt(r.oneOff.mapBuildMs.iqr(), 4)
-          << "," << fmt(r.oneOff.compileMs, 3) << "," << fmt(r.oneOff.pipelineMs, 3) << "," << fmt(r.oneOff.firstFrameMs, 3) << ","
-          << x("floor_wall_ms") << "," << x("ratio_wall_to_floor") << "," << x("gl_ms") << "," << x("ratio_to_gl") << "\n";
+          << fmt(r.frame.sceneMs.median, 4) << "," << fmt(r.oneOff.mapBuildMs.median, 4) << ","
+          << fmt(r.oneOff.mapBuildMs.iqr(), 4) << "," << fmt(r.oneOff.compileMs, 3) << "," << fmt(r.oneOff.pipelineMs, 3) << ","
+          << fmt(r.oneOff.firstFrameMs, 3) << "," << x("floor_wall_ms") << "," << x("ratio_wall_to_floor") << "," << x("gl_ms")
+          << "," << x("ratio_to_gl") << "\n";
     }
 }
 
 const char* kAccuracyTechniques[] = {"environment", "texture_shading", "stripes", "bump", "msaa"};
 
 std::string accuracyTable(const std::vector<CaseResult>& results, const std::string& technique) {
-    std::string t = "| setting | RMSE | max | >1/255 | >3/255 | frame ms (IQR) | device ms | map build ms (IQR) | compile + pipeline ms | first frame ms |\n"
+    std::string t = "| setting | RMSE | max | >1/255 | >3/255 | frame ms (IQR) | device ms | map build ms (IQR) | compile + "
+                    "pipeline ms | first frame ms |\n"
                     "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : results) {
         if (r.technique != technique) continue;
@@ -86,7 +88,8 @@ std::string accuracyTable(const std::vector<CaseResult>& results, const std::str
         t += "| " + r.name + " | " + sci(r.error.rmse) + " | " + fmt(r.error.maxError, 4) + " | " + fmt(100 * r.error.over1, 2) +
              "% | " + fmt(100 * r.error.over3, 2) + "% | " + fmt(r.frame.wallMs.median, 2) + " (" + fmt(r.frame.wallMs.iqr(), 2) +
              ") | " + fmt(r.frame.deviceMs.median, 2) + " | " +
-             (r.oneOff.mapBuildMs.max > 0 ? fmt(r.oneOff.mapBuildMs.median, 2) + " (" + fmt(r.oneOff.mapBuildMs.iqr(), 2) + ")" : "-") +
+             (r.oneOff.mapBuildMs.max > 0 ? fmt(r.oneOff.mapBuildMs.median, 2) + " (" + fmt(r.oneOff.mapBuildMs.iqr(), 2) + ")"
+                                          : "-") +
              " | " + fmt(r.oneOff.compileMs + r.oneOff.pipelineMs, 1) + " | " + fmt(r.oneOff.firstFrameMs, 1) + " |\n";
     }
     return t;
@@ -112,12 +115,14 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
     std::ofstream o(dir / "report.md");
     o << "# obscura-bench report\n\n";
     o << "- Date: " << machine["date"].get<std::string>() << "; machine: " << machine["cpu"].get<std::string>() << ", "
-      << machine["cores"].get<int>() << " cores; device: " << machine["device"].get<std::string>() << "; load average (1, 5, 15 min) "
-      << machine["load_average_start"].get<std::string>() << " at the start, " << machine["load_average_end"].get<std::string>()
+      << machine["cores"].get<int>() << " cores; device: " << machine["device"].get<std::string>()
+      << "; load average (1, 5, 15 min) " << machine["load_average_start"].get<std::string>() << " at the start, "
+      << machine["load_average_end"].get<std::string>()
       << " at the end (above 2 the cores were shared with other work and times are inflated)\n";
-    o << "- Run: " << (c.quick ? "--quick" : "full") << (perf.is_null() ? "" : " --perf") << (c.only.empty() ? "" : " --only " + c.only)
-      << " --lighting " << toString(c.lighting) << ", " << c.warmup << " warm-up frames, " << c.runs << " timed frames a case (median; IQR = interquartile range), "
-      << fmt(totalS, 0) << " s in all. Times are milliseconds.\n";
+    o << "- Run: " << (c.quick ? "--quick" : "full") << (perf.is_null() ? "" : " --perf")
+      << (c.only.empty() ? "" : " --only " + c.only) << " --lighting " << toString(c.lighting) << ", " << c.warmup
+      << " warm-up frames, " << c.runs << " timed frames a case (median; IQR = interquartile range), " << fmt(totalS, 0)
+      << " s in all. Times are milliseconds.\n";
     o << "- Error: against a per-pixel double-precision reference on the CPU from the exact geometry (ray against the analytic "
          "sphere or plane). Colours compare in display space (clamped to [0,1], sRGB-encoded, as the 8-bit PNG holds them); "
          "bump normals raw (N/2 + 1/2). RMSE over R, G, B of the compared pixels; >k/255: share of pixels with a channel off "
@@ -142,7 +147,9 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
         bool any = false;
         for (const auto& r : results) any |= r.technique == t;
         if (!any) continue;
-        o << "## " << t << "\n\n" << about.at(t) << "\n\n![" << t << "](" << t << ".svg)\n\n" << accuracyTable(results, t) << "\n";
+        o << "## " << t << "\n\n"
+          << about.at(t) << "\n\n![" << t << "](" << t << ".svg)\n\n"
+          << accuracyTable(results, t) << "\n";
     }
     if (!perf.is_null()) {
         o << "## Performance (--perf)\n\nFloor: the same geometry and target drawn by one trivial constant-colour pipeline "
@@ -153,27 +160,32 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
             if (std::string(t) != "scenes") o << "![" << t << "](" << t << ".svg)\n\n";
             o << perfTable(results, t) << "\n";
         }
-        o << "### map builds (device ms, steady rebuilds)\n\n| map | build ms (IQR) | hand-written floor ms | ratio |\n|---|---|---|---|\n";
+        o << "### map builds (device ms, steady rebuilds)\n\n| map | build ms (IQR) | hand-written floor ms | ratio "
+             "|\n|---|---|---|---|\n";
         for (const auto& r : results)
             if (r.technique == "maps")
-                o << "| " << r.name << " | " << fmt(r.oneOff.mapBuildMs.median, 2) << " (" << fmt(r.oneOff.mapBuildMs.iqr(), 2) << ") | "
-                  << (r.extra.contains("handwritten_floor_ms") ? fmt(r.extra["handwritten_floor_ms"].get<double>(), 0) : "-") << " | "
-                  << (r.extra.contains("ratio_to_floor") ? fmt(r.extra["ratio_to_floor"].get<double>(), 2) : "-") << " |\n";
+                o << "| " << r.name << " | " << fmt(r.oneOff.mapBuildMs.median, 2) << " (" << fmt(r.oneOff.mapBuildMs.iqr(), 2)
+                  << ") | "
+                  << (r.extra.contains("handwritten_floor_ms") ? fmt(r.extra["handwritten_floor_ms"].get<double>(), 0) : "-")
+                  << " | " << (r.extra.contains("ratio_to_floor") ? fmt(r.extra["ratio_to_floor"].get<double>(), 2) : "-")
+                  << " |\n";
         o << "\n### effects on one mesh\n\nA 50k-triangle sphere at 1024x1024, one directional light; compile = glslang "
              "(0 when Obscura's SPIR-V cache has the variant), first frame = lavapipe's JIT of the pipelines + map builds + the "
              "frame; startup = the three.\n\n| material | compile ms | pipeline ms | first frame ms | "
-             "startup ms | frame ms (IQR) | pipelines | device bytes besides target and textures (maps, tables, buffers) |\n|---|---|---|---|---|---|---|---|\n";
+             "startup ms | frame ms (IQR) | pipelines | device bytes besides target and textures (maps, tables, buffers) "
+             "|\n|---|---|---|---|---|---|---|---|\n";
         for (const auto& r : results)
             if (r.technique == "effects")
                 o << "| " << r.name << " | " << fmt(r.oneOff.compileMs, 1) << " | " << fmt(r.oneOff.pipelineMs, 1) << " | "
                   << fmt(r.oneOff.firstFrameMs, 1) << " | " << fmt(r.extra.value("startup_ms", 0.0), 1) << " | "
-                  << fmt(r.frame.wallMs.median, 2) << " (" << fmt(r.frame.wallMs.iqr(), 2) << ") | " << r.extra.value("pipelines", 0)
-                  << " | "
-                  << (r.extra["memory"].value("device_allocated_bytes", int64_t(0)) - r.extra["memory"].value("target_bytes", int64_t(0)) -
-                      r.extra["memory"].value("texture_bytes", int64_t(0)))
+                  << fmt(r.frame.wallMs.median, 2) << " (" << fmt(r.frame.wallMs.iqr(), 2) << ") | "
+                  << r.extra.value("pipelines", 0) << " | "
+                  << (r.extra["memory"].value("device_allocated_bytes", int64_t(0)) -
+                      r.extra["memory"].value("target_bytes", int64_t(0)) - r.extra["memory"].value("texture_bytes", int64_t(0)))
                   << " |\n";
         if (perf.contains("startup")) {
-            o << "\n### whole-process start-up (child processes, 1024x1024, PNG written)\n\n| scene | mode | wall ms median (min..max) | "
+            o << "\n### whole-process start-up (child processes, 1024x1024, PNG written)\n\n| scene | mode | wall ms median "
+                 "(min..max) | "
                  "peak RSS MB | phases of the last run (ms) |\n|---|---|---|---|---|\n";
             for (const auto& s : perf["startup"]) {
                 std::string phases;
@@ -182,7 +194,8 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                         if (v.is_number()) phases += k + " " + fmt(v.get<double>(), 0) + ", ";
                 o << "| " << s["scene"].get<std::string>() << " | " << s["mode"].get<std::string>() << " | "
                   << fmt(s["wall_ms"].get<double>(), 0) << " (" << fmt(s["wall_min_ms"].get<double>(), 0) << ".."
-                  << fmt(s["wall_max_ms"].get<double>(), 0) << ") | " << fmt(s["peak_rss_mb"].get<double>(), 1) << " | " << phases << " |\n";
+                  << fmt(s["wall_max_ms"].get<double>(), 0) << ") | " << fmt(s["peak_rss_mb"].get<double>(), 1) << " | " << phases
+                  << " |\n";
             }
         }
         if (perf.contains("goals")) {
@@ -194,11 +207,14 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                   << fmt(g["measured"].get<double>(), 2) << " | " << g["peer"].get<std::string>() << " | "
                   << fmt(g["reference"].get<double>(), 2) << " | " << fmt(g["ratio"].get<double>(), 2) << " | "
                   << fmt(g["target_ratio"].get<double>(), 2) << " | "
-                  << (!g["measured_ok"].get<bool>() ? "not measured" : g["met"].get<bool>() ? "met" : "**not met**") << " | "
-                  << g["note"].get<std::string>() << " |\n";
+                  << (!g["measured_ok"].get<bool>() ? "not measured"
+                      : g["met"].get<bool>()        ? "met"
+                                                    : "**not met**")
+                  << " | " << g["note"].get<std::string>() << " |\n";
         }
         if (perf.contains("lp_num_threads")) {
-            o << "\n### LP_NUM_THREADS (child processes, 1024x1024)\n\n| scene | 1 thread ms | 2 threads ms | speed-up |\n|---|---|---|---|\n";
+            o << "\n### LP_NUM_THREADS (child processes, 1024x1024)\n\n| scene | 1 thread ms | 2 threads ms | speed-up "
+                 "|\n|---|---|---|---|\n";
             for (const auto& s : perf["lp_num_threads"])
                 o << "| " << s["scene"].get<std::string>() << " | "
                   << (s.contains("threads_1") ? fmt(s["threads_1"]["wall_ms"].get<double>(), 2) : "-") << " | "
@@ -219,10 +235,12 @@ void writePlots(const fs::path& dir, const std::vector<CaseResult>& results, boo
     }
     if (!perf) return;
     for (const char* t : {"triangles", "pixels"}) {
-        Series frame{"Obscura frame", "#36c", {}}, floor{"floor (constant colour)", "#888", {}}, gl{"GL fixed function", "#d33", {}};
+        Series frame{"Obscura frame", "#36c", {}}, floor{"floor (constant colour)", "#888", {}},
+            gl{"GL fixed function", "#d33", {}};
         for (const auto& r : results) {
             if (r.technique != t) continue;
-            const double x = std::string(t) == "triangles" ? r.settings["triangles"].get<double>() : r.settings["pixels"].get<double>();
+            const double x =
+                std::string(t) == "triangles" ? r.settings["triangles"].get<double>() : r.settings["pixels"].get<double>();
             frame.points.push_back({x, r.frame.wallMs.median, r.name});
             floor.points.push_back({x, r.extra.value("floor_wall_ms", 0.0), r.name});
             if (r.extra.contains("gl_ms")) gl.points.push_back({x, r.extra["gl_ms"].get<double>(), r.name});
@@ -230,8 +248,7 @@ void writePlots(const fs::path& dir, const std::vector<CaseResult>& results, boo
         if (frame.points.empty()) continue;
         std::vector<Series> series{frame, floor};
         if (!gl.points.empty()) series.push_back(gl);
-        std::ofstream(dir / (std::string(t) + ".svg"))
-            << svgSeries(std::string("frame time against ") + t, t, "ms", series);
+        std::ofstream(dir / (std::string(t) + ".svg")) << svgSeries(std::string("frame time against ") + t, t, "ms", series);
     }
 }
 
@@ -282,8 +299,12 @@ int main(int argc, char** argv) {
             std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
             utsname u{};
             uname(&u);
-            machine = {{"date", date}, {"cpu", cpuModel()}, {"cores", int(sysconf(_SC_NPROCESSORS_ONLN))},
-                       {"device", ctx.deviceName()}, {"kernel", std::string(u.release)}, {"load_average_start", loadAverage()},
+            machine = {{"date", date},
+                       {"cpu", cpuModel()},
+                       {"cores", int(sysconf(_SC_NPROCESSORS_ONLN))},
+                       {"device", ctx.deviceName()},
+                       {"kernel", std::string(u.release)},
+                       {"load_average_start", loadAverage()},
                        {"lp_num_threads", std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "default"}};
         }
         progress("obscura-bench on " + ctx.deviceName() + " (" + machine["cpu"].get<std::string>() + ", " +
@@ -301,11 +322,12 @@ int main(int argc, char** argv) {
 
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
-        nlohmann::json out{{"machine", machine},
-                           {"config", {{"quick", c.quick}, {"perf", perf}, {"only", c.only}, {"warmup", c.warmup}, {"runs", c.runs}}},
-                           {"total_s", totalS},
-                           {"bench_peak_rss_mb", double(ru.ru_maxrss) / 1024.0},
-                           {"results", nlohmann::json::array()}};
+        nlohmann::json out{
+            {"machine", machine},
+            {"config", {{"quick", c.quick}, {"perf", perf}, {"only", c.only}, {"warmup", c.warmup}, {"runs", c.runs}}},
+            {"total_s", totalS},
+            {"bench_peak_rss_mb", double(ru.ru_maxrss) / 1024.0},
+            {"results", nlohmann::json::array()}};
         for (const auto& r : results) out["results"].push_back(toJson(r));
         if (perf) out["perf"] = perfJson;
         const fs::path dir(c.outDir);

@@ -13,8 +13,8 @@ double srgbEncode(double v) {
     return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
-ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference,
-                         const std::vector<uint8_t>& mask, uint32_t width, uint32_t height, ErrorSpace space) {
+ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference, const std::vector<uint8_t>& mask,
+                         uint32_t width, uint32_t height, ErrorSpace space) {
     ErrorStats s;
     double sum = 0;
     uint64_t over1 = 0, over3 = 0;
@@ -86,10 +86,14 @@ namespace {
 std::string escape(const std::string& s) {
     std::string out;
     for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else
+            out += c;
     }
     return out;
 }
@@ -153,8 +157,8 @@ std::string svgPlot(const std::string& title, const std::string& xLabel, const s
         o << "<circle cx=\"" << px(points[i].x) << "\" cy=\"" << py(points[i].y) << "\" r=\"3\" fill=\""
           << (onFront ? "#d33" : "#36c") << "\"><title>" << escape(points[i].label) << "</title></circle>\n";
         if (onFront)
-          o << "<text x=\"" << px(points[i].x) + 5 << "\" y=\"" << py(points[i].y) - 5 << "\" font-size=\"9\" fill=\"#a22\">"
-            << escape(points[i].label) << "</text>\n";
+            o << "<text x=\"" << px(points[i].x) + 5 << "\" y=\"" << py(points[i].y) - 5 << "\" font-size=\"9\" fill=\"#a22\">"
+              << escape(points[i].label) << "</text>\n";
     }
     o << "<text x=\"" << W - right - 4 << "\" y=\"" << top + 14
       << "\" text-anchor=\"end\" fill=\"#d33\">red: Pareto front</text>\n</svg>\n";
@@ -182,18 +186,21 @@ std::string svgSeries(const std::string& title, const std::string& xLabel, const
     std::ostringstream o;
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">" << escape(title) << "</text>\n";
+    o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">" << escape(title)
+      << "</text>\n";
     o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right << "\" height=\"" << H - top - bottom
       << "\" fill=\"none\" stroke=\"#444\"/>\n";
     for (double e = y0; e <= y1 + 1e-9; e += 1) {
         const double y = py(std::pow(10.0, e));
-        o << "<line x1=\"" << left << "\" x2=\"" << W - right << "\" y1=\"" << y << "\" y2=\"" << y << "\" stroke=\"#ddd\"/><text x=\""
-          << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << num(std::pow(10.0, e)) << "</text>\n";
+        o << "<line x1=\"" << left << "\" x2=\"" << W - right << "\" y1=\"" << y << "\" y2=\"" << y
+          << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
+          << num(std::pow(10.0, e)) << "</text>\n";
     }
     for (double e = x0; e <= x1 + 1e-9; e += 1) {
         const double x = px(std::pow(10.0, e));
-        o << "<line y1=\"" << top << "\" y2=\"" << H - bottom << "\" x1=\"" << x << "\" x2=\"" << x << "\" stroke=\"#eee\"/><text x=\"" << x
-          << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\">" << num(std::pow(10.0, e)) << "</text>\n";
+        o << "<line y1=\"" << top << "\" y2=\"" << H - bottom << "\" x1=\"" << x << "\" x2=\"" << x
+          << "\" stroke=\"#eee\"/><text x=\"" << x << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\">"
+          << num(std::pow(10.0, e)) << "</text>\n";
     }
     o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">" << escape(xLabel)
       << " (log)</text>\n<text transform=\"translate(16," << (top + H - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"

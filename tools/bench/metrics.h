@@ -12,19 +12,19 @@ namespace obscura::bench {
 enum class ErrorSpace { Display, Raw };
 
 struct ErrorStats {
-    double rmse = 0;      // over every compared channel (R, G, B)
-    double maxError = 0;  // largest channel difference
-    double over1 = 0;     // share of compared pixels with some channel off by more than 1/255
-    double over3 = 0;     // ... more than 3/255
-    uint64_t pixels = 0;  // pixels compared
+    double rmse = 0;     // over every compared channel (R, G, B)
+    double maxError = 0; // largest channel difference
+    double over1 = 0;    // share of compared pixels with some channel off by more than 1/255
+    double over3 = 0;    // ... more than 3/255
+    uint64_t pixels = 0; // pixels compared
 };
 
 double srgbEncode(double linear); // clamps to [0, 1] first
 
 // image: RGBA floats, row 0 first (Renderer::readFloat); reference: RGB doubles; mask: one byte a
 // pixel, nonzero = compare. Pixels outside the mask are ignored; an empty mask compares none.
-ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference,
-                         const std::vector<uint8_t>& mask, uint32_t width, uint32_t height, ErrorSpace space);
+ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference, const std::vector<uint8_t>& mask,
+                         uint32_t width, uint32_t height, ErrorSpace space);
 
 struct Spread {
     double median = 0, q1 = 0, q3 = 0, min = 0, max = 0;

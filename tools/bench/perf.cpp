@@ -72,8 +72,8 @@ struct FrameVsFloor {
     std::string glNote;
 };
 
-FrameVsFloor frameAndFloor(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s,
-                           uint32_t w, uint32_t h, bool peer) {
+FrameVsFloor frameAndFloor(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s, uint32_t w,
+                           uint32_t h, bool peer) {
     FrameVsFloor r;
     RenderOptions ro;
     ro.width = w;
@@ -184,8 +184,9 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             size_t tris = 0;
             for (const auto& inst : s.instances)
                 for (const auto& p : s.meshes[size_t(inst.mesh)].primitives) tris += p.indices.size() / 3;
-            CaseResult r = perfRow("scenes", name, f, {{"scene", path.filename().string()}, {"resolution", 1024}, {"triangles", tris},
-                                                     {"texgen", isTexgenScene(s)}});
+            CaseResult r = perfRow(
+                "scenes", name, f,
+                {{"scene", path.filename().string()}, {"resolution", 1024}, {"triangles", tris}, {"texgen", isTexgenScene(s)}});
             line(r);
             results.push_back(r);
         } catch (const std::exception& e) {
@@ -194,40 +195,52 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
     }
 
     // ---- mesh-density sweep at 1024x1024 and resolution sweep with 100k triangles ----
-    const std::vector<int> tris = c.quick ? std::vector<int>{1000, 100000, 1000000} : std::vector<int>{1000, 10000, 100000, 300000, 1000000};
+    const std::vector<int> tris =
+        c.quick ? std::vector<int>{1000, 100000, 1000000} : std::vector<int>{1000, 10000, 100000, 300000, 1000000};
     for (int t : tris) {
         const std::string name = std::to_string(t) + " triangles 1024x1024";
         if (!selected(c, "triangles", name)) continue;
         const scene::Scene s = texgenSphere(t);
         const auto f = frameAndFloor(c, ctx, compiler, s, 1024, 1024, true);
-        CaseResult r = perfRow("triangles", name, f, {{"triangles", s.meshes[0].primitives[0].indices.size() / 3}, {"resolution", 1024}});
+        CaseResult r =
+            perfRow("triangles", name, f, {{"triangles", s.meshes[0].primitives[0].indices.size() / 3}, {"resolution", 1024}});
         line(r);
         results.push_back(r);
     }
-    const std::vector<uint32_t> sizes = c.quick ? std::vector<uint32_t>{256, 1024, 4096} : std::vector<uint32_t>{256, 512, 1024, 2048, 4096};
+    const std::vector<uint32_t> sizes =
+        c.quick ? std::vector<uint32_t>{256, 1024, 4096} : std::vector<uint32_t>{256, 512, 1024, 2048, 4096};
     for (uint32_t size : sizes) {
         const std::string name = "100k triangles " + std::to_string(size) + "x" + std::to_string(size);
         if (!selected(c, "pixels", name)) continue;
         const scene::Scene s = texgenSphere(100000);
         const auto f = frameAndFloor(c, ctx, compiler, s, size, size, true);
-        CaseResult r = perfRow("pixels", name, f, {{"triangles", s.meshes[0].primitives[0].indices.size() / 3}, {"resolution", size},
-                                                   {"pixels", uint64_t(size) * size}});
+        CaseResult r = perfRow("pixels", name, f,
+                               {{"triangles", s.meshes[0].primitives[0].indices.size() / 3},
+                                {"resolution", size},
+                                {"pixels", uint64_t(size) * size}});
         line(r);
         results.push_back(r);
     }
 
     // ---- map build times against size and samples (device time of steady rebuilds) ----
     {
-        struct M { bool cube; int size, k; double floorMs; };
-        std::vector<M> maps = {{false, 256, 1, 0}, {false, 1024, 1, 17}, {false, 1024, 4, 82}, {true, 128, 1, 0}, {true, 512, 1, 26}, {true, 512, 4, 108}};
+        struct M {
+            bool cube;
+            int size, k;
+            double floorMs;
+        };
+        std::vector<M> maps = {{false, 256, 1, 0}, {false, 1024, 1, 17}, {false, 1024, 4, 82},
+                               {true, 128, 1, 0},  {true, 512, 1, 26},   {true, 512, 4, 108}};
         if (!c.quick) maps.insert(maps.end(), {{false, 2048, 1, 0}, {false, 512, 2, 0}, {true, 1024, 1, 0}, {true, 256, 2, 0}});
         for (const auto& m : maps) {
-            const std::string name = std::string(m.cube ? "cube map 6x" : "sphere map ") + std::to_string(m.size) + " k=" + std::to_string(m.k);
+            const std::string name =
+                std::string(m.cube ? "cube map 6x" : "sphere map ") + std::to_string(m.size) + " k=" + std::to_string(m.k);
             if (!selected(c, "maps", name)) continue;
             scene::Material mat;
             mat.unlit = true;
             scene::TexgenExtension tg;
-            for (int i = 0; i < (m.cube ? 3 : 2); ++i) tg.coords[size_t(i)].mode = m.cube ? TexgenMode::ReflectionMap : TexgenMode::SphereMap;
+            for (int i = 0; i < (m.cube ? 3 : 2); ++i)
+                tg.coords[size_t(i)].mode = m.cube ? TexgenMode::ReflectionMap : TexgenMode::SphereMap;
             tg.source.kind = scene::TextureSourceKind::Generated;
             tg.source.generated = m.cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
             mat.texgen = tg;
@@ -267,7 +280,10 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                 const uint8_t v = uint8_t(127 + 120 * std::sin(x * 0.2) * std::sin(y * 0.2));
                 height.rgba8.insert(height.rgba8.end(), {v, v, 255, 255});
             }
-        struct Effect { std::string name; std::function<void(scene::Scene&, scene::Material&)> apply; };
+        struct Effect {
+            std::string name;
+            std::function<void(scene::Scene&, scene::Material&)> apply;
+        };
         auto texgenGenerated = [](scene::Material& m, scene::GeneratedMap map, TexgenMode mode, int coords) {
             scene::TexgenExtension tg;
             for (int i = 0; i < coords; ++i) tg.coords[size_t(i)].mode = mode;
@@ -277,26 +293,63 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
         };
         std::vector<Effect> effects = {
             {"plain (lit)", [](scene::Scene&, scene::Material&) {}},
-            {"base colour texture", [](scene::Scene& s, scene::Material& m) { m.baseColorTexture.texture = 0; (void)s; }},
-            {"sphere-map texgen (2D texture)", [](scene::Scene&, scene::Material& m) {
+            {"base colour texture",
+             [](scene::Scene& s, scene::Material& m) {
+                 m.baseColorTexture.texture = 0;
+                 (void)s;
+             }},
+            {"sphere-map texgen (2D texture)",
+             [](scene::Scene&, scene::Material& m) {
                  scene::TexgenExtension tg;
                  tg.coords[0].mode = tg.coords[1].mode = TexgenMode::SphereMap;
                  tg.source.texture = 0;
                  m.texgen = tg;
              }},
-            {"sphere map (generated 256)", [&](scene::Scene& s, scene::Material& m) { texgenGenerated(m, scene::GeneratedMap::SphereMap, TexgenMode::SphereMap, 2); s.environment->sphereMapSize = 256; }},
-            {"cube reflection (generated 256)", [&](scene::Scene& s, scene::Material& m) { texgenGenerated(m, scene::GeneratedMap::CubeMap, TexgenMode::ReflectionMap, 3); s.environment->cubeMapSize = 256; }},
-            {"phong map (generated 256)", [&](scene::Scene& s, scene::Material& m) { texgenGenerated(m, scene::GeneratedMap::PhongMap, TexgenMode::SphereMap, 2); s.environment->phongMapSize = 256; }},
-            {"contour stripes (generated 256)", [&](scene::Scene& s, scene::Material& m) {
+            {"sphere map (generated 256)",
+             [&](scene::Scene& s, scene::Material& m) {
+                 texgenGenerated(m, scene::GeneratedMap::SphereMap, TexgenMode::SphereMap, 2);
+                 s.environment->sphereMapSize = 256;
+             }},
+            {"cube reflection (generated 256)",
+             [&](scene::Scene& s, scene::Material& m) {
+                 texgenGenerated(m, scene::GeneratedMap::CubeMap, TexgenMode::ReflectionMap, 3);
+                 s.environment->cubeMapSize = 256;
+             }},
+            {"phong map (generated 256)",
+             [&](scene::Scene& s, scene::Material& m) {
+                 texgenGenerated(m, scene::GeneratedMap::PhongMap, TexgenMode::SphereMap, 2);
+                 s.environment->phongMapSize = 256;
+             }},
+            {"contour stripes (generated 256)",
+             [&](scene::Scene& s, scene::Material& m) {
                  texgenGenerated(m, scene::GeneratedMap::Stripes, TexgenMode::ObjectLinear, 1);
                  m.texgen->coords[0].plane = {0, 8, 0, 0};
                  s.environment->stripesSize = 256;
              }},
-            {"bump (height 256)", [](scene::Scene&, scene::Material& m) { m.bump = scene::BumpExtension{1, 0.02f}; }},
+            {"bump (height 256)",
+             [](scene::Scene&, scene::Material& m) {
+                 m.bump = scene::BumpExtension{1, 0.02f};
+             }},
             {"normal texture", [](scene::Scene&, scene::Material& m) { m.normalTexture.texture = 1; }},
-            {"texture shading per vertex", [](scene::Scene&, scene::Material& m) { scene::TextureShadingExtension t; t.evaluate = scene::Evaluate::Vertex; m.textureShading = t; }},
-            {"texture shading per pixel", [](scene::Scene&, scene::Material& m) { scene::TextureShadingExtension t; t.evaluate = scene::Evaluate::Fragment; m.textureShading = t; }},
-            {"skin (Seeliger) per pixel", [](scene::Scene&, scene::Material& m) { scene::TextureShadingExtension t; t.model = scene::ShadingModel::Seeliger; t.evaluate = scene::Evaluate::Fragment; m.textureShading = t; }},
+            {"texture shading per vertex",
+             [](scene::Scene&, scene::Material& m) {
+                 scene::TextureShadingExtension t;
+                 t.evaluate = scene::Evaluate::Vertex;
+                 m.textureShading = t;
+             }},
+            {"texture shading per pixel",
+             [](scene::Scene&, scene::Material& m) {
+                 scene::TextureShadingExtension t;
+                 t.evaluate = scene::Evaluate::Fragment;
+                 m.textureShading = t;
+             }},
+            {"skin (Seeliger) per pixel",
+             [](scene::Scene&, scene::Material& m) {
+                 scene::TextureShadingExtension t;
+                 t.model = scene::ShadingModel::Seeliger;
+                 t.evaluate = scene::Evaluate::Fragment;
+                 m.textureShading = t;
+             }},
         };
         for (const auto& e : effects) {
             scene::Material m;
@@ -327,9 +380,11 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             }
             r.extra["startup_ms"] = r.oneOff.compileMs + r.oneOff.pipelineMs + r.oneOff.firstFrameMs;
             char b[300];
-            std::snprintf(b, sizeof b, "[effects] %-34s compile %.1f + pipelines %.1f + first frame (JIT, maps) %.1f ms; frame %.2f ms (iqr %.2f)",
-                          e.name.c_str(), r.oneOff.compileMs, r.oneOff.pipelineMs, r.oneOff.firstFrameMs, r.frame.wallMs.median,
-                          r.frame.wallMs.iqr());
+            std::snprintf(
+                b, sizeof b,
+                "[effects] %-34s compile %.1f + pipelines %.1f + first frame (JIT, maps) %.1f ms; frame %.2f ms (iqr %.2f)",
+                e.name.c_str(), r.oneOff.compileMs, r.oneOff.pipelineMs, r.oneOff.firstFrameMs, r.frame.wallMs.median,
+                r.frame.wallMs.iqr());
             progress(b);
             results.push_back(r);
         }
@@ -361,7 +416,8 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                         env = {{"OBSCURA_CACHE_DIR", cache.string()}, {"MESA_SHADER_CACHE_DIR", (tmp / "mesa-warm").string()}};
                     }
                     const fs::path stats = tmp / "stats.json";
-                    const ChildResult r = runChild({c.renderPath, scenePath, "-o", (tmp / "out.png").string(), "--stats", stats.string()}, env);
+                    const ChildResult r =
+                        runChild({c.renderPath, scenePath, "-o", (tmp / "out.png").string(), "--stats", stats.string()}, env);
                     if (r.status != 0) {
                         progress("[startup] " + sceneName + " " + mode + ": obscura-render exit " + std::to_string(r.status));
                         continue;
@@ -373,11 +429,16 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                     if (!j.is_discarded()) phases = j["timings_ms"], phases["memory"] = j["memory"];
                 }
                 const Spread w = spreadOf(wall), m = spreadOf(rss);
-                startup.push_back({{"scene", sceneName}, {"mode", mode}, {"wall_ms", w.median}, {"wall_min_ms", w.min}, {"wall_max_ms", w.max},
-                                   {"peak_rss_mb", m.median}, {"phases_ms_last_run", phases}});
+                startup.push_back({{"scene", sceneName},
+                                   {"mode", mode},
+                                   {"wall_ms", w.median},
+                                   {"wall_min_ms", w.min},
+                                   {"wall_max_ms", w.max},
+                                   {"peak_rss_mb", m.median},
+                                   {"phases_ms_last_run", phases}});
                 char b[300];
-                std::snprintf(b, sizeof b, "[startup] %-32s %-4s whole process %.0f ms (min %.0f, max %.0f), peak RSS %.1f MB", sceneName.c_str(),
-                              mode.c_str(), w.median, w.min, w.max, m.median);
+                std::snprintf(b, sizeof b, "[startup] %-32s %-4s whole process %.0f ms (min %.0f, max %.0f), peak RSS %.1f MB",
+                              sceneName.c_str(), mode.c_str(), w.median, w.min, w.max, m.median);
                 progress(b);
             }
             if (GlPeer::available() && sceneName != "showcase.gltf") {
@@ -389,10 +450,15 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                     rss.push_back(r.maxRssMb);
                 }
                 const Spread w = spreadOf(wall), m = spreadOf(rss);
-                startup.push_back({{"scene", sceneName}, {"mode", "gl-osmesa"}, {"wall_ms", w.median}, {"wall_min_ms", w.min},
-                                   {"wall_max_ms", w.max}, {"peak_rss_mb", m.median}});
+                startup.push_back({{"scene", sceneName},
+                                   {"mode", "gl-osmesa"},
+                                   {"wall_ms", w.median},
+                                   {"wall_min_ms", w.min},
+                                   {"wall_max_ms", w.max},
+                                   {"peak_rss_mb", m.median}});
                 char b[300];
-                std::snprintf(b, sizeof b, "[startup] %-32s GL (OSMesa) whole process %.0f ms, peak RSS %.1f MB", sceneName.c_str(), w.median, m.median);
+                std::snprintf(b, sizeof b, "[startup] %-32s GL (OSMesa) whole process %.0f ms, peak RSS %.1f MB",
+                              sceneName.c_str(), w.median, m.median);
                 progress(b);
             }
         }

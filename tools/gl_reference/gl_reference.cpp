@@ -66,8 +66,7 @@ struct FixedFunctionGl::Impl {
     };
     std::vector<Draw> draws;
 
-    Impl(const scene::Scene& s, const Options& o)
-        : scene(s), options(o), context(o.width, o.height, o.color == ColorMode::Srgb) {
+    Impl(const scene::Scene& s, const Options& o) : scene(s), options(o), context(o.width, o.height, o.color == ColorMode::Srgb) {
         uploadTextures();
         uploadGeometry();
     }
@@ -97,8 +96,7 @@ struct FixedFunctionGl::Impl {
         case scene::TextureSourceKind::Cube: {
             std::array<const scene::Image*, 6> faces{};
             for (size_t f = 0; f < 6; ++f) faces[f] = &scene.images[size_t(src.faces[f])];
-            return makeCube(faces, src.cubeSampler >= 0 ? scene.samplers[size_t(src.cubeSampler)] : defaultCubeSampler(),
-                            srgb());
+            return makeCube(faces, src.cubeSampler >= 0 ? scene.samplers[size_t(src.cubeSampler)] : defaultCubeSampler(), srgb());
         }
         case scene::TextureSourceKind::Generated: break;
         }
@@ -116,7 +114,8 @@ struct FixedFunctionGl::Impl {
         }
         if (options.missingMap == MissingMap::Refuse)
             throw std::invalid_argument(std::string("gl_reference: ") + scene.source.string() + " samples the generated map \"" +
-                                        scene::toString(src.generated) + "\", which GL does not have (give its image in Options::generatedMaps)");
+                                        scene::toString(src.generated) +
+                                        "\", which GL does not have (give its image in Options::generatedMaps)");
         const uint32_t size = generatedMapSize(scene, src.generated);
         if (cube) return makeStandInCube(size);
         if (src.generated == scene::GeneratedMap::Stripes)
@@ -137,7 +136,8 @@ struct FixedFunctionGl::Impl {
                 if (m.textureShading->evaluate == scene::Evaluate::Fragment && options.missingMap == MissingMap::Refuse)
                     throw std::invalid_argument("gl_reference: " + scene.source.string() + ": materials[" + std::to_string(i) +
                                                 "] evaluates texture shading per pixel, which GL's fixed function cannot");
-                textures[i + 1].table = make2D(shadingTableImage(*m.textureShading), scene::Sampler{9729, 9729, 33071, 33071}, false);
+                textures[i + 1].table =
+                    make2D(shadingTableImage(*m.textureShading), scene::Sampler{9729, 9729, 33071, 33071}, false);
             }
             if (m.texgen) textures[i + 1].texgen = texgenTexture(m.texgen->source);
         }
@@ -240,8 +240,10 @@ struct FixedFunctionGl::Impl {
         glBegin(GL_TRIANGLES);
         for (uint32_t i : p.indices) {
             const scene::Vertex& v = p.vertices[i];
-            if (lit) setMaterial(glMaterialOf(m, v.color));
-            else glColor4fv(glm::value_ptr(m.baseColorFactor * v.color));
+            if (lit)
+                setMaterial(glMaterialOf(m, v.color));
+            else
+                glColor4fv(glm::value_ptr(m.baseColorFactor * v.color));
             glNormal3fv(glm::value_ptr(v.normal));
             for (int unit = 0; unit < kUnits; ++unit) {
                 glm::vec2 st = v.uv0;
@@ -259,8 +261,10 @@ struct FixedFunctionGl::Impl {
         const scene::Primitive& p = *d.primitive;
         const scene::Material& m = scene::materialOf(scene, p.material);
         const MaterialTextures& tex = textures[size_t(p.material + 1)];
-        if (m.doubleSided) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
+        if (m.doubleSided)
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         if (m.alphaMode == scene::AlphaMode::Blend) {
             glEnable(GL_BLEND);
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -340,11 +344,13 @@ Rgba8Image renderWithGl(const scene::Scene& scene, const Options& options) {
     FixedFunctionGl gl(scene, options);
     gl.draw();
     if (gl.glError() != GL_NO_ERROR)
-        throw std::runtime_error("gl_reference: GL error 0x" + [](unsigned e) {
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%04x", e);
-            return std::string(buf);
-        }(gl.glError()) + " drawing " + scene.source.string());
+        throw std::runtime_error("gl_reference: GL error 0x" +
+                                 [](unsigned e) {
+                                     char buf[16];
+                                     std::snprintf(buf, sizeof buf, "%04x", e);
+                                     return std::string(buf);
+                                 }(gl.glError()) +
+                                 " drawing " + scene.source.string());
     return gl.read();
 }
 

@@ -49,9 +49,9 @@ enum class MissingMap {
 
 struct Options {
     uint32_t width = 256, height = 256;
-    ViewSetup view;                   // as cameraView() gives it; its Vulkan projection is taken back to GL's
+    ViewSetup view;                      // as cameraView() gives it; its Vulkan projection is taken back to GL's
     ColorMode color = ColorMode::Legacy; // Srgb: sRGB colour textures and an sRGB framebuffer
-    glm::vec4 clearColor{0, 0, 0, 1}; // GL's default black (opaque, so the PNG is)
+    glm::vec4 clearColor{0, 0, 0, 1};    // GL's default black (opaque, so the PNG is)
     std::map<scene::GeneratedMap, MapImages> generatedMaps;
     MissingMap missingMap = MissingMap::Refuse;
     // A deliberate mistake for negative controls: the eye planes are given under the other

@@ -12,7 +12,7 @@ namespace {
 
 GLint glFilter(int gltf, bool mag) {
     if (gltf < 0) return mag ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR; // glTF default: trilinear
-    return gltf;                                                        // glTF stores the GL enums
+    return gltf;                                                    // glTF stores the GL enums
 }
 
 GLint glWrap(int gltf) { return gltf == 33071 ? GL_CLAMP_TO_EDGE : gltf == 33648 ? GL_MIRRORED_REPEAT : GL_REPEAT; }
@@ -21,8 +21,7 @@ bool usesMips(GLint minFilter) { return minFilter != GL_NEAREST && minFilter != 
 
 void upload(GLenum target, const scene::Image& img, bool srgb) {
     if (img.isHdr())
-        glTexImage2D(target, 0, GL_RGBA32F, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_FLOAT,
-                     img.rgba32f.data());
+        glTexImage2D(target, 0, GL_RGBA32F, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_FLOAT, img.rgba32f.data());
     else
         glTexImage2D(target, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, img.rgba8.data()); // row 0 first: glTF UV (0,0) = texel row 0, as in Vulkan

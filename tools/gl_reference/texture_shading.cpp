@@ -22,11 +22,10 @@ scene::Image shadingTableImage(const scene::TextureShadingExtension& ts) {
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             const double s = (i + 0.5) / n, t = (j + 0.5) / n;
-            const glm::dvec3 c =
-                ts.model == scene::ShadingModel::Phong
-                    ? reference::phongTable(s, t, glm::dvec3(ts.ambient), glm::dvec3(ts.diffuse), glm::dvec3(ts.specular),
-                                            ts.shininess)
-                    : reference::seeligerTable(s, t, glm::dvec3(ts.ambient), glm::dvec3(ts.diffuse));
+            const glm::dvec3 c = ts.model == scene::ShadingModel::Phong
+                                     ? reference::phongTable(s, t, glm::dvec3(ts.ambient), glm::dvec3(ts.diffuse),
+                                                             glm::dvec3(ts.specular), ts.shininess)
+                                     : reference::seeligerTable(s, t, glm::dvec3(ts.ambient), glm::dvec3(ts.diffuse));
             img.rgba32f.insert(img.rgba32f.end(), {float(c.r), float(c.g), float(c.b), 1.0f});
         }
     return img;

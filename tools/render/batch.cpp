@@ -41,7 +41,8 @@ ContextOptions contextOptionsFor(const Arguments& args) {
     ContextOptions options;
     options.validation = args.validation || envFlag("OBSCURA_VALIDATION");
     options.synchronizationValidation = envFlag("OBSCURA_SYNC_VALIDATION");
-    options.deviceFilter = !args.device.empty() ? args.device : (std::getenv("OBSCURA_DEVICE") ? std::getenv("OBSCURA_DEVICE") : "");
+    options.deviceFilter =
+        !args.device.empty() ? args.device : (std::getenv("OBSCURA_DEVICE") ? std::getenv("OBSCURA_DEVICE") : "");
     return options;
 }
 
@@ -134,7 +135,8 @@ int runBatch(const Arguments& args) {
             validationMessages += messages;
             if (messages) throw DeviceError(std::to_string(messages) + " validation message(s) while rendering " + job.scene);
             if (rendered.nonFiniteValues)
-                throw DeviceError(job.scene + ": " + std::to_string(rendered.nonFiniteValues) + " NaN or Inf values in the float target");
+                throw DeviceError(job.scene + ": " + std::to_string(rendered.nonFiniteValues) +
+                                  " NaN or Inf values in the float target");
             if (args.floatOutput.empty()) checkExpectation(args, tolerance, rendered.image, o);
         } catch (const InputError& e) {
             o.status = Status::BadInput;

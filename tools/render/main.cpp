@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
                    "threshold 8, outliers 0.2 %, psnr off");
     app.add_flag("--update", args.update, "write each rendered image as its expected image instead of comparing");
     app.add_option("--list", args.list, "a file of \"SCENE OUTPUT.png [EXPECTED.png]\" lines to render in this process");
-    app.add_option("--suite", args.suite, "a folder of scenes NAME.gltf with expected images NAME.expected.png (needs --out-dir)");
+    app.add_option("--suite", args.suite,
+                   "a folder of scenes NAME.gltf with expected images NAME.expected.png (needs --out-dir)");
     app.add_option("--out-dir", args.outDir, "folder for the outputs of --suite, and of relative -o / --list outputs");
     app.add_option("--junit", args.junit, "write a JUnit XML report (one test case per scene)");
     app.add_option("--html", args.html, "write an HTML report: expected, actual and difference side by side, failures first");
@@ -108,7 +109,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "obscura-render: %s; --help lists the options\n", message.c_str());
         return kUsage;
     };
-    if (args.scenes.empty() && args.list.empty() && args.suite.empty()) return usage("a SCENE (or --list FILE, or --suite DIR) is required");
+    if (args.scenes.empty() && args.list.empty() && args.suite.empty())
+        return usage("a SCENE (or --list FILE, or --suite DIR) is required");
     if (!args.planOnly && args.floatOutput.empty() && args.outputs.size() != args.scenes.size())
         return usage("each SCENE needs its -o OUT.png (" + std::to_string(args.scenes.size()) + " scene(s), " +
                      std::to_string(args.outputs.size()) + " output(s)); or --plan");

@@ -15,7 +15,7 @@ namespace obscura::render_tool {
 
 struct RenderedJob {
     nlohmann::json stats;
-    Rgba8Image image;        // empty with --float-output
+    Rgba8Image image;           // empty with --float-output
     size_t nonFiniteValues = 0; // NaN/Inf in the float target
 };
 

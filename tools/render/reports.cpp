@@ -102,9 +102,9 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
         errors += o.status == Status::BadInput || o.status == Status::DeviceFailure;
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    x += "<testsuite name=\"" + escape(context.suiteName) + "\" tests=\"" + std::to_string(outcomes.size()) +
-         "\" failures=\"" + std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" +
-         seconds(context.seconds) + "\" timestamp=\"" + timestampNow() + "\" hostname=\"" + escape(hostname()) + "\">\n";
+    x += "<testsuite name=\"" + escape(context.suiteName) + "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" +
+         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" + seconds(context.seconds) +
+         "\" timestamp=\"" + timestampNow() + "\" hostname=\"" + escape(hostname()) + "\">\n";
     x += "  <properties>\n";
     x += "    <property name=\"tolerance\" value=\"" + escape(context.tolerance.describe()) + "\"/>\n";
     x += "    <property name=\"metric\" value=\"per channel |actual - expected| in 0..255 over RGBA: mean, share of pixels "
@@ -120,7 +120,8 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
         if (!o.diff.empty()) details += "difference: " + o.diff + "\n";
         if (o.status == Status::Differs) {
             x += ">\n    <failure type=\"ImagesDiffer\" message=\"" + escape(o.message) + "\">" +
-                 escape(o.message + "\ntolerance: " + context.tolerance.describe() + "\n" + details) + "</failure>\n  </testcase>\n";
+                 escape(o.message + "\ntolerance: " + context.tolerance.describe() + "\n" + details) +
+                 "</failure>\n  </testcase>\n";
         } else if (o.status == Status::BadInput || o.status == Status::DeviceFailure) {
             x += ">\n    <error type=\"" + std::string(o.status == Status::BadInput ? "BadInput" : "DeviceFailure") +
                  "\" message=\"" + escape(o.message) + "\">" + escape(o.message + "\n" + details) + "</error>\n  </testcase>\n";
@@ -140,10 +141,12 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
 std::string htmlReport(const std::vector<JobOutcome>& outcomes, const ReportContext& context, const std::string& htmlFolder) {
     std::vector<const JobOutcome*> rows;
     for (const auto& o : outcomes) rows.push_back(&o);
-    std::stable_sort(rows.begin(), rows.end(), [](const JobOutcome* a, const JobOutcome* b) { return severity(*a) < severity(*b); });
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const JobOutcome* a, const JobOutcome* b) { return severity(*a) < severity(*b); });
 
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape(context.suiteName) +
-                    ": " + escape(context.summary) + "</title>\n<style>\n"
+                    ": " + escape(context.summary) +
+                    "</title>\n<style>\n"
                     "body { font-family: sans-serif; margin: 1.5em; color: #222; }\n"
                     "h1 { font-size: 1.3em; } .summary { font-size: 1.1em; margin-bottom: 0.3em; }\n"
                     "table { border-collapse: collapse; } th, td { border: 1px solid #ccc; padding: 6px; vertical-align: top; }\n"

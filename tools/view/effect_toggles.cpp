@@ -78,8 +78,8 @@ scene::Scene EffectToggles::apply(const scene::Scene& original) const {
         if (isFlipped(Effect::Texgen)) m.texgen.reset();
         if (isFlipped(Effect::Bump)) m.bump.reset();
         if (m.textureShading && isFlipped(Effect::ShadingEvaluation))
-            m.textureShading->evaluate = m.textureShading->evaluate == scene::Evaluate::Vertex ? scene::Evaluate::Fragment
-                                                                                              : scene::Evaluate::Vertex;
+            m.textureShading->evaluate =
+                m.textureShading->evaluate == scene::Evaluate::Vertex ? scene::Evaluate::Fragment : scene::Evaluate::Vertex;
         if (isFlipped(Effect::TextureShading)) m.textureShading.reset();
     }
     return s;

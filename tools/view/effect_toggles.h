@@ -23,7 +23,7 @@ enum class Effect {
 
 struct EffectToggle {
     Effect effect;
-    char key;          // the letter that flips it
+    char key; // the letter that flips it
     std::string name;
     bool flipped = false; // false: as the scene file says
 };

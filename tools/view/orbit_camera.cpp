@@ -42,8 +42,8 @@ void OrbitCamera::pan(double dxPixels, double dyPixels, double viewportHeight) {
     const double p11 = std::max(std::fabs(double(v.projection[1][1])), 1e-6);
     const double worldHeight = v.orthographic ? 2.0 / p11 / orthoScale_ : 2.0 * distance_ / p11;
     const double perPixel = worldHeight / std::max(viewportHeight, 1.0);
-    const glm::dvec3 offset = glm::dvec3(cameraToWorld_[0]) * (-dxPixels * perPixel) +
-                              glm::dvec3(cameraToWorld_[1]) * (dyPixels * perPixel);
+    const glm::dvec3 offset =
+        glm::dvec3(cameraToWorld_[0]) * (-dxPixels * perPixel) + glm::dvec3(cameraToWorld_[1]) * (dyPixels * perPixel);
     cameraToWorld_[3] += glm::dvec4(offset, 0.0);
     pivot_ += offset;
     moved_ = true;

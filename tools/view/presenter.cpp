@@ -107,8 +107,7 @@ void Presenter::recreate(VkExtent2D wanted) {
     recreations_++;
 }
 
-Presenter::Result Presenter::present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay,
-                                     bool capture) {
+Presenter::Result Presenter::present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay, bool capture) {
     waitForFrame();
     VkDevice device = ctx_.device();
     uint32_t index = 0;

@@ -25,8 +25,8 @@ struct Arity {
 
 const std::map<std::string, Arity>& commands() {
     static const std::map<std::string, Arity> table = {
-        {"frame", {0, 1, true}},  {"orbit", {2, 2, true}},  {"pan", {2, 2, true}},       {"zoom", {1, 1, true}},
-        {"key", {1, 1, false}},   {"camera", {1, 1, true}}, {"light", {1, 1, true}},     {"resize", {2, 2, true}},
+        {"frame", {0, 1, true}},       {"orbit", {2, 2, true}},  {"pan", {2, 2, true}},   {"zoom", {1, 1, true}},
+        {"key", {1, 1, false}},        {"camera", {1, 1, true}}, {"light", {1, 1, true}}, {"resize", {2, 2, true}},
         {"screenshot", {1, 1, false}}, {"sleep", {1, 1, true}},
     };
     return table;
@@ -41,10 +41,22 @@ void parseKeyName(const std::string& name, int& key, int& mods) {
         mods |= GLFW_MOD_SHIFT;
         k = k.substr(6);
     }
-    if (k.size() == 1 && std::isalpha(static_cast<unsigned char>(k[0]))) { key = GLFW_KEY_A + (k[0] - 'A'); return; }
-    if (k.size() == 1 && std::isdigit(static_cast<unsigned char>(k[0]))) { key = GLFW_KEY_0 + (k[0] - '0'); return; }
-    if (k == "F12") { key = GLFW_KEY_F12; return; }
-    if (k == "ESCAPE" || k == "ESC") { key = GLFW_KEY_ESCAPE; return; }
+    if (k.size() == 1 && std::isalpha(static_cast<unsigned char>(k[0]))) {
+        key = GLFW_KEY_A + (k[0] - 'A');
+        return;
+    }
+    if (k.size() == 1 && std::isdigit(static_cast<unsigned char>(k[0]))) {
+        key = GLFW_KEY_0 + (k[0] - '0');
+        return;
+    }
+    if (k == "F12") {
+        key = GLFW_KEY_F12;
+        return;
+    }
+    if (k == "ESCAPE" || k == "ESC") {
+        key = GLFW_KEY_ESCAPE;
+        return;
+    }
     throw InputError("unknown key '" + name + "' (expected a letter, a digit, F12 or ESCAPE, optionally shift+)");
 }
 
@@ -91,8 +103,9 @@ std::vector<ScriptCommand> loadScript(const std::filesystem::path& file) {
                 throw InputError(where + e.what());
             }
         }
-        if ((c.name == "resize" && (c.numbers[0] < 1 || c.numbers[1] < 1)) || (c.name == "frame" && !c.numbers.empty() && c.numbers[0] < 0) ||
-            (c.name == "zoom" && c.numbers[0] <= 0) || (c.name == "sleep" && c.numbers[0] < 0) || (c.name == "camera" && c.numbers[0] < 0))
+        if ((c.name == "resize" && (c.numbers[0] < 1 || c.numbers[1] < 1)) ||
+            (c.name == "frame" && !c.numbers.empty() && c.numbers[0] < 0) || (c.name == "zoom" && c.numbers[0] <= 0) ||
+            (c.name == "sleep" && c.numbers[0] < 0) || (c.name == "camera" && c.numbers[0] < 0))
             throw InputError(where + "'" + c.name + "': argument out of range");
         out.push_back(std::move(c));
     }

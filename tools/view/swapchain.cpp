@@ -88,9 +88,8 @@ Swapchain::Swapchain(VulkanContext& ctx, VkSurfaceKHR surface, VkSurfaceFormatKH
     info.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
                       (canReadBack_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    info.preTransform = (caps.supportedTransforms & VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR)
-                            ? VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR
-                            : caps.currentTransform;
+    info.preTransform = (caps.supportedTransforms & VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR) ? VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR
+                                                                                           : caps.currentTransform;
     info.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
                               ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
                               : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
@@ -104,7 +103,8 @@ Swapchain::Swapchain(VulkanContext& ctx, VkSurfaceKHR surface, VkSurfaceFormatKH
     images_.resize(imageCount);
     VK_CHECK(vkGetSwapchainImagesKHR(ctx.device(), swapchain_, &imageCount, images_.data()));
     for (VkImage image : images_)
-        views_.push_back(createImageView(ctx, image, VK_IMAGE_VIEW_TYPE_2D, format.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1));
+        views_.push_back(
+            createImageView(ctx, image, VK_IMAGE_VIEW_TYPE_2D, format.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1));
 }
 
 Swapchain::~Swapchain() {

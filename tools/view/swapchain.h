@@ -23,8 +23,8 @@ VkSurfaceFormatKHR chooseSurfaceFormat(VkPhysicalDevice physicalDevice, VkSurfac
 
 class Swapchain {
 public:
-    Swapchain(VulkanContext& ctx, VkSurfaceKHR surface, VkSurfaceFormatKHR format, PresentModeChoice mode,
-              VkExtent2D wanted, VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE);
+    Swapchain(VulkanContext& ctx, VkSurfaceKHR surface, VkSurfaceFormatKHR format, PresentModeChoice mode, VkExtent2D wanted,
+              VkSwapchainKHR oldSwapchain = VK_NULL_HANDLE);
     ~Swapchain();
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;

@@ -48,11 +48,10 @@ const char* presentModeName(VkPresentModeKHR m) {
     }
 }
 
-const char* kHelp =
-    "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
-    "1-9: the scene's cameras    0 or R: back to the start camera\n"
-    "L / shift+L: turn the first light    S: render scale    H: overlay    P or F12: screenshot\n"
-    "letters listed under effects: toggle them    Esc: quit";
+const char* kHelp = "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
+                    "1-9: the scene's cameras    0 or R: back to the start camera\n"
+                    "L / shift+L: turn the first light    S: render scale    H: overlay    P or F12: screenshot\n"
+                    "letters listed under effects: toggle them    Esc: quit";
 
 } // namespace
 
@@ -62,17 +61,14 @@ std::pair<uint32_t, uint32_t> initialWindowSize(const scene::Scene& scene, int c
                               scene.cameras[size_t(std::max(camera, 0))].type == scene::Camera::Type::Perspective &&
                               scene.cameras[size_t(std::max(camera, 0))].aspectRatio > 0;
     if (!cameraAspect) return {width ? width : 1280, height ? height : 720};
-    const OutputSize size = height ? outputSize(scene, camera, std::nullopt, height)
-                                   : outputSize(scene, camera, width ? width : 1280u, std::nullopt);
+    const OutputSize size =
+        height ? outputSize(scene, camera, std::nullopt, height) : outputSize(scene, camera, width ? width : 1280u, std::nullopt);
     return {size.width, size.height};
 }
 
 Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<ScriptCommand> script)
-    : options_(options),
-      original_(std::move(scene)),
-      script_(std::move(script)),
-      window_(int(options.width), int(options.height), "obscura-view: " + options.scene),
-      ctx_(contextOptions(options_, glfw_)),
+    : options_(options), original_(std::move(scene)), script_(std::move(script)),
+      window_(int(options.width), int(options.height), "obscura-view: " + options.scene), ctx_(contextOptions(options_, glfw_)),
       surface_(ctx_.instance(), window_),
       presenter_(std::make_unique<Presenter>(ctx_, surface_.get(), options.color == ColorMode::Srgb, options.presentMode,
                                              VkExtent2D{options.width, options.height})),
@@ -151,7 +147,8 @@ void Viewer::followWindowSize() {
 VkExtent2D Viewer::renderSize() const {
     const VkExtent2D e = presenter_->extent();
     if (renderScale_ >= 1.0) return e;
-    return {std::max(1u, uint32_t(std::lround(e.width * renderScale_))), std::max(1u, uint32_t(std::lround(e.height * renderScale_)))};
+    return {std::max(1u, uint32_t(std::lround(e.width * renderScale_))),
+            std::max(1u, uint32_t(std::lround(e.height * renderScale_)))};
 }
 
 void Viewer::rotateFirstLight(double degrees) {
@@ -174,8 +171,10 @@ void Viewer::onKey(int key, int mods) {
         window_.requestClose();
     } else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
         const int index = key - GLFW_KEY_1;
-        if (index < int(original_.cameras.size())) camera_.reset(original_, index);
-        else logMessage(LogLevel::Warn, "the scene has no camera " + std::to_string(index));
+        if (index < int(original_.cameras.size()))
+            camera_.reset(original_, index);
+        else
+            logMessage(LogLevel::Warn, "the scene has no camera " + std::to_string(index));
     } else if (key == GLFW_KEY_0 || key == GLFW_KEY_R) {
         camera_.reset(original_, options_.camera);
     } else if (key == GLFW_KEY_L) {
@@ -250,13 +249,14 @@ OverlayContent Viewer::overlayContent() const {
            << (original_.cameras.empty() ? std::string("framing of the bounds")
                                          : "scene camera " + std::to_string(std::max(camera_.cameraIndex(), 0)))
            << (camera_.moved() ? " (orbited)" : "") << "\n";
-    if (lights_.empty()) status << "light: headlight (the scene has none)";
+    if (lights_.empty())
+        status << "light: headlight (the scene has none)";
     else {
         const auto& l = lights_[0];
         char text[160];
         if (l.type == scene::Light::Type::Directional)
-            std::snprintf(text, sizeof(text), "first light: directional, towards (%.2f %.2f %.2f)", l.direction.x,
-                          l.direction.y, l.direction.z);
+            std::snprintf(text, sizeof(text), "first light: directional, towards (%.2f %.2f %.2f)", l.direction.x, l.direction.y,
+                          l.direction.z);
         else
             std::snprintf(text, sizeof(text), "first light: %s at (%.2f %.2f %.2f)",
                           l.type == scene::Light::Type::Point ? "point" : "spot", l.position.x, l.position.y, l.position.z);
@@ -280,8 +280,10 @@ void Viewer::noteFrameTime(double ms) {
         renderMsSum_ += lastRenderMs_;
         presentMsSum_ += lastPresentMs_;
         for (const auto& pass : renderer_->lastPasses()) {
-            if (pass.kind == "compute") mapsMsSum_ += pass.ms, ++mapBuildsSum_;
-            else sceneMsSum_ += pass.ms;
+            if (pass.kind == "compute")
+                mapsMsSum_ += pass.ms, ++mapBuildsSum_;
+            else
+                sceneMsSum_ += pass.ms;
         }
     }
     const auto now = Clock::now();
@@ -308,8 +310,8 @@ void Viewer::renderAndPresent(const std::string& captureFile) {
         lastRenderMs_ = std::chrono::duration<double, std::milli>(presentStart - renderStart).count();
         overlay_->build(overlayContent());
         const bool capture = !captureFile.empty();
-        const auto result = presenter_->present(renderer_->target().color, [&](VkCommandBuffer cmd) { overlay_->draw(cmd); },
-                                               capture);
+        const auto result = presenter_->present(
+            renderer_->target().color, [&](VkCommandBuffer cmd) { overlay_->draw(cmd); }, capture);
         lastPresentMs_ = std::chrono::duration<double, std::milli>(Clock::now() - presentStart).count();
         if (result == Presenter::Result::NotPresented) {
             presenter_->recreate(framebufferExtent(window_));
@@ -340,17 +342,24 @@ bool Viewer::runScriptUntilFrame() {
             }
             return true;
         }
-        if (c.name == "orbit") camera_.orbit(c.numbers[0], c.numbers[1]);
-        else if (c.name == "pan") camera_.pan(c.numbers[0], c.numbers[1], double(presenter_->extent().height));
-        else if (c.name == "zoom") camera_.zoom(c.numbers[0]);
+        if (c.name == "orbit")
+            camera_.orbit(c.numbers[0], c.numbers[1]);
+        else if (c.name == "pan")
+            camera_.pan(c.numbers[0], c.numbers[1], double(presenter_->extent().height));
+        else if (c.name == "zoom")
+            camera_.zoom(c.numbers[0]);
         else if (c.name == "key") {
             int key = 0, mods = 0;
             parseKeyName(c.args[0], key, mods);
             onKey(key, mods);
-        } else if (c.name == "camera") onKey(GLFW_KEY_1 + int(c.numbers[0]), 0);
-        else if (c.name == "light") rotateFirstLight(c.numbers[0]);
-        else if (c.name == "resize") window_.resize(int(c.numbers[0]), int(c.numbers[1]));
-        else if (c.name == "screenshot") pendingScreenshot_ = c.args[0];
+        } else if (c.name == "camera")
+            onKey(GLFW_KEY_1 + int(c.numbers[0]), 0);
+        else if (c.name == "light")
+            rotateFirstLight(c.numbers[0]);
+        else if (c.name == "resize")
+            window_.resize(int(c.numbers[0]), int(c.numbers[1]));
+        else if (c.name == "screenshot")
+            pendingScreenshot_ = c.args[0];
         else if (c.name == "sleep") {
             const auto until = Clock::now() + std::chrono::duration<double, std::milli>(c.numbers[0]);
             while (Clock::now() < until && !window_.shouldClose())

@@ -36,12 +36,12 @@ struct ViewerOptions {
     bool validation = false;
     bool synchronizationValidation = false; // OBSCURA_SYNC_VALIDATION=1
     bool overlay = true;
-    int frames = 0;          // > 0: render this many frames (after the script), then exit
-    std::string screenshot;  // with frames or a script: the last frame's PNG
+    int frames = 0;         // > 0: render this many frames (after the script), then exit
+    std::string screenshot; // with frames or a script: the last frame's PNG
     std::string script;
     bool printFps = false;
-    double spinDegrees = 0;  // orbit this much per frame (benchmarks)
-    double renderScale = 1;  // render at this fraction of the window's size; the blit scales up
+    double spinDegrees = 0;                      // orbit this much per frame (benchmarks)
+    double renderScale = 1;                      // render at this fraction of the window's size; the blit scales up
     std::optional<scene::Background> background; // --background: overrides the scene's
 };
 

@@ -26,8 +26,7 @@ GlfwLibrary::GlfwLibrary() {
     glfwSetErrorCallback([](int code, const char* description) {
         logMessage(LogLevel::Warn, "GLFW error " + std::to_string(code) + ": " + (description ? description : ""));
     });
-    if (!glfwInit())
-        throw DeviceError("glfwInit failed (" + lastGlfwError() + "); is DISPLAY set to a running X server?");
+    if (!glfwInit()) throw DeviceError("glfwInit failed (" + lastGlfwError() + "); is DISPLAY set to a running X server?");
     if (!glfwVulkanSupported()) {
         glfwTerminate();
         throw DeviceError("GLFW found no Vulkan loader (libvulkan.so.1)");
@@ -47,8 +46,9 @@ Window::Window(int width, int height, const std::string& title) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-    if (!window_) throw DeviceError("glfwCreateWindow " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " failed: " + lastGlfwError());
+    if (!window_)
+        throw DeviceError("glfwCreateWindow " + std::to_string(width) + "x" + std::to_string(height) +
+                          " failed: " + lastGlfwError());
 }
 
 Window::~Window() { glfwDestroyWindow(window_); }
@@ -68,8 +68,8 @@ void Window::resize(int width, int height) {
         if (w == width && h == height) return;
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    logMessage(LogLevel::Warn, "the window system did not resize the window to " + std::to_string(width) + "x" +
-                                   std::to_string(height));
+    logMessage(LogLevel::Warn,
+               "the window system did not resize the window to " + std::to_string(width) + "x" + std::to_string(height));
 }
 
 VkSurfaceKHR Window::createSurface(VkInstance instance) const {

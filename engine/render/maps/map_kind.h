@@ -18,7 +18,7 @@ namespace obscura {
 // What a map's parameters may be computed from, at build time.
 struct MapBuildInputs {
     const PlannedMap& plan;
-    const PlannedLut* table = nullptr;                       // texture-shading tables only
+    const PlannedLut* table = nullptr;                        // texture-shading tables only
     const scene::EnvironmentExtension* environment = nullptr; // the scene's OBSCURA_environment
     glm::mat3 eyeToWorld{1};                                  // the current view's rotation, inverted
     glm::vec3 sunDirection{0};                                // world, unit: the analytic sky's sun
@@ -30,13 +30,13 @@ constexpr uint32_t kMaxMapParamsBytes = 128; // the guaranteed push-constant min
 struct MapKind {
     enum class Shape { Square, Cube, Row }; // N x N, six N x N faces, N x 1
     const char* name;
-    const char* shader;       // the compute shader in shaders/
+    const char* shader; // the compute shader in shaders/
     Shape shape = Shape::Square;
     bool samplesEnvironment = false; // binds the environment source, compiled with ENV_SOURCE
     bool mipmapped = true;           // tables are looked up at exact (s, t): no mips
     VkSamplerAddressMode wrapU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    bool followsViewRotation = false; // rebuilt when the camera turns
-    bool followsLight = false;        // rebuilt when the first light moves
+    bool followsViewRotation = false;        // rebuilt when the camera turns
+    bool followsLight = false;               // rebuilt when the first light moves
     uint32_t localSizeX = 8, localSizeY = 8; // the shader's workgroup size
     // Extra defines of the kind's shader (beyond MAP_FORMAT and ENV_SOURCE); may be null.
     void (*addDefines)(const MapBuildInputs& in, ShaderDefines& defines) = nullptr;

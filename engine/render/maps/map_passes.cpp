@@ -39,14 +39,12 @@ const char* glslFormat(MapFormat f) {
     return "rgba16f";
 }
 
-
 // Unit direction from the eye to the first light, in eye space (headlight (0,0,1) without one).
 glm::vec3 eyeLightDirection(const ViewSetup& view, const std::vector<scene::Light>& lights) {
     if (lights.empty()) return {0, 0, 1};
     const scene::Light& l = lights.front();
-    glm::dvec3 d = l.type == scene::Light::Type::Directional
-                       ? glm::dmat3(view.view) * glm::dvec3(-l.direction)
-                       : glm::dvec3(view.view * glm::dvec4(glm::dvec3(l.position), 1.0));
+    glm::dvec3 d = l.type == scene::Light::Type::Directional ? glm::dmat3(view.view) * glm::dvec3(-l.direction)
+                                                             : glm::dvec3(view.view * glm::dvec4(glm::dvec3(l.position), 1.0));
     const double len = glm::length(d);
     return len > 0 ? glm::vec3(d / len) : glm::vec3(0, 0, 1);
 }
@@ -93,12 +91,13 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
     if (needsEnvironment) environment_ = resolveEnvironmentSource(ctx, gpuScene, scene, sceneCube);
     const int envSource = environment_.shaderSource;
 
-    setLayout_ = createDescriptorSetLayout(ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                                                 {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                                  VK_SHADER_STAGE_COMPUTE_BIT}});
+    setLayout_ = createDescriptorSetLayout(
+        ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+              {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
     const uint32_t count = uint32_t(plan.maps.size() + plan.luts.size());
-    pool_ = createDescriptorPool(ctx, count, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
+    pool_ = createDescriptorPool(ctx, count,
+                                 {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
     std::vector<std::pair<PlannedMap, int>> builds;
     for (const auto& planned : plan.maps) builds.push_back({planned, -1});
@@ -125,9 +124,10 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         desc.cube = cube;
         VkFormatProperties props;
         vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), desc.format, &props);
-        const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
-                                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-        desc.mipLevels = kind.mipmapped && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
+        const VkFormatFeatureFlags blit =
+            VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+        desc.mipLevels =
+            kind.mipmapped && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         map->image = createImage(ctx, desc);
@@ -138,14 +138,15 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         sd.wrapV = sd.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         map->sampler = createSampler(ctx, sd);
 
-        const MapBuildInputs inputs{map->plan, tableIndex >= 0 ? &map->table : nullptr, scene.environment ? &*scene.environment : nullptr};
+        const MapBuildInputs inputs{map->plan, tableIndex >= 0 ? &map->table : nullptr,
+                                    scene.environment ? &*scene.environment : nullptr};
         ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
         if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
         if (kind.addDefines) kind.addDefines(inputs, defines);
         map->pipeline = createComputePipeline(ctx, pipelineLayout_, compiler.compile(ShaderStage::Compute, kind.shader, defines));
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
-        writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView, VK_NULL_HANDLE,
-                             VK_IMAGE_LAYOUT_GENERAL);
+        writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView,
+                             VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         const bool sampled = kind.samplesEnvironment && environment_.image;
         writeImageDescriptor(ctx, map->set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                              sampled ? environment_.image->view : gpuScene.placeholder().view,
@@ -157,8 +158,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
 
 MapPasses::~MapPasses() = default;
 
-void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights,
-                       GpuTimer& timer, uint32_t& interval, std::vector<PassTiming>& passes) {
+void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights, GpuTimer& timer,
+                       uint32_t& interval, std::vector<PassTiming>& passes) {
     const glm::mat3 eyeToWorld = glm::mat3(glm::transpose(glm::dmat3(view.view))); // inverse of a rotation
     const glm::vec3 light = eyeLightDirection(view, lights);
     for (auto& map : maps_) {
@@ -245,9 +246,14 @@ VkSampler MapPasses::lutSampler(int index) const {
 nlohmann::json MapPasses::toJson() const {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& m : maps_)
-        j.push_back({{"name", m->name}, {"size", m->plan.size}, {"format", scene::toString(m->plan.format)},
-                     {"samples", m->plan.samples}, {"ms", m->lastMs}, {"builds", m->builds},
-                     {"bytes", m->image.bytes}, {"mipLevels", m->image.desc.mipLevels}});
+        j.push_back({{"name", m->name},
+                     {"size", m->plan.size},
+                     {"format", scene::toString(m->plan.format)},
+                     {"samples", m->plan.samples},
+                     {"ms", m->lastMs},
+                     {"builds", m->builds},
+                     {"bytes", m->image.bytes},
+                     {"mipLevels", m->image.desc.mipLevels}});
     return j;
 }
 

@@ -24,14 +24,14 @@ struct PassTiming;
 
 class MapPasses {
 public:
-    MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene,
-              const scene::Scene& scene, const RenderPlan& plan, const SceneCubePass* sceneCube = nullptr);
+    MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner& runner, GpuScene& gpuScene, const scene::Scene& scene,
+              const RenderPlan& plan, const SceneCubePass* sceneCube = nullptr);
     ~MapPasses();
 
     // Records the builds of every map whose inputs changed since it was last built; each
     // build is one timed pass appended to `passes` (timer interval `interval`++).
-    void record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights,
-                GpuTimer& timer, uint32_t& interval, std::vector<PassTiming>& passes);
+    void record(VkCommandBuffer cmd, const ViewSetup& view, const std::vector<scene::Light>& lights, GpuTimer& timer,
+                uint32_t& interval, std::vector<PassTiming>& passes);
     void noteTimings(const std::vector<PassTiming>& passes);
     // Marks every map and table stale, so the next frame rebuilds them (the bench times builds).
     void invalidate();

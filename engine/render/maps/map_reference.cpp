@@ -49,8 +49,7 @@ glm::dvec3 cubeDirection(int face, glm::dvec2 c) {
 glm::dvec3 cubeMapTexel(int face, int i, int j, int N, int k, glm::dvec3 sun) {
     glm::dvec3 sum(0);
     for (int b = 0; b < k; ++b)
-        for (int a = 0; a < k; ++a)
-            sum += skyColor(glm::normalize(cubeDirection(face, discPoint(i, j, a, b, N, k))), sun);
+        for (int a = 0; a < k; ++a) sum += skyColor(glm::normalize(cubeDirection(face, discPoint(i, j, a, b, N, k))), sun);
     return sum / double(k * k);
 }
 

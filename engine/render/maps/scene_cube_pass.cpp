@@ -32,8 +32,8 @@ ViewSetup SceneCubePass::faceView(glm::dvec3 origin, int face, float znear) {
     return v;
 }
 
-SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Renderer& renderer,
-                             const scene::Scene& scene, const RenderPlan& plan)
+SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Renderer& renderer, const scene::Scene& scene,
+                             const RenderPlan& plan)
     : ctx_(ctx), renderer_(renderer) {
     const auto& env = *scene.environment;
     node_ = env.sceneNode;
@@ -60,9 +60,11 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Rende
     desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     cube_ = createImage(ctx, desc);
-    storageView_ = createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, kCubeFormat, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6);
+    storageView_ =
+        createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, kCubeFormat, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6);
     for (uint32_t f = 0; f < 6; ++f)
-        faceViews_[f] = createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D, kCubeFormat, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, f, 1);
+        faceViews_[f] =
+            createImageView(ctx, cube_.image, VK_IMAGE_VIEW_TYPE_2D, kCubeFormat, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, f, 1);
     ImageDesc d;
     d.width = d.height = size_;
     d.format = kDepthFormat;
@@ -80,7 +82,8 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Rende
                                                           {{"MAP_FORMAT", "rgba16f"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
     pool_ = createDescriptorPool(ctx, 7, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 6}});
     skySet_ = allocateDescriptorSet(ctx, pool_, skyLayout_);
-    writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+    writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
+                         VK_IMAGE_LAYOUT_GENERAL);
 
     pipelines_ = renderer.createMeshPipelines(kCubeFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, /*mirroredView=*/true);
     for (int f = 0; f < 6; ++f) {
@@ -92,8 +95,8 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Rende
     (void)plan;
 }
 
-bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>& lights, GpuTimer& timer,
-                           uint32_t& interval, std::vector<PassTiming>& passes) {
+bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>& lights, GpuTimer& timer, uint32_t& interval,
+                           std::vector<PassTiming>& passes) {
     (void)lights; // they reach the faces through Renderer::fillFrameData
     std::array<GpuFrameData, 6> frames{};
     for (int f = 0; f < 6; ++f) renderer_.fillFrameData(faceView(origin_, f, znear_), frames[f]);
