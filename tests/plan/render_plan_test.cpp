@@ -176,9 +176,11 @@ TEST(RenderPlan, GlLightingLeavesTextureShadingAndBumpToTheirOwnShading) {
     options.lighting = LightingMode::Gl;
     for (const char* name : {"effect_texture_shading.gltf", "effect_bump_mapping.gltf"}) {
         const RenderPlan plan = buildRenderPlan(load(name), options);
-        for (const auto& p : plan.pipelines)
-            if (hasDefine(p, "TEXTURE_SHADING") || hasDefine(p, "BUMP"))
+        for (const auto& p : plan.pipelines) {
+            if (hasDefine(p, "TEXTURE_SHADING") || hasDefine(p, "BUMP")) {
                 EXPECT_FALSE(hasDefine(p, "LIGHTING_GL")) << name << ": " << p.name;
+            }
+        }
     }
 }
 

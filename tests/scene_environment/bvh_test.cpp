@@ -100,7 +100,9 @@ TEST(BvhBench, BuildsAMillionTriangleMesh) {
     for (const Ray& r : rays) {
         const Hit a = raytrace::traceClosest(bvh, r), b = bruteForce(bvh, r);
         ASSERT_EQ(bool(a), bool(b));
-        if (a) EXPECT_EQ(a.t, b.t);
+        if (a) {
+            EXPECT_EQ(a.t, b.t);
+        }
     }
 }
 

@@ -96,7 +96,9 @@ TEST_F(RayTraceGpuTest, SkippedNodeIsInvisible) {
     for (size_t i = 0; i < rays.size(); ++i) {
         const raytrace::Hit cpu = raytrace::traceClosest(bvh, rays[i], 2);
         ASSERT_EQ(hits[i].triangle.x >= 0, bool(cpu));
-        if (cpu) EXPECT_NE(bvh.triangles[size_t(hits[i].triangle.x)].node, 2);
+        if (cpu) {
+            EXPECT_NE(bvh.triangles[size_t(hits[i].triangle.x)].node, 2);
+        }
     }
 }
 

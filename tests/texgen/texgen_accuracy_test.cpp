@@ -40,8 +40,6 @@ constexpr double kUnitAbsolute = 1e-6;
 constexpr double kDivideRelative = 1.2e-7;
 constexpr size_t kRandomCount = 100000;
 
-bool isLinear(TexgenMode m) { return m == TexgenMode::ObjectLinear || m == TexgenMode::EyeLinear; }
-
 struct Named {
     std::string name;
     ProbeVertex vertex;
@@ -581,7 +579,9 @@ TEST_F(TexgenHardCases, EyeLinearFarFromOriginKeepsPrecisionNearTheCamera) {
 TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
     // The renderer's own path: a world-fixed eye plane (eyePlaneSpace "world", p V^-1 formed by
     // Renderer from the scene's camera) on a quad and camera 1e5 from the origin. The plane
-    // s = x_world - 1e5 + 0.5 runs 0..1 across the quad; the texture is a float ramp whose
+    // s = x_world - 1e5 + 0.3 runs -0.2..0.8 across the quad (its offset -99999.7 is not a float:
+    // formed in float32 the plane would be off by up to half an ulp of 1e5, 0.004 in s, far
+    // beyond the bound; a plane like -99999.5 would hide that); the texture is a float ramp whose
     // texel i holds (i + 0.5) / W, so LINEAR filtering returns s itself and the red channel
     // (REPLACE, legacy colour, float target) reads s back. Reference: the pixel ray meets the
     // quad (tests/effects/grid_reference.h), s from its exact world x. Bound: the filter's
@@ -592,7 +592,7 @@ TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
     scene::Material m;
     m.unlit = true;
     scene::TexgenExtension tg;
-    tg.coords[0] = {TexgenMode::EyeLinear, glm::dvec4(1, 0, 0, -1e5 + 0.5)};
+    tg.coords[0] = {TexgenMode::EyeLinear, glm::dvec4(1, 0, 0, -1e5 + 0.3)};
     tg.coords[1] = {TexgenMode::EyeLinear, glm::dvec4(0, 0, 0, 0.5)};
     tg.eyePlaneSpace = scene::EyePlaneSpace::World;
     tg.combine = scene::Combine::Replace;
@@ -620,7 +620,7 @@ TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
     const Rendered r = render(s, settings);
     const double rampEdge = 0.5 / kRamp; // clamp-to-edge flattens the ramp beyond the outer texel centres
     auto shade = [&](const GridPoint& g) -> ColorRange {
-        const double sv = std::clamp(g.uv.x, rampEdge, 1.0 - rampEdge); // x_world - 1e5 + 0.5 = u
+        const double sv = std::clamp(g.uv.x - 0.2, rampEdge, 1.0 - rampEdge); // x_world - 1e5 + 0.5 = u
         return glm::dvec3(sv, 0.5, 0.0);
     };
     const double bound = 1.0 / (256.0 * kRamp) + 1e-5;
