@@ -12,18 +12,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::string& message) { throw InputError(what + ": " + message); }
 
-int componentSize(int componentType) {
-    switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-    }
-}
-
 int typeComponents(int type) {
     switch (type) {
     case TINYGLTF_TYPE_SCALAR: return 1;
@@ -113,6 +101,18 @@ const tinygltf::Accessor& accessorAt(const tinygltf::Model& model, int index, co
 }
 
 } // namespace
+
+int componentSize(int componentType) {
+    switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+    }
+}
 
 int accessorComponents(const tinygltf::Model& model, int index, const std::string& what) {
     const auto& a = accessorAt(model, index, what);

@@ -18,6 +18,9 @@ std::vector<float> readAccessorFloats(const tinygltf::Model& model, int accessor
 // Index data (unsigned byte, short or int); values are not checked against a vertex count.
 std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int accessor, const std::string& what);
 // Number of components of the accessor's type (1 SCALAR .. 16 MAT4); throws if unknown.
+// Bytes of one component of a glTF componentType (1, 2 or 4); 0 for an unknown type.
+int componentSize(int componentType);
+
 int accessorComponents(const tinygltf::Model& model, int accessor, const std::string& what);
 
 } // namespace obscura::scene

@@ -1,5 +1,7 @@
 #include "scene/compressed_geometry.h"
 
+#include "scene/accessor_reader.h"
+
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -128,18 +130,6 @@ DracoPrimitive dracoPrimitive(const json& primitive, const json& ext, int m, int
     return d;
 }
 
-int componentBytes(int componentType) {
-    switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-    }
-}
-
 int typeComponents(int type) {
     switch (type) {
     case TINYGLTF_TYPE_SCALAR: return 1;
@@ -264,7 +254,7 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
         if (accessor < 0 || size_t(accessor) >= model.accessors.size())
             fail(name, primPath + ".attributes." + attribute, "accessor " + std::to_string(accessor) + " does not exist");
         const auto& a = model.accessors[size_t(accessor)];
-        const int components = typeComponents(a.type), bytes = componentBytes(a.componentType);
+        const int components = typeComponents(a.type), bytes = componentSize(a.componentType);
         if (!components || !bytes)
             fail(name, primPath + ".attributes." + attribute,
                  "a Draco attribute must be SCALAR or VECn of a known componentType");
