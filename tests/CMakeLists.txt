@@ -51,3 +51,8 @@ endif()
 # The C++ tree follows .clang-format (tools/format.sh formats it).
 find_program(CLANG_FORMAT_EXECUTABLE clang-format REQUIRED)
 add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_SOURCE_DIR}/tools/format.sh --check)
+
+# Every mutant of tools/mutants.txt still applies (its line occurs once) and its test filters
+# select tests, so the mutation run (tools/mutate.sh) cannot rot silently.
+add_test(NAME Mutants.EveryMutantAppliesToTheTree COMMAND bash ${CMAKE_SOURCE_DIR}/tools/mutate.sh --verify ${CMAKE_BINARY_DIR})
+set_tests_properties(Mutants.EveryMutantAppliesToTheTree PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

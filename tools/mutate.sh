@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
 # Mutation run: do the tests catch the bugs they are named for?
 #
-#   bash tools/mutate.sh [--list] [--only SUBSTRING]
+#   bash tools/mutate.sh [--list] [--only SUBSTRING] [--verify [BUILD_DIR]]
+#
+# --verify checks the table against the tree without building or mutating anything: every
+# mutant's `from` text occurs exactly once in its file, and (with BUILD_DIR, whose bin/ holds
+# the test binaries) every test filter selects at least one test. ctest runs it
+# (Mutants.EveryMutantAppliesToTheTree), so a change that moves a mutated line or renames a
+# test must update tools/mutants.txt with it.
 #
 # Each mutant of tools/mutants.txt is a one-line change a user would see as wrong output or a
 # crash on bad input. The script never touches the checkout it is run from: it checks out the
@@ -19,12 +25,13 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scratch="${OBSCURA_MUTATE_DIR:-$root/build-mutate/tree}"
 jobs="${OBSCURA_MUTATE_JOBS:-2}"
-only="" list=0
+only="" list=0 verify=0 verify_build=""
 while [ $# -gt 0 ]; do
   case "$1" in
   --list) list=1 ;;
   --only) only="$2"; shift ;;
-  *) echo "mutate.sh: unknown argument '$1' (--list, --only SUBSTRING)" >&2; exit 2 ;;
+  --verify) verify=1; if [ $# -gt 1 ] && [ "${2#--}" = "$2" ]; then verify_build="$2"; shift; fi ;;
+  *) echo "mutate.sh: unknown argument '$1' (--list, --only SUBSTRING, --verify [BUILD_DIR])" >&2; exit 2 ;;
   esac
   shift
 done
@@ -59,6 +66,49 @@ mapfile -t mutants < <(parse)
 if [ "$list" -eq 1 ]; then
   for m in "${mutants[@]}"; do IFS=$'\x1f' read -r name tech file from to tests build <<<"$m"; printf '%-14s %-60s %s\n' "$tech" "$name" "$file"; done
   exit 0
+fi
+
+if [ "$verify" -eq 1 ]; then
+  printf '%s\n' "${mutants[@]}" | python3 -c '
+import fnmatch, os, subprocess, sys
+root, build = sys.argv[1], sys.argv[2]
+listed, problems, count = {}, 0, 0
+def tests_of(binary):  # every test name of a gtest binary, listed once
+    if binary not in listed:
+        out = subprocess.run([binary, "--gtest_list_tests"], capture_output=True, text=True).stdout
+        names, suite = [], ""
+        for line in out.splitlines():
+            if not line.startswith(" "): suite = line.split("#")[0].strip()
+            else: names.append(suite + line.split("#")[0].strip())
+        listed[binary] = names
+    return listed[binary]
+def selects(names, spec):  # a gtest filter: positive patterns, then "-" and negative ones, ":" between
+    pos, _, neg = spec.partition("-")
+    keep = lambda n, pats: any(fnmatch.fnmatchcase(n, p) for p in pats.split(":") if p)
+    return [n for n in names if keep(n, pos or "*") and not keep(n, neg)]
+for line in sys.stdin.read().splitlines():
+    name, tech, file, frm, to, tests, extra = line.split("\x1f")
+    count += 1
+    path = os.path.join(root, file)
+    if not os.path.isfile(path):
+        print(f"mutate.sh: mutant \"{name}\": {file} does not exist", file=sys.stderr); problems += 1; continue
+    n = open(path, encoding="utf-8").read().count(frm)
+    if n != 1:
+        print(f"mutate.sh: mutant \"{name}\": its from text occurs {n} times in {file} (must be once): {frm}", file=sys.stderr)
+        problems += 1
+    if not build: continue
+    for part in tests.split(";"):
+        binary, _, spec = part.partition(":")
+        exe = os.path.join(build, "bin", binary)
+        if not os.access(exe, os.X_OK):
+            print(f"mutate.sh: mutant \"{name}\": test binary {exe} not built", file=sys.stderr); problems += 1; continue
+        if not selects(tests_of(exe), spec):
+            print(f"mutate.sh: mutant \"{name}\": {binary} --gtest_filter={spec} selects no test", file=sys.stderr); problems += 1
+if problems:
+    sys.exit(f"mutate.sh: {problems} problems in tools/mutants.txt")
+print(f"mutate.sh: all {count} mutants apply to the tree" + (f" and select tests in {build}" if build else ""))
+' "$root" "$verify_build"
+  exit $?
 fi
 
 # The scratch worktree at the source checkout's HEAD.

@@ -28,6 +28,10 @@ struct GridPoint {
     glm::dvec3 eyePosition;
     glm::dvec3 normal; // interpolated, not normalised
     glm::dvec2 uv;
+    // The triangle hit: its three vertices (indices into the primitive's vertices) and the
+    // barycentric weights the rasteriser interpolates their attributes with.
+    size_t vertex[3] = {0, 0, 0};
+    double weight[3] = {0, 0, 0};
 };
 
 // The grid point seen through image point (px, py) (pixels, row 0 at the top), or none where
@@ -58,14 +62,19 @@ inline std::optional<GridPoint> gridPointAt(const scene::Scene& s, int n, double
     const scene::Primitive& p = s.meshes.at(0).primitives.at(0);
     const int i = std::clamp(int(u * n), 0, n - 1), j = std::clamp(int(v * n), 0, n - 1);
     const double fu = u * n - i, fv = v * n - j;
-    auto normalAt = [&](int ci, int cj) { return glm::dvec3(p.vertices[size_t(cj * (n + 1) + ci)].normal); };
+    auto index = [&](int ci, int cj) { return size_t(cj * (n + 1) + ci); };
     // grid() splits each cell into (a, c, b) and (b, c, d): a = (i, j), b = (i+1, j), c = (i, j+1).
-    glm::dvec3 normal;
-    if (fu + fv <= 1.0)
-        normal = (1.0 - fu - fv) * normalAt(i, j) + fu * normalAt(i + 1, j) + fv * normalAt(i, j + 1);
-    else
-        normal = (fu + fv - 1.0) * normalAt(i + 1, j + 1) + (1.0 - fv) * normalAt(i + 1, j) + (1.0 - fu) * normalAt(i, j + 1);
-    return GridPoint{eye, normal, {u, v}};
+    GridPoint g{eye, glm::dvec3(0), {u, v}};
+    const size_t b = index(i + 1, j), c = index(i, j + 1);
+    if (fu + fv <= 1.0) {
+        g.vertex[0] = index(i, j), g.vertex[1] = b, g.vertex[2] = c;
+        g.weight[0] = 1.0 - fu - fv, g.weight[1] = fu, g.weight[2] = fv;
+    } else {
+        g.vertex[0] = index(i + 1, j + 1), g.vertex[1] = b, g.vertex[2] = c;
+        g.weight[0] = fu + fv - 1.0, g.weight[1] = 1.0 - fv, g.weight[2] = 1.0 - fu;
+    }
+    for (int k = 0; k < 3; ++k) g.normal += g.weight[k] * glm::dvec3(p.vertices[g.vertex[k]].normal);
+    return g;
 }
 
 // common_math.glsl's documented safeNormalize contract: zero or unnormalisable gives the fallback.

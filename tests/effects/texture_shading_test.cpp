@@ -1,6 +1,10 @@
-// Texture shading: the lookup tables against their CPU formulas, and per-vertex against
-// per-pixel evaluation on a coarse mesh (Gouraud interpolation of s, t loses the highlight).
+// Texture shading: the lookup tables against their CPU formulas, and per-vertex and per-pixel
+// evaluation on a coarse mesh against references written from the contract (Gouraud
+// interpolation of s, t loses the highlight).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -47,25 +51,97 @@ TEST_F(TextureShading, TablesMatchTheirFormulasAtTexelCentres) {
     EXPECT_EQ(reference::safePow(0.0, 0.0), 1.0);
 }
 
-TEST_F(TextureShading, PerVertexLosesTheHighlightThatPerPixelKeepsOnACoarseMesh) {
+TEST_F(TextureShading, PerVertexInterpolatesTexcoordsAndLosesTheHighlightThatPerPixelKeeps) {
+    // A coarse 4 x 4 grid carrying the normals of a bulge, seen in perspective, a directional
+    // light whose highlight falls inside a cell. Per vertex, every pixel is the table looked up
+    // at the (s, t) computed at the triangle's vertices and interpolated (Gouraud, as glTexCoord
+    // values are); per fragment, at the (s, t) of the interpolated normal. Each image is checked
+    // pixel by pixel against its own reference and must not fit the other's (negative controls);
+    // the references alone show the claim: the brightest per-fragment pixel is brighter than any
+    // per-vertex pixel can be.
+    constexpr int kGrid = 4;
+    constexpr uint32_t kSize = 96;
+    const scene::Primitive bulge = grid(
+        kGrid, nullptr, [](float u, float v) { return glm::normalize(glm::vec3((u - 0.5f) * 1.6f, (0.5f - v) * 1.6f, 1.0f)); });
+    scene::TextureShadingExtension ts;
+    ts.shininess = 40;
+    scene::Light light; // directional; `direction` is where it travels (world = eye: camera unrotated)
+    light.direction = -glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f));
+    const glm::dvec3 L = -glm::normalize(glm::dvec3(light.direction));
+    auto sceneWith = [&](scene::Evaluate evaluate) {
+        scene::Material m;
+        ts.evaluate = evaluate;
+        m.textureShading = ts;
+        scene::Scene s = singlePrimitiveScene(bulge, m, /*orthographic=*/false);
+        s.lights.push_back(light);
+        return s;
+    };
+    const scene::Scene perVertex = sceneWith(scene::Evaluate::Vertex), perFragment = sceneWith(scene::Evaluate::Fragment);
+    auto renderFloat = [&](const scene::Scene& s, PlannedLut& lut) {
+        RenderPlan plan = buildRenderPlan(s, {});
+        EXPECT_EQ(plan.luts.size(), 1u);
+        lut = plan.luts.at(0);
+        RenderOptions ro;
+        ro.width = ro.height = kSize;
+        ro.floatTarget = true;
+        Renderer renderer(context(), compiler(), s, plan, ro);
+        renderer.renderFrame();
+        return renderer.readFloat();
+    };
+    PlannedLut lut;
+    const RgbaFloatImage vertexImage = renderFloat(perVertex, lut), fragmentImage = renderFloat(perFragment, lut);
+    ASSERT_FALSE(HasFailure());
+
+    const glm::dvec3 cameraPosition(glm::dvec4(perVertex.cameras.at(0).world[3]));
+    auto vertexEye = [&](size_t v) { return glm::dvec3(bulge.vertices[v].position) - cameraPosition; };
+    const auto vertexRange = [&](const GridPoint& g) { return textureShadingRangePerVertex(ts, lut, L, bulge, g, vertexEye); };
+    const auto fragmentRange = [&](const GridPoint& g) { return textureShadingRange(ts, lut, L, g); };
+    const auto floatRounding = [](double, double) { return 1e-5; };
+    const double margin = 1.5 / kSize;
+    const IntervalCheck vertex = checkAgainstGrid(vertexImage, perVertex, kGrid, margin, vertexRange, floatRounding);
+    const IntervalCheck fragment = checkAgainstGrid(fragmentImage, perFragment, kGrid, margin, fragmentRange, floatRounding);
+    const IntervalCheck vertexAsFragment = checkAgainstGrid(vertexImage, perVertex, kGrid, margin, fragmentRange, floatRounding);
+    const IntervalCheck fragmentAsVertex =
+        checkAgainstGrid(fragmentImage, perFragment, kGrid, margin, vertexRange, floatRounding);
+    std::cout << "[texture shading] per vertex: " << vertex.describe()
+              << "\n[texture shading] per fragment: " << fragment.describe()
+              << "\n[texture shading] per-vertex image against the per-fragment reference: " << vertexAsFragment.describe()
+              << "\n[texture shading] per-fragment image against the per-vertex reference: " << fragmentAsVertex.describe()
+              << "\n";
+    EXPECT_TRUE(vertex.passed()) << vertex.describe();
+    EXPECT_TRUE(fragment.passed()) << fragment.describe();
+    EXPECT_GT(vertexAsFragment.outside, vertexAsFragment.checked / 4) << "per vertex must not look per fragment";
+    EXPECT_GT(fragmentAsVertex.outside, fragmentAsVertex.checked / 4) << "per fragment must not look per vertex";
+
+    // The highlight, from the references at the pixel centres: the least the brightest
+    // per-fragment pixel can be against the most any per-vertex pixel can be (red + green + blue).
+    double fragmentPeakAtLeast = 0, vertexPeakAtMost = 0, renderedFragmentPeak = 0, renderedVertexPeak = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const auto g = gridPointAt(perVertex, kGrid, x + 0.5, y + 0.5, kSize, kSize, 0.0);
+            if (!g) continue;
+            const ColorRange f = fragmentRange(*g), v = vertexRange(*g);
+            fragmentPeakAtLeast = std::max(fragmentPeakAtLeast, f.lo.x + f.lo.y + f.lo.z);
+            vertexPeakAtMost = std::max(vertexPeakAtMost, v.hi.x + v.hi.y + v.hi.z);
+            const float* pv = &vertexImage.pixels[(size_t(y) * kSize + x) * 4];
+            const float* pf = &fragmentImage.pixels[(size_t(y) * kSize + x) * 4];
+            renderedVertexPeak = std::max(renderedVertexPeak, double(pv[0]) + pv[1] + pv[2]);
+            renderedFragmentPeak = std::max(renderedFragmentPeak, double(pf[0]) + pf[1] + pf[2]);
+        }
+    std::printf(
+        "brightest pixel (R+G+B): per fragment %.4f (reference at least %.4f), per vertex %.4f (reference at most %.4f)\n",
+        renderedFragmentPeak, fragmentPeakAtLeast, renderedVertexPeak, vertexPeakAtMost);
+    EXPECT_GT(fragmentPeakAtLeast, vertexPeakAtMost) << "the scene must show the highlight per fragment that per vertex loses";
+    EXPECT_GT(renderedFragmentPeak, renderedVertexPeak);
+}
+
+TEST_F(TextureShading, CoarseSpheresSceneMatchesItsGolden) {
+    // scenes/effect_texture_shading.gltf: per vertex (left) beside per fragment (right); the
+    // values are checked by the test above, this catches a regression of the scene as a whole.
     RenderSettings settings;
     settings.width = 320;
     settings.height = 160;
-    Rendered both = render("scenes/effect_texture_shading.gltf", settings);
-    // Left sphere: per vertex; right: per fragment. Compare the brightest pixel of each half.
-    auto brightest = [&](uint32_t x0, uint32_t x1) {
-        int best = 0;
-        for (uint32_t y = 0; y < both.image.height; ++y)
-            for (uint32_t x = x0; x < x1; ++x) {
-                const uint8_t* p = &both.image.pixels[(size_t(y) * both.image.width + x) * 4];
-                best = std::max(best, int(p[0]) + p[1] + p[2]);
-            }
-        return best;
-    };
-    const int vertexPeak = brightest(0, 160), pixelPeak = brightest(160, 320);
-    std::printf("brightest pixel: per vertex %d, per pixel %d (sum of RGB)\n", vertexPeak, pixelPeak);
-    EXPECT_GT(pixelPeak, vertexPeak + 60) << "per-pixel evaluation should keep a brighter highlight";
-    EXPECT_TRUE(matchesGolden("effect_texture_shading_wide", both.image));
+    EXPECT_TRUE(matchesGolden("effect_texture_shading_wide", render("scenes/effect_texture_shading.gltf", settings).image));
 }
 
 TEST_F(TextureShading, TexcoordsFollowTheLight) {

@@ -183,14 +183,18 @@ TEST_F(SceneCubeTest, AStaticSceneBuildsTheCubeOnceAndLightsRebuildIt) {
     renderer.renderFrame();
     EXPECT_EQ(renderer.sceneCube()->builds(), 1);
     for (const auto& m : renderer.mapsJson())
-        if (m["name"] == "cubeMap") EXPECT_EQ(m["builds"], 1) << "the cube map follows the scene cube only";
+        if (m["name"] == "cubeMap") {
+            EXPECT_EQ(m["builds"], 1) << "the cube map follows the scene cube only";
+        }
     auto lights = renderer.lights();
     lights[0].direction = glm::normalize(glm::vec3(0.5f, -1.0f, 0.2f));
     renderer.setLights(lights); // what the cube sees changed
     renderer.renderFrame();
     EXPECT_EQ(renderer.sceneCube()->builds(), 2);
     for (const auto& m : renderer.mapsJson())
-        if (m["name"] == "cubeMap") EXPECT_EQ(m["builds"], 2);
+        if (m["name"] == "cubeMap") {
+            EXPECT_EQ(m["builds"], 2);
+        }
     int cubePasses = 0;
     for (const auto& p : renderer.lastPasses()) cubePasses += p.name == "build sceneCube" ? 1 : 0;
     EXPECT_EQ(cubePasses, 1);
