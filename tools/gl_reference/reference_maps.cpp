@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <glm/gtc/packing.hpp>
-
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
 
@@ -23,7 +21,11 @@ glm::dvec3 phongLight(const scene::Scene& s, const ViewSetup& view) {
     return glm::normalize(glm::dvec3(view.view * glm::dvec4(glm::dvec3(l.position), 1.0)));
 }
 
-// One texel value stored as the map's format stores it: 8-bit UNORM (clamped), half or float.
+// One texel value as GL is given it: 8-bit UNORM (clamped, rounded to nearest as Vulkan's UNORM
+// conversion is) for an RGBA8 map, float otherwise. An RGBA16F map is handed over in float:
+// Vulkan lets an implementation round to half either to nearest or towards zero, and lavapipe's
+// maps are closer to the unrounded value (sphere-map chrome scene against GL: 64.9 dB given
+// float, 59.3 dB given round-to-nearest halves).
 class TexelWriter {
 public:
     TexelWriter(scene::Image& img, scene::MapFormat format) : img_(img), format_(format) {}
@@ -33,10 +35,7 @@ public:
             img_.rgba8.push_back(255);
             return;
         }
-        for (int k = 0; k < 3; ++k) {
-            const float f = float(c[k]);
-            img_.rgba32f.push_back(format_ == scene::MapFormat::RGBA16F ? glm::unpackHalf1x16(glm::packHalf1x16(f)) : f);
-        }
+        for (int k = 0; k < 3; ++k) img_.rgba32f.push_back(float(c[k]));
         img_.rgba32f.push_back(1.0f);
     }
 
@@ -115,7 +114,7 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
         case GeneratedMap::Stripes: {
             const int N = sizeOr(env.stripesSize);
             scene::Image img = sized(uint32_t(N), 1);
-            TexelWriter w(img, env.format);
+            TexelWriter w(img, scene::MapFormat::RGBA8); // stripes are always RGBA8 (docs/scene-format.md)
             for (int i = 0; i < N; ++i) w.put(glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth)));
             images.images.push_back(img);
             images.sampler = scene::Sampler{9729, 9987, 10497, 33071}; // trilinear, repeat along s (the contract's stripes)
