@@ -11,7 +11,7 @@ target_compile_options(obscura_util PRIVATE ${OBSCURA_WARNINGS})
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
 # render-test metric); the stb implementation
 # lives here, and scene/ decodes glTF images with it.
-add_library(obscura_image STATIC image/image_io.cpp image/image_compare.cpp)
+add_library(obscura_image STATIC image/image_io.cpp image/image_compare.cpp image/mip_chain.cpp)
 target_compile_options(obscura_image PRIVATE ${OBSCURA_WARNINGS})
 target_include_directories(obscura_image SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(obscura_image PUBLIC obscura_util PRIVATE PkgConfig::SPNG)
@@ -66,6 +66,7 @@ add_library(obscura_render STATIC
   render/background_pass.cpp
   render/maps/environment_source.cpp
   render/maps/map_passes.cpp
+  render/maps/mip_downsampler.cpp
   render/maps/map_reference.cpp
   render/maps/scene_cube_pass.cpp
   raytrace/bvh.cpp

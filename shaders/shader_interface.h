@@ -55,6 +55,10 @@
 #define BINDING_MAP_OUTPUT 0      // the storage image written
 #define BINDING_MAP_ENVIRONMENT 1 // the environment source sampled (equirect or cube)
 
+// ---- Bindings of the mip downsampling pass (mip_downsample.comp, one set a level).
+#define BINDING_MIP_SOURCE 0 // sampler2DArray: the level above, alone in its view
+#define BINDING_MIP_TARGET 1 // image2DArray: the level written
+
 // ---- Uniform blocks of the mesh pipelines.
 struct LightData {
     vec4 position;      // eye space; w = 0: xyz is the unit direction towards the light

@@ -2,11 +2,20 @@
 
 #include <cstring>
 
+#include "image/mip_chain.h"
 #include "render/gpu_types.h"
 
 #include "util/error.h"
 
 namespace obscura {
+
+namespace {
+std::vector<size_t> levelOffsets(const std::vector<MipLevel>& levels) {
+    std::vector<size_t> offsets;
+    for (const MipLevel& l : levels) offsets.push_back(l.offset);
+    return offsets;
+}
+} // namespace
 
 GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene& scene, ColorMode color)
     : ctx_(ctx), runner_(runner), scene_(scene), color_(color) {
@@ -80,10 +89,14 @@ const Image& GpuScene::texture2D(int imageIndex, bool colorData) {
     desc.mipLevels = mipLevelCount(src.width, src.height);
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Image image = createImage(ctx_, desc);
-    if (src.isHdr())
-        uploadImage(runner_, image, src.rgba32f.data(), src.rgba32f.size() * sizeof(float));
-    else
-        uploadImage(runner_, image, src.rgba8.data(), src.rgba8.size());
+    if (src.isHdr()) {
+        const MipChain<float> mips = buildMipChain(src.rgba32f.data(), src.width, src.height, 1, desc.mipLevels);
+        uploadImage(runner_, image, mips.data.data(), mips.data.size() * sizeof(float), levelOffsets(mips.levels));
+    } else {
+        const MipChain<uint8_t> mips = buildMipChain(src.rgba8.data(), src.width, src.height, 1, desc.mipLevels,
+                                                     srgb ? MipColorSpace::Srgb : MipColorSpace::Linear);
+        uploadImage(runner_, image, mips.data.data(), mips.data.size(), levelOffsets(mips.levels));
+    }
     return textures_.emplace(key, std::move(image)).first->second;
 }
 
@@ -110,7 +123,9 @@ const Image& GpuScene::cubeTexture(const std::array<int, 6>& faces, bool colorDa
     desc.mipLevels = mipLevelCount(size, size);
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Image image = createImage(ctx_, desc);
-    uploadImage(runner_, image, data.data(), data.size());
+    const MipChain<uint8_t> mips =
+        buildMipChain(data.data(), size, size, 6, desc.mipLevels, srgb ? MipColorSpace::Srgb : MipColorSpace::Linear);
+    uploadImage(runner_, image, mips.data.data(), mips.data.size(), levelOffsets(mips.levels));
     return cubes_.emplace(key, std::move(image)).first->second;
 }
 

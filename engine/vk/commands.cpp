@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
+#include "util/error.h"
 #include "vk/check.h"
 
 namespace obscura {
@@ -106,56 +108,31 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0Layout) {
-    const uint32_t levels = image.desc.mipLevels;
-    const VkPipelineStageFlags2 transfer = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    const VkPipelineStageFlags2 allCommands = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    // Level 0 becomes a blit source; the other levels start undefined.
-    transitionImage(cmd, image,
-                    {level0Layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, allCommands, transfer, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT},
-                    0, 1);
-    if (levels > 1)
-        transitionImage(cmd, image,
-                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, allCommands, transfer, 0,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                        1, levels - 1);
-    int32_t w = int32_t(image.desc.width), h = int32_t(image.desc.height);
-    for (uint32_t level = 1; level < levels; ++level) {
-        const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-        VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, image.desc.layers};
-        blit.srcOffsets[1] = {w, h, 1};
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, image.desc.layers};
-        blit.dstOffsets[1] = {nw, nh, 1};
-        vkCmdBlitImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       1, &blit, VK_FILTER_LINEAR);
-        transitionImage(cmd, image,
-                        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, transfer, transfer,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
-                        level, 1);
-        w = nw;
-        h = nh;
-    }
-    transitionImage(cmd, image,
-                    {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, allCommands,
-                     VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_SHADER_READ_BIT});
-}
-
-void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes) {
+void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes, const std::vector<size_t>& levelOffsets) {
+    if (levelOffsets.size() != image.desc.mipLevels)
+        throw DeviceError("uploadImage: " + std::to_string(levelOffsets.size()) + " level offsets for an image of " +
+                          std::to_string(image.desc.mipLevels) + " mip levels");
     VulkanContext& ctx = runner.context();
     Buffer staging = createBuffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
     std::memcpy(staging.mapped, data, bytes);
+    std::vector<VkBufferImageCopy> regions;
+    for (uint32_t level = 0; level < image.desc.mipLevels; ++level) {
+        VkBufferImageCopy region{};
+        region.bufferOffset = levelOffsets[level];
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, image.desc.layers};
+        region.imageExtent = {std::max(1u, image.desc.width >> level), std::max(1u, image.desc.height >> level), 1};
+        regions.push_back(region);
+    }
     runner.run([&](VkCommandBuffer cmd) {
         transitionImage(cmd, image,
                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT,
-                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                        0, 1);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, image.desc.layers};
-        region.imageExtent = {image.desc.width, image.desc.height, 1};
-        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        recordMipGeneration(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
+                               regions.data());
+        transitionImage(cmd, image,
+                        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_ACCESS_2_SHADER_READ_BIT});
     });
 }
 

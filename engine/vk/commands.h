@@ -1,6 +1,6 @@
 #pragma once
 // Recording and submitting work: one-shot submissions that wait for completion, layout
-// barriers, uploads, mip generation and readback.
+// barriers, uploads (every mip level given) and readback.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -45,12 +45,11 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition&
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                    VkAccessFlags2 dstAccess);
 
-// Copies `data` (every layer's mip 0, tightly packed, layer after layer) into the image,
-// generates the remaining mips by linear blits, and leaves it SHADER_READ_ONLY_OPTIMAL.
-void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes);
-// Fills the mips below level 0 by blits and leaves the whole image SHADER_READ_ONLY_OPTIMAL;
-// expects level 0 in TRANSFER_DST_OPTIMAL (or GENERAL, when fromGeneral).
-void recordMipGeneration(VkCommandBuffer cmd, Image& image, VkImageLayout level0Layout);
+// Copies `data` into every mip level of the image in one copy, one region a level (level l's
+// layers, tightly packed, layer after layer, start at levelOffsets[l]; one offset per level of
+// the image), and leaves it SHADER_READ_ONLY_OPTIMAL. image/mip_chain.h computes the levels.
+void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes,
+                 const std::vector<size_t>& levelOffsets = {0});
 
 void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t bytes);
 

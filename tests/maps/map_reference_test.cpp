@@ -255,6 +255,64 @@ TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
     }
 }
 
+// Every mip level of a generated map is the mean of the 2x2 texels of the level above it (2x1
+// for a row), as glGenerateMipmap makes it for even sizes: the level above read back and
+// averaged here in double precision. Tolerance: the texel format's rounding of that mean (half
+// a unit of an 8-bit value; one unit in the last place of a half float, 2^-10 relative, as
+// Vulkan leaves the rounding mode of a conversion to a narrower float to the implementation)
+// and float32 filtering's rounding.
+void expectEveryLevelIsTheMeanOfTheLevelAbove(MapPasses& maps, const Image& map, double relative, double absolute) {
+    ASSERT_EQ(map.desc.mipLevels, mipLevelCount(map.desc.width, map.desc.height)) << "the full chain";
+    for (uint32_t layer = 0; layer < map.desc.layers; ++layer) {
+        std::vector<float> above = maps.readTexels(map, layer, 0);
+        for (uint32_t level = 1; level < map.desc.mipLevels; ++level) {
+            const uint32_t aw = std::max(1u, map.desc.width >> (level - 1)), ah = std::max(1u, map.desc.height >> (level - 1));
+            const uint32_t w = std::max(1u, aw / 2), h = std::max(1u, ah / 2);
+            const std::vector<float> texels = maps.readTexels(map, layer, level);
+            ASSERT_EQ(texels.size(), size_t(w) * h * 4);
+            for (uint32_t j = 0; j < h; ++j)
+                for (uint32_t i = 0; i < w; ++i)
+                    for (int c = 0; c < 4; ++c) {
+                        double sum = 0;
+                        int n = 0;
+                        for (uint32_t y = j * ah / h; y < (j + 1) * ah / h; ++y)
+                            for (uint32_t x = i * aw / w; x < (i + 1) * aw / w; ++x, ++n)
+                                sum += above[(size_t(y) * aw + x) * 4 + c];
+                        const double mean = sum / n;
+                        ASSERT_NEAR(texels[(size_t(j) * w + i) * 4 + c], mean, relative * std::fabs(mean) + absolute)
+                            << "layer " << layer << " level " << level << " texel " << i << "," << j << " channel " << c;
+                    }
+            above = texels;
+        }
+    }
+}
+
+TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
+    scene::Scene s = environmentScene(
+        R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "stripes": {"size": 64, "width": 0.3}, "format": "rgba32f"})",
+        "cubeMap", true);
+    scene::Material stripes = s.materials[0];
+    stripes.texgen = scene::TexgenExtension{};
+    stripes.texgen->coords[0].mode = scene::TexgenMode::ObjectLinear;
+    stripes.texgen->source.kind = scene::TextureSourceKind::Generated;
+    stripes.texgen->source.generated = scene::GeneratedMap::Stripes;
+    s.materials.push_back(stripes);
+    s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
+    s.meshes[0].primitives[1].material = 1;
+    Built b = build(s);
+    MapPasses& maps = *b.renderer->maps();
+    expectEveryLevelIsTheMeanOfTheLevelAbove(maps, maps.image(scene::GeneratedMap::CubeMap), 1e-6, 1e-7);
+    // A row of 64 texels, 7 levels.
+    const Image& stripeMap = maps.image(scene::GeneratedMap::Stripes);
+    const bool eightBit = stripeMap.desc.format == VK_FORMAT_R8G8B8A8_UNORM;
+    expectEveryLevelIsTheMeanOfTheLevelAbove(maps, stripeMap, eightBit ? 0 : 1e-6, eightBit ? 0.5 / 255 + 1e-6 : 1e-7);
+
+    Built half = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "format": "rgba16f"})",
+                                        "sphereMap", false));
+    expectEveryLevelIsTheMeanOfTheLevelAbove(*half.renderer->maps(), half.renderer->maps()->image(scene::GeneratedMap::SphereMap),
+                                             1.0 / 1024, 1e-6);
+}
+
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
     Rendered r = render("scenes/gltf_plain.gltf");
     EXPECT_TRUE(r.plan.maps.empty());

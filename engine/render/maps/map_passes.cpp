@@ -1,5 +1,6 @@
 #include "render/maps/map_passes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -10,6 +11,7 @@
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 #include "render/maps/environment_source.h"
+#include "render/maps/mip_downsampler.h"
 #include "render/maps/scene_cube_pass.h"
 #include "render/renderer.h"
 #include "util/error.h"
@@ -72,6 +74,7 @@ struct MapPasses::BuiltMap {
     Unique<VkSampler> sampler;
     Unique<VkPipeline> pipeline;
     VkDescriptorSet set = VK_NULL_HANDLE;
+    int mipChain = -1; // the downsampler's handle of this map's levels; -1: one level
     bool built = false;
     glm::mat3 builtRotation{0};
     glm::vec3 builtLight{0};
@@ -122,15 +125,15 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         desc.format = vulkanFormat(planned.format);
         desc.layers = cube ? 6 : 1;
         desc.cube = cube;
-        VkFormatProperties props;
-        vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), desc.format, &props);
-        const VkFormatFeatureFlags blit =
-            VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
         desc.mipLevels =
-            kind.mipmapped && (props.optimalTilingFeatures & blit) == blit ? mipLevelCount(desc.width, desc.height) : 1;
+            kind.mipmapped && MipDownsampler::supports(ctx, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         map->image = createImage(ctx, desc);
+        if (desc.mipLevels > 1) {
+            if (!downsampler_) downsampler_ = std::make_unique<MipDownsampler>(ctx, compiler);
+            map->mipChain = downsampler_->add(map->image);
+        }
         map->storageView = createImageView(ctx, map->image.image, cube ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
                                            desc.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers);
         SamplerDesc sd;
@@ -193,7 +196,13 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;
         vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (rows + kind.localSizeY - 1) / kind.localSizeY,
                       kind.shape == MapKind::Shape::Cube ? 6 : 1);
-        recordMipGeneration(cmd, map->image, VK_IMAGE_LAYOUT_GENERAL);
+        if (map->mipChain >= 0)
+            downsampler_->record(cmd, map->mipChain);
+        else
+            transitionImage(cmd, map->image,
+                            {VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, compute,
+                             VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                             VK_ACCESS_2_SHADER_READ_BIT});
         timer.end(cmd, interval);
         interval++;
         passes.push_back({"build " + map->name, "compute", 0});
@@ -257,9 +266,9 @@ nlohmann::json MapPasses::toJson() const {
     return j;
 }
 
-std::vector<float> MapPasses::readTexels(const Image& image, uint32_t layer) {
-    const auto bytes = readImage(runner_, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, layer, 0);
-    std::vector<float> out(size_t(image.desc.width) * image.desc.height * 4);
+std::vector<float> MapPasses::readTexels(const Image& image, uint32_t layer, uint32_t mip) {
+    const auto bytes = readImage(runner_, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, layer, mip);
+    std::vector<float> out(size_t(std::max(1u, image.desc.width >> mip)) * std::max(1u, image.desc.height >> mip) * 4);
     for (size_t i = 0; i < out.size(); ++i) {
         switch (image.desc.format) {
         case VK_FORMAT_R8G8B8A8_UNORM: out[i] = float(bytes[i]) / 255.0f; break;

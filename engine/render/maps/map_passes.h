@@ -4,6 +4,7 @@
 // it, rebuilt only when its inputs (view rotation, first light) change.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -19,6 +20,7 @@
 namespace obscura {
 
 class GpuScene;
+class MipDownsampler;
 class SceneCubePass;
 struct PassTiming;
 
@@ -42,8 +44,8 @@ public:
     const Image& lutImage(int index) const;
     VkSampler lutSampler(int index) const;
     nlohmann::json toJson() const;
-    // Texels of mip 0 of one layer of a map image, as linear floats (row 0 first, RGBA).
-    std::vector<float> readTexels(const Image& image, uint32_t layer);
+    // Texels of one mip level of one layer of a map image, as linear floats (row 0 first, RGBA).
+    std::vector<float> readTexels(const Image& image, uint32_t layer, uint32_t mip = 0);
     // Writes every map as DIR/<name>.png (cube maps as <name>_px.png ... _nz.png; float maps
     // also as .hdr), in the texel layout they are sampled in.
     void dump(const std::filesystem::path& dir, ColorMode color);
@@ -54,6 +56,7 @@ private:
     CommandRunner& runner_;
     const scene::Scene& scene_;
     std::vector<std::unique_ptr<BuiltMap>> maps_;
+    std::unique_ptr<MipDownsampler> downsampler_; // after maps_: its views go before the images
     Unique<VkDescriptorSetLayout> setLayout_;
     Unique<VkPipelineLayout> pipelineLayout_;
     Unique<VkDescriptorPool> pool_;
