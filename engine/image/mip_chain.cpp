@@ -31,7 +31,8 @@ MipChain<Texel> build(const Texel* input, uint32_t width, uint32_t height, uint3
         const MipLevel& src = chain.levels[l - 1];
         const MipLevel& dst = chain.levels[l];
         for (uint32_t layer = 0; layer < layers; ++layer) {
-            const Texel* from = chain.data.data() + src.offset / sizeof(Texel) + size_t(src.width) * src.height * kChannels * layer;
+            const Texel* from =
+                chain.data.data() + src.offset / sizeof(Texel) + size_t(src.width) * src.height * kChannels * layer;
             Texel* to = chain.data.data() + dst.offset / sizeof(Texel) + size_t(dst.width) * dst.height * kChannels * layer;
             if (!resize(from, int(src.width), int(src.height), to, int(dst.width), int(dst.height)))
                 throw std::runtime_error("mip level " + std::to_string(l) + " (" + std::to_string(dst.width) + "x" +
@@ -46,13 +47,12 @@ MipChain<Texel> build(const Texel* input, uint32_t width, uint32_t height, uint3
 MipChain<uint8_t> buildMipChain(const uint8_t* rgba8, uint32_t width, uint32_t height, uint32_t layers, uint32_t levelCount,
                                 MipColorSpace space) {
     const stbir_colorspace colorspace = space == MipColorSpace::Srgb ? STBIR_COLORSPACE_SRGB : STBIR_COLORSPACE_LINEAR;
-    return build(rgba8, width, height, layers, levelCount,
-                 [colorspace](const uint8_t* from, int sw, int sh, uint8_t* to, int dw, int dh) {
-                     // ALPHA_PREMULTIPLIED: the colour is not weighted by alpha (GL's mips are not).
-                     return stbir_resize_uint8_generic(from, sw, sh, 0, to, dw, dh, 0, kChannels, kAlpha,
-                                                       STBIR_FLAG_ALPHA_PREMULTIPLIED, STBIR_EDGE_CLAMP, STBIR_FILTER_BOX,
-                                                       colorspace, nullptr) != 0;
-                 });
+    return build(
+        rgba8, width, height, layers, levelCount, [colorspace](const uint8_t* from, int sw, int sh, uint8_t* to, int dw, int dh) {
+            // ALPHA_PREMULTIPLIED: the colour is not weighted by alpha (GL's mips are not).
+            return stbir_resize_uint8_generic(from, sw, sh, 0, to, dw, dh, 0, kChannels, kAlpha, STBIR_FLAG_ALPHA_PREMULTIPLIED,
+                                              STBIR_EDGE_CLAMP, STBIR_FILTER_BOX, colorspace, nullptr) != 0;
+        });
 }
 
 MipChain<float> buildMipChain(const float* rgbaFloat, uint32_t width, uint32_t height, uint32_t layers, uint32_t levelCount) {
