@@ -57,7 +57,10 @@ add_library(obscura_render STATIC
   render/gpu_scene.cpp
   render/render_target.cpp
   render/resource_limits.cpp
-  render/renderer.cpp
+  render/material_bindings.cpp
+  render/scene_draws.cpp
+  render/scene_resources.cpp
+  render/frame_renderer.cpp
   render/maps/map_kinds.cpp
   render/maps/environment_maps.cpp
   render/maps/phong_map.cpp

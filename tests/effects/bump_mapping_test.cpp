@@ -57,7 +57,8 @@ protected:
         RenderOptions ro;
         ro.width = ro.height = 128;
         ro.floatTarget = true;
-        Renderer renderer(context(), compiler(), r.scene, r.plan, ro);
+        SceneResources resources(context(), compiler(), r.scene, r.plan);
+        FrameRenderer renderer(resources, ro);
         renderer.renderFrame();
         r.floatImage = renderer.readFloat();
         return r;

@@ -30,10 +30,11 @@ TEST_F(TextureShading, TablesMatchTheirFormulasAtTexelCentres) {
         ASSERT_FALSE(plan.luts.empty());
         RenderOptions options;
         options.width = options.height = 16;
-        Renderer renderer(context(), compiler(), *sc, plan, options);
+        SceneResources resources(context(), compiler(), *sc, plan);
+        FrameRenderer renderer(resources, options);
         renderer.renderFrame();
         const PlannedLut& lut = plan.luts[0];
-        const auto texels = renderer.maps()->readTexels(renderer.maps()->lutImage(0), 0);
+        const auto texels = resources.maps()->readTexels(resources.maps()->lutImage(0), 0);
         const int N = int(lut.size);
         double worst = 0;
         for (int j = 0; j < N; ++j)
@@ -146,7 +147,7 @@ TEST_F(TextureShading, CoarseSpheresSceneMatchesItsGolden) {
 
 TEST_F(TextureShading, TexcoordsFollowTheLight) {
     // A grid carrying a sphere's normals, lit by a directional light, per fragment: before and
-    // after the light moves (Renderer::setLights), every pixel is the table looked up at the
+    // after the light moves (SceneResources::setLights), every pixel is the table looked up at the
     // (s, t) of the light in force (tests/effects/texture_shading_reference.h), and not at the
     // other light's.
     constexpr int kGrid = 48;
@@ -172,7 +173,8 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     RenderOptions ro;
     ro.width = ro.height = kSize;
     ro.floatTarget = true;
-    Renderer renderer(context(), compiler(), s, plan, ro);
+    SceneResources resources(context(), compiler(), s, plan);
+    FrameRenderer renderer(resources, ro);
     auto check = [&](const RgbaFloatImage& img, glm::vec3 travel) {
         const glm::dvec3 L = -glm::normalize(glm::dvec3(travel));
         return checkAgainstGrid(
@@ -181,9 +183,9 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     };
     renderer.renderFrame();
     const RgbaFloatImage before = renderer.readFloat();
-    auto lights = renderer.lights();
+    auto lights = resources.lights();
     lights[0].direction = moved;
-    renderer.setLights(lights);
+    resources.setLights(lights);
     renderer.renderFrame();
     const RgbaFloatImage after = renderer.readFloat();
     const IntervalCheck b = check(before, light.direction), a = check(after, moved), stale = check(after, light.direction);

@@ -48,7 +48,8 @@ scene::Scene environmentScene(const std::string& extensionJson, const std::strin
 struct Built {
     scene::Scene scene;
     RenderPlan plan;
-    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<SceneResources> resources;
+    std::unique_ptr<FrameRenderer> renderer;
 };
 
 class MapTest : public GpuTest {
@@ -59,7 +60,8 @@ protected:
         b.plan = buildRenderPlan(b.scene, {});
         RenderOptions options;
         options.width = options.height = 32;
-        b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, options);
+        b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
+        b.renderer = std::make_unique<FrameRenderer>(*b.resources, options);
         b.renderer->renderFrame();
         return b;
     }
@@ -71,8 +73,8 @@ TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
     Built b = build(
         environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "samples": 2, "format": "rgba32f"})",
                          "sphereMap", false));
-    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::SphereMap);
-    const auto texels = b.renderer->maps()->readTexels(map, 0);
+    const Image& map = b.resources->maps()->image(scene::GeneratedMap::SphereMap);
+    const auto texels = b.resources->maps()->readTexels(map, 0);
     const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
     double worst = 0;
     int sunTexels = 0;
@@ -98,9 +100,9 @@ TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
 TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
     Built b = build(
         environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})", "cubeMap", true));
-    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::CubeMap);
+    const Image& map = b.resources->maps()->image(scene::GeneratedMap::CubeMap);
     std::vector<std::vector<float>> faces;
-    for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.renderer->maps()->readTexels(map, f));
+    for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.resources->maps()->readTexels(map, f));
     for (int f = 0; f < 6; ++f)
         for (int j = 0; j < 32; ++j)
             for (int i = 0; i < 32; ++i) {
@@ -136,14 +138,14 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
     s.meshes[0].primitives[1].material = 1;
     s.meshes[0].primitives[0].material = 0;
     Built b = build(s);
-    const auto phong = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::PhongMap), 0);
+    const auto phong = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::PhongMap), 0);
     const glm::dvec3 L(0, 0, 1); // no light in the scene: the headlight
     for (int j = 0; j < 32; ++j)
         for (int i = 0; i < 32; ++i) {
             const glm::dvec3 e = reference::phongMapTexel(i, j, 32, 3, L, {1, 0.5, 0.25}, 20);
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(phong[(size_t(j) * 32 + i) * 4 + c], e[c], 1e-5);
         }
-    const auto stripeTexels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::Stripes), 0);
+    const auto stripeTexels = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::Stripes), 0);
     for (int i = 0; i < 64; ++i)
         ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
 }
@@ -198,9 +200,10 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
         b.plan = buildRenderPlan(b.scene, options);
         RenderOptions ro;
         ro.width = ro.height = 32;
-        b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, ro);
+        b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
+        b.renderer = std::make_unique<FrameRenderer>(*b.resources, ro);
         b.renderer->renderFrame();
-        const auto texels = b.renderer->maps()->readTexels(b.renderer->maps()->image(scene::GeneratedMap::SphereMap), 0);
+        const auto texels = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::SphereMap), 0);
         const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
         double worst = 0;
         for (int j = 0; j < 32; ++j)
@@ -235,11 +238,12 @@ TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
     b.plan = buildRenderPlan(b.scene, options);
     RenderOptions ro;
     ro.width = ro.height = 32;
-    b.renderer = std::make_unique<Renderer>(context(), compiler(), b.scene, b.plan, ro);
+    b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
+    b.renderer = std::make_unique<FrameRenderer>(*b.resources, ro);
     b.renderer->renderFrame();
-    const Image& map = b.renderer->maps()->image(scene::GeneratedMap::CubeMap);
+    const Image& map = b.resources->maps()->image(scene::GeneratedMap::CubeMap);
     for (uint32_t f = 0; f < 6; ++f) {
-        const auto texels = b.renderer->maps()->readTexels(map, f);
+        const auto texels = b.resources->maps()->readTexels(map, f);
         double worst = 0;
         std::string where;
         for (uint32_t j = 0; j < N; ++j)
@@ -321,7 +325,7 @@ TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
 
 TEST_F(MapTest, ViewDependentMapsAreRebuiltOnlyWhenTheCameraTurns) {
     Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 16}})", "sphereMap", false));
-    auto builds = [&] { return b.renderer->mapsJson()[0]["builds"].get<int>(); };
+    auto builds = [&] { return b.resources->mapsJson()[0]["builds"].get<int>(); };
     EXPECT_EQ(builds(), 1);
     b.renderer->renderFrame();
     EXPECT_EQ(builds(), 1) << "same view: the sphere map is reused";

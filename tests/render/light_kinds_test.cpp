@@ -48,7 +48,8 @@ RgbaFloatImage renderFloat(VulkanContext& ctx, ShaderCompiler& compiler, const s
     RenderOptions options;
     options.width = options.height = 160;
     options.floatTarget = true;
-    Renderer renderer(ctx, compiler, s, plan, options);
+    SceneResources resources(ctx, compiler, s, plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
     return renderer.readFloat();
 }
@@ -121,15 +122,16 @@ TEST_F(LightKinds, RendererRefusesLightsOfOtherKinds) {
     const RenderPlan plan = buildRenderPlan(s, {});
     RenderOptions options;
     options.width = options.height = 32;
-    Renderer renderer(context(), compiler(), s, plan, options);
-    auto moved = renderer.lights();
+    SceneResources resources(context(), compiler(), s, plan);
+    FrameRenderer renderer(resources, options);
+    auto moved = resources.lights();
     moved[1].position += glm::vec3(0.5f);
-    EXPECT_NO_THROW(renderer.setLights(moved));
-    auto changed = renderer.lights();
+    EXPECT_NO_THROW(resources.setLights(moved));
+    auto changed = resources.lights();
     changed[1].type = scene::Light::Type::Directional;
-    EXPECT_THROW(renderer.setLights(changed), std::invalid_argument);
+    EXPECT_THROW(resources.setLights(changed), std::invalid_argument);
     changed.pop_back();
-    EXPECT_THROW(renderer.setLights(changed), std::invalid_argument);
+    EXPECT_THROW(resources.setLights(changed), std::invalid_argument);
 }
 
 } // namespace

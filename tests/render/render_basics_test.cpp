@@ -152,7 +152,8 @@ TEST_F(RenderBasics, ResizeRemakesOnlyTheTarget) {
     RenderOptions small;
     small.width = 96;
     small.height = 64;
-    Renderer renderer(context(), compiler(), s, plan, small);
+    SceneResources resources(context(), compiler(), s, plan);
+    FrameRenderer renderer(resources, small);
     renderer.renderFrame();
     const uint32_t pipelines = renderer.counters().pipelinesCreated;
     const int64_t oldTarget = renderer.target().bytes();

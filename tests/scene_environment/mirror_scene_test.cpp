@@ -67,7 +67,8 @@ std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& com
         RenderOptions options;
         options.width = options.height = 256;
         options.floatTarget = true;
-        Renderer renderer(ctx, compiler, sc, plan, options);
+        SceneResources resources(ctx, compiler, sc, plan);
+        FrameRenderer renderer(resources, options);
         renderer.renderFrame();
         double maps = 0;
         for (const auto& p : renderer.lastPasses())

@@ -76,9 +76,9 @@ float toSrgb(float linear) {
     return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
 
-Rgba8Image faceImage(Renderer& renderer, int face) {
-    SceneCubePass* cube = renderer.sceneCube();
-    const auto texels = renderer.maps()->readTexels(cube->image(), uint32_t(face));
+Rgba8Image faceImage(SceneResources& resources, int face) {
+    SceneCubePass* cube = resources.sceneCube();
+    const auto texels = resources.maps()->readTexels(cube->image(), uint32_t(face));
     Rgba8Image img{cube->size(), cube->size(), std::vector<uint8_t>(texels.size())};
     for (size_t i = 0; i < texels.size(); ++i)
         img.pixels[i] = uint8_t(std::lround((i % 4 == 3 ? std::clamp(texels[i], 0.0f, 1.0f) : toSrgb(texels[i])) * 255.0f));
@@ -103,9 +103,10 @@ TEST_F(SceneCubeTest, EachFaceMatchesAnOrdinaryNinetyDegreeRenderOfTheSameView) 
     ASSERT_TRUE(plan.sceneEnvironment);
     RenderOptions options;
     options.width = options.height = 32;
-    Renderer renderer(context(), compiler(), room.scene, plan, options);
+    SceneResources resources(context(), compiler(), room.scene, plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
-    ASSERT_NE(renderer.sceneCube(), nullptr);
+    ASSERT_NE(resources.sceneCube(), nullptr);
 
     // The reference: the same scene without the mirror node, an ordinary (right-handed) camera
     // at the node looking down each face's axis with the face's up vector.
@@ -114,8 +115,9 @@ TEST_F(SceneCubeTest, EachFaceMatchesAnOrdinaryNinetyDegreeRenderOfTheSameView) 
     plain.environment.reset();
     const RenderPlan plainPlan = buildRenderPlan(plain, {});
     RenderOptions faceOptions;
-    faceOptions.width = faceOptions.height = renderer.sceneCube()->size();
-    Renderer reference(context(), compiler(), plain, plainPlan, faceOptions);
+    faceOptions.width = faceOptions.height = resources.sceneCube()->size();
+    SceneResources referenceResources(context(), compiler(), plain, plainPlan);
+    FrameRenderer reference(referenceResources, faceOptions);
     const float znear = float(std::max(glm::length(glm::dvec3(room.scene.boundsMax - room.scene.boundsMin)) * 1e-3, 1e-4));
     static const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
     double structure = 0;
@@ -127,7 +129,7 @@ TEST_F(SceneCubeTest, EachFaceMatchesAnOrdinaryNinetyDegreeRenderOfTheSameView) 
         reference.renderFrame();
         // The cube's faces are a left-handed frame: a face is the camera's image mirrored left-right.
         const Rgba8Image expected = flipHorizontally(reference.readRgba8());
-        const Rgba8Image actual = faceImage(renderer, f);
+        const Rgba8Image actual = faceImage(resources, f);
         structure += nonBackgroundShare(actual); // not blank: some faces see objects and edges
         CompareTolerance tolerance;
         tolerance.meanTolerance = 1.0; // half-float texels, then sRGB-encoded here
@@ -151,12 +153,13 @@ TEST_F(SceneCubeTest, FaceCentresSeeTheWallOnTheirAxis) {
     const RenderPlan plan = buildRenderPlan(room.scene, {});
     RenderOptions options;
     options.width = options.height = 16;
-    Renderer renderer(context(), compiler(), room.scene, plan, options);
+    SceneResources resources(context(), compiler(), room.scene, plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
     const glm::vec3 wallColors[6] = {{0.9f, 0.1f, 0.1f}, {0.1f, 0.8f, 0.8f}, {0.9f, 0.9f, 0.9f},
                                      {0.2f, 0.2f, 0.2f}, {0.1f, 0.8f, 0.1f}, {0.1f, 0.1f, 0.9f}};
     for (int f = 0; f < 6; ++f) {
-        const auto texels = renderer.maps()->readTexels(renderer.sceneCube()->image(), uint32_t(f));
+        const auto texels = resources.maps()->readTexels(resources.sceneCube()->image(), uint32_t(f));
         const size_t centre = (size_t(16) * 32 + 16) * 4;
         const glm::vec3 c(texels[centre], texels[centre + 1], texels[centre + 2]);
         // The hue of the lit wall: its channel order matches the base colour's.
@@ -174,24 +177,25 @@ TEST_F(SceneCubeTest, AStaticSceneBuildsTheCubeOnceAndLightsRebuildIt) {
     const RenderPlan plan = buildRenderPlan(room.scene, {});
     RenderOptions options;
     options.width = options.height = 32;
-    Renderer renderer(context(), compiler(), room.scene, plan, options);
+    SceneResources resources(context(), compiler(), room.scene, plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
     ViewSetup v = renderer.view();
     v.view = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 1, 0)) * v.view; // the camera turns
     renderer.setView(v);
     renderer.renderFrame();
     renderer.renderFrame();
-    EXPECT_EQ(renderer.sceneCube()->builds(), 1);
-    for (const auto& m : renderer.mapsJson())
+    EXPECT_EQ(resources.sceneCube()->builds(), 1);
+    for (const auto& m : resources.mapsJson())
         if (m["name"] == "cubeMap") {
             EXPECT_EQ(m["builds"], 1) << "the cube map follows the scene cube only";
         }
-    auto lights = renderer.lights();
+    auto lights = resources.lights();
     lights[0].direction = glm::normalize(glm::vec3(0.5f, -1.0f, 0.2f));
-    renderer.setLights(lights); // what the cube sees changed
+    resources.setLights(lights); // what the cube sees changed
     renderer.renderFrame();
-    EXPECT_EQ(renderer.sceneCube()->builds(), 2);
-    for (const auto& m : renderer.mapsJson())
+    EXPECT_EQ(resources.sceneCube()->builds(), 2);
+    for (const auto& m : resources.mapsJson())
         if (m["name"] == "cubeMap") {
             EXPECT_EQ(m["builds"], 2);
         }
@@ -209,7 +213,8 @@ TEST_F(SceneCubeTest, TheRasterisedCubeSeesWhatTheRayTracedCubeSees) {
     const RenderPlan plan = buildRenderPlan(room.scene, {});
     RenderOptions options;
     options.width = options.height = 16;
-    Renderer renderer(context(), compiler(), room.scene, plan, options);
+    SceneResources resources(context(), compiler(), room.scene, plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
     raytrace::RayScene rayScene(context(), room.scene, VK_SHADER_STAGE_COMPUTE_BIT);
     raytrace::RayTracedCube traced(context(), compiler(), rayScene, 48);
@@ -217,8 +222,8 @@ TEST_F(SceneCubeTest, TheRasterisedCubeSeesWhatTheRayTracedCubeSees) {
     traced.build(runner, at, room.mirrorNode);
     int texels = 0, agree = 0;
     for (int f = 0; f < 6; ++f) {
-        const auto raster = renderer.maps()->readTexels(renderer.sceneCube()->image(), uint32_t(f));
-        const auto rt = renderer.maps()->readTexels(traced.image(), uint32_t(f));
+        const auto raster = resources.maps()->readTexels(resources.sceneCube()->image(), uint32_t(f));
+        const auto rt = resources.maps()->readTexels(traced.image(), uint32_t(f));
         for (size_t i = 0; i < raster.size(); i += 4) {
             const glm::vec3 a(raster[i], raster[i + 1], raster[i + 2]), b(rt[i], rt[i + 1], rt[i + 2]);
             const float sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
@@ -234,9 +239,7 @@ TEST_F(SceneCubeTest, ANodeWithoutAMeshIsAnInputError) {
     RoomScene room = roomScene({0.0f, 0.0f, 0.0f}, 32);
     room.scene.environment->sceneNode = 999;
     const RenderPlan plan = buildRenderPlan(room.scene, {});
-    RenderOptions options;
-    options.width = options.height = 16;
-    EXPECT_THROW({ Renderer renderer(context(), compiler(), room.scene, plan, options); }, InputError);
+    EXPECT_THROW({ SceneResources resources(context(), compiler(), room.scene, plan); }, InputError);
 }
 
 } // namespace

@@ -45,7 +45,8 @@ Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settin
     options.height = settings.height;
     options.camera = settings.camera;
     options.floatTarget = settings.floatTarget;
-    Renderer renderer(context(), compiler(), out.scene, out.plan, options);
+    SceneResources resources(context(), compiler(), out.scene, out.plan);
+    FrameRenderer renderer(resources, options);
     renderer.renderFrame();
     if (settings.floatTarget)
         out.floatImage = renderer.readFloat();

@@ -9,7 +9,7 @@
 
 #include "image/image_io.h"
 #include "render/render_plan.h"
-#include "render/renderer.h"
+#include "render/frame_renderer.h"
 #include "scene/gltf_loader.h"
 #include "vk/context.h"
 #include "vk/shader_compiler.h"

@@ -546,7 +546,7 @@ TEST_F(TexgenHardCases, HugePlaneCoefficientsStayFiniteAndRelativelyExact) {
 TEST_F(TexgenHardCases, EyeLinearFarFromOriginKeepsPrecisionNearTheCamera) {
     // Geometry and camera 1e5 units from the world origin, a world-fixed eye plane
     // s = x_world - 1e5. The renderer composes modelView in double and transforms the plane
-    // p V^-1 in double (renderer.cpp), so the shader only sees small eye-space numbers: s is
+    // p V^-1 in double (render/material_bindings.cpp), so the shader only sees small eye-space numbers: s is
     // exact to ~1e-6 of the local size. A float32 world-space evaluation would lose 1e5 * 6e-8
     // = 0.006 (an ulp at 1e5 is 0.0078).
     const glm::dvec3 cameraPos(1e5 + 0.25, -2e5 + 0.5, 3e5 + 4.0);

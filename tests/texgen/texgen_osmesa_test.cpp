@@ -1,5 +1,5 @@
 // Differential test against Mesa's real fixed-function texgen: each case is one scene built
-// in code, rendered by Obscura's Renderer (ColorMode::Legacy, unlit) and by legacy OpenGL
+// in code, rendered by Obscura (ColorMode::Legacy, unlit) and by legacy OpenGL
 // through OSMesa (tools/gl_reference: glTexGen, GL_NORMALIZE, the texture matrix, glTexEnv), same mesh, camera,
 // matrices and texture, then compared pixel by pixel (tests/support/image_compare.h).
 // The texgen scenes of scenes/ are compared the same way, made unlit; the maps Obscura

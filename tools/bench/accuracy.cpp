@@ -337,7 +337,7 @@ struct Runner {
         render.floatTarget = true;
         MeasureOptions mo{timeMaps, config.warmup, config.runs};
         try {
-            measure(ctx, compiler, s, plan, render, mo, r, [&](Renderer& renderer) {
+            measure(ctx, compiler, s, plan, render, mo, r, [&](FrameRenderer& renderer) {
                 const RgbaFloatImage image = renderer.readFloat();
                 const Reference* use = ref;
                 const bool edges = r.extra.value("edges_only", false);
@@ -543,7 +543,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
             const RenderPlan p = buildRenderPlan(sc, plan);
             RenderOptions ro = render;
             ro.floatTarget = true;
-            Renderer renderer(ctx, compiler, sc, p, ro);
+            SceneResources resources(ctx, compiler, sc, p);
+            FrameRenderer renderer(resources, ro);
             renderer.renderFrame();
             return renderer.readFloat();
         };

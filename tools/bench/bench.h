@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "metrics.h"
-#include "render/renderer.h"
+#include "render/frame_renderer.h"
 #include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/shader_compiler.h"
@@ -54,7 +54,7 @@ struct CaseResult {
 
 nlohmann::json toJson(const CaseResult& r);
 
-// Renders `scene` with a fresh Renderer: one-off costs, then warm-up and timed frames.
+// Renders `scene` with fresh SceneResources and FrameRenderer: one-off costs, then warm-up and timed frames.
 // `afterFirstFrame` (may be empty) sees the renderer after its first frame (for readback).
 struct MeasureOptions {
     bool timeMapRebuilds = false;
@@ -62,7 +62,7 @@ struct MeasureOptions {
 };
 void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const PlanOptions& plan,
              const RenderOptions& render, const MeasureOptions& mo, CaseResult& out,
-             const std::function<void(Renderer&)>& afterFirstFrame = {});
+             const std::function<void(FrameRenderer&)>& afterFirstFrame = {});
 
 // ---- in-memory scenes (counter-clockwise fronts) ----
 scene::Primitive uvSphere(float radius, int slices, int stacks);

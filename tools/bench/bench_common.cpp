@@ -47,10 +47,11 @@ nlohmann::json toJson(const CaseResult& r) {
 
 void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const PlanOptions& planOptions,
              const RenderOptions& render, const MeasureOptions& mo, CaseResult& out,
-             const std::function<void(Renderer&)>& afterFirstFrame) {
+             const std::function<void(FrameRenderer&)>& afterFirstFrame) {
     const RenderPlan plan = buildRenderPlan(scene, planOptions);
     const double compileBefore = compiler.stats().compileMs;
-    Renderer renderer(ctx, compiler, scene, plan, render);
+    SceneResources resources(ctx, compiler, scene, plan);
+    FrameRenderer renderer(resources, render);
     out.oneOff.compileMs = compiler.stats().compileMs - compileBefore;
     out.oneOff.pipelineMs = renderer.pipelineCreateMs();
     auto t = Clock::now();
@@ -74,10 +75,10 @@ void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s
         scenePass.push_back(s);
     }
     out.frame = {spreadOf(wall), spreadOf(device), spreadOf(scenePass)};
-    if (mo.timeMapRebuilds && renderer.maps()) {
+    if (mo.timeMapRebuilds && resources.maps()) {
         std::vector<double> builds;
         for (int i = 0; i < std::max(3, mo.runs / 2); ++i) {
-            renderer.maps()->invalidate();
+            resources.maps()->invalidate();
             renderer.renderFrame();
             double m = 0;
             for (const auto& p : renderer.lastPasses())

@@ -254,7 +254,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         RenderOptions ro;
         ro.width = ro.height = 1024;
         const RenderPlan plan = buildRenderPlan(s, PlanOptions{});
-        Renderer renderer(ctx, compiler, s, plan, ro);
+        SceneResources resources(ctx, compiler, s, plan);
+        FrameRenderer renderer(resources, ro);
         renderer.renderFrame();
         const Rgba8Image frame = renderer.readRgba8();
         std::vector<double> spng, stb;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "render/maps/map_passes.h"
-#include "render/renderer.h"
+#include "render/frame_renderer.h"
 #include "render/resource_limits.h"
 
 namespace obscura::render_tool {
@@ -71,7 +71,8 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
     renderOptions.camera = args.camera;
     renderOptions.floatTarget = !args.floatOutput.empty();
     t = Clock::now();
-    Renderer renderer(ctx, compiler, scene, plan, renderOptions);
+    SceneResources resources(ctx, compiler, scene, plan);
+    FrameRenderer renderer(resources, renderOptions);
     const double setupMs = msSince(t);
 
     // The first frame includes lavapipe's JIT of every pipeline and the map builds; later
@@ -97,7 +98,7 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
         if (!job.output.empty()) writePng(job.output, result.image);
     }
     const double readbackMs = msSince(t);
-    if (!args.dumpMaps.empty() && renderer.maps()) renderer.maps()->dump(args.dumpMaps, planOptions.color);
+    if (!args.dumpMaps.empty() && resources.maps()) resources.maps()->dump(args.dumpMaps, planOptions.color);
 
     stats["scene"] = job.scene;
     stats["output"] = job.output;
@@ -107,21 +108,21 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
     stats["passes"] = nlohmann::json::array();
     for (const auto& p : renderer.lastPasses()) stats["passes"].push_back({{"name", p.name}, {"kind", p.kind}, {"ms", p.ms}});
     stats["pipelines"] = pipelinesJson(plan);
-    stats["maps"] = renderer.mapsJson();
+    stats["maps"] = resources.mapsJson();
     const ShaderCompilerStats& shaders = compiler.stats();
     stats["shaders"] = {{"compiled", shaders.compiled - shadersBefore.compiled},
                         {"cached", shaders.cached - shadersBefore.cached},
                         {"reused", shaders.reused - shadersBefore.reused}};
     stats["plan"] = plan.toJson();
     stats["memory"] = renderer.memoryJson();
-    stats["geometry"] = renderer.geometryJson();
+    stats["geometry"] = resources.geometryJson();
     stats["counters"] = {{"pipelines_created", renderer.counters().pipelinesCreated},
                          {"descriptor_sets_allocated", renderer.counters().descriptorSetsAllocated},
                          {"frames", renderer.counters().frames},
                          {"steady_state_allocations", renderer.counters().steadyStateAllocations}};
     nlohmann::json timings = {{"load", loadMs},
                               {"compile", (shaders.compileMs - shadersBefore.compileMs) + renderer.pipelineCreateMs()},
-                              {"upload", renderer.uploadMs()},
+                              {"upload", resources.uploadMs()},
                               {"setup", setupMs},
                               {"render", firstFrameMs},
                               {"readback", readbackMs},

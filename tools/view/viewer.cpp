@@ -101,6 +101,7 @@ Viewer::~Viewer() {
     vkDeviceWaitIdle(ctx_.device());
     overlay_.reset();
     renderer_.reset();
+    sceneResources_.reset();
 }
 
 float Viewer::aspect() const {
@@ -110,6 +111,7 @@ float Viewer::aspect() const {
 
 void Viewer::rebuildRenderer() {
     renderer_.reset(); // waits for the device: the presenter's last blit read its target
+    sceneResources_.reset();
     working_ = toggles_.apply(original_);
     PlanOptions planOptions;
     planOptions.color = options_.color;
@@ -122,7 +124,8 @@ void Viewer::rebuildRenderer() {
     renderOptions.width = size.width;
     renderOptions.height = size.height;
     renderOptions.camera = camera_.cameraIndex();
-    renderer_ = std::make_unique<Renderer>(ctx_, compiler_, working_, plan_, renderOptions);
+    sceneResources_ = std::make_unique<SceneResources>(ctx_, compiler_, working_, plan_);
+    renderer_ = std::make_unique<FrameRenderer>(*sceneResources_, renderOptions);
     framesSinceRebuild_ = 0;
 }
 
@@ -303,7 +306,7 @@ void Viewer::renderAndPresent(const std::string& captureFile) {
         followWindowSize();
         if (window_.shouldClose()) return;
         renderer_->setView(camera_.view(aspect()));
-        renderer_->setLights(lights_);
+        sceneResources_->setLights(lights_);
         const auto renderStart = Clock::now();
         renderer_->renderFrame();
         const auto presentStart = Clock::now();
@@ -394,6 +397,7 @@ ViewerResult Viewer::run() {
     overlay_.reset();
     overlayRunner_.reset();
     renderer_.reset();
+    sceneResources_.reset();
     presenter_.reset();
 
     if (options_.printFps) {

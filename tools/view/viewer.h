@@ -17,7 +17,7 @@
 #include "window.h"
 
 #include "render/render_plan.h"
-#include "render/renderer.h"
+#include "render/frame_renderer.h"
 #include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/shader_compiler.h"
@@ -94,7 +94,8 @@ private:
     std::vector<scene::Light> lights_;
     double renderScale_ = 1;
     RenderPlan plan_;
-    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<SceneResources> sceneResources_; // remade when a toggle changes the scene or plan
+    std::unique_ptr<FrameRenderer> renderer_;        // resized with the window
     std::unique_ptr<CommandRunner> overlayRunner_;
     std::unique_ptr<Overlay> overlay_;
 

@@ -7,13 +7,14 @@
 #include <glm/gtc/packing.hpp>
 #include <nlohmann/json.hpp>
 
+#include "image/image_io.h"
 #include "render/gpu_scene.h"
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 #include "render/maps/environment_source.h"
 #include "render/maps/mip_downsampler.h"
 #include "render/maps/scene_cube_pass.h"
-#include "render/renderer.h"
+#include "render/pass_timing.h"
 #include "util/error.h"
 #include "vk/pipelines.h"
 

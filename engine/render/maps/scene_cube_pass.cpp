@@ -5,7 +5,6 @@
 #include "render/gpu_types.h"
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
-#include "render/renderer.h"
 #include "util/error.h"
 #include "vk/pipelines.h"
 
@@ -32,9 +31,8 @@ ViewSetup SceneCubePass::faceView(glm::dvec3 origin, int face, float znear) {
     return v;
 }
 
-SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Renderer& renderer, const scene::Scene& scene,
-                             const RenderPlan& plan)
-    : ctx_(ctx), renderer_(renderer) {
+SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, SceneDraws& draws, const scene::Scene& scene)
+    : draws_(draws) {
     const auto& env = *scene.environment;
     node_ = env.sceneNode;
     bool found = false;
@@ -80,29 +78,22 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Rende
     skyPipeline_ = createComputePipeline(ctx, skyPipelineLayout_,
                                          compiler.compile(ShaderStage::Compute, "cube_map.comp",
                                                           {{"MAP_FORMAT", "rgba16f"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
-    pool_ = createDescriptorPool(ctx, 7, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 6}});
+    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     skySet_ = allocateDescriptorSet(ctx, pool_, skyLayout_);
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
 
-    pipelines_ = renderer.createMeshPipelines(kCubeFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, /*mirroredView=*/true);
-    for (int f = 0; f < 6; ++f) {
-        frameBuffers_[f] = createBuffer(ctx, sizeof(GpuFrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
-        frameSets_[f] = allocateDescriptorSet(ctx, pool_, renderer.frameLayout());
-        writeBufferDescriptor(ctx, frameSets_[f], 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffers_[f].buffer, 0,
-                              sizeof(GpuFrameData));
-    }
-    (void)plan;
+    pipelines_ = draws.createPipelines({kCubeFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, /*mirroredView=*/true});
+    for (auto& frame : faceFrames_) frame = draws.createFrameUniforms();
 }
 
 bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>& lights, GpuTimer& timer, uint32_t& interval,
                            std::vector<PassTiming>& passes) {
-    (void)lights; // they reach the faces through Renderer::fillFrameData
     std::array<GpuFrameData, 6> frames{};
-    for (int f = 0; f < 6; ++f) renderer_.fillFrameData(faceView(origin_, f, znear_), frames[f]);
+    for (int f = 0; f < 6; ++f) frames[f] = SceneDraws::frameData(faceView(origin_, f, znear_), lights);
     if (builds_ > 0 && std::memcmp(frames.data(), builtFrames_.data(), sizeof(frames)) == 0) return false;
     builtFrames_ = frames;
-    for (int f = 0; f < 6; ++f) std::memcpy(frameBuffers_[f].mapped, &frames[f], sizeof(GpuFrameData));
+    for (int f = 0; f < 6; ++f) faceFrames_[f].write(frames[f]);
 
     timer.begin(cmd, interval);
     const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
@@ -128,7 +119,7 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
     // 2. The scene over it, one pass per face.
-    Renderer::DrawFilter filter;
+    DrawFilter filter;
     filter.skipNode = node_;
     filter.skipEnvironmentMaps = true;
     for (int f = 0; f < 6; ++f) {
@@ -154,7 +145,7 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
         rendering.pColorAttachments = &color;
         rendering.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &rendering);
-        renderer_.recordDraws(cmd, faceView(origin_, f, znear_), frameSets_[size_t(f)], pipelines_, {size_, size_}, filter);
+        draws_.record(cmd, faceView(origin_, f, znear_), faceFrames_[size_t(f)].set(), pipelines_, {size_, size_}, filter);
         vkCmdEndRendering(cmd);
     }
     transitionImage(cmd, cube_,

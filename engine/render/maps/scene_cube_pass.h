@@ -13,7 +13,8 @@
 
 #include "render/camera.h"
 #include "render/gpu_types.h"
-#include "render/render_plan.h"
+#include "render/pass_timing.h"
+#include "render/scene_draws.h"
 #include "scene/scene.h"
 #include "vk/commands.h"
 #include "vk/resources.h"
@@ -21,13 +22,11 @@
 
 namespace obscura {
 
-class Renderer;
-struct PassTiming;
-
 class SceneCubePass {
 public:
-    SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Renderer& renderer, const scene::Scene& scene,
-                  const RenderPlan& plan);
+    // Draws the scene through `draws` (which must outlive this pass) with pipelines of its own
+    // for the cube's format.
+    SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, SceneDraws& draws, const scene::Scene& scene);
 
     // Records the six faces when stale (one timed pass "build sceneCube"); returns whether it did.
     bool record(VkCommandBuffer cmd, const std::vector<scene::Light>& lights, GpuTimer& timer, uint32_t& interval,
@@ -46,8 +45,7 @@ public:
     static ViewSetup faceView(glm::dvec3 origin, int face, float znear);
 
 private:
-    VulkanContext& ctx_;
-    Renderer& renderer_;
+    const SceneDraws& draws_;
     int node_ = -1;
     glm::dvec3 origin_{0};
     uint32_t size_ = 256;
@@ -62,9 +60,8 @@ private:
     Unique<VkPipeline> skyPipeline_;
     Unique<VkDescriptorPool> pool_;
     VkDescriptorSet skySet_ = VK_NULL_HANDLE;
-    std::vector<Unique<VkPipeline>> pipelines_; // the plan's mesh pipelines for RGBA16F + D32
-    std::array<Buffer, 6> frameBuffers_;
-    std::array<VkDescriptorSet, 6> frameSets_{};
+    MeshPipelines pipelines_; // the plan's mesh pipelines for RGBA16F + D32, mirrored views
+    std::array<FrameUniforms, 6> faceFrames_;
     std::array<GpuFrameData, 6> builtFrames_{};
     int builds_ = 0;
 };

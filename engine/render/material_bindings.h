@@ -1,0 +1,48 @@
+#pragma once
+// Set 1 of the mesh pipelines: each drawn material's uniform block (GpuMaterialData) and the
+// textures it samples (bindings from shaders/shader_interface.h). Part of the uniforms follow
+// the view (eye planes given in world space, cube lookups in world space), so update() writes
+// them again for each frame's view.
+#include <vector>
+
+#include "render/camera.h"
+#include "render/gpu_scene.h"
+#include "render/gpu_types.h"
+#include "render/render_plan.h"
+#include "scene/scene.h"
+#include "vk/handle.h"
+#include "vk/resources.h"
+
+namespace obscura {
+
+class MapPasses;
+
+class MaterialBindings {
+public:
+    // Writes every binding but the generated maps and shading tables (placeholders until
+    // bindGeneratedMaps): those are built after this, from a scene cube drawn with these sets.
+    MaterialBindings(VulkanContext& ctx, const scene::Scene& scene, const RenderPlan& plan, GpuScene& gpuScene);
+
+    // The generated maps and shading tables the materials sample; before the first frame.
+    void bindGeneratedMaps(const MapPasses& maps);
+    // The material uniforms for a frame seen through `view`.
+    void update(const ViewSetup& view);
+
+    VkDescriptorSetLayout layout() const { return layout_; }
+    // -1: the default material; VK_NULL_HANDLE for a material nothing draws.
+    VkDescriptorSet set(int material) const { return sets_[size_t(material + 1)]; }
+    uint32_t setsAllocated() const { return setsAllocated_; }
+
+private:
+    VulkanContext& ctx_;
+    const scene::Scene& scene_;
+    const RenderPlan& plan_;
+    Unique<VkDescriptorSetLayout> layout_;
+    Unique<VkDescriptorPool> pool_;
+    std::vector<VkDescriptorSet> sets_; // indexed by material + 1
+    Buffer buffer_;
+    VkDeviceSize stride_ = 0;
+    uint32_t setsAllocated_ = 0;
+};
+
+} // namespace obscura

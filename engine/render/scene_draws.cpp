@@ -1,0 +1,179 @@
+#include "render/scene_draws.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "raytrace/ray_scene.h"
+#include "vk/pipelines.h"
+
+namespace obscura {
+namespace {
+
+// A light's direction as a unit vector; a zero one (no direction) stays zero instead of NaN,
+// so the shaders' cosines with it are 0.
+glm::vec3 unitOrZero(const glm::dvec3& v) {
+    const glm::vec3 f(v);
+    return glm::dot(f, f) > 0.0f ? glm::normalize(f) : glm::vec3(0.0f);
+}
+
+} // namespace
+
+FrameUniforms::FrameUniforms(VulkanContext& ctx, VkDescriptorSetLayout frameLayout) {
+    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}});
+    buffer_ = createBuffer(ctx, sizeof(GpuFrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
+    set_ = allocateDescriptorSet(ctx, pool_, frameLayout);
+    writeBufferDescriptor(ctx, set_, BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer_.buffer, 0,
+                          sizeof(GpuFrameData));
+}
+
+void FrameUniforms::write(const GpuFrameData& data) { std::memcpy(buffer_.mapped, &data, sizeof(data)); }
+
+SceneDraws::SceneDraws(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
+                       GpuScene& gpuScene, const raytrace::RayScene* rayScene)
+    : ctx_(ctx), compiler_(compiler), scene_(scene), plan_(plan), gpuScene_(gpuScene), rayScene_(rayScene),
+      frameLayout_(createDescriptorSetLayout(ctx, {{BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}})),
+      materials_(ctx, scene, plan, gpuScene) {
+    std::vector<VkDescriptorSetLayout> sets{frameLayout_, materials_.layout()};
+    if (rayScene_) sets.push_back(rayScene_->layout()); // set 2: the BVH (shaders/raytrace.glsl)
+    pipelineLayout_ = createPipelineLayout(ctx_, sets, sizeof(GpuDrawData), VK_SHADER_STAGE_VERTEX_BIT);
+}
+
+MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
+    MeshPipelines out;
+    for (const auto& planned : plan_.pipelines) {
+        const auto vert = compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines);
+        const auto frag = compiler_.compile(ShaderStage::Fragment, "mesh.frag", planned.defines);
+        GraphicsPipelineDesc desc;
+        desc.vertexSpirv = &vert;
+        desc.fragmentSpirv = &frag;
+        desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                               {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+        desc.vertexAttributes = {
+            {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv0)},
+            {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color)},
+            {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
+        };
+        for (uint32_t c = 0; c < 7; ++c) // GpuInstance: local (4 columns), then the normal matrix's 3
+            desc.vertexAttributes.push_back({5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))});
+        desc.layout = pipelineLayout_;
+        desc.colorFormat = format.color;
+        desc.depthFormat = format.depth;
+        desc.samples = format.samples;
+        desc.cullMode = VK_CULL_MODE_BACK_BIT; // dynamic: double-sided materials draw with none
+        desc.dynamicCullMode = true;
+        // glTF fronts are counter-clockwise. Vulkan's front-face test works in framebuffer
+        // coordinates (y down) and the projection's Y flip mirrors the image into them, so the
+        // two flips cancel and counter-clockwise stays front (checked by the winding test).
+        desc.frontFace = format.mirroredView ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        const bool blend = planned.features.alphaMode == scene::AlphaMode::Blend;
+        desc.depthWrite = !blend;
+        desc.alphaBlend = blend;
+        out.push_back(createGraphicsPipeline(ctx_, desc));
+        pipelinesCreated_++;
+    }
+    return out;
+}
+
+GpuFrameData SceneDraws::frameData(const ViewSetup& view, const std::vector<scene::Light>& lights) {
+    GpuFrameData data{};
+    data.projection = view.projection;
+    data.viewInverse = glm::mat4(glm::inverse(view.view));
+    data.ambientLight = glm::vec4(0.1f, 0.1f, 0.1f, 0.0f);
+    const glm::dmat3 rotation(view.view);
+    int count = 0;
+    for (const auto& light : lights) {
+        if (count == kMaxLights) break;
+        GpuLight& g = data.lights[count++];
+        g.color = glm::vec4(light.color * light.intensity, 0.0f);
+        if (light.type == scene::Light::Type::Directional) {
+            g.position = glm::vec4(unitOrZero(rotation * glm::dvec3(-light.direction)), 0.0f);
+        } else {
+            g.position = glm::vec4(glm::vec3(view.view * glm::dvec4(glm::dvec3(light.position), 1.0)), 1.0f);
+        }
+        g.spotDirection = glm::vec4(unitOrZero(rotation * glm::dvec3(light.direction)), std::cos(light.outerConeAngle));
+        g.params = glm::vec4(std::cos(light.innerConeAngle), light.range,
+                             float(light.type == scene::Light::Type::Directional ? LIGHT_DIRECTIONAL
+                                   : light.type == scene::Light::Type::Point     ? LIGHT_POINT
+                                                                                 : LIGHT_SPOT),
+                             0.0f);
+    }
+    if (lights.empty()) { // headlight: a white directional light from the eye
+        data.lights[0].position = glm::vec4(0, 0, 1, 0);
+        data.lights[0].color = glm::vec4(1.0f);
+        count = 1;
+    }
+    data.counts.x = count;
+    return data;
+}
+
+void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
+                        VkExtent2D extent, const DrawFilter& filter) const {
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    VkDeviceSize zeros[2] = {0, 0};
+    VkBuffer vbs[2] = {gpuScene_.vertexBuffer(), gpuScene_.instanceBuffer()};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, zeros);
+    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet, 0, nullptr);
+    if (rayScene_) {
+        VkDescriptorSet rt = rayScene_->set();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 2, 1, &rt, 0, nullptr);
+    }
+
+    // Opaque and masked first, grouped by pipeline; blended last, back to front.
+    struct Ordered {
+        const DrawItem* item;
+        double depth;
+        bool blend;
+        int pipeline;
+    };
+    std::vector<Ordered> order;
+    order.reserve(gpuScene_.draws().size());
+    for (const auto& d : gpuScene_.draws()) {
+        if (filter.skipNode >= 0 && scene_.instances[size_t(d.instance)].node == filter.skipNode) continue;
+        if (filter.skipEnvironmentMaps) {
+            const auto& tg = scene::materialOf(scene_, d.material).texgen;
+            if (tg && tg->source.kind == scene::TextureSourceKind::Generated &&
+                (tg->source.generated == scene::GeneratedMap::SphereMap || tg->source.generated == scene::GeneratedMap::CubeMap))
+                continue;
+        }
+        const int pipeline = plan_.pipelineOf(d.material);
+        const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
+        const glm::dvec4 eye =
+            view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
+        order.push_back({&d, eye.z, blend, pipeline});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const Ordered& a, const Ordered& b) {
+        if (a.blend != b.blend) return !a.blend;
+        if (a.blend) return a.depth < b.depth; // more negative z = farther
+        return a.pipeline < b.pipeline;
+    });
+    int boundPipeline = -1, boundMaterial = -2;
+    for (const auto& o : order) {
+        const DrawItem& d = *o.item;
+        if (o.pipeline != boundPipeline) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[size_t(o.pipeline)]);
+            boundPipeline = o.pipeline;
+        }
+        if (d.material != boundMaterial) {
+            VkDescriptorSet set = materials_.set(d.material);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &set, 0, nullptr);
+            vkCmdSetCullMode(cmd, scene::materialOf(scene_, d.material).doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+            boundMaterial = d.material;
+        }
+        GpuDrawData push{};
+        const glm::dmat4 modelView = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)]));
+        push.modelView = glm::mat4(modelView);
+        push.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(modelView)))));
+        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+        vkCmdDrawIndexed(cmd, d.indexCount, d.instanceCount, d.firstIndex, d.vertexOffset, d.firstInstance);
+    }
+}
+
+} // namespace obscura
