@@ -34,9 +34,9 @@ FrameRenderer::FrameRenderer(SceneResources& resources, const RenderOptions& opt
     pipelines_ = resources.draws().createPipelines({target_.colorFormat(), target_.depth.desc.format, target_.samples});
     pipelineCreateMs_ = msSince(start);
     if (background.kind == scene::Background::Kind::Environment)
-        background_ =
-            std::make_unique<BackgroundPass>(ctx_, resources.compiler(), resources.gpuScene(), resources.scene(),
-                                             resources.sceneCube(), target_.colorFormat(), target_.depth.desc.format, target_.samples);
+        background_ = std::make_unique<BackgroundPass>(ctx_, resources.compiler(), resources.gpuScene(), resources.scene(),
+                                                       resources.sceneCube(), target_.colorFormat(), target_.depth.desc.format,
+                                                       target_.samples);
     frame_ = resources.draws().createFrameUniforms();
 }
 

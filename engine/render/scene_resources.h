@@ -53,8 +53,8 @@ public:
     CommandRunner& runner() { return runner_; }
     GpuScene& gpuScene() { return *gpuScene_; }
     SceneDraws& draws() { return *draws_; }
-    MapPasses* maps() { return maps_.get(); }                   // null when the plan builds no map or table
-    SceneCubePass* sceneCube() { return sceneCube_.get(); }     // plan.sceneEnvironment
+    MapPasses* maps() { return maps_.get(); }                  // null when the plan builds no map or table
+    SceneCubePass* sceneCube() { return sceneCube_.get(); }    // plan.sceneEnvironment
     raytrace::RayScene* rayScene() { return rayScene_.get(); } // plan.rayTracing: the BVH, descriptor set 2
     double uploadMs() const { return uploadMs_; }
     uint32_t descriptorSetsAllocated() const { return draws_->materials().setsAllocated(); }

@@ -85,7 +85,8 @@ TEST_F(TextureShading, PerVertexInterpolatesTexcoordsAndLosesTheHighlightThatPer
         RenderOptions ro;
         ro.width = ro.height = kSize;
         ro.floatTarget = true;
-        Renderer renderer(context(), compiler(), s, plan, ro);
+        SceneResources resources(context(), compiler(), s, plan);
+        FrameRenderer renderer(resources, ro);
         renderer.renderFrame();
         return renderer.readFloat();
     };

@@ -578,7 +578,7 @@ TEST_F(TexgenHardCases, EyeLinearFarFromOriginKeepsPrecisionNearTheCamera) {
 
 TEST_F(TexgenHardCases, EyeLinearWorldPlaneFarFromOriginThroughTheRenderer) {
     // The renderer's own path: a world-fixed eye plane (eyePlaneSpace "world", p V^-1 formed by
-    // Renderer from the scene's camera) on a quad and camera 1e5 from the origin. The plane
+    // MaterialBindings from the scene's camera) on a quad and camera 1e5 from the origin. The plane
     // s = x_world - 1e5 + 0.3 runs -0.2..0.8 across the quad (its offset -99999.7 is not a float:
     // formed in float32 the plane would be off by up to half an ulp of 1e5, 0.004 in s, far
     // beyond the bound; a plane like -99999.5 would hide that); the texture is a float ramp whose

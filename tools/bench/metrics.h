@@ -21,7 +21,7 @@ struct ErrorStats {
 
 double srgbEncode(double linear); // clamps to [0, 1] first
 
-// image: RGBA floats, row 0 first (Renderer::readFloat); reference: RGB doubles; mask: one byte a
+// image: RGBA floats, row 0 first (FrameRenderer::readFloat); reference: RGB doubles; mask: one byte a
 // pixel, nonzero = compare. Pixels outside the mask are ignored; an empty mask compares none.
 ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference, const std::vector<uint8_t>& mask,
                          uint32_t width, uint32_t height, ErrorSpace space);
