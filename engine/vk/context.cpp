@@ -3,7 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "util/log.h"
 #include "vk/check.h"
@@ -37,6 +43,56 @@ int deviceTypeRank(VkPhysicalDeviceType type) {
     }
 }
 
+// lavapipe's driver manifest where the loader looks for drivers, if installed.
+std::optional<std::string> lavapipeManifest() {
+    for (const char* dir : {"/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d", "/usr/share/vulkan/icd.d"}) {
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+            const std::string name = entry.path().filename().string();
+            if (name.rfind("lvp_icd", 0) == 0 && entry.path().extension() == ".json") return entry.path().string();
+        }
+    }
+    return std::nullopt;
+}
+
+// The loader opens every installed driver at vkCreateInstance, each GPU driver with the
+// libraries it links (on the 2-core VM: Intel, Intel hasvk and radeon besides lavapipe, about
+// 20 ms of CPU and 6 MB of resident memory in a process that uses none of them). With no
+// device asked for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
+// with Mesa's device-select layer off: one driver leaves nothing to select), for the creation
+// of the instance alone; the variables are restored after it. A device asked for by name
+// (ContextOptions::deviceFilter: obscura-render --device, OBSCURA_DEVICE) or a driver choice
+// of the user's own (VK_ICD_FILENAMES, VK_DRIVER_FILES, VK_ADD_DRIVER_FILES) sees every driver.
+class LavapipeOnlyForInstanceCreation {
+public:
+    explicit LavapipeOnlyForInstanceCreation(const ContextOptions& options) {
+        if (!options.deviceFilter.empty()) return;
+        for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES"})
+            if (std::getenv(v)) return;
+        const std::optional<std::string> manifest = lavapipeManifest();
+        if (!manifest) return;
+        set("VK_DRIVER_FILES", *manifest);
+        set("NODEVICE_SELECT", "1");
+    }
+    ~LavapipeOnlyForInstanceCreation() {
+        for (const auto& [name, previous] : saved_)
+            if (previous)
+                setenv(name.c_str(), previous->c_str(), 1);
+            else
+                unsetenv(name.c_str());
+    }
+    LavapipeOnlyForInstanceCreation(const LavapipeOnlyForInstanceCreation&) = delete;
+    LavapipeOnlyForInstanceCreation& operator=(const LavapipeOnlyForInstanceCreation&) = delete;
+
+private:
+    void set(const char* name, const std::string& value) {
+        const char* previous = std::getenv(name);
+        saved_.push_back({name, previous ? std::optional<std::string>(previous) : std::nullopt});
+        setenv(name, value.c_str(), 1);
+    }
+    std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
 VkInstance createInstance(const ContextOptions& options, bool validation) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "obscura";
@@ -62,6 +118,7 @@ VkInstance createInstance(const ContextOptions& options, bool validation) {
     if (validation && options.synchronizationValidation) info.pNext = &features;
 
     VkInstance instance = VK_NULL_HANDLE;
+    const LavapipeOnlyForInstanceCreation driverChoice(options);
     VK_CHECK(vkCreateInstance(&info, nullptr, &instance));
     return instance;
 }

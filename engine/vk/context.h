@@ -16,7 +16,8 @@ namespace obscura {
 struct ContextOptions {
     bool validation = false; // VK_LAYER_KHRONOS_validation
     bool synchronizationValidation = false;
-    std::string deviceFilter;                    // substring of the device name; empty: best device
+    std::string
+        deviceFilter; // substring of the device name; empty: lavapipe alone where installed (context.cpp), else the best device
     std::vector<std::string> instanceExtensions; // e.g. what GLFW needs for a surface
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };

@@ -1,5 +1,8 @@
 // obscura-render as a user runs it: exit codes, --stats keys, --plan, thread-count determinism.
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -123,6 +126,34 @@ TEST(RenderCli, SamePixelsWithOneAndTwoRasterizerThreads) {
     }
     // Measured bit-exact on lavapipe (Mesa 22.3): rasterization is tiled and per-pixel deterministic.
     EXPECT_TRUE(images[0].pixels == images[1].pixels) << compareImages(images[0], images[1]).describe();
+}
+
+// Without --device the loader is given lavapipe's driver alone (engine/vk/context.cpp): the
+// dynamic linker's own trace (LD_DEBUG=files) shows which Vulkan drivers the process opened.
+// With --device every installed driver is offered and the name picks among them, as for a GPU.
+TEST(RenderCli, OnlyLavapipesDriverIsLoadedUnlessADeviceIsNamed) {
+    auto driversOpened = [](const std::string& output) {
+        std::set<std::string> drivers;
+        std::istringstream lines(output);
+        for (std::string line; std::getline(lines, line);) {
+            const size_t at = line.find("file=");
+            if (at == std::string::npos || line.find("dynamically loaded") == std::string::npos) continue;
+            const std::string file = line.substr(at + 5, line.find_first_of(" \t[", at + 5) - at - 5);
+            const std::string name = file.substr(file.rfind('/') + 1);
+            if (name.rfind("libvulkan_", 0) == 0) drivers.insert(name);
+        }
+        return drivers;
+    };
+    const std::string scene = sourcePath("scenes/texgen_projective.gltf");
+    const std::string env = "env -u VK_ICD_FILENAMES -u VK_DRIVER_FILES -u VK_ADD_DRIVER_FILES LD_DEBUG=files ";
+    const std::string plain = outputDir() + "/cli_driver_default.png", named = outputDir() + "/cli_driver_named.png";
+    auto r = runCommand(env + render() + " " + scene + " -o " + plain + " --width 128 --height 128");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(driversOpened(r.output), std::set<std::string>{"libvulkan_lvp.so"});
+    auto n = runCommand(env + render() + " " + scene + " -o " + named + " --width 128 --height 128 --device llvmpipe");
+    ASSERT_EQ(n.exitCode, 0) << n.output;
+    EXPECT_TRUE(driversOpened(n.output).count("libvulkan_lvp.so"));
+    EXPECT_TRUE(readPng(plain).pixels == readPng(named).pixels) << "the same device either way";
 }
 
 } // namespace

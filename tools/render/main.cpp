@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", args.frames, "render this many frames (the stats give the steady-state frame time)")
         ->check(CLI::Range(1u, 100000u));
     app.add_option("--stats", args.stats, "write statistics JSON");
-    app.add_option("--device", args.device, "Vulkan device name substring (also OBSCURA_DEVICE)");
+    app.add_option("--device", args.device,
+                   "Vulkan device name substring (also OBSCURA_DEVICE); without one only lavapipe's driver is loaded");
     app.add_option("--color", args.color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
     app.add_option("--lighting", args.lighting,
