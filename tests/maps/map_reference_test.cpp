@@ -304,7 +304,7 @@ TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
     s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
     s.meshes[0].primitives[1].material = 1;
     Built b = build(s);
-    MapPasses& maps = *b.renderer->maps();
+    MapPasses& maps = *b.resources->maps();
     expectEveryLevelIsTheMeanOfTheLevelAbove(maps, maps.image(scene::GeneratedMap::CubeMap), 1e-6, 1e-7);
     // A row of 64 texels, 7 levels.
     const Image& stripeMap = maps.image(scene::GeneratedMap::Stripes);
@@ -313,8 +313,8 @@ TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
 
     Built half = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "format": "rgba16f"})",
                                         "sphereMap", false));
-    expectEveryLevelIsTheMeanOfTheLevelAbove(*half.renderer->maps(), half.renderer->maps()->image(scene::GeneratedMap::SphereMap),
-                                             1.0 / 1024, 1e-6);
+    expectEveryLevelIsTheMeanOfTheLevelAbove(*half.resources->maps(),
+                                             half.resources->maps()->image(scene::GeneratedMap::SphereMap), 1.0 / 1024, 1e-6);
 }
 
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
