@@ -55,10 +55,22 @@ std::optional<std::string> lavapipeManifest() {
     return std::nullopt;
 }
 
+// A GPU's device node: a DRM render node (Intel, AMD, Nouveau, ...), NVIDIA's proprietary
+// driver, or WSL's GPU paravirtualisation. Where one exists the loader is given every driver,
+// so that a real GPU is used when one is there.
+bool gpuDeviceNodePresent() {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
+        if (entry.path().filename().string().rfind("renderD", 0) == 0) return true;
+    for (const char* node : {"/dev/nvidiactl", "/dev/nvidia0", "/dev/dxg"})
+        if (std::filesystem::exists(node, ec)) return true;
+    return false;
+}
+
 // The loader opens every installed driver at vkCreateInstance, each GPU driver with the
 // libraries it links (on the 2-core VM: Intel, Intel hasvk and radeon besides lavapipe, about
-// 20 ms of CPU and 6 MB of resident memory in a process that uses none of them). With no
-// device asked for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
+// 20 ms of CPU and 6 MB of resident memory in a process that uses none of them). On a machine
+// without a GPU device node, with no device asked for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
 // with Mesa's device-select layer off: one driver leaves nothing to select), for the creation
 // of the instance alone; the variables are restored after it. A device asked for by name
 // (ContextOptions::deviceFilter: obscura-render --device, OBSCURA_DEVICE) or a driver choice
@@ -66,7 +78,7 @@ std::optional<std::string> lavapipeManifest() {
 class LavapipeOnlyForInstanceCreation {
 public:
     explicit LavapipeOnlyForInstanceCreation(const ContextOptions& options) {
-        if (!options.deviceFilter.empty()) return;
+        if (!options.deviceFilter.empty() || gpuDeviceNodePresent()) return;
         for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES"})
             if (std::getenv(v)) return;
         const std::optional<std::string> manifest = lavapipeManifest();

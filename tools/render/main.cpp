@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1u, 100000u));
     app.add_option("--stats", args.stats, "write statistics JSON");
     app.add_option("--device", args.device,
-                   "Vulkan device name substring (also OBSCURA_DEVICE); without one only lavapipe's driver is loaded");
+                   "Vulkan device name substring (also OBSCURA_DEVICE); without one a GPU if the machine has one, else lavapipe "
+                   "(its driver alone)");
     app.add_option("--color", args.color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
     app.add_option("--lighting", args.lighting,

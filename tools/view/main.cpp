@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
     app.add_option("--background", background,
                    "what shows where no geometry is drawn: environment, or linear R,G,B,A (overrides the scene)");
     app.add_option("--device", options.device,
-                   "Vulkan device name substring (also OBSCURA_DEVICE); without one only lavapipe's driver is loaded");
+                   "Vulkan device name substring (also OBSCURA_DEVICE); without one a GPU if the machine has one, else lavapipe "
+                   "(its driver alone)");
     app.add_option("--camera", options.camera, "the scene camera to start from (in node order)")->check(CLI::NonNegativeNumber);
     app.add_option("--samples", options.samples, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1u, 2u, 4u, 8u}));
     app.add_option("--frames", options.frames, "render N frames (after the script), then exit")->check(CLI::PositiveNumber);
