@@ -314,14 +314,19 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             ro.width = ro.height = 1024;
             const MeasureOptions mo{false, c.warmup, c.runs};
             CaseResult fragment, glLit, unlit;
-            PlanOptions glOptions;
+            // Like for like with the GL peer (gl_peer.cpp: legacy colour, GL's black clear):
+            // legacy colour, so no sRGB conversion and no environment background, which the peer
+            // does not draw (the sky pass alone is about half of a sky scene's frame).
+            PlanOptions fragmentOptions;
+            fragmentOptions.color = ColorMode::Legacy;
+            PlanOptions glOptions = fragmentOptions;
             glOptions.lighting = LightingMode::Gl;
             Spread gl;
             std::string glNote;
             try {
-                measure(ctx, compiler, s, {}, ro, mo, fragment);
+                measure(ctx, compiler, s, fragmentOptions, ro, mo, fragment);
                 measure(ctx, compiler, s, glOptions, ro, mo, glLit);
-                measure(ctx, compiler, withAllUnlit(s), {}, ro, mo, unlit);
+                measure(ctx, compiler, withAllUnlit(s), fragmentOptions, ro, mo, unlit);
                 if (GlPeer::available())
                     gl = GlPeer::frameTimes(s, cameraView(s, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote);
             } catch (const std::exception& ex) {
@@ -363,7 +368,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             report(g);
         };
         const std::string n = std::to_string(rows.size());
-        worstGoal("steady-frame", "worst of " + n + " texgen scenes, frame Obscura --lighting gl / GL",
+        worstGoal("steady-frame", "worst of " + n + " texgen scenes, frame Obscura --lighting gl --color legacy / GL",
                   "GL frame (glClear + draws + glFinish)", likeForLike, 0.8, "");
         worstGoal("steady-frame-per-pixel", "the same with per-pixel lighting / GL", "GL frame (per-vertex lighting)", perPixel,
                   0.8, " (not like for like: GL lights per vertex)");
