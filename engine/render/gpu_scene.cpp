@@ -137,6 +137,18 @@ VkSamplerAddressMode wrapMode(int gl) {
     default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
     }
 }
+
+// glTF's minFilter (GL's enums): NEAREST 9728 and LINEAR 9729 sample level 0 only; the four
+// *_MIPMAP_* values (9984..9987) name the texel filter first, then the filter between levels.
+// No value or another: LINEAR_MIPMAP_LINEAR.
+void applyMinFilter(int gl, SamplerDesc& desc) {
+    const bool nearestTexel = gl == 9728 || gl == 9984 || gl == 9986;
+    desc.minFilter = nearestTexel ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+    if (gl == 9728 || gl == 9729)
+        desc.useMips = false;
+    else
+        desc.mipmapMode = gl == 9984 || gl == 9985 ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+}
 } // namespace
 
 VkSampler GpuScene::sampler(int index) {
@@ -145,32 +157,7 @@ VkSampler GpuScene::sampler(int index) {
     if (index >= 0) {
         const scene::Sampler& s = scene_.samplers.at(size_t(index));
         desc.magFilter = s.magFilter == 9728 ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-        switch (s.minFilter) {
-        case 9728:
-            desc.minFilter = VK_FILTER_NEAREST;
-            desc.useMips = false;
-            break;
-        case 9729:
-            desc.minFilter = VK_FILTER_LINEAR;
-            desc.useMips = false;
-            break;
-        case 9984:
-            desc.minFilter = VK_FILTER_NEAREST;
-            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-            break;
-        case 9985:
-            desc.minFilter = VK_FILTER_LINEAR;
-            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-            break;
-        case 9986:
-            desc.minFilter = VK_FILTER_NEAREST;
-            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-            break;
-        default:
-            desc.minFilter = VK_FILTER_LINEAR;
-            desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-            break;
-        }
+        applyMinFilter(s.minFilter, desc);
         desc.wrapU = wrapMode(s.wrapS);
         desc.wrapV = wrapMode(s.wrapT);
     }

@@ -68,22 +68,29 @@ void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
 }
 
 namespace {
-void imageBarrier(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t, VkImageSubresourceRange range) {
-    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = t.srcStage;
-    barrier.srcAccessMask = t.srcAccess;
-    barrier.dstStageMask = t.dstStage;
-    barrier.dstAccessMask = t.dstAccess;
-    barrier.oldLayout = t.from;
-    barrier.newLayout = t.to;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = image;
-    barrier.subresourceRange = range;
+// One barrier (memory or image) in one vkCmdPipelineBarrier2.
+void recordDependency(VkCommandBuffer cmd, const VkMemoryBarrier2* memory, const VkImageMemoryBarrier2* image) {
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &barrier;
+    dep.memoryBarrierCount = memory ? 1 : 0;
+    dep.pMemoryBarriers = memory;
+    dep.imageMemoryBarrierCount = image ? 1 : 0;
+    dep.pImageMemoryBarriers = image;
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, const LayoutTransition& t, VkImageSubresourceRange range) {
+    const VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                        .srcStageMask = t.srcStage,
+                                        .srcAccessMask = t.srcAccess,
+                                        .dstStageMask = t.dstStage,
+                                        .dstAccessMask = t.dstAccess,
+                                        .oldLayout = t.from,
+                                        .newLayout = t.to,
+                                        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                        .image = image,
+                                        .subresourceRange = range};
+    recordDependency(cmd, nullptr, &barrier);
 }
 } // namespace
 
@@ -97,15 +104,12 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, const LayoutTransition&
 
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                    VkAccessFlags2 dstAccess) {
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = srcStage;
-    barrier.srcAccessMask = srcAccess;
-    barrier.dstStageMask = dstStage;
-    barrier.dstAccessMask = dstAccess;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    const VkMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                   .srcStageMask = srcStage,
+                                   .srcAccessMask = srcAccess,
+                                   .dstStageMask = dstStage,
+                                   .dstAccessMask = dstAccess};
+    recordDependency(cmd, &barrier, nullptr);
 }
 
 void uploadImage(CommandRunner& runner, Image& image, const void* data, size_t bytes, const std::vector<size_t>& levelOffsets) {

@@ -58,6 +58,21 @@ Unique<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout la
     return Unique<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
 }
 
+namespace {
+constexpr VkColorComponentFlags kRgba =
+    VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+constexpr VkPipelineColorBlendAttachmentState kNoBlend{.colorWriteMask = kRgba};
+// "Over": colour = src alpha * src + (1 - src alpha) * dst; alpha = src + (1 - src alpha) * dst.
+constexpr VkPipelineColorBlendAttachmentState kOverBlend{.blendEnable = VK_TRUE,
+                                                         .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+                                                         .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                                         .colorBlendOp = VK_BLEND_OP_ADD,
+                                                         .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+                                                         .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                                         .alphaBlendOp = VK_BLEND_OP_ADD,
+                                                         .colorWriteMask = kRgba};
+} // namespace
+
 Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc) {
     VkDevice device = ctx.device();
     if (!desc.vertexSpirv || !desc.fragmentSpirv)
@@ -90,17 +105,7 @@ Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipe
     depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = desc.depthCompare;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = 0xF;
-    if (desc.alphaBlend) {
-        blendAttachment.blendEnable = VK_TRUE;
-        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-        blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
-        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-        blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
-    }
+    const VkPipelineColorBlendAttachmentState blendAttachment = desc.alphaBlend ? kOverBlend : kNoBlend;
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;
@@ -154,28 +159,31 @@ VkDescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorPool pool,
     return set;
 }
 
-void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,
-                          VkSampler sampler, VkImageLayout layout) {
-    VkDescriptorImageInfo image{sampler, view, layout};
+namespace {
+// One descriptor of `set`: an image (imageInfo) or a buffer (bufferInfo).
+void writeDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                     const VkDescriptorImageInfo* imageInfo, const VkDescriptorBufferInfo* bufferInfo) {
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
     write.dstBinding = binding;
     write.descriptorCount = 1;
     write.descriptorType = type;
-    write.pImageInfo = &image;
+    write.pImageInfo = imageInfo;
+    write.pBufferInfo = bufferInfo;
     vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
+}
+} // namespace
+
+void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,
+                          VkSampler sampler, VkImageLayout layout) {
+    const VkDescriptorImageInfo image{sampler, view, layout};
+    writeDescriptor(ctx, set, binding, type, &image, nullptr);
 }
 
 void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                            VkDeviceSize offset, VkDeviceSize range) {
-    VkDescriptorBufferInfo info{buffer, offset, range};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = type;
-    write.pBufferInfo = &info;
-    vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
+    const VkDescriptorBufferInfo info{buffer, offset, range};
+    writeDescriptor(ctx, set, binding, type, nullptr, &info);
 }
 
 } // namespace obscura

@@ -85,12 +85,7 @@ int main(int argc, char** argv) {
         const auto [windowWidth, windowHeight] = view::initialWindowSize(scene, options.camera, width, height);
         options.width = windowWidth;
         options.height = windowHeight;
-        PlanOptions planOptions;
-        planOptions.color = options.color;
-        planOptions.lighting = options.lighting;
-        planOptions.samples = options.samples;
-        planOptions.background = options.background;
-        (void)buildRenderPlan(scene, planOptions);
+        (void)buildRenderPlan(scene, options.planOptions());
         std::vector<view::ScriptCommand> script;
         if (!options.script.empty()) script = view::loadScript(options.script);
 

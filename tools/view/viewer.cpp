@@ -55,6 +55,15 @@ const char* kHelp = "left drag: orbit    right or shift+left drag: pan    wheel:
 
 } // namespace
 
+PlanOptions ViewerOptions::planOptions() const {
+    PlanOptions plan;
+    plan.color = color;
+    plan.lighting = lighting;
+    plan.samples = samples;
+    plan.background = background;
+    return plan;
+}
+
 std::pair<uint32_t, uint32_t> initialWindowSize(const scene::Scene& scene, int camera, uint32_t width, uint32_t height) {
     if (width && height) return {width, height};
     const bool cameraAspect = !scene.cameras.empty() && camera < int(scene.cameras.size()) &&
@@ -113,12 +122,7 @@ void Viewer::rebuildRenderer() {
     renderer_.reset(); // waits for the device: the presenter's last blit read its target
     sceneResources_.reset();
     working_ = toggles_.apply(original_);
-    PlanOptions planOptions;
-    planOptions.color = options_.color;
-    planOptions.lighting = options_.lighting;
-    planOptions.samples = options_.samples;
-    planOptions.background = options_.background;
-    plan_ = buildRenderPlan(working_, toggles_.planOptions(planOptions));
+    plan_ = buildRenderPlan(working_, toggles_.planOptions(options_.planOptions()));
     RenderOptions renderOptions;
     const VkExtent2D size = renderSize();
     renderOptions.width = size.width;

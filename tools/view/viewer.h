@@ -43,6 +43,9 @@ struct ViewerOptions {
     double spinDegrees = 0;                      // orbit this much per frame (benchmarks)
     double renderScale = 1;                      // render at this fraction of the window's size; the blit scales up
     std::optional<scene::Background> background; // --background: overrides the scene's
+
+    // What the render plan takes from these options (before the effect toggles).
+    PlanOptions planOptions() const;
 };
 
 // The window's first size: as given; else the missing side follows the camera's aspectRatio
