@@ -6,14 +6,16 @@
 
 namespace obscura::raytrace {
 
-const char* toString(ReflectionMethod method) {
+scene::GeneratedMap generatedMap(ReflectionMethod method) {
     switch (method) {
-    case ReflectionMethod::SphereMap: return "sphereMap";
-    case ReflectionMethod::CubeMap: return "cubeMap";
-    case ReflectionMethod::RayTraced: return "rayTraced";
+    case ReflectionMethod::SphereMap: return scene::GeneratedMap::SphereMap;
+    case ReflectionMethod::CubeMap: return scene::GeneratedMap::CubeMap;
+    case ReflectionMethod::RayTraced: return scene::GeneratedMap::RayTraced;
     }
-    return "?";
+    return scene::GeneratedMap::RayTraced;
 }
+
+const char* toString(ReflectionMethod method) { return scene::toString(generatedMap(method)); }
 
 scene::Scene withReflectionMethod(const scene::Scene& scene, int material, ReflectionMethod method) {
     scene::Scene out = scene;
@@ -21,16 +23,13 @@ scene::Scene withReflectionMethod(const scene::Scene& scene, int material, Refle
     scene::TexgenExtension tg;
     tg.combine = scene::Combine::Replace;
     tg.source.kind = scene::TextureSourceKind::Generated;
+    tg.source.generated = generatedMap(method);
     switch (method) {
-    case ReflectionMethod::SphereMap:
-        tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
-        tg.source.generated = scene::GeneratedMap::SphereMap;
-        break;
+    case ReflectionMethod::SphereMap: tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap; break;
     case ReflectionMethod::CubeMap:
         tg.coords[0].mode = tg.coords[1].mode = tg.coords[2].mode = scene::TexgenMode::ReflectionMap;
-        tg.source.generated = scene::GeneratedMap::CubeMap;
         break;
-    case ReflectionMethod::RayTraced: tg.source.generated = scene::GeneratedMap::RayTraced; break;
+    case ReflectionMethod::RayTraced: break;
     }
     m.texgen = tg;
     return out;

@@ -12,19 +12,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::string& message) { throw InputError(what + ": " + message); }
 
-int typeComponents(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
-    }
-}
-
 double readComponent(const uint8_t* p, int componentType, bool normalized) {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
@@ -101,6 +88,19 @@ const tinygltf::Accessor& accessorAt(const tinygltf::Model& model, int index, co
 }
 
 } // namespace
+
+int typeComponents(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT2: return 4;
+    case TINYGLTF_TYPE_MAT3: return 9;
+    case TINYGLTF_TYPE_MAT4: return 16;
+    default: return 0;
+    }
+}
 
 int componentSize(int componentType) {
     switch (componentType) {

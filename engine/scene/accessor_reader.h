@@ -17,10 +17,13 @@ namespace obscura::scene {
 std::vector<float> readAccessorFloats(const tinygltf::Model& model, int accessor, int components, const std::string& what);
 // Index data (unsigned byte, short or int); values are not checked against a vertex count.
 std::vector<uint32_t> readAccessorIndices(const tinygltf::Model& model, int accessor, const std::string& what);
-// Number of components of the accessor's type (1 SCALAR .. 16 MAT4); throws if unknown.
 // Bytes of one component of a glTF componentType (1, 2 or 4); 0 for an unknown type.
 int componentSize(int componentType);
+// Components of a glTF accessor type (TINYGLTF_TYPE_*): 1 SCALAR, 2..4 VECn, 4, 9, 16 MATn;
+// 0 for an unknown type.
+int typeComponents(int type);
 
+// Number of components of the accessor's type (1 SCALAR .. 16 MAT4); throws if unknown.
 int accessorComponents(const tinygltf::Model& model, int accessor, const std::string& what);
 
 } // namespace obscura::scene

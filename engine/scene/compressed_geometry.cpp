@@ -130,16 +130,6 @@ DracoPrimitive dracoPrimitive(const json& primitive, const json& ext, int m, int
     return d;
 }
 
-int typeComponents(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    default: return 0;
-    }
-}
-
 // A new buffer and tightly packed view holding `bytes`; returns the view's index.
 int appendView(tinygltf::Model& model, std::vector<unsigned char>&& bytes) {
     tinygltf::Buffer buffer;
@@ -254,7 +244,9 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
         if (accessor < 0 || size_t(accessor) >= model.accessors.size())
             fail(name, primPath + ".attributes." + attribute, "accessor " + std::to_string(accessor) + " does not exist");
         const auto& a = model.accessors[size_t(accessor)];
-        const int components = typeComponents(a.type), bytes = componentSize(a.componentType);
+        const bool scalarOrVector = a.type == TINYGLTF_TYPE_SCALAR || a.type == TINYGLTF_TYPE_VEC2 ||
+                                    a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4;
+        const int components = scalarOrVector ? typeComponents(a.type) : 0, bytes = componentSize(a.componentType);
         if (!components || !bytes)
             fail(name, primPath + ".attributes." + attribute,
                  "a Draco attribute must be SCALAR or VECn of a known componentType");

@@ -24,12 +24,6 @@ const glm::dvec3 kHeadlight(0, 0, 1);
 
 class HardCases : public GpuTest {
 protected:
-    Rendered renderFloat(const scene::Scene& s) {
-        RenderSettings settings;
-        settings.width = settings.height = kSize;
-        settings.floatTarget = true;
-        return render(s, settings);
-    }
     static size_t nonFinite(const RgbaFloatImage& img) {
         size_t bad = 0;
         for (float v : img.pixels) bad += !std::isfinite(v);
@@ -47,7 +41,7 @@ protected:
     // OBSCURA_texture_shading per fragment (tests/effects/texture_shading_reference.h),
     // combined (MODULATE) with the white unlit base.
     void expectTextureShading(const scene::Scene& s, const char* what) {
-        const Rendered r = renderFloat(s);
+        const Rendered r = renderToFloat(s, kSize);
         ASSERT_EQ(r.plan.luts.size(), 1u);
         const PlannedLut& lut = r.plan.luts[0];
         const scene::TextureShadingExtension& ts = *s.materials[0].textureShading;
@@ -63,7 +57,7 @@ protected:
     // The plain glTF material, lit per fragment by the headlight (docs/scene-format.md, "Lighting
     // of plain glTF materials"): I = ke + ka La + kd N.L + ks (V.R)^n where N.L > 0.
     void expectLitByHeadlight(const scene::Scene& s, const char* what) {
-        const Rendered r = renderFloat(s);
+        const Rendered r = renderToFloat(s, kSize);
         const scene::Material& m = s.materials[0];
         const glm::dvec3 base(m.baseColorFactor);
         const double metallic = m.metallic, alpha = double(m.roughness) * m.roughness;

@@ -27,6 +27,16 @@ scene::Scene litGrid(const scene::Light& light) {
     return s;
 }
 
+// A point light at `at`; range 0: no window.
+scene::Light pointLight(glm::vec3 at, float intensity, float range = 0.0f) {
+    scene::Light light;
+    light.type = scene::Light::Type::Point;
+    light.position = at;
+    light.intensity = intensity;
+    light.range = range;
+    return light;
+}
+
 // The smooth cone, as the contract leaves its exact shape open: with t = (cos - cosOuter) /
 // (cosInner - cosOuter) in (0, 1), any smooth monotone edge with zero slope at neither, one or
 // both ends (linear t, KHR's t^2, smoothstep 3t^2 - 2t^3) lies in [t^2, 2t - t^2]; a hard edge
@@ -40,12 +50,10 @@ std::pair<double, double> spotFactorRange(double cosAxis, double cosInner, doubl
 
 class LightFalloff : public GpuTest {
 protected:
-    IntervalCheck renderAndCheck(const scene::Scene& s) {
-        RenderSettings settings;
-        settings.width = settings.height = kSize;
-        settings.floatTarget = true;
-        const Rendered r = render(s, settings);
-        const scene::Light& light = s.lights[0];
+    // Renders the lit grid under `light` and checks every pixel against its interval.
+    IntervalCheck renderAndCheck(const scene::Light& light) {
+        const scene::Scene s = litGrid(light);
+        const Rendered r = renderToFloat(s, kSize);
         const glm::dvec3 camera(glm::dvec4(s.cameras[0].world[3]));
         const glm::dvec3 lightEye = glm::dvec3(light.position) - camera, axis = glm::normalize(glm::dvec3(light.direction));
         const glm::dvec3 Ld = glm::dvec3(light.color) * double(light.intensity);
@@ -77,35 +85,24 @@ protected:
 TEST_F(LightFalloff, PointLightIsInverseSquareWindowedToZeroAtItsRange) {
     // 0.3 above the grid's centre, range 0.5: the window closes at 0.4 from the centre, inside
     // the view, so the lit disc, its soft edge and the unlit (ambient only) rest all show.
-    scene::Light light;
-    light.type = scene::Light::Type::Point;
-    light.position = {0.05f, -0.02f, 0.3f};
-    light.intensity = 0.2f;
-    light.range = 0.5f;
-    const IntervalCheck check = renderAndCheck(litGrid(light));
+    const IntervalCheck check = renderAndCheck(pointLight({0.05f, -0.02f, 0.3f}, 0.2f, 0.5f));
     EXPECT_GT(check.checked, kSize * kSize / 2);
     EXPECT_TRUE(check.passed()) << check.describe();
 }
 
 TEST_F(LightFalloff, PointLightWithoutRangeIsPlainInverseSquare) {
-    scene::Light light;
-    light.type = scene::Light::Type::Point;
-    light.position = {-0.1f, 0.1f, 0.4f};
-    light.intensity = 0.3f;
-    const IntervalCheck check = renderAndCheck(litGrid(light));
+    const IntervalCheck check = renderAndCheck(pointLight({-0.1f, 0.1f, 0.4f}, 0.3f));
     EXPECT_TRUE(check.passed()) << check.describe();
 }
 
 TEST_F(LightFalloff, SpotLightHasASmoothEdgeBetweenItsInnerAndOuterCone) {
     // 1 above the grid, pointing down: inner cone radius tan(0.2) = 0.2, outer tan(0.4) = 0.42.
-    scene::Light light;
+    scene::Light light = pointLight({0.0f, 0.03f, 1.0f}, 1.0f);
     light.type = scene::Light::Type::Spot;
-    light.position = {0.0f, 0.03f, 1.0f};
     light.direction = {0.0f, 0.0f, -1.0f};
     light.innerConeAngle = 0.2f;
     light.outerConeAngle = 0.4f;
-    light.intensity = 1.0f;
-    const IntervalCheck check = renderAndCheck(litGrid(light));
+    const IntervalCheck check = renderAndCheck(light);
     EXPECT_GT(check.checked, kSize * kSize / 2);
     EXPECT_TRUE(check.passed()) << check.describe();
 }

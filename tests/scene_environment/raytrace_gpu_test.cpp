@@ -63,6 +63,13 @@ protected:
         std::memcpy(out.data(), hitBuffer.mapped, out.size() * sizeof(ProbeHit));
         return out;
     }
+    // How many of `rays` traced through the triangles on the device hit nothing.
+    int misses(const std::vector<raytrace::RtTriangle>& triangles, const std::vector<raytrace::Ray>& rays) {
+        raytrace::Bvh bvh;
+        int missed = 0;
+        for (const ProbeHit& h : trace(triangles, rays, bvh)) missed += h.triangle.x < 0 ? 1 : 0;
+        return missed;
+    }
 };
 
 TEST_F(RayTraceGpuTest, ClosestHitsMatchTheCpuTracerOnRandomRays) {
@@ -104,20 +111,12 @@ TEST_F(RayTraceGpuTest, SkippedNodeIsInvisible) {
 
 TEST_F(RayTraceGpuTest, NoRaySlipsThroughTheSharedEdgesOrVertexOfAFan) {
     const auto rays = fanRays();
-    raytrace::Bvh bvh;
-    const auto hits = trace(fanTriangles(), rays, bvh);
-    int misses = 0;
-    for (const auto& h : hits) misses += h.triangle.x < 0 ? 1 : 0;
-    EXPECT_EQ(misses, 0) << "of " << rays.size() << " rays through the fan's shared edges and centre";
+    EXPECT_EQ(misses(fanTriangles(), rays), 0) << "of " << rays.size() << " rays through the fan's shared edges and centre";
 }
 
 TEST_F(RayTraceGpuTest, NoRaySlipsThroughTheSharedEdgesOfAGrid) {
     const auto rays = gridEdgeRays();
-    raytrace::Bvh bvh;
-    const auto hits = trace(gridTriangles(), rays, bvh);
-    int misses = 0;
-    for (const auto& h : hits) misses += h.triangle.x < 0 ? 1 : 0;
-    EXPECT_EQ(misses, 0) << "of " << rays.size() << " rays through the grid's shared edges and vertices";
+    EXPECT_EQ(misses(gridTriangles(), rays), 0) << "of " << rays.size() << " rays through the grid's shared edges and vertices";
 }
 
 } // namespace

@@ -31,6 +31,13 @@ Rendered GpuTest::render(const std::string& scenePath, const RenderSettings& set
     return render(scene::loadScene(sourcePath(scenePath)), settings);
 }
 
+Rendered GpuTest::renderToFloat(const scene::Scene& scene, uint32_t size) {
+    RenderSettings settings;
+    settings.width = settings.height = size;
+    settings.floatTarget = true;
+    return render(scene, settings);
+}
+
 Rendered GpuTest::render(const scene::Scene& scene, const RenderSettings& settings) {
     Rendered out;
     out.scene = scene;

@@ -44,6 +44,8 @@ protected:
     // Path relative to the source tree (e.g. "scenes/showcase.gltf").
     Rendered render(const std::string& scenePath, const RenderSettings& settings = {});
     Rendered render(const scene::Scene& scene, const RenderSettings& settings = {});
+    // size x size into a float target (Rendered::floatImage), the other settings as default.
+    Rendered renderToFloat(const scene::Scene& scene, uint32_t size);
 
 private:
     uint32_t messagesBefore_ = 0;

@@ -35,25 +35,27 @@ void send(Display* display, Window window, XEvent& event, long mask) {
     XSendEvent(display, window, True, mask, &event);
 }
 
+// The pointer's place in a motion or button event: at (x, y) of the window, on root's screen.
+template <typename PointerEvent> void placePointer(PointerEvent& e, Window root, int x, int y) {
+    e.root = root;
+    e.x = x;
+    e.y = y;
+    e.same_screen = True;
+}
+
 void motion(Display* display, Window window, Window root, int x, int y, unsigned int state) {
     XEvent e{};
     e.type = MotionNotify;
-    e.xmotion.root = root;
-    e.xmotion.x = x;
-    e.xmotion.y = y;
+    placePointer(e.xmotion, root, x, y);
     e.xmotion.state = state;
-    e.xmotion.same_screen = True;
     send(display, window, e, PointerMotionMask);
 }
 
 void button(Display* display, Window window, Window root, int type, unsigned int which, int x, int y) {
     XEvent e{};
     e.type = type;
-    e.xbutton.root = root;
+    placePointer(e.xbutton, root, x, y);
     e.xbutton.button = which;
-    e.xbutton.x = x;
-    e.xbutton.y = y;
-    e.xbutton.same_screen = True;
     send(display, window, e, type == ButtonPress ? ButtonPressMask : ButtonReleaseMask);
 }
 
