@@ -3,8 +3,8 @@
 # Third-party libraries are PRIVATE where no public header exposes them.
 set(OBSCURA_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
-# util/: errors, logging and files written whole, shared by every layer.
-add_library(obscura_util STATIC util/log.cpp util/atomic_file.cpp)
+# util/: errors, logging, printf into strings and files written whole, shared by every layer.
+add_library(obscura_util STATIC util/log.cpp util/atomic_file.cpp util/formatted.cpp)
 target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(obscura_util PRIVATE ${OBSCURA_WARNINGS})
 
@@ -42,6 +42,7 @@ add_library(obscura_scene STATIC
   scene/gltf_loader.cpp
   scene/input_guard.cpp
   scene/obscura_extensions.cpp
+  scene/procedural.cpp
   scene/webp_image.cpp)
 target_compile_options(obscura_scene PRIVATE ${OBSCURA_WARNINGS})
 target_link_libraries(obscura_scene

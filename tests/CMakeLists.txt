@@ -8,8 +8,7 @@ include(GoogleTest)
 add_library(obscura_test_support STATIC
   support/image_compare.cpp
   support/test_gpu.cpp
-  support/run_command.cpp
-  support/test_meshes.cpp)
+  support/run_command.cpp)
 target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(obscura_test_support PUBLIC
   OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")
@@ -22,6 +21,17 @@ function(obscura_add_gtest name)
   target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/test_main.cpp)
   target_link_libraries(${name} PRIVATE obscura_test_support)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endfunction()
+
+# obscura_add_osmesa_gtest(NAME WHAT SOURCES...): the same for a test that compares with OpenGL's
+# fixed function (tools/gl_reference, OSMesa); without OSMesa a warning says WHAT is not built.
+function(obscura_add_osmesa_gtest name what)
+  if(TARGET obscura_gl_reference)
+    obscura_add_gtest(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE obscura_gl_reference)
+  else()
+    message(WARNING "no OpenGL reference (OSMesa): ${what} (${name}) is not built")
+  endif()
 endfunction()
 
 add_subdirectory(render)

@@ -19,6 +19,7 @@
 #include "gl_reference.h"
 #include "render/camera.h"
 #include "render/maps/map_reference.h"
+#include "scene/procedural.h"
 #include "support/test_gpu.h"
 
 namespace obscura::test {
@@ -125,17 +126,7 @@ Rgba8Image cubeFace(int face) {
 }
 
 scene::Image floatImage(uint32_t width, uint32_t height, const std::function<glm::dvec3(uint32_t, uint32_t)>& texel) {
-    scene::Image img;
-    img.width = width;
-    img.height = height;
-    img.rgba32f.resize(size_t(width) * height * 4);
-    for (uint32_t j = 0; j < height; ++j)
-        for (uint32_t i = 0; i < width; ++i) {
-            const glm::dvec3 c = texel(i, j);
-            for (int k = 0; k < 3; ++k) img.rgba32f[(size_t(j) * width + i) * 4 + size_t(k)] = float(c[k]);
-            img.rgba32f[(size_t(j) * width + i) * 4 + 3] = 1.0f;
-        }
-    return img;
+    return scene::rgba32fImage(width, height, [&](uint32_t x, uint32_t y) { return glm::vec4(glm::vec3(texel(x, y)), 1.0f); });
 }
 
 const scene::Sampler kTrilinearClamp{9729, 9987, 33071, 33071}; // how Obscura samples its generated maps

@@ -17,8 +17,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/camera.h"
+#include "scene/procedural.h"
 #include "support/test_gpu.h"
-#include "support/test_meshes.h"
 
 namespace obscura::test {
 namespace {
@@ -93,7 +93,7 @@ scene::Scene sceneOf(const HardCase& c) {
     p.indices = {0, 1, 2};
     p.material = 0;
     scene::Mesh mesh;
-    mesh.primitives.push_back(finishPrimitive(p));
+    mesh.primitives.push_back(scene::finishPrimitive(p));
     s.meshes.push_back(mesh);
     s.instances.push_back({0, 0, glm::mat4(1)});
     s.materials.push_back(c.material);

@@ -22,9 +22,9 @@
 #include "gl_reference.h"
 #include "render/camera.h"
 #include "scene/gltf_loader.h"
+#include "scene/procedural.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
-#include "support/test_meshes.h"
 
 namespace obscura::test {
 namespace {
@@ -116,12 +116,7 @@ struct SceneBuilder {
         return *this;
     }
     scene::Scene camera(glm::vec3 eye, glm::vec3 target, float yfov = 0.8f) {
-        scene::Camera cam;
-        cam.yfov = yfov;
-        cam.znear = 0.3f;
-        cam.zfar = 30.0f;
-        cam.world = glm::inverse(glm::lookAt(eye, target, glm::vec3(0, 1, 0)));
-        s.cameras.push_back(cam);
+        s.cameras.push_back(scene::cameraLookingAt(eye, target, yfov, 0.3f, 30.0f));
         s.boundsMin = glm::vec3(-4);
         s.boundsMax = glm::vec3(4);
         return s;
@@ -129,28 +124,19 @@ struct SceneBuilder {
 };
 
 scene::Image ringImage(uint32_t size) {
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const float sx = 2.0f * (float(x) + 0.5f) / float(size) - 1.0f, sy = 2.0f * (float(y) + 0.5f) / float(size) - 1.0f;
-            const float r = std::sqrt(sx * sx + sy * sy), a = std::atan2(sy, sx);
-            img.rgba8.insert(img.rgba8.end(), {uint8_t(150 + 100 * std::cos(a)), uint8_t(150 + 100 * std::sin(a)),
-                                               uint8_t(std::fmod(r * 5.0f, 1.0f) < 0.2f ? 60 : 240), 255});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [size](uint32_t x, uint32_t y) {
+        const float sx = 2.0f * (float(x) + 0.5f) / float(size) - 1.0f, sy = 2.0f * (float(y) + 0.5f) / float(size) - 1.0f;
+        const float r = std::sqrt(sx * sx + sy * sy), a = std::atan2(sy, sx);
+        return glm::u8vec4(uint8_t(150 + 100 * std::cos(a)), uint8_t(150 + 100 * std::sin(a)),
+                           uint8_t(std::fmod(r * 5.0f, 1.0f) < 0.2f ? 60 : 240), 255);
+    });
 }
 
 scene::Image checkerImage(uint32_t size) {
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const bool dark = ((x / 8) + (y / 8)) % 2 == 0;
-            img.rgba8.insert(img.rgba8.end(),
-                             {uint8_t(dark ? 90 : 250), uint8_t(dark ? 120 : 230), uint8_t(dark ? 200 : 160), 255});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [](uint32_t x, uint32_t y) {
+        const bool dark = ((x / 8) + (y / 8)) % 2 == 0;
+        return dark ? glm::u8vec4(90, 120, 200, 255) : glm::u8vec4(250, 230, 160, 255);
+    });
 }
 
 // Adds a 2D texture (LINEAR, level 0 only, so no mipmap generation enters) and returns its index.
@@ -172,28 +158,28 @@ std::vector<LitCase> cases() {
     std::vector<LitCase> out;
     out.push_back({"CoarseSpheres", [] {
                        return SceneBuilder("CoarseSpheres")
-                           .add(uvSphere(0.9f, 10, 6), plastic({0.8f, 0.2f, 0.15f}, 0.5f),
+                           .add(scene::uvSphere(0.9f, 10, 6), plastic({0.8f, 0.2f, 0.15f}, 0.5f),
                                 glm::translate(glm::mat4(1), {-1.05f, 0, 0}))
-                           .add(uvSphere(0.9f, 12, 8), plastic({0.3f, 0.5f, 0.95f}, 0.3f, 0.9f),
+                           .add(scene::uvSphere(0.9f, 12, 8), plastic({0.3f, 0.5f, 0.95f}, 0.3f, 0.9f),
                                 glm::translate(glm::mat4(1), {1.05f, 0, 0}))
                            .light(directional({-0.3f, -0.4f, -0.9f}))
                            .camera({0, 0.6f, 4.6f}, {0, 0, 0});
                    }});
     out.push_back({"PointLightNearPlane", [] {
                        return SceneBuilder("PointLightNearPlane")
-                           .add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 16), plastic({0.7f, 0.7f, 0.65f}, 0.6f))
+                           .add(scene::gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 16), plastic({0.7f, 0.7f, 0.65f}, 0.6f))
                            .light(point({0.3f, 0.35f, 0.2f}, 0.6f))
                            .camera({0, 3.0f, 3.2f}, {0, 0, 0});
                    }});
     out.push_back({"SpotConeEdgeOnFloor", [] {
                        return SceneBuilder("SpotConeEdgeOnFloor")
-                           .add(gridQuad({-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 40), plastic({0.8f, 0.75f, 0.6f}, 0.7f))
+                           .add(scene::gridQuad({-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 40), plastic({0.8f, 0.75f, 0.6f}, 0.7f))
                            .light(spot({0.2f, 2.0f, 0.1f}, {0.1f, -1.0f, 0.05f}, 0.45f, 0.3f, 6.0f))
                            .light(directional({0.3f, -1.0f, 0.2f}, 0.15f))
                            .camera({0, 4.0f, 3.5f}, {0, 0, 0});
                    }});
     out.push_back({"DoubleSidedQuadFromBehindWithVertexColors", [] {
-                       scene::Primitive quad = gridQuad({-1.5f, -1.5f, 0}, {3, 0, 0}, {0, 3, 0}, 4); // front faces +z
+                       scene::Primitive quad = scene::gridQuad({-1.5f, -1.5f, 0}, {3, 0, 0}, {0, 3, 0}, 4); // front faces +z
                        for (auto& v : quad.vertices)
                            v.color =
                                glm::vec4(0.3f + 0.7f * (v.position.x + 1.5f) / 3.0f, 0.3f + 0.7f * (v.position.y + 1.5f) / 3.0f,
@@ -219,7 +205,7 @@ std::vector<LitCase> cases() {
                                                              textured,
                                                              plastic({0.6f, 0.6f, 0.9f}, 1.0f)}; // roughness 1: n = 0 -> 1
                        for (int i = 0; i < 6; ++i)
-                           b.add(uvSphere(0.55f, 16, 10), materials[i],
+                           b.add(scene::uvSphere(0.55f, 16, 10), materials[i],
                                  glm::translate(glm::mat4(1), {-1.3f + 1.3f * float(i % 3), i < 3 ? 0.65f : -0.65f, 0}));
                        const int tex = addTexture(b.s, checkerImage(64), 10497);
                        b.s.materials[4].baseColorTexture.texture = tex;
@@ -232,7 +218,7 @@ std::vector<LitCase> cases() {
                        tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap;
                        tg.combine = scene::Combine::Modulate;
                        m.texgen = tg;
-                       b.add(uvSphere(1.2f, 20, 14), m, glm::rotate(glm::mat4(1), 0.5f, glm::vec3(1, 0, 0.2f)));
+                       b.add(scene::uvSphere(1.2f, 20, 14), m, glm::rotate(glm::mat4(1), 0.5f, glm::vec3(1, 0, 0.2f)));
                        b.s.materials[0].texgen->source.kind = scene::TextureSourceKind::Texture2D;
                        b.s.materials[0].texgen->source.texture = addTexture(b.s, ringImage(128), 33071);
                        return b.light(directional({-0.5f, -0.4f, -0.8f}, 0.9f))
@@ -241,7 +227,7 @@ std::vector<LitCase> cases() {
                    }});
     out.push_back({"NineLightsUseTheFirstEight", [] {
                        SceneBuilder b("NineLights");
-                       b.add(gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 24), plastic({0.8f, 0.8f, 0.8f}, 0.8f));
+                       b.add(scene::gridQuad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 24), plastic({0.8f, 0.8f, 0.8f}, 0.8f));
                        for (int i = 0; i < 8; ++i)
                            b.light(point({-1.6f + 0.45f * float(i), 0.6f, -1.0f + 0.25f * float(i)}, 0.08f,
                                          {0.5f + 0.5f * float(i % 2), 0.5f + 0.5f * float(i % 3 == 0), 1.0f}));

@@ -6,9 +6,4 @@ obscura_add_gtest(texgen_tests
   texgen_accuracy_test.cpp)
 
 # Mesa's fixed-function pipeline through OSMesa (tools/gl_reference).
-if(TARGET obscura_gl_reference)
-  obscura_add_gtest(texgen_osmesa_tests texgen_osmesa_test.cpp)
-  target_link_libraries(texgen_osmesa_tests PRIVATE obscura_gl_reference)
-else()
-  message(WARNING "no OpenGL reference (OSMesa): the texgen differential test is not built")
-endif()
+obscura_add_osmesa_gtest(texgen_osmesa_tests "the texgen differential test" texgen_osmesa_test.cpp)

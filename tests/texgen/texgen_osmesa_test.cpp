@@ -28,9 +28,9 @@
 #include "reference_maps.h"
 #include "render/camera.h"
 #include "scene/gltf_loader.h"
+#include "scene/procedural.h"
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
-#include "support/test_meshes.h"
 
 namespace obscura::test {
 namespace {
@@ -42,7 +42,7 @@ constexpr double kMeanBound = 0.1;
 constexpr double kOutlierBound = 0.001;
 constexpr double kPsnrBound = 40.0;
 
-// ---- meshes, counter-clockwise fronts (spheres from support/test_meshes.h) ----
+// ---- meshes, counter-clockwise fronts (spheres from scene/procedural.h) ----
 
 scene::Primitive torus(float major, float minor, int segments, int sides) {
     scene::Primitive p;
@@ -59,60 +59,46 @@ scene::Primitive torus(float major, float minor, int segments, int sides) {
             const uint32_t a = uint32_t(j * (segments + 1) + i), b = a + 1, c = a + uint32_t(segments + 1), d = c + 1;
             p.indices.insert(p.indices.end(), {a, b, c, b, d, c});
         }
-    return finishPrimitive(p);
+    return scene::finishPrimitive(p);
 }
 
 // ---- textures: smooth colour with a few sharp lines, so coordinate errors show ----
 
 scene::Image patternImage(uint32_t size) {
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const bool line = x % 16 == 0 || y % 16 == 0;
-            const bool mark = x < size / 4 && y < size / 8; // top-left marker: shows orientation
-            uint8_t r = uint8_t(40 + 200 * x / size), g = uint8_t(40 + 200 * y / size),
-                    b = uint8_t(((x / 8 + y / 8) % 2) ? 200 : 90);
-            if (line) r = g = b = 20;
-            if (mark) r = 255, g = 255, b = 255;
-            img.rgba8.insert(img.rgba8.end(), {r, g, b, uint8_t(line ? 128 : 255)});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [size](uint32_t x, uint32_t y) {
+        const bool line = x % 16 == 0 || y % 16 == 0;
+        const bool mark = x < size / 4 && y < size / 8; // top-left marker: shows orientation
+        uint8_t r = uint8_t(40 + 200 * x / size), g = uint8_t(40 + 200 * y / size), b = uint8_t(((x / 8 + y / 8) % 2) ? 200 : 90);
+        if (line) r = g = b = 20;
+        if (mark) r = 255, g = 255, b = 255;
+        return glm::u8vec4(r, g, b, uint8_t(line ? 128 : 255));
+    });
 }
 
 // A sphere map picture: concentric rings and a hue by angle, rim colour outside the disc.
 scene::Image sphereMapImage(uint32_t size) {
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const float sx = 2.0f * (float(x) + 0.5f) / float(size) - 1.0f, sy = 2.0f * (float(y) + 0.5f) / float(size) - 1.0f;
-            const float rad = std::sqrt(sx * sx + sy * sy), ang = std::atan2(sy, sx);
-            uint8_t r = uint8_t(127 + 120 * std::cos(ang)), g = uint8_t(127 + 120 * std::sin(ang)),
-                    b = uint8_t(std::fmod(rad * 6.0f, 1.0f) < 0.15f ? 30 : 220);
-            if (rad > 1.0f) r = g = b = 200;
-            img.rgba8.insert(img.rgba8.end(), {r, g, b, 255});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [size](uint32_t x, uint32_t y) {
+        const float sx = 2.0f * (float(x) + 0.5f) / float(size) - 1.0f, sy = 2.0f * (float(y) + 0.5f) / float(size) - 1.0f;
+        const float rad = std::sqrt(sx * sx + sy * sy), ang = std::atan2(sy, sx);
+        if (rad > 1.0f) return glm::u8vec4(200, 200, 200, 255);
+        return glm::u8vec4(uint8_t(127 + 120 * std::cos(ang)), uint8_t(127 + 120 * std::sin(ang)),
+                           uint8_t(std::fmod(rad * 6.0f, 1.0f) < 0.15f ? 30 : 220), 255);
+    });
 }
 
 scene::Image cubeFaceImage(uint32_t size, int face) {
     static const uint8_t colors[6][3] = {{230, 60, 60},  {60, 230, 230}, {60, 230, 60},
                                          {230, 60, 230}, {60, 60, 230},  {230, 230, 60}};
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const bool line = x % 8 == 0 || y % 8 == 0;
-            const bool mark = x < size / 4 && y < size / 4; // row 0, column 0 corner of each face
-            const float shade = 0.5f + 0.5f * float(x + y) / float(2 * size);
-            uint8_t c[3];
-            for (int k = 0; k < 3; ++k) c[k] = uint8_t(float(colors[face][k]) * shade);
-            if (line) c[0] = c[1] = c[2] = 30;
-            if (mark) c[0] = c[1] = c[2] = 250;
-            img.rgba8.insert(img.rgba8.end(), {c[0], c[1], c[2], 255});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [size, face](uint32_t x, uint32_t y) {
+        const bool line = x % 8 == 0 || y % 8 == 0;
+        const bool mark = x < size / 4 && y < size / 4; // row 0, column 0 corner of each face
+        const float shade = 0.5f + 0.5f * float(x + y) / float(2 * size);
+        glm::u8vec4 c(0, 0, 0, 255);
+        for (int k = 0; k < 3; ++k) c[k] = uint8_t(float(colors[face][k]) * shade);
+        if (line) c.r = c.g = c.b = 30;
+        if (mark) c.r = c.g = c.b = 250;
+        return c;
+    });
 }
 
 // ---- the cases ----
@@ -156,7 +142,7 @@ std::vector<DiffCase> cases() {
         out.push_back(c);
     }
     {
-        DiffCase c{"EyeLinearEyeSpace", [] { return uvSphere(1.2f, 48, 32); },
+        DiffCase c{"EyeLinearEyeSpace", [] { return scene::uvSphere(1.2f, 48, 32); },
                    glm::rotate(glm::mat4(1), 0.8f, glm::vec3(0, 1, 0))};
         c.texgen = texgenOf({M::EyeLinear, M::EyeLinear, M::None, M::None},
                             {glm::dvec4(0.5, 0.1, 0, 0.5), glm::dvec4(-0.1, 0.5, 0.2, 0.5), none, none}, EyePlaneSpace::Eye,
@@ -173,7 +159,7 @@ std::vector<DiffCase> cases() {
         out.push_back(c);
     }
     {
-        DiffCase c{"SphereMap", [] { return uvSphere(1.2f, 64, 48); }, tilt};
+        DiffCase c{"SphereMap", [] { return scene::uvSphere(1.2f, 64, 48); }, tilt};
         c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
@@ -191,7 +177,7 @@ std::vector<DiffCase> cases() {
     {
         // An orthographic camera: GL's texgen uses the eye position, not the projection, so u
         // still runs from the eye to each vertex (not along -z).
-        DiffCase c{"SphereMapOrthographic", [] { return uvSphere(1.2f, 64, 48); }, tilt};
+        DiffCase c{"SphereMapOrthographic", [] { return scene::uvSphere(1.2f, 64, 48); }, tilt};
         c.texgen = texgenOf({M::SphereMap, M::SphereMap, M::None, M::None}, {none, none, none, none});
         c.texture = DiffCase::Texture::SphereMap;
         c.wrap = 33071;
@@ -223,7 +209,7 @@ std::vector<DiffCase> cases() {
     }
     {
         // Non-uniform scale: the normal matrix must be the inverse transpose (GL's).
-        DiffCase c{"NormalMapCubeNonUniformScale", [] { return uvSphere(1.0f, 64, 48); },
+        DiffCase c{"NormalMapCubeNonUniformScale", [] { return scene::uvSphere(1.0f, 64, 48); },
                    tilt * glm::scale(glm::mat4(1), glm::vec3(1.5f, 0.7f, 1.0f))};
         c.texgen = texgenOf({M::NormalMap, M::NormalMap, M::NormalMap, M::None}, {none, none, none, none}, EyePlaneSpace::Eye,
                             Combine::Modulate, glm::rotate(glm::dmat4(1), 0.4, glm::dvec3(0, 0, 1)));
@@ -279,15 +265,11 @@ scene::Scene buildScene(const DiffCase& c) {
         break;
     }
     s.materials.push_back(m);
-    scene::Camera cam;
+    scene::Camera cam = scene::cameraLookingAt({1.2f, 1.6f, 4.2f}, glm::vec3(0), 0.9f, 0.5f, 20.0f);
     if (c.orthographic) {
         cam.type = scene::Camera::Type::Orthographic;
         cam.xmag = cam.ymag = 1.8f;
     }
-    cam.yfov = 0.9f;
-    cam.znear = 0.5f;
-    cam.zfar = 20.0f;
-    cam.world = glm::inverse(glm::lookAt(glm::vec3(1.2f, 1.6f, 4.2f), glm::vec3(0), glm::vec3(0, 1, 0)));
     s.cameras.push_back(cam);
     s.boundsMin = glm::vec3(-2);
     s.boundsMax = glm::vec3(2);
@@ -347,29 +329,37 @@ CompareResult compareWithGl(const Rgba8Image& obscura, const Rgba8Image& gl) {
     return compareImages(obscura, gl, tol);
 }
 
-class TexgenMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<DiffCase> {};
+// Obscura's side of every comparison: the scene at kSize in the given colour mode.
+class OsmesaComparison : public GpuTest {
+protected:
+    Rgba8Image renderWithObscura(const scene::Scene& s, ColorMode color = ColorMode::Legacy) {
+        RenderSettings settings;
+        settings.width = settings.height = kSize;
+        settings.color = color;
+        return render(s, settings).image;
+    }
+};
+
+// Writes the Obscura, GL (and diff) pictures of a comparison as <base>_*.png.
+void writeComparison(const std::string& base, const Rgba8Image& obscura, const Rgba8Image& gl, bool diff = true) {
+    writePng(base + "_obscura.png", obscura);
+    writePng(base + "_gl.png", gl);
+    if (diff) writePng(base + "_diff.png", diffImage(obscura, gl));
+}
+
+class TexgenMatchesFixedFunctionGl : public OsmesaComparison, public ::testing::WithParamInterface<DiffCase> {};
 
 TEST_P(TexgenMatchesFixedFunctionGl, PixelByPixel) {
     const DiffCase& c = GetParam();
     const scene::Scene s = buildScene(c);
-    RenderSettings settings;
-    settings.width = settings.height = kSize;
-    settings.color = ColorMode::Legacy;
-    Rendered obscura = render(s, settings);
-
+    const Rgba8Image obscura = renderWithObscura(s);
     const Rgba8Image reference = renderWithGl(s);
-
-    CompareTolerance tol;
-    tol.meanTolerance = kMeanBound;
-    tol.outlierShare = kOutlierBound;
-    const CompareResult cmp = compareImages(obscura.image, reference, tol);
+    const CompareResult cmp = compareWithGl(obscura, reference);
     std::cout << "[texgen vs OSMesa] " << c.name << ": " << cmp.describe() << "\n";
     const std::string base = outputDir() + "/texgen_osmesa_" + c.name;
-    writePng(base + "_obscura.png", obscura.image);
-    writePng(base + "_gl.png", reference);
-    writePng(base + "_diff.png", diffImage(obscura.image, reference));
+    writeComparison(base, obscura, reference);
     EXPECT_GT(nonBackgroundShare(reference), 0.15) << "the GL render should show the object";
-    EXPECT_GT(nonBackgroundShare(obscura.image), 0.15) << "the Obscura render should show the object";
+    EXPECT_GT(nonBackgroundShare(obscura), 0.15) << "the Obscura render should show the object";
     EXPECT_TRUE(cmp.passed) << cmp.describe() << " (bound: mean <= " << kMeanBound << ", outliers <= " << kOutlierBound * 100
                             << " %); images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
@@ -379,17 +369,13 @@ TEST_P(TexgenMatchesFixedFunctionGl, FailsAgainstGlWithTheTextureShifted) {
     // The negative control of PixelByPixel: the same colours at shifted coordinates.
     const DiffCase& c = GetParam();
     const scene::Scene s = buildScene(c);
-    RenderSettings settings;
-    settings.width = settings.height = kSize;
-    settings.color = ColorMode::Legacy;
-    const Rendered obscura = render(s, settings);
-    const CompareResult cmp = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
+    const CompareResult cmp = compareWithGl(renderWithObscura(s), renderWithGl(s, false, ColorMode::Legacy, true));
     std::cout << "[texgen vs OSMesa] " << c.name << ", GL's texture shifted by a quarter: " << cmp.describe() << "\n";
     EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
     EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
 }
 
-class TexgenDifferentialTest : public GpuTest {};
+class TexgenDifferentialTest : public OsmesaComparison {};
 
 TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
     // The same comparison must fail when GL's eye planes are specified under the other
@@ -397,15 +383,7 @@ TEST_F(TexgenDifferentialTest, CatchesEyePlanesGivenUnderTheWrongModelview) {
     for (const DiffCase& c : cases()) {
         if (c.name != "EyeLinearWorldSpace" && c.name != "EyeLinearEyeSpace") continue;
         const scene::Scene s = buildScene(c);
-        RenderSettings settings;
-        settings.width = settings.height = kSize;
-        settings.color = ColorMode::Legacy;
-        Rendered obscura = render(s, settings);
-        const Rgba8Image wrong = renderWithGl(s, true);
-        CompareTolerance tol;
-        tol.meanTolerance = kMeanBound;
-        tol.outlierShare = kOutlierBound;
-        const CompareResult cmp = compareImages(obscura.image, wrong, tol);
+        const CompareResult cmp = compareWithGl(renderWithObscura(s), renderWithGl(s, true));
         std::cout << "[texgen vs OSMesa] " << c.name << " with swapped eye-plane space: " << cmp.describe() << "\n";
         EXPECT_FALSE(cmp.passed) << c.name << ": " << cmp.describe();
         EXPECT_LT(cmp.psnr, kPsnrBound) << c.name;
@@ -418,24 +396,17 @@ TEST_F(TexgenDifferentialTest, SrgbColourModeMatchesGlWithSrgbTexturesAndFramebu
     for (const DiffCase& c : cases()) {
         if (c.name != "ObjectLinearStripes" && c.name != "ReflectionMapCube") continue;
         const scene::Scene s = buildScene(c);
-        RenderSettings settings;
-        settings.width = settings.height = kSize;
-        settings.color = ColorMode::Srgb;
-        Rendered obscura = render(s, settings);
+        const Rgba8Image obscura = renderWithObscura(s, ColorMode::Srgb);
         const Rgba8Image reference = renderWithGl(s, false, ColorMode::Srgb);
-        CompareTolerance tol;
-        tol.meanTolerance = kMeanBound;
-        tol.outlierShare = kOutlierBound;
-        const CompareResult cmp = compareImages(obscura.image, reference, tol);
+        const CompareResult cmp = compareWithGl(obscura, reference);
         std::cout << "[texgen vs OSMesa] " << c.name << " in sRGB mode: " << cmp.describe() << "\n";
         const std::string base = outputDir() + "/texgen_osmesa_srgb_" + c.name;
-        writePng(base + "_obscura.png", obscura.image);
-        writePng(base + "_gl.png", reference);
+        writeComparison(base, obscura, reference, false);
         EXPECT_GT(nonBackgroundShare(reference), 0.15);
         EXPECT_TRUE(cmp.passed) << c.name << ": " << cmp.describe() << "; images in " << base << "_*.png";
         EXPECT_GE(cmp.psnr, kPsnrBound) << c.name;
         // And the legacy GL picture differs from the sRGB one: the mode reached GL.
-        EXPECT_LT(compareImages(renderWithGl(s), reference, tol).psnr, kPsnrBound) << c.name;
+        EXPECT_LT(compareWithGl(renderWithGl(s), reference).psnr, kPsnrBound) << c.name;
     }
 }
 
@@ -454,7 +425,7 @@ std::vector<std::string> texgenSceneFiles() {
     return out;
 }
 
-class TexgenSceneMatchesFixedFunctionGl : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+class TexgenSceneMatchesFixedFunctionGl : public OsmesaComparison, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
     scene::Scene s = scene::loadScene(sourcePath("scenes/" + GetParam()));
@@ -466,25 +437,17 @@ TEST_P(TexgenSceneMatchesFixedFunctionGl, UnlitPixelByPixel) {
         m.bump.reset();
         m.textureShading.reset();
     }
-    RenderSettings settings;
-    settings.width = settings.height = kSize;
-    settings.color = ColorMode::Legacy;
-    Rendered obscura = render(s, settings);
+    const Rgba8Image obscura = renderWithObscura(s);
     const Rgba8Image reference = renderWithGl(s);
-    CompareTolerance tol;
-    tol.meanTolerance = kMeanBound;
-    tol.outlierShare = kOutlierBound;
-    const CompareResult cmp = compareImages(obscura.image, reference, tol);
+    const CompareResult cmp = compareWithGl(obscura, reference);
     std::cout << "[texgen vs OSMesa] scene " << GetParam() << " (unlit): " << cmp.describe() << "\n";
     const std::string base = outputDir() + "/texgen_osmesa_scene_" + std::filesystem::path(GetParam()).stem().string();
-    writePng(base + "_obscura.png", obscura.image);
-    writePng(base + "_gl.png", reference);
-    writePng(base + "_diff.png", diffImage(obscura.image, reference));
+    writeComparison(base, obscura, reference);
     EXPECT_GT(nonBackgroundShare(reference), 0.05) << "the GL render should show the scene";
     EXPECT_TRUE(cmp.passed) << cmp.describe() << "; images in " << base << "_*.png";
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
     // Negative control: GL's textures (the CPU-made maps included) shifted by a quarter.
-    const CompareResult wrong = compareWithGl(obscura.image, renderWithGl(s, false, ColorMode::Legacy, true));
+    const CompareResult wrong = compareWithGl(obscura, renderWithGl(s, false, ColorMode::Legacy, true));
     std::cout << "[texgen vs OSMesa] scene " << GetParam() << ", GL's textures shifted by a quarter: " << wrong.describe()
               << "\n";
     EXPECT_FALSE(wrong.passed) << "the shifted control must fail: " << wrong.describe();

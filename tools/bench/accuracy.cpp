@@ -102,7 +102,7 @@ scene::Scene mirrorSphereScene(bool cube, int size, int k, MapFormat format, int
     tg.source.generated = cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
     tg.combine = scene::Combine::Replace;
     m.texgen = tg;
-    scene::Scene s = singleMeshScene(uvSphere(1.0f, slices, slices / 2), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
+    scene::Scene s = singleMeshScene(scene::uvSphere(1.0f, slices, slices / 2), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
     scene::EnvironmentExtension env;
     env.sourceKind = scene::EnvironmentSourceKind::ProceduralSky;
     (cube ? env.cubeMapSize : env.sphereMapSize) = size;
@@ -124,7 +124,8 @@ scene::Scene shadingScene(int slices, int lutSize, bool perVertex, MapFormat for
     ts.lutSize = lutSize;
     ts.evaluate = perVertex ? scene::Evaluate::Vertex : scene::Evaluate::Fragment;
     m.textureShading = ts;
-    scene::Scene s = singleMeshScene(uvSphere(1.0f, slices, std::max(4, slices / 2)), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
+    scene::Scene s =
+        singleMeshScene(scene::uvSphere(1.0f, slices, std::max(4, slices / 2)), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
     scene::Light light;
     light.direction = kLightDirection;
     s.lights.push_back(light);
@@ -179,7 +180,7 @@ scene::Scene stripesScene(int size, bool mips) {
     tg.source.texture = 0;
     tg.combine = scene::Combine::Replace;
     m.texgen = tg;
-    scene::Scene s = singleMeshScene(gridQuad(kPlaneOrigin, kPlaneU, kPlaneV, 8), m, {0, 1.2f, 3}, {0, 0, -4}, 0.8f);
+    scene::Scene s = singleMeshScene(scene::gridQuad(kPlaneOrigin, kPlaneU, kPlaneV, 8), m, {0, 1.2f, 3}, {0, 0, -4}, 0.8f);
     scene::Image img;
     img.width = uint32_t(size);
     img.height = 1;
@@ -237,7 +238,8 @@ scene::Scene bumpScene(int size, bool floatHeights) {
     bump.heightTexture = 0;
     bump.scale = float(kBumpScale);
     m.bump = bump;
-    scene::Scene s = singleMeshScene(gridQuad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 1), m, {0.3f, 0.2f, 2.6f}, {0, 0, 0}, 0.8f);
+    scene::Scene s =
+        singleMeshScene(scene::gridQuad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 1), m, {0.3f, 0.2f, 2.6f}, {0, 0, 0}, 0.8f);
     scene::Image img;
     img.width = img.height = uint32_t(size);
     for (int j = 0; j < size; ++j)

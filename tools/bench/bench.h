@@ -9,6 +9,7 @@
 
 #include "metrics.h"
 #include "render/frame_renderer.h"
+#include "scene/procedural.h"
 #include "scene/scene.h"
 #include "vk/context.h"
 #include "vk/shader_compiler.h"
@@ -65,8 +66,7 @@ void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s
              const std::function<void(FrameRenderer&)>& afterFirstFrame = {});
 
 // ---- in-memory scenes (counter-clockwise fronts) ----
-scene::Primitive uvSphere(float radius, int slices, int stacks);
-scene::Primitive gridQuad(glm::vec3 origin, glm::vec3 edgeU, glm::vec3 edgeV, int cells); // uv (0,0) at origin
+// (meshes from scene/procedural.h)
 // A scene with one mesh instance, one material, a camera looking from `eye` at `target`.
 scene::Scene singleMeshScene(scene::Primitive mesh, const scene::Material& material, glm::vec3 eye, glm::vec3 target, float yfov);
 int sphereSlicesForTriangles(int triangles); // slices (stacks = slices / 2) giving about that many

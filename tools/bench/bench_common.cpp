@@ -2,8 +2,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "bench.h"
 #include "render/maps/map_passes.h"
 
@@ -92,67 +90,9 @@ void measure(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& s
     out.extra["pipelines"] = plan.pipelines.size();
 }
 
-static scene::Primitive finish(scene::Primitive p) {
-    p.material = 0;
-    p.boundsMin = glm::vec3(1e30f);
-    p.boundsMax = glm::vec3(-1e30f);
-    for (const auto& v : p.vertices) {
-        p.boundsMin = glm::min(p.boundsMin, v.position);
-        p.boundsMax = glm::max(p.boundsMax, v.position);
-    }
-    p.hasTexcoords = true;
-    return p;
-}
-
-scene::Primitive uvSphere(float radius, int slices, int stacks) {
-    scene::Primitive p;
-    for (int j = 0; j <= stacks; ++j)
-        for (int i = 0; i <= slices; ++i) {
-            const double theta = M_PI * double(j) / double(stacks); // from +y down
-            const double phi = 2.0 * M_PI * double(i) / double(slices);
-            const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
-            scene::Vertex v;
-            v.position = n * radius;
-            v.normal = n;
-            v.uv0 = {float(i) / float(slices), float(j) / float(stacks)};
-            v.tangent = glm::vec4(std::cos(phi), 0, -std::sin(phi), 1);
-            p.vertices.push_back(v);
-        }
-    for (int j = 0; j < stacks; ++j)
-        for (int i = 0; i < slices; ++i) {
-            const uint32_t a = uint32_t(j * (slices + 1) + i), b = a + 1, c = a + uint32_t(slices + 1), d = c + 1;
-            if (j > 0) p.indices.insert(p.indices.end(), {a, c, b});
-            if (j + 1 < stacks) p.indices.insert(p.indices.end(), {b, c, d});
-        }
-    p.hasTangents = true;
-    return finish(p);
-}
-
 int sphereSlicesForTriangles(int triangles) {
     // slices * stacks * 2 - 2 * slices triangles with stacks = slices / 2: about slices^2.
     return std::max(8, int(std::lround(std::sqrt(double(triangles)))));
-}
-
-scene::Primitive gridQuad(glm::vec3 origin, glm::vec3 edgeU, glm::vec3 edgeV, int cells) {
-    scene::Primitive p;
-    const glm::vec3 n = glm::normalize(glm::cross(edgeU, edgeV));
-    for (int j = 0; j <= cells; ++j)
-        for (int i = 0; i <= cells; ++i) {
-            const float u = float(i) / float(cells), v = float(j) / float(cells);
-            scene::Vertex vx;
-            vx.position = origin + u * edgeU + v * edgeV;
-            vx.normal = n;
-            vx.uv0 = {u, v};
-            vx.tangent = glm::vec4(glm::normalize(edgeU), 1);
-            p.vertices.push_back(vx);
-        }
-    for (int j = 0; j < cells; ++j)
-        for (int i = 0; i < cells; ++i) {
-            const uint32_t a = uint32_t(j * (cells + 1) + i), b = a + 1, c = a + uint32_t(cells + 1), d = c + 1;
-            p.indices.insert(p.indices.end(), {a, b, c, b, d, c}); // counter-clockwise seen from n
-        }
-    p.hasTangents = true;
-    return finish(p);
 }
 
 scene::Scene singleMeshScene(scene::Primitive mesh, const scene::Material& material, glm::vec3 eye, glm::vec3 target,
@@ -161,17 +101,13 @@ scene::Scene singleMeshScene(scene::Primitive mesh, const scene::Material& mater
     s.source = "obscura-bench (in memory)";
     s.boundsMin = mesh.boundsMin;
     s.boundsMax = mesh.boundsMax;
+    mesh.material = 0;
     scene::Mesh m;
     m.primitives.push_back(std::move(mesh));
     s.meshes.push_back(std::move(m));
     s.instances.push_back({0, 0, glm::mat4(1)});
     s.materials.push_back(material);
-    scene::Camera cam;
-    cam.yfov = yfov;
-    cam.znear = 0.1f;
-    cam.zfar = 200.0f;
-    cam.world = glm::inverse(glm::lookAt(eye, target, glm::vec3(0, 1, 0)));
-    s.cameras.push_back(cam);
+    s.cameras.push_back(scene::cameraLookingAt(eye, target, yfov, 0.1f, 200.0f));
     return s;
 }
 

@@ -18,6 +18,7 @@
 
 #include "bench.h"
 #include "util/error.h"
+#include "util/formatted.h"
 
 namespace fs = std::filesystem;
 using namespace obscura;
@@ -25,16 +26,8 @@ using namespace obscura::bench;
 
 namespace {
 
-std::string fmt(double v, int digits = 3) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    return b;
-}
-std::string sci(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2e", v);
-    return b;
-}
+std::string fmt(double v, int digits = 3) { return formatted("%.*f", digits, v); }
+std::string sci(double v) { return formatted("%.2e", v); }
 
 std::string loadAverage() {
     std::ifstream in("/proc/loadavg");

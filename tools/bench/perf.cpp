@@ -31,14 +31,10 @@ bool isTexgenScene(const scene::Scene& s) {
 }
 
 scene::Image patternImage(uint32_t size) {
-    scene::Image img;
-    img.width = img.height = size;
-    for (uint32_t y = 0; y < size; ++y)
-        for (uint32_t x = 0; x < size; ++x) {
-            const uint8_t v = ((x / 16 + y / 16) & 1) ? 230 : 40;
-            img.rgba8.insert(img.rgba8.end(), {v, uint8_t(255 - v / 2), uint8_t(x * 255 / size), 255});
-        }
-    return img;
+    return scene::rgba8Image(size, size, [size](uint32_t x, uint32_t y) {
+        const uint8_t v = ((x / 16 + y / 16) & 1) ? 230 : 40;
+        return glm::u8vec4(v, uint8_t(255 - v / 2), uint8_t(x * 255 / size), 255);
+    });
 }
 
 // The reference workload: a sphere with per-vertex sphere-map texgen and one linear
@@ -53,7 +49,7 @@ scene::Scene texgenSphere(int triangles) {
     tg.combine = scene::Combine::Replace;
     m.texgen = tg;
     const int slices = sphereSlicesForTriangles(triangles);
-    scene::Scene s = singleMeshScene(uvSphere(1.0f, slices, std::max(4, slices / 2)), m, {0, 0, 2.6f}, {0, 0, 0}, 0.9f);
+    scene::Scene s = singleMeshScene(scene::uvSphere(1.0f, slices, std::max(4, slices / 2)), m, {0, 0, 2.6f}, {0, 0, 0}, 0.9f);
     s.images.push_back(patternImage(256));
     s.samplers.push_back({9729, 9729, 10497, 10497});
     s.textures.push_back({0, 0});
@@ -244,7 +240,7 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             tg.source.kind = scene::TextureSourceKind::Generated;
             tg.source.generated = m.cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
             mat.texgen = tg;
-            scene::Scene s = singleMeshScene(uvSphere(1, 64, 32), mat, {0, 0, 3}, {0, 0, 0}, 0.8f);
+            scene::Scene s = singleMeshScene(scene::uvSphere(1, 64, 32), mat, {0, 0, 3}, {0, 0, 0}, 0.8f);
             scene::EnvironmentExtension env;
             (m.cube ? env.cubeMapSize : env.sphereMapSize) = m.size;
             env.samples = m.k;
@@ -272,7 +268,7 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
 
     // ---- effect costs: one mesh, the plain material, then each effect on in turn ----
     if (selected(c, "effects", "effects")) {
-        const scene::Primitive mesh = uvSphere(1.0f, 224, 112); // ~50k triangles
+        const scene::Primitive mesh = scene::uvSphere(1.0f, 224, 112); // ~50k triangles
         scene::Image height;
         height.width = height.height = 256;
         for (uint32_t y = 0; y < 256; ++y)

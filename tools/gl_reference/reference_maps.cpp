@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "render/maps/map_passes.h"
@@ -48,10 +49,14 @@ private:
 // filtering; GL is given the same (glGenerateMipmap).
 const scene::Sampler kTrilinearClamp{9729, 9987, 33071, 33071};
 
-scene::Image sized(uint32_t w, uint32_t h) {
+// A width x height map image, texel (i, j) from texel(i, j), stored in the map's format.
+scene::Image mapImage(int width, int height, scene::MapFormat format, const std::function<glm::dvec3(int i, int j)>& texel) {
     scene::Image img;
-    img.width = w;
-    img.height = h;
+    img.width = uint32_t(width);
+    img.height = uint32_t(height);
+    TexelWriter w(img, format);
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) w.put(texel(i, j));
     return img;
 }
 
@@ -78,45 +83,35 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
             needsSky(map);
             const int N = sizeOr(env.sphereMapSize);
             const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(view.view)); // r_world = R_view^-1 r_eye
-            scene::Image img = sized(uint32_t(N), uint32_t(N));
-            TexelWriter w(img, env.format);
-            for (int j = 0; j < N; ++j)
-                for (int i = 0; i < N; ++i) w.put(reference::sphereMapTexel(i, j, N, k, eyeToWorld, sun));
-            images.images.push_back(img);
+            images.images.push_back(
+                mapImage(N, N, env.format, [&](int i, int j) { return reference::sphereMapTexel(i, j, N, k, eyeToWorld, sun); }));
             images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::CubeMap: {
             needsSky(map);
             const int N = sizeOr(env.cubeMapSize);
-            for (int f = 0; f < 6; ++f) {
-                scene::Image img = sized(uint32_t(N), uint32_t(N));
-                TexelWriter w(img, env.format);
-                for (int j = 0; j < N; ++j)
-                    for (int i = 0; i < N; ++i) w.put(reference::cubeMapTexel(f, i, j, N, k, sun));
-                images.images.push_back(img);
-            }
+            for (int f = 0; f < 6; ++f)
+                images.images.push_back(
+                    mapImage(N, N, env.format, [&](int i, int j) { return reference::cubeMapTexel(f, i, j, N, k, sun); }));
             images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::PhongMap: {
             const int N = sizeOr(env.phongMapSize);
             const glm::dvec3 L = phongLight(s, view);
-            scene::Image img = sized(uint32_t(N), uint32_t(N));
-            TexelWriter w(img, env.format);
-            for (int j = 0; j < N; ++j)
-                for (int i = 0; i < N; ++i)
-                    w.put(reference::phongMapTexel(i, j, N, k, L, glm::dvec3(env.phongSpecular), env.phongShininess));
-            images.images.push_back(img);
+            images.images.push_back(mapImage(N, N, env.format, [&](int i, int j) {
+                return reference::phongMapTexel(i, j, N, k, L, glm::dvec3(env.phongSpecular), env.phongShininess);
+            }));
             images.sampler = kTrilinearClamp;
             break;
         }
         case GeneratedMap::Stripes: {
             const int N = sizeOr(env.stripesSize);
-            scene::Image img = sized(uint32_t(N), 1);
-            TexelWriter w(img, scene::MapFormat::RGBA8); // stripes are always RGBA8 (docs/scene-format.md)
-            for (int i = 0; i < N; ++i) w.put(glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth)));
-            images.images.push_back(img);
+            // Stripes are always RGBA8 (docs/scene-format.md).
+            images.images.push_back(mapImage(N, 1, scene::MapFormat::RGBA8, [&](int i, int) {
+                return glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth));
+            }));
             images.sampler = scene::Sampler{9729, 9987, 10497, 33071}; // trilinear, repeat along s (the contract's stripes)
             break;
         }

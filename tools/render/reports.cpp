@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "util/formatted.h"
+
 namespace obscura::render_tool {
 
 namespace fs = std::filesystem;
@@ -31,11 +33,7 @@ std::string escape(const std::string& text) {
     return out;
 }
 
-std::string seconds(double s) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", s);
-    return buf;
-}
+std::string seconds(double s) { return formatted("%.3f", s); }
 
 std::string timestampNow() {
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
