@@ -3,10 +3,15 @@
 add_library(obscura_bench_metrics STATIC metrics.cpp)
 target_include_directories(obscura_bench_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp floors.cpp goals.cpp)
+add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp goals.cpp)
 target_link_libraries(obscura-bench PRIVATE obscura_engine obscura_bench_metrics CLI11::CLI11)
 target_compile_definitions(obscura-bench PRIVATE OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(obscura-bench obscura-render) # the start-up measurements run it as a child
+
+# The floor programs as their own executable, without the GL peer (floor_main.cpp says why).
+add_executable(obscura-bench-floor floor_main.cpp floors.cpp)
+target_link_libraries(obscura-bench-floor PRIVATE obscura_engine nlohmann_json::nlohmann_json)
+add_dependencies(obscura-bench obscura-bench-floor)
 
 # The OpenGL fixed-function peer (tools/gl_reference); without OSMesa the peer columns stay empty.
 if(TARGET obscura_gl_reference)
@@ -15,4 +20,4 @@ if(TARGET obscura_gl_reference)
 else()
   target_sources(obscura-bench PRIVATE gl_peer_none.cpp)
 endif()
-install(TARGETS obscura-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS obscura-bench obscura-bench-floor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -22,6 +22,7 @@ struct Config {
     std::string outDir;
     std::string selfPath;   // this executable (child processes)
     std::string renderPath; // obscura-render, next to it
+    std::string floorPath;  // obscura-bench-floor, next to it (floor_main.cpp)
     std::string sourceDir;  // the repository (scenes/)
     int warmup = 2, runs = 7;
     LightingMode lighting = LightingMode::Fragment; // --lighting: the perf suite's plan option

@@ -82,7 +82,7 @@ Floor floorOf(const Config& c, const std::string& phase, uint64_t arg, int runs,
               const std::vector<std::pair<std::string, std::string>>& env) {
     std::vector<double> wall, cpu, png;
     for (int i = 0; i < runs; ++i) {
-        const ChildResult r = runChild({c.selfPath, "--floor-child", phase, "--floor-arg", std::to_string(arg)}, env);
+        const ChildResult r = runChild({c.floorPath, phase, std::to_string(arg)}, env);
         const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
         if (r.status != 0 || j.is_discarded()) {
             progress("[goals] floor " + phase + " failed (exit " + std::to_string(r.status) + ")");

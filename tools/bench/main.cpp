@@ -252,8 +252,7 @@ int main(int argc, char** argv) {
     Config c;
     c.outDir = "bench-out";
     bool perf = false;
-    std::string frameChild, glChild, floorChild;
-    uint64_t floorArg = 0;
+    std::string frameChild, glChild;
     app.add_option("--out", c.outDir, "output folder");
     app.add_flag("--quick", c.quick, "the short suite (under 3 minutes on 2 cores)");
     app.add_flag("--perf", perf, "also the performance suite");
@@ -263,8 +262,6 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_option("--frame-child", frameChild, "internal: time one scene's frames, JSON to stdout")->group("");
     app.add_option("--gl-child", glChild, "internal: render one scene with GL (OSMesa) once")->group("");
-    app.add_option("--floor-child", floorChild, "internal: run one phase's floor program, JSON to stdout")->group("");
-    app.add_option("--floor-arg", floorArg, "internal: the floor program's size argument (bytes)")->group("");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -274,11 +271,11 @@ int main(int argc, char** argv) {
         c.lighting = *lightingModeFromString(lighting);
         if (!frameChild.empty()) return runFrameChild(frameChild, 1024);
         if (!glChild.empty()) return runGlChild(glChild, 1024);
-        if (!floorChild.empty()) return runFloorChild(floorChild, floorArg);
 
         const auto start = std::chrono::steady_clock::now();
         c.selfPath = fs::canonical("/proc/self/exe").string();
         c.renderPath = (fs::path(c.selfPath).parent_path() / "obscura-render").string();
+        c.floorPath = (fs::path(c.selfPath).parent_path() / "obscura-bench-floor").string();
         c.sourceDir = OBSCURA_SOURCE_DIR;
         if (c.quick) c.runs = 5;
         fs::create_directories(c.outDir);

@@ -1,0 +1,22 @@
+// obscura-bench-floor PHASE BYTES: one floor program of floors.cpp as a process of its own, run by
+// obscura-bench's goals. It does not link the OpenGL peer (OSMesa), so it starts as obscura-render
+// does: OSMesa links libLLVM, which the loader would otherwise map and relocate before the floor's
+// timer starts, while lavapipe loads the same library inside vkCreateInstance, in the init phase.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "bench.h"
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: obscura-bench-floor PHASE BYTES (PHASE: init, upload, upload-mips, draw, readback)\n");
+        return 2;
+    }
+    try {
+        return obscura::bench::runFloorChild(argv[1], std::strtoull(argv[2], nullptr, 10));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "obscura-bench-floor: %s\n", e.what());
+        return 3;
+    }
+}
