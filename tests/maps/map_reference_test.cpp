@@ -7,6 +7,7 @@
 
 #include "render/maps/map_passes.h"
 #include "render/maps/map_reference.h"
+#include "support/box_filter.h"
 #include "support/direction_cube.h"
 #include "support/test_gpu.h"
 
@@ -45,37 +46,21 @@ scene::Scene environmentScene(const std::string& extensionJson, const std::strin
     return s;
 }
 
-struct Built {
-    scene::Scene scene;
-    RenderPlan plan;
-    std::unique_ptr<SceneResources> resources;
-    std::unique_ptr<FrameRenderer> renderer;
-};
-
 class MapTest : public GpuTest {
 protected:
-    Built build(const scene::Scene& s) {
-        Built b;
-        b.scene = s;
-        b.plan = buildRenderPlan(b.scene, {});
-        RenderOptions options;
-        options.width = options.height = 32;
-        b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
-        b.renderer = std::make_unique<FrameRenderer>(*b.resources, options);
-        b.renderer->renderFrame();
-        return b;
-    }
+    // The scene's maps built by its first frame (a 32 x 32 target).
+    SceneFrame build(const scene::Scene& s, const PlanOptions& options = {}) { return firstFrame(s, 32, options); }
 };
 
 const glm::dvec3 kSun = glm::normalize(glm::dvec3(0.4, 0.6, -0.7));
 
 TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
-    Built b = build(
+    SceneFrame b = build(
         environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "samples": 2, "format": "rgba32f"})",
                          "sphereMap", false));
-    const Image& map = b.resources->maps()->image(scene::GeneratedMap::SphereMap);
-    const auto texels = b.resources->maps()->readTexels(map, 0);
-    const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
+    const Image& map = b.resources.maps()->image(scene::GeneratedMap::SphereMap);
+    const auto texels = b.resources.maps()->readTexels(map, 0);
+    const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer.view().view));
     double worst = 0;
     int sunTexels = 0;
     for (int j = 0; j < 64; ++j)
@@ -98,11 +83,11 @@ TEST_F(MapTest, SphereMapMatchesCpuReferenceEverywhereIncludingTheRim) {
 }
 
 TEST_F(MapTest, CubeMapMatchesCpuReferenceAndIsSeamlessAcrossFaceEdges) {
-    Built b = build(
+    SceneFrame b = build(
         environmentScene(R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 32}, "format": "rgba32f"})", "cubeMap", true));
-    const Image& map = b.resources->maps()->image(scene::GeneratedMap::CubeMap);
+    const Image& map = b.resources.maps()->image(scene::GeneratedMap::CubeMap);
     std::vector<std::vector<float>> faces;
-    for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.resources->maps()->readTexels(map, f));
+    for (uint32_t f = 0; f < 6; ++f) faces.push_back(b.resources.maps()->readTexels(map, f));
     for (int f = 0; f < 6; ++f)
         for (int j = 0; j < 32; ++j)
             for (int i = 0; i < 32; ++i) {
@@ -137,15 +122,15 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
     s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
     s.meshes[0].primitives[1].material = 1;
     s.meshes[0].primitives[0].material = 0;
-    Built b = build(s);
-    const auto phong = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::PhongMap), 0);
+    SceneFrame b = build(s);
+    const auto phong = b.resources.maps()->readTexels(b.resources.maps()->image(scene::GeneratedMap::PhongMap), 0);
     const glm::dvec3 L(0, 0, 1); // no light in the scene: the headlight
     for (int j = 0; j < 32; ++j)
         for (int i = 0; i < 32; ++i) {
             const glm::dvec3 e = reference::phongMapTexel(i, j, 32, 3, L, {1, 0.5, 0.25}, 20);
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(phong[(size_t(j) * 32 + i) * 4 + c], e[c], 1e-5);
         }
-    const auto stripeTexels = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::Stripes), 0);
+    const auto stripeTexels = b.resources.maps()->readTexels(b.resources.maps()->image(scene::GeneratedMap::Stripes), 0);
     for (int i = 0; i < 64; ++i)
         ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
 }
@@ -193,18 +178,11 @@ TEST_F(MapTest, EquirectAndCubeFaceSourcesGiveTheSkysSphereMap) {
     // 0.07, which the measured errors (0.033, 0.067) reach; the bounds below leave 50 % headroom.
     for (auto [scene, tolerance, label] :
          {std::tuple{&fromEquirect, 0.05, "equirect"}, std::tuple{&fromFaces, 0.1, "cube faces"}}) {
-        Built b;
-        b.scene = *scene;
         PlanOptions options;
         options.color = ColorMode::Legacy;
-        b.plan = buildRenderPlan(b.scene, options);
-        RenderOptions ro;
-        ro.width = ro.height = 32;
-        b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
-        b.renderer = std::make_unique<FrameRenderer>(*b.resources, ro);
-        b.renderer->renderFrame();
-        const auto texels = b.resources->maps()->readTexels(b.resources->maps()->image(scene::GeneratedMap::SphereMap), 0);
-        const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer->view().view));
+        SceneFrame b = build(*scene, options);
+        const auto texels = b.resources.maps()->readTexels(b.resources.maps()->image(scene::GeneratedMap::SphereMap), 0);
+        const glm::dmat3 eyeToWorld = glm::transpose(glm::dmat3(b.renderer.view().view));
         double worst = 0;
         for (int j = 0; j < 32; ++j)
             for (int i = 0; i < 32; ++i) {
@@ -231,19 +209,12 @@ TEST_F(MapTest, CubeMapFromAsymmetricFacesReproducesEveryFaceInPlace) {
         s.environment->cubeFaces[size_t(f)] = f;
     }
     s.environment->sourceKind = scene::EnvironmentSourceKind::CubeFaces;
-    Built b;
-    b.scene = s;
     PlanOptions options;
     options.color = ColorMode::Legacy; // the faces as stored, no sRGB decode
-    b.plan = buildRenderPlan(b.scene, options);
-    RenderOptions ro;
-    ro.width = ro.height = 32;
-    b.resources = std::make_unique<SceneResources>(context(), compiler(), b.scene, b.plan);
-    b.renderer = std::make_unique<FrameRenderer>(*b.resources, ro);
-    b.renderer->renderFrame();
-    const Image& map = b.resources->maps()->image(scene::GeneratedMap::CubeMap);
+    SceneFrame b = build(s, options);
+    const Image& map = b.resources.maps()->image(scene::GeneratedMap::CubeMap);
     for (uint32_t f = 0; f < 6; ++f) {
-        const auto texels = b.resources->maps()->readTexels(map, f);
+        const auto texels = b.resources.maps()->readTexels(map, f);
         double worst = 0;
         std::string where;
         for (uint32_t j = 0; j < N; ++j)
@@ -271,21 +242,15 @@ void expectEveryLevelIsTheMeanOfTheLevelAbove(MapPasses& maps, const Image& map,
         std::vector<float> above = maps.readTexels(map, layer, 0);
         for (uint32_t level = 1; level < map.desc.mipLevels; ++level) {
             const uint32_t aw = std::max(1u, map.desc.width >> (level - 1)), ah = std::max(1u, map.desc.height >> (level - 1));
-            const uint32_t w = std::max(1u, aw / 2), h = std::max(1u, ah / 2);
+            const uint32_t w = std::max(1u, aw / 2);
             const std::vector<float> texels = maps.readTexels(map, layer, level);
-            ASSERT_EQ(texels.size(), size_t(w) * h * 4);
-            for (uint32_t j = 0; j < h; ++j)
-                for (uint32_t i = 0; i < w; ++i)
-                    for (int c = 0; c < 4; ++c) {
-                        double sum = 0;
-                        int n = 0;
-                        for (uint32_t y = j * ah / h; y < (j + 1) * ah / h; ++y)
-                            for (uint32_t x = i * aw / w; x < (i + 1) * aw / w; ++x, ++n)
-                                sum += above[(size_t(y) * aw + x) * 4 + c];
-                        const double mean = sum / n;
-                        ASSERT_NEAR(texels[(size_t(j) * w + i) * 4 + c], mean, relative * std::fabs(mean) + absolute)
-                            << "layer " << layer << " level " << level << " texel " << i << "," << j << " channel " << c;
-                    }
+            const std::vector<double> means = boxFilteredLevel(
+                aw, ah, [&](uint32_t x, uint32_t y, int c) { return above[(size_t(y) * aw + x) * 4 + size_t(c)]; });
+            ASSERT_EQ(texels.size(), means.size());
+            for (size_t k = 0; k < means.size(); ++k)
+                ASSERT_NEAR(texels[k], means[k], relative * std::fabs(means[k]) + absolute)
+                    << "layer " << layer << " level " << level << " texel " << (k / 4) % w << "," << k / 4 / w << " channel "
+                    << k % 4;
             above = texels;
         }
     }
@@ -303,18 +268,18 @@ TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
     s.materials.push_back(stripes);
     s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
     s.meshes[0].primitives[1].material = 1;
-    Built b = build(s);
-    MapPasses& maps = *b.resources->maps();
+    SceneFrame b = build(s);
+    MapPasses& maps = *b.resources.maps();
     expectEveryLevelIsTheMeanOfTheLevelAbove(maps, maps.image(scene::GeneratedMap::CubeMap), 1e-6, 1e-7);
     // A row of 64 texels, 7 levels.
     const Image& stripeMap = maps.image(scene::GeneratedMap::Stripes);
     const bool eightBit = stripeMap.desc.format == VK_FORMAT_R8G8B8A8_UNORM;
     expectEveryLevelIsTheMeanOfTheLevelAbove(maps, stripeMap, eightBit ? 0 : 1e-6, eightBit ? 0.5 / 255 + 1e-6 : 1e-7);
 
-    Built half = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "format": "rgba16f"})",
-                                        "sphereMap", false));
-    expectEveryLevelIsTheMeanOfTheLevelAbove(*half.resources->maps(),
-                                             half.resources->maps()->image(scene::GeneratedMap::SphereMap), 1.0 / 1024, 1e-6);
+    SceneFrame half = build(environmentScene(
+        R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 64}, "format": "rgba16f"})", "sphereMap", false));
+    expectEveryLevelIsTheMeanOfTheLevelAbove(*half.resources.maps(), half.resources.maps()->image(scene::GeneratedMap::SphereMap),
+                                             1.0 / 1024, 1e-6);
 }
 
 TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
@@ -324,20 +289,20 @@ TEST_F(MapTest, SceneWithoutEnvironmentDispatchesNoComputePass) {
 }
 
 TEST_F(MapTest, ViewDependentMapsAreRebuiltOnlyWhenTheCameraTurns) {
-    Built b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 16}})", "sphereMap", false));
-    auto builds = [&] { return b.resources->mapsJson()[0]["builds"].get<int>(); };
+    SceneFrame b = build(environmentScene(R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 16}})", "sphereMap", false));
+    auto builds = [&] { return b.resources.mapsJson()[0]["builds"].get<int>(); };
     EXPECT_EQ(builds(), 1);
-    b.renderer->renderFrame();
+    b.renderer.renderFrame();
     EXPECT_EQ(builds(), 1) << "same view: the sphere map is reused";
-    ViewSetup moved = b.renderer->view();
+    ViewSetup moved = b.renderer.view();
     moved.view = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 0, 0)) * moved.view;
-    b.renderer->setView(moved);
-    b.renderer->renderFrame();
+    b.renderer.setView(moved);
+    b.renderer.renderFrame();
     EXPECT_EQ(builds(), 1) << "a translation does not change a sphere map";
-    ViewSetup turned = b.renderer->view();
+    ViewSetup turned = b.renderer.view();
     turned.view = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 1, 0)) * turned.view;
-    b.renderer->setView(turned);
-    b.renderer->renderFrame();
+    b.renderer.setView(turned);
+    b.renderer.renderFrame();
     EXPECT_EQ(builds(), 2) << "a rotation rebuilds it";
 }
 

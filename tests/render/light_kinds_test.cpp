@@ -48,10 +48,7 @@ RgbaFloatImage renderFloat(VulkanContext& ctx, ShaderCompiler& compiler, const s
     RenderOptions options;
     options.width = options.height = 160;
     options.floatTarget = true;
-    SceneResources resources(ctx, compiler, s, plan);
-    FrameRenderer renderer(resources, options);
-    renderer.renderFrame();
-    return renderer.readFloat();
+    return SceneFrame(ctx, compiler, s, plan, options).renderer.readFloat();
 }
 
 TEST_F(LightKinds, PlanListsEveryLightInFrameDataOrder) {
@@ -118,12 +115,8 @@ TEST_F(LightKinds, EveryLightContributes) {
 }
 
 TEST_F(LightKinds, RendererRefusesLightsOfOtherKinds) {
-    const scene::Scene s = everyKindScene();
-    const RenderPlan plan = buildRenderPlan(s, {});
-    RenderOptions options;
-    options.width = options.height = 32;
-    SceneResources resources(context(), compiler(), s, plan);
-    FrameRenderer renderer(resources, options);
+    SceneFrame frame = firstFrame(everyKindScene(), 32);
+    SceneResources& resources = frame.resources;
     auto moved = resources.lights();
     moved[1].position += glm::vec3(0.5f);
     EXPECT_NO_THROW(resources.setLights(moved));

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "image/mip_chain.h"
+#include "support/box_filter.h"
 
 namespace obscura::test {
 namespace {
@@ -27,21 +28,11 @@ std::vector<uint8_t> pattern(uint32_t w, uint32_t h, uint32_t layers) {
 
 // The level below `above` (aw x ah, RGBA8) in double precision, values in 0..255 unrounded.
 std::vector<double> boxLevel(const uint8_t* above, uint32_t aw, uint32_t ah, bool srgb) {
-    const uint32_t w = std::max(1u, aw / 2), h = std::max(1u, ah / 2);
-    std::vector<double> out(size_t(w) * h * 4);
-    for (uint32_t j = 0; j < h; ++j)
-        for (uint32_t i = 0; i < w; ++i)
-            for (int c = 0; c < 4; ++c) {
-                double sum = 0;
-                int n = 0;
-                for (uint32_t y = j * ah / h; y < (j + 1) * ah / h; ++y)
-                    for (uint32_t x = i * aw / w; x < (i + 1) * aw / w; ++x, ++n) {
-                        const double v = above[(size_t(y) * aw + x) * 4 + c] / 255.0;
-                        sum += (srgb && c < 3) ? srgbToLinear(v) : v;
-                    }
-                const double mean = sum / n;
-                out[(size_t(j) * w + i) * 4 + c] = 255.0 * ((srgb && c < 3) ? linearToSrgb(mean) : mean);
-            }
+    std::vector<double> out = boxFilteredLevel(aw, ah, [&](uint32_t x, uint32_t y, int c) {
+        const double v = above[(size_t(y) * aw + x) * 4 + size_t(c)] / 255.0;
+        return (srgb && c < 3) ? srgbToLinear(v) : v;
+    });
+    for (size_t k = 0; k < out.size(); ++k) out[k] = 255.0 * ((srgb && k % 4 < 3) ? linearToSrgb(out[k]) : out[k]);
     return out;
 }
 

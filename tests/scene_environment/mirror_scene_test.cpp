@@ -63,13 +63,11 @@ std::array<double, 2> reflectionAccuracy(VulkanContext& ctx, ShaderCompiler& com
     EXPECT_GE(material, 0);
     if (material < 0) return {};
     auto renderFloat = [&](const scene::Scene& sc, double* frameMs, double* mapMs) {
-        const RenderPlan plan = buildRenderPlan(sc, {});
         RenderOptions options;
         options.width = options.height = 256;
         options.floatTarget = true;
-        SceneResources resources(ctx, compiler, sc, plan);
-        FrameRenderer renderer(resources, options);
-        renderer.renderFrame();
+        SceneFrame frame(ctx, compiler, sc, buildRenderPlan(sc, {}), options);
+        FrameRenderer& renderer = frame.renderer;
         double maps = 0;
         for (const auto& p : renderer.lastPasses())
             if (p.name != "scene") maps += p.ms;

@@ -99,13 +99,9 @@ class SceneCubeTest : public GpuTest {};
 TEST_F(SceneCubeTest, EachFaceMatchesAnOrdinaryNinetyDegreeRenderOfTheSameView) {
     const glm::vec3 at(0.2f, 0.1f, -0.3f);
     RoomScene room = roomScene(at);
-    const RenderPlan plan = buildRenderPlan(room.scene, {});
-    ASSERT_TRUE(plan.sceneEnvironment);
-    RenderOptions options;
-    options.width = options.height = 32;
-    SceneResources resources(context(), compiler(), room.scene, plan);
-    FrameRenderer renderer(resources, options);
-    renderer.renderFrame();
+    SceneFrame frame = firstFrame(room.scene, 32);
+    ASSERT_TRUE(frame.plan.sceneEnvironment);
+    SceneResources& resources = frame.resources;
     ASSERT_NE(resources.sceneCube(), nullptr);
 
     // The reference: the same scene without the mirror node, an ordinary (right-handed) camera
@@ -150,12 +146,8 @@ TEST_F(SceneCubeTest, FaceCentresSeeTheWallOnTheirAxis) {
     RoomScene room = roomScene({0.0f, 0.0f, 0.0f}, 32);
     room.scene.instances.resize(6); // the walls only, then the mirror
     room.scene.instances.push_back({int(room.scene.meshes.size() - 1), room.mirrorNode, translation({0, 0, 0})});
-    const RenderPlan plan = buildRenderPlan(room.scene, {});
-    RenderOptions options;
-    options.width = options.height = 16;
-    SceneResources resources(context(), compiler(), room.scene, plan);
-    FrameRenderer renderer(resources, options);
-    renderer.renderFrame();
+    SceneFrame frame = firstFrame(room.scene, 16);
+    SceneResources& resources = frame.resources;
     const glm::vec3 wallColors[6] = {{0.9f, 0.1f, 0.1f}, {0.1f, 0.8f, 0.8f}, {0.9f, 0.9f, 0.9f},
                                      {0.2f, 0.2f, 0.2f}, {0.1f, 0.8f, 0.1f}, {0.1f, 0.1f, 0.9f}};
     for (int f = 0; f < 6; ++f) {
@@ -174,12 +166,9 @@ TEST_F(SceneCubeTest, FaceCentresSeeTheWallOnTheirAxis) {
 
 TEST_F(SceneCubeTest, AStaticSceneBuildsTheCubeOnceAndLightsRebuildIt) {
     RoomScene room = roomScene({0.2f, 0.1f, -0.3f}, 32);
-    const RenderPlan plan = buildRenderPlan(room.scene, {});
-    RenderOptions options;
-    options.width = options.height = 32;
-    SceneResources resources(context(), compiler(), room.scene, plan);
-    FrameRenderer renderer(resources, options);
-    renderer.renderFrame();
+    SceneFrame frame = firstFrame(room.scene, 32);
+    SceneResources& resources = frame.resources;
+    FrameRenderer& renderer = frame.renderer;
     ViewSetup v = renderer.view();
     v.view = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 1, 0)) * v.view; // the camera turns
     renderer.setView(v);
@@ -210,12 +199,8 @@ TEST_F(SceneCubeTest, TheRasterisedCubeSeesWhatTheRayTracedCubeSees) {
     // ambient + Lambert), so per texel the chromaticity r:g:b of what is seen is compared.
     const glm::vec3 at(0.2f, 0.1f, -0.3f);
     RoomScene room = roomScene(at, 48);
-    const RenderPlan plan = buildRenderPlan(room.scene, {});
-    RenderOptions options;
-    options.width = options.height = 16;
-    SceneResources resources(context(), compiler(), room.scene, plan);
-    FrameRenderer renderer(resources, options);
-    renderer.renderFrame();
+    SceneFrame frame = firstFrame(room.scene, 16);
+    SceneResources& resources = frame.resources;
     raytrace::RayScene rayScene(context(), room.scene, VK_SHADER_STAGE_COMPUTE_BIT);
     raytrace::RayTracedCube traced(context(), compiler(), rayScene, 48);
     CommandRunner runner(context());

@@ -27,6 +27,11 @@ void GpuTest::TearDown() {
         << "VK_LAYER_KHRONOS_validation reported messages during this test (see the log above)";
 }
 
+SceneFrame::SceneFrame(VulkanContext& ctx, ShaderCompiler& compiler, scene::Scene s, RenderPlan p, const RenderOptions& options)
+    : scene(std::move(s)), plan(std::move(p)), resources(ctx, compiler, scene, plan), renderer(resources, options) {
+    renderer.renderFrame();
+}
+
 Rendered GpuTest::render(const std::string& scenePath, const RenderSettings& settings) {
     return render(scene::loadScene(sourcePath(scenePath)), settings);
 }

@@ -26,6 +26,19 @@ struct RenderSettings {
     std::optional<scene::Background> background; // the --background option
 };
 
+// A scene's GPU resources and one target, its first frame rendered: for tests that look at the
+// maps, the scene cube, the view or several frames. Keeps its own scene and plan (the resources
+// refer to them), so it is neither copied nor moved; make it in place (GpuTest::firstFrame).
+struct SceneFrame {
+    SceneFrame(VulkanContext& ctx, ShaderCompiler& compiler, scene::Scene scene, RenderPlan plan, const RenderOptions& options);
+    SceneFrame(const SceneFrame&) = delete;
+    SceneFrame& operator=(const SceneFrame&) = delete;
+    scene::Scene scene;
+    RenderPlan plan;
+    SceneResources resources;
+    FrameRenderer renderer;
+};
+
 struct Rendered {
     scene::Scene scene;
     RenderPlan plan;
@@ -46,6 +59,12 @@ protected:
     Rendered render(const scene::Scene& scene, const RenderSettings& settings = {});
     // size x size into a float target (Rendered::floatImage), the other settings as default.
     Rendered renderToFloat(const scene::Scene& scene, uint32_t size);
+    // `scene` planned with `planOptions` into a size x size target, the first frame rendered.
+    SceneFrame firstFrame(const scene::Scene& scene, uint32_t size, const PlanOptions& planOptions = {}) {
+        RenderOptions options;
+        options.width = options.height = size;
+        return SceneFrame(context(), compiler(), scene, buildRenderPlan(scene, planOptions), options);
+    }
 
 private:
     uint32_t messagesBefore_ = 0;
