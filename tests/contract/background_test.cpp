@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "contract/contract_scenes.h"
+#include "support/expect_input_error.h"
 #include "support/test_gpu.h"
 #include "util/error.h"
 
@@ -270,13 +271,8 @@ TEST_F(Background, EnvironmentOptionWithoutASourceIsRefused) {
     const scene::Scene scene = scene::loadScene(s.write());
     PlanOptions options;
     options.background = scene::Background{scene::Background::Kind::Environment, {}};
-    try {
-        (void)buildRenderPlan(scene, options);
-        ADD_FAILURE() << "the plan accepted an environment background without a source";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("--background environment"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("OBSCURA_environment.source"), std::string::npos) << e.what();
-    }
+    expectInputError([&] { (void)buildRenderPlan(scene, options); }, {"--background environment", "OBSCURA_environment.source"},
+                     "the plan accepted an environment background without a source");
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/gltf_loader.h"
+#include "support/expect_input_error.h"
 #include "support/image_compare.h"
 #include "util/error.h"
 
@@ -125,13 +126,8 @@ TEST(DecodedGeometry, RequiredBasisuIsRefusedByName) {
     const std::string text = R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_texture_basisu"],
       "extensionsRequired": ["KHR_texture_basisu"]})";
     const std::vector<unsigned char> bytes(text.begin(), text.end());
-    try {
-        scene::loadSceneFromMemory(bytes, "basisu_required.gltf", sourcePath("tests/data"));
-        FAIL() << "loaded";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("\"KHR_texture_basisu\" is not supported"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("Basis Universal"), std::string::npos) << e.what();
-    }
+    expectInputError([&] { scene::loadSceneFromMemory(bytes, "basisu_required.gltf", sourcePath("tests/data")); },
+                     {"\"KHR_texture_basisu\" is not supported", "Basis Universal"}, "loaded");
 }
 
 } // namespace

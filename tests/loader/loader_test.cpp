@@ -11,6 +11,7 @@
 
 #include "render/render_plan.h"
 #include "scene/gltf_loader.h"
+#include "support/expect_input_error.h"
 #include "support/image_compare.h"
 #include "util/error.h"
 
@@ -431,12 +432,7 @@ TEST(Loader, BoxTexturedReferencesItsImageThroughTextureAndSampler) {
 TEST(Loader, MemoryBudgetRefusesALargeDecodeBeforeAllocating) {
     scene::LoadOptions options;
     options.memoryBudget = 1024; // bytes: the box needs 24 x 64 for its vertices alone
-    try {
-        load("box.gltf", options);
-        FAIL() << "expected an InputError";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
-    }
+    expectInputError([&] { load("box.gltf", options); }, {"memory budget"}, "expected an InputError");
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/render_plan.h"
+#include "support/expect_input_error.h"
 #include "util/error.h"
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"
@@ -101,12 +102,8 @@ TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
 TEST(RenderPlan, UnsupportedEffectCombinationsAreRefusedNamingTheMaterial) {
     scene::Scene s = load("effect_bump_mapping.gltf");
     s.materials[0].normalTexture.texture = 0;
-    try {
-        buildRenderPlan(s, {});
-        FAIL() << "bump + normalTexture should be refused";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("materials[0]: OBSCURA_bump and normalTexture"), std::string::npos) << e.what();
-    }
+    expectInputError([&] { buildRenderPlan(s, {}); }, {"materials[0]: OBSCURA_bump and normalTexture"},
+                     "bump + normalTexture should be refused");
     scene::Scene t = load("effect_bump_mapping.gltf");
     t.materials[0].textureShading = scene::TextureShadingExtension{}; // evaluate defaults to "vertex"
     EXPECT_THROW(buildRenderPlan(t, {}), InputError);
