@@ -341,31 +341,24 @@ protected:
         EXPECT_EQ(out.size(), inputs.size());
         return out;
     }
+    // Runs the probe on `inputs` and expects every output within the reference's bound.
+    void expectMatchesReference(const std::vector<Named>& inputs, const char* what) {
+        const ModeCase& mc = GetParam();
+        const auto out = run(mc.modes, inputs);
+        ASSERT_EQ(out.size(), inputs.size());
+        const Comparison cmp = compare(mc.modes, inputs, out);
+        std::cout << "[texgen accuracy] " << describe(mc.modes) << ", " << inputs.size() << " " << what << " inputs:\n"
+                  << cmp.report() << "\n";
+        EXPECT_EQ(cmp.nonFinite, 0u);
+        EXPECT_EQ(cmp.failures, 0u) << cmp.report();
+    }
 };
 
 TEST_P(TexgenGlsl, MatchesReferenceOnRandomInputs) {
-    const ModeCase& mc = GetParam();
-    const auto inputs = randomInputs(0x7e59e4 + std::hash<std::string>{}(mc.name));
-    const auto out = run(mc.modes, inputs);
-    ASSERT_EQ(out.size(), inputs.size());
-    const Comparison cmp = compare(mc.modes, inputs, out);
-    std::cout << "[texgen accuracy] " << describe(mc.modes) << ", " << inputs.size() << " random inputs:\n"
-              << cmp.report() << "\n";
-    EXPECT_EQ(cmp.nonFinite, 0u);
-    EXPECT_EQ(cmp.failures, 0u) << cmp.report();
+    expectMatchesReference(randomInputs(0x7e59e4 + std::hash<std::string>{}(GetParam().name)), "random");
 }
 
-TEST_P(TexgenGlsl, MatchesReferenceOnAdversarialInputs) {
-    const ModeCase& mc = GetParam();
-    const auto inputs = adversarialInputs();
-    const auto out = run(mc.modes, inputs);
-    ASSERT_EQ(out.size(), inputs.size());
-    const Comparison cmp = compare(mc.modes, inputs, out);
-    std::cout << "[texgen accuracy] " << describe(mc.modes) << ", " << inputs.size() << " adversarial inputs:\n"
-              << cmp.report() << "\n";
-    EXPECT_EQ(cmp.nonFinite, 0u);
-    EXPECT_EQ(cmp.failures, 0u) << cmp.report();
-}
+TEST_P(TexgenGlsl, MatchesReferenceOnAdversarialInputs) { expectMatchesReference(adversarialInputs(), "adversarial"); }
 
 INSTANTIATE_TEST_SUITE_P(Modes, TexgenGlsl, ::testing::ValuesIn(modeCases()),
                          [](const ::testing::TestParamInfo<ModeCase>& info) { return info.param.name; });

@@ -33,14 +33,8 @@ VkFormat vulkanFormat(MapFormat f) {
     return VK_FORMAT_R16G16B16A16_SFLOAT;
 }
 
-const char* glslFormat(MapFormat f) {
-    switch (f) {
-    case MapFormat::RGBA8: return "rgba8";
-    case MapFormat::RGBA16F: return "rgba16f";
-    case MapFormat::RGBA32F: return "rgba32f";
-    }
-    return "rgba16f";
-}
+// The GLSL image format qualifier: the contract's format names are GLSL's.
+const char* glslFormat(MapFormat f) { return scene::toString(f); }
 
 // Unit direction from the eye to the first light, in eye space (headlight (0,0,1) without one).
 glm::vec3 eyeLightDirection(const ViewSetup& view, const std::vector<scene::Light>& lights) {
