@@ -99,9 +99,9 @@ void MaterialBindings::bindGeneratedMaps(const MapPasses& maps) {
     for (int material = -1; material < int(scene_.materials.size()); ++material) {
         const VkDescriptorSet set = sets_[size_t(material + 1)];
         if (set == VK_NULL_HANDLE) continue;
-        if (const int lut = plan_.lutOf(material); lut >= 0)
-            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, kSampled, maps.lutImage(lut).view, maps.lutSampler(lut),
-                                 kReadOnly);
+        if (const int table = plan_.shadingTableOf(material); table >= 0)
+            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, kSampled, maps.shadingTableImage(table).view,
+                                 maps.shadingTableSampler(table), kReadOnly);
         const scene::Material& m = scene::materialOf(scene_, material);
         if (!samplesTexgenTexture(plan_, m, material)) continue;
         const auto& src = m.texgen->source;

@@ -179,9 +179,9 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
         if (!env.phongMapSize) throw missing("phongMap");
         map.size = uint32_t(env.phongMapSize);
         break;
-    case GeneratedMap::Stripes:
-        if (!env.stripesSize) throw missing("stripes");
-        map.size = uint32_t(env.stripesSize);
+    case GeneratedMap::ContourStripes:
+        if (!env.contourStripesSize) throw missing("stripes");
+        map.size = uint32_t(env.contourStripesSize);
         map.format = scene::MapFormat::RGBA8; // black and white: 8 bits are exact
         break;
     case GeneratedMap::RayTraced: return; // traced per pixel, no map (buildRenderPlan)
@@ -192,26 +192,26 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
     plan.maps.push_back(map);
 }
 
-void requestLut(RenderPlan& plan, const scene::Scene& scene, const scene::TextureShadingExtension& ts, int material) {
-    PlannedLut lut;
-    lut.model = ts.model;
-    lut.size = uint32_t(ts.lutSize);
-    lut.ambient = ts.ambient;
-    lut.diffuse = ts.diffuse;
-    lut.specular = ts.specular;
-    lut.shininess = ts.shininess;
-    if (scene.environment) lut.format = scene.environment->format;
-    for (size_t i = 0; i < plan.luts.size(); ++i)
-        if (plan.luts[i].sameTable(lut)) {
-            plan.luts[i].materials.push_back(material);
-            plan.materialLut[size_t(material + 1)] = int(i);
+void requestShadingTable(RenderPlan& plan, const scene::Scene& scene, const scene::TextureShadingExtension& ts, int material) {
+    PlannedShadingTable table;
+    table.model = ts.model;
+    table.size = uint32_t(ts.tableSize);
+    table.ambient = ts.ambient;
+    table.diffuse = ts.diffuse;
+    table.specular = ts.specular;
+    table.shininess = ts.shininess;
+    if (scene.environment) table.format = scene.environment->format;
+    for (size_t i = 0; i < plan.shadingTables.size(); ++i)
+        if (plan.shadingTables[i].sameTable(table)) {
+            plan.shadingTables[i].materials.push_back(material);
+            plan.materialShadingTable[size_t(material + 1)] = int(i);
             return;
         }
-    lut.name =
-        std::string(ts.model == scene::ShadingModel::Phong ? "phongTable" : "seeligerTable") + std::to_string(plan.luts.size());
-    lut.materials.push_back(material);
-    plan.materialLut[size_t(material + 1)] = int(plan.luts.size());
-    plan.luts.push_back(lut);
+    table.name = std::string(ts.model == scene::ShadingModel::Phong ? "phongTable" : "seeligerTable") +
+                 std::to_string(plan.shadingTables.size());
+    table.materials.push_back(material);
+    plan.materialShadingTable[size_t(material + 1)] = int(plan.shadingTables.size());
+    plan.shadingTables.push_back(table);
 }
 
 // The background (docs/scene-format.md): the option, else the scene's, else the colour mode's
@@ -257,7 +257,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     RenderPlan plan;
     plan.options = options;
     plan.materialPipeline.assign(scene.materials.size() + 1, -1);
-    plan.materialLut.assign(scene.materials.size() + 1, -1);
+    plan.materialShadingTable.assign(scene.materials.size() + 1, -1);
     std::map<MaterialFeatures, int> byFeatures;
     plan.lights = lightKindsOf(scene.lights);
 
@@ -291,7 +291,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
             plan.rayTracing = true;
         else if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");
-        if (m.textureShading) requestLut(plan, scene, *m.textureShading, material);
+        if (m.textureShading) requestShadingTable(plan, scene, *m.textureShading, material);
     }
 
     const bool anyLit =
@@ -313,14 +313,14 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     if (sceneSource && plan.drawsEnvironmentBackground()) plan.sceneEnvironment = true;
     if (plan.sceneEnvironment) plan.passes.push_back({"build sceneCube", "graphics"});
     for (const auto& map : plan.maps) plan.passes.push_back({"build " + map.name(), "compute"});
-    for (const auto& lut : plan.luts) plan.passes.push_back({"build " + lut.name, "compute"});
+    for (const auto& table : plan.shadingTables) plan.passes.push_back({"build " + table.name, "compute"});
     plan.passes.push_back({"scene", "graphics"});
     return plan;
 }
 
 std::string RenderPlan::describe() const {
     std::ostringstream out;
-    out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + luts.size() << " generated map(s), "
+    out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + shadingTables.size() << " generated map(s), "
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy") << ", lighting "
         << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
     out << "background: " << scene::describe(background)
@@ -335,13 +335,13 @@ std::string RenderPlan::describe() const {
         for (int m : p.materials) out << " " << (m < 0 ? std::string("default") : std::to_string(m));
         out << "\n";
     }
-    if (!maps.empty() || !luts.empty()) out << "maps:\n";
+    if (!maps.empty() || !shadingTables.empty()) out << "maps:\n";
     for (const auto& m : maps) {
-        out << "  " << m.name() << "  " << m.size << (m.kind == GeneratedMap::Stripes ? "x1" : "") << " "
+        out << "  " << m.name() << "  " << m.size << (m.kind == GeneratedMap::ContourStripes ? "x1" : "") << " "
             << scene::toString(m.format) << ", " << m.samples << "x" << m.samples << " samples"
             << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "") << "\n";
     }
-    for (const auto& l : luts)
+    for (const auto& l : shadingTables)
         out << "  " << l.name << "  " << l.size << "x" << l.size << " " << scene::toString(l.format) << ", "
             << (l.model == scene::ShadingModel::Phong ? "phong" : "seeliger") << " lookup table, light-independent\n";
     return out.str();
@@ -371,7 +371,7 @@ nlohmann::json RenderPlan::toJson() const {
                              {"viewDependent", m.viewDependent},
                              {"lightDependent", m.lightDependent},
                              {"materials", m.materials}});
-    for (const auto& l : luts)
+    for (const auto& l : shadingTables)
         j["maps"].push_back({{"name", l.name},
                              {"size", l.size},
                              {"format", scene::toString(l.format)},

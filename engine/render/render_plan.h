@@ -84,7 +84,7 @@ struct PlannedMap {
 };
 
 // A texture-shading lookup table (OBSCURA_texture_shading); materials with equal tables share one.
-struct PlannedLut {
+struct PlannedShadingTable {
     scene::ShadingModel model = scene::ShadingModel::Phong;
     uint32_t size = 256;
     glm::vec3 ambient{0}, diffuse{0}, specular{0};
@@ -92,7 +92,7 @@ struct PlannedLut {
     scene::MapFormat format = scene::MapFormat::RGBA16F;
     std::vector<int> materials;
     std::string name;
-    bool sameTable(const PlannedLut& o) const {
+    bool sameTable(const PlannedShadingTable& o) const {
         return model == o.model && size == o.size && ambient == o.ambient && diffuse == o.diffuse && specular == o.specular &&
                shininess == o.shininess && format == o.format;
     }
@@ -115,8 +115,8 @@ struct RenderPlan {
     std::vector<PlannedPipeline> pipelines;
     std::vector<int> materialPipeline; // indexed by material + 1 (slot 0: the default material); -1 unused
     std::vector<PlannedMap> maps;
-    std::vector<PlannedLut> luts;
-    std::vector<int> materialLut; // indexed by material + 1; -1: none
+    std::vector<PlannedShadingTable> shadingTables;
+    std::vector<int> materialShadingTable; // indexed by material + 1; -1: none
     std::vector<PlannedPass> passes;
     std::vector<LightKind> lights; // the layout the lit pipelines were compiled for
     bool rayTracing = false;       // some material traces the scene: the BVH is built and bound
@@ -129,7 +129,7 @@ struct RenderPlan {
     bool drawsEnvironmentBackground() const { return background.kind == scene::Background::Kind::Environment; }
 
     int pipelineOf(int material) const { return materialPipeline[size_t(material + 1)]; }
-    int lutOf(int material) const { return materialLut[size_t(material + 1)]; }
+    int shadingTableOf(int material) const { return materialShadingTable[size_t(material + 1)]; }
     const PlannedMap* findMap(scene::GeneratedMap kind) const;
     std::string describe() const;
     nlohmann::json toJson() const;

@@ -39,9 +39,9 @@ ResourceEstimate estimateResources(const scene::Scene& scene, const RenderPlan& 
         e.images += withMips(bytes) + bytes;
     }
     for (const auto& map : plan.maps) {
-        const uint64_t texels = map.kind == scene::GeneratedMap::Stripes   ? uint64_t(map.size)
-                                : map.kind == scene::GeneratedMap::CubeMap ? uint64_t(map.size) * map.size * 6
-                                                                           : uint64_t(map.size) * map.size;
+        const uint64_t texels = map.kind == scene::GeneratedMap::ContourStripes ? uint64_t(map.size)
+                                : map.kind == scene::GeneratedMap::CubeMap      ? uint64_t(map.size) * map.size * 6
+                                                                                : uint64_t(map.size) * map.size;
         e.maps += withMips(texels * texelBytes(map.format));
     }
     for (const auto& mesh : scene.meshes)

@@ -28,7 +28,7 @@ SceneResources::SceneResources(VulkanContext& ctx, ShaderCompiler& compiler, con
     // The scene cube is drawn with the draws, the maps are built from the cube, and the
     // materials sample the maps: in this order.
     if (plan_.sceneEnvironment) sceneCube_ = std::make_unique<SceneCubePass>(ctx, compiler, *draws_, scene);
-    if (!plan_.maps.empty() || !plan_.luts.empty()) {
+    if (!plan_.maps.empty() || !plan_.shadingTables.empty()) {
         maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan_, sceneCube_.get());
         draws_->materials().bindGeneratedMaps(*maps_);
     }

@@ -101,7 +101,7 @@ const char* toString(GeneratedMap map) {
     case GeneratedMap::SphereMap: return "sphereMap";
     case GeneratedMap::CubeMap: return "cubeMap";
     case GeneratedMap::PhongMap: return "phongMap";
-    case GeneratedMap::Stripes: return "stripes";
+    case GeneratedMap::ContourStripes: return "stripes";
     case GeneratedMap::RayTraced: return "rayTraced";
     }
     return "?";
@@ -117,8 +117,8 @@ const char* toString(MapFormat format) {
 }
 
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
-    for (GeneratedMap m :
-         {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::Stripes, GeneratedMap::RayTraced})
+    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::ContourStripes,
+                           GeneratedMap::RayTraced})
         if (name == toString(m)) return m;
     return std::nullopt;
 }
@@ -239,7 +239,7 @@ TextureShadingExtension parseTextureShading(const json& j, const std::string& pa
         else
             fail(path + ".model", "expected \"phong\" or \"seeliger\", got \"" + m + "\"");
     }
-    if (j.contains("lutSize")) ext.lutSize = integer(j["lutSize"], path + ".lutSize", 2, kMaxMapSize);
+    if (j.contains("lutSize")) ext.tableSize = integer(j["lutSize"], path + ".lutSize", 2, kMaxMapSize);
     if (j.contains("evaluate")) {
         const std::string e = string(j["evaluate"], path + ".evaluate");
         if (e == "vertex")
@@ -321,10 +321,11 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
     if (j.contains("stripes")) {
         const json& s = j["stripes"];
         rejectUnknownFields(s, path + ".stripes", {"size", "width"});
-        env.stripesSize = mapSize(s, path + ".stripes");
+        env.contourStripesSize = mapSize(s, path + ".stripes");
         if (s.contains("width")) {
-            env.stripesWidth = float(number(s["width"], path + ".stripes.width"));
-            if (env.stripesWidth < 0 || env.stripesWidth > 1) fail(path + ".stripes.width", "expected a number in 0..1");
+            env.contourStripesWidth = float(number(s["width"], path + ".stripes.width"));
+            if (env.contourStripesWidth < 0 || env.contourStripesWidth > 1)
+                fail(path + ".stripes.width", "expected a number in 0..1");
         }
     }
     if (j.contains("samples")) env.samples = integer(j["samples"], path + ".samples", 1, 64);

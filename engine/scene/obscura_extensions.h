@@ -29,7 +29,7 @@ enum class TextureSourceKind { Texture2D, Cube, Generated };
 
 // The names of the maps the compute passes build (OBSCURA_environment). RayTraced is no map:
 // the texel is the scene's colour along the reflected ray, traced per pixel.
-enum class GeneratedMap { SphereMap, CubeMap, PhongMap, Stripes, RayTraced };
+enum class GeneratedMap { SphereMap, CubeMap, PhongMap, ContourStripes, RayTraced };
 const char* toString(GeneratedMap map);
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
 
@@ -60,7 +60,7 @@ enum class Evaluate { Vertex, Fragment };
 
 struct TextureShadingExtension {
     ShadingModel model = ShadingModel::Phong;
-    int lutSize = 256;
+    int tableSize = 256;
     Evaluate evaluate = Evaluate::Vertex;
     glm::vec3 ambient{0.1f}, diffuse{0.7f}, specular{0.5f};
     float shininess = 32.0f;
@@ -100,8 +100,8 @@ struct EnvironmentExtension {
     int phongMapSize = 0;
     float phongShininess = 32.0f;
     glm::vec3 phongSpecular{1.0f};
-    int stripesSize = 0;
-    float stripesWidth = 0.5f;
+    int contourStripesSize = 0;
+    float contourStripesWidth = 0.5f;
     int samples = 1; // k: k*k supersamples per texel
     MapFormat format = MapFormat::RGBA16F;
     std::optional<Background> background; // absent: the defaults of the colour mode (render_plan.h)

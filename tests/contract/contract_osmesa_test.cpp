@@ -233,7 +233,7 @@ TEST_F(ContractAgainstGl, StripesWithoutAnEnvironmentSource) {
         img.width = 64;
         img.height = 1;
         for (int i = 0; i < 64; ++i) {
-            const uint8_t v = uint8_t(std::lround(255 * reference::stripesTexel(i, 64, 1, width)));
+            const uint8_t v = uint8_t(std::lround(255 * reference::contourStripeTexel(i, 64, 1, width)));
             img.rgba8.insert(img.rgba8.end(), {v, v, v, 255});
         }
         m.images.push_back(img);
@@ -241,12 +241,12 @@ TEST_F(ContractAgainstGl, StripesWithoutAnEnvironmentSource) {
         return m;
     };
     gl_reference::Options o = glOptions(scene);
-    o.generatedMaps[scene::GeneratedMap::Stripes] = stripes(0.3);
+    o.generatedMaps[scene::GeneratedMap::ContourStripes] = stripes(0.3);
     const CompareResult cmp = compareWithGl(obscura, gl_reference::renderWithGl(scene, o), "stripes_only");
     EXPECT_GT(nonBackgroundShare(obscura), 0.2);
     EXPECT_TRUE(cmp.passed) << cmp.describe();
     EXPECT_GE(cmp.psnr, kPsnrBound) << cmp.describe();
-    o.generatedMaps[scene::GeneratedMap::Stripes] = stripes(0.5); // negative control: another width
+    o.generatedMaps[scene::GeneratedMap::ContourStripes] = stripes(0.5); // negative control: another width
     const CompareResult wrong = compareWithGl(obscura, gl_reference::renderWithGl(scene, o), "stripes_only_wrong_width");
     EXPECT_LT(wrong.psnr, kPsnrBound) << wrong.describe();
 }

@@ -42,10 +42,10 @@ protected:
     // combined (MODULATE) with the white unlit base.
     void expectTextureShading(const scene::Scene& s, const char* what) {
         const Rendered r = renderToFloat(s, kSize);
-        ASSERT_EQ(r.plan.luts.size(), 1u);
-        const PlannedLut& lut = r.plan.luts[0];
+        ASSERT_EQ(r.plan.shadingTables.size(), 1u);
+        const PlannedShadingTable& table = r.plan.shadingTables[0];
         const scene::TextureShadingExtension& ts = *s.materials[0].textureShading;
-        auto shade = [&](const GridPoint& g) { return textureShadingRange(ts, lut, kHeadlight, g); };
+        auto shade = [&](const GridPoint& g) { return textureShadingRange(ts, table, kHeadlight, g); };
         // Float rounding of s, t is covered by the jitter's spread except where the table is flat,
         // and the filter's weights by the 2 x 2 interval: 1e-5 for the arithmetic left.
         const IntervalCheck check = checkAgainstGrid(r.floatImage, s, kGrid, kMargin, shade, [](double, double) { return 1e-5; });

@@ -37,17 +37,18 @@ inline glm::dvec2 textureShadingCoordinates(const scene::TextureShadingExtension
 }
 
 // The colour range of the table looked up at (s, t).
-inline ColorRange textureShadingLookupRange(const scene::TextureShadingExtension& ts, const PlannedLut& lut, glm::dvec2 st) {
-    return tableLookupRange(st.x, st.y, int(lut.size), tableQuantum(lut.format),
+inline ColorRange textureShadingLookupRange(const scene::TextureShadingExtension& ts, const PlannedShadingTable& table,
+                                            glm::dvec2 st) {
+    return tableLookupRange(st.x, st.y, int(table.size), tableQuantum(table.format),
                             [&](double s, double t) { return textureShadingTable(ts, s, t); });
 }
 
 // The colour range at one grid point evaluated per fragment, the light towards unit eye-space
 // direction L: s and t from the interpolated normal, normalised.
-inline ColorRange textureShadingRange(const scene::TextureShadingExtension& ts, const PlannedLut& lut, glm::dvec3 L,
+inline ColorRange textureShadingRange(const scene::TextureShadingExtension& ts, const PlannedShadingTable& table, glm::dvec3 L,
                                       const GridPoint& g) {
     const glm::dvec3 N = unitOr(g.normal, {0, 0, 1}), V = unitOr(-g.eyePosition, {0, 0, 1});
-    return textureShadingLookupRange(ts, lut, textureShadingCoordinates(ts, N, V, L));
+    return textureShadingLookupRange(ts, table, textureShadingCoordinates(ts, N, V, L));
 }
 
 // The same evaluated per vertex ("evaluate": "vertex"): s and t computed at the triangle's three
@@ -55,8 +56,8 @@ inline ColorRange textureShadingRange(const scene::TextureShadingExtension& ts, 
 // rasteriser's weights, as glTexCoord values would be. `vertexEyePosition` maps a vertex index to
 // its eye-space position.
 template <class EyePositionOf>
-inline ColorRange textureShadingRangePerVertex(const scene::TextureShadingExtension& ts, const PlannedLut& lut, glm::dvec3 L,
-                                               const scene::Primitive& p, const GridPoint& g,
+inline ColorRange textureShadingRangePerVertex(const scene::TextureShadingExtension& ts, const PlannedShadingTable& table,
+                                               glm::dvec3 L, const scene::Primitive& p, const GridPoint& g,
                                                const EyePositionOf& vertexEyePosition) {
     glm::dvec2 st(0);
     for (int k = 0; k < 3; ++k) {
@@ -65,7 +66,7 @@ inline ColorRange textureShadingRangePerVertex(const scene::TextureShadingExtens
         const glm::dvec3 V = unitOr(-vertexEyePosition(v), {0, 0, 1});
         st += g.weight[k] * textureShadingCoordinates(ts, N, V, L);
     }
-    return textureShadingLookupRange(ts, lut, st);
+    return textureShadingLookupRange(ts, table, st);
 }
 
 } // namespace obscura::test

@@ -27,25 +27,26 @@ TEST_F(TextureShading, TablesMatchTheirFormulasAtTexelCentres) {
         sc->environment = scene::EnvironmentExtension{};
         sc->environment->format = scene::MapFormat::RGBA32F;
         RenderPlan plan = buildRenderPlan(*sc, {});
-        ASSERT_FALSE(plan.luts.empty());
+        ASSERT_FALSE(plan.shadingTables.empty());
         RenderOptions options;
         options.width = options.height = 16;
         SceneResources resources(context(), compiler(), *sc, plan);
         FrameRenderer renderer(resources, options);
         renderer.renderFrame();
-        const PlannedLut& lut = plan.luts[0];
-        const auto texels = resources.maps()->readTexels(resources.maps()->lutImage(0), 0);
-        const int N = int(lut.size);
+        const PlannedShadingTable& table = plan.shadingTables[0];
+        const auto texels = resources.maps()->readTexels(resources.maps()->shadingTableImage(0), 0);
+        const int N = int(table.size);
         double worst = 0;
         for (int j = 0; j < N; ++j)
             for (int i = 0; i < N; ++i) {
                 const double u = (i + 0.5) / N, t = (j + 0.5) / N;
-                const glm::dvec3 e = lut.model == scene::ShadingModel::Phong
-                                         ? reference::phongTable(u, t, lut.ambient, lut.diffuse, lut.specular, lut.shininess)
-                                         : reference::seeligerTable(u, t, lut.ambient, lut.diffuse);
+                const glm::dvec3 e =
+                    table.model == scene::ShadingModel::Phong
+                        ? reference::phongTable(u, t, table.ambient, table.diffuse, table.specular, table.shininess)
+                        : reference::seeligerTable(u, t, table.ambient, table.diffuse);
                 for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(texels[(size_t(j) * N + i) * 4 + c] - e[c]));
             }
-        EXPECT_LT(worst, 2e-5) << (lut.model == scene::ShadingModel::Phong ? "phong" : "seeliger") << " table";
+        EXPECT_LT(worst, 2e-5) << (table.model == scene::ShadingModel::Phong ? "phong" : "seeliger") << " table";
     }
     // The 0/0 of Seeliger's formula is defined as ambient, and pow(0, 0) as 1.
     EXPECT_EQ(reference::seeligerTable(0, 0, glm::dvec3(0.1), glm::dvec3(0.9)), glm::dvec3(0.1));
@@ -78,10 +79,10 @@ TEST_F(TextureShading, PerVertexInterpolatesTexcoordsAndLosesTheHighlightThatPer
         return s;
     };
     const scene::Scene perVertex = sceneWith(scene::Evaluate::Vertex), perFragment = sceneWith(scene::Evaluate::Fragment);
-    auto renderFloat = [&](const scene::Scene& s, PlannedLut& lut) {
+    auto renderFloat = [&](const scene::Scene& s, PlannedShadingTable& table) {
         RenderPlan plan = buildRenderPlan(s, {});
-        EXPECT_EQ(plan.luts.size(), 1u);
-        lut = plan.luts.at(0);
+        EXPECT_EQ(plan.shadingTables.size(), 1u);
+        table = plan.shadingTables.at(0);
         RenderOptions ro;
         ro.width = ro.height = kSize;
         ro.floatTarget = true;
@@ -90,14 +91,14 @@ TEST_F(TextureShading, PerVertexInterpolatesTexcoordsAndLosesTheHighlightThatPer
         renderer.renderFrame();
         return renderer.readFloat();
     };
-    PlannedLut lut;
-    const RgbaFloatImage vertexImage = renderFloat(perVertex, lut), fragmentImage = renderFloat(perFragment, lut);
+    PlannedShadingTable table;
+    const RgbaFloatImage vertexImage = renderFloat(perVertex, table), fragmentImage = renderFloat(perFragment, table);
     ASSERT_FALSE(HasFailure());
 
     const glm::dvec3 cameraPosition(glm::dvec4(perVertex.cameras.at(0).world[3]));
     auto vertexEye = [&](size_t v) { return glm::dvec3(bulge.vertices[v].position) - cameraPosition; };
-    const auto vertexRange = [&](const GridPoint& g) { return textureShadingRangePerVertex(ts, lut, L, bulge, g, vertexEye); };
-    const auto fragmentRange = [&](const GridPoint& g) { return textureShadingRange(ts, lut, L, g); };
+    const auto vertexRange = [&](const GridPoint& g) { return textureShadingRangePerVertex(ts, table, L, bulge, g, vertexEye); };
+    const auto fragmentRange = [&](const GridPoint& g) { return textureShadingRange(ts, table, L, g); };
     const auto floatRounding = [](double, double) { return 1e-5; };
     const double margin = 1.5 / kSize;
     const IntervalCheck vertex = checkAgainstGrid(vertexImage, perVertex, kGrid, margin, vertexRange, floatRounding);
@@ -170,7 +171,7 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     s.lights.push_back(light);
     const glm::vec3 moved = -glm::normalize(glm::vec3(-0.6f, -0.2f, 0.7f));
     RenderPlan plan = buildRenderPlan(s, {});
-    ASSERT_EQ(plan.luts.size(), 1u);
+    ASSERT_EQ(plan.shadingTables.size(), 1u);
     RenderOptions ro;
     ro.width = ro.height = kSize;
     ro.floatTarget = true;
@@ -179,7 +180,7 @@ TEST_F(TextureShading, TexcoordsFollowTheLight) {
     auto check = [&](const RgbaFloatImage& img, glm::vec3 travel) {
         const glm::dvec3 L = -glm::normalize(glm::dvec3(travel));
         return checkAgainstGrid(
-            img, s, kGrid, 1.5 / kSize, [&](const GridPoint& g) { return textureShadingRange(ts, plan.luts[0], L, g); },
+            img, s, kGrid, 1.5 / kSize, [&](const GridPoint& g) { return textureShadingRange(ts, plan.shadingTables[0], L, g); },
             [](double, double) { return 1e-5; });
     };
     renderer.renderFrame();

@@ -117,7 +117,7 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
         R"({"source": {"procedural": "sky"}, "phongMap": {"size": 32, "shininess": 20, "specular": [1, 0.5, 0.25]}, "stripes": {"size": 64, "width": 0.3}, "samples": 3, "format": "rgba32f"})",
         "phongMap", false);
     scene::Material stripes = s.materials[0];
-    stripes.texgen->source.generated = scene::GeneratedMap::Stripes;
+    stripes.texgen->source.generated = scene::GeneratedMap::ContourStripes;
     s.materials.push_back(stripes);
     s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
     s.meshes[0].primitives[1].material = 1;
@@ -130,9 +130,9 @@ TEST_F(MapTest, PhongMapAndStripesMatchCpuReference) {
             const glm::dvec3 e = reference::phongMapTexel(i, j, 32, 3, L, {1, 0.5, 0.25}, 20);
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(phong[(size_t(j) * 32 + i) * 4 + c], e[c], 1e-5);
         }
-    const auto stripeTexels = b.resources.maps()->readTexels(b.resources.maps()->image(scene::GeneratedMap::Stripes), 0);
+    const auto stripeTexels = b.resources.maps()->readTexels(b.resources.maps()->image(scene::GeneratedMap::ContourStripes), 0);
     for (int i = 0; i < 64; ++i)
-        ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::stripesTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
+        ASSERT_NEAR(stripeTexels[size_t(i) * 4], reference::contourStripeTexel(i, 64, 3, 0.3), 1.0 / 255 + 1e-6);
 }
 
 // The same sky as an equirectangular float image and as six cube faces: the sphere map built
@@ -264,7 +264,7 @@ TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
     stripes.texgen = scene::TexgenExtension{};
     stripes.texgen->coords[0].mode = scene::TexgenMode::ObjectLinear;
     stripes.texgen->source.kind = scene::TextureSourceKind::Generated;
-    stripes.texgen->source.generated = scene::GeneratedMap::Stripes;
+    stripes.texgen->source.generated = scene::GeneratedMap::ContourStripes;
     s.materials.push_back(stripes);
     s.meshes[0].primitives.push_back(s.meshes[0].primitives[0]);
     s.meshes[0].primitives[1].material = 1;
@@ -272,7 +272,7 @@ TEST_F(MapTest, MipLevelsOfCubeSphereAndStripeMapsAreBoxFilteredFromLevelZero) {
     MapPasses& maps = *b.resources.maps();
     expectEveryLevelIsTheMeanOfTheLevelAbove(maps, maps.image(scene::GeneratedMap::CubeMap), 1e-6, 1e-7);
     // A row of 64 texels, 7 levels.
-    const Image& stripeMap = maps.image(scene::GeneratedMap::Stripes);
+    const Image& stripeMap = maps.image(scene::GeneratedMap::ContourStripes);
     const bool eightBit = stripeMap.desc.format == VK_FORMAT_R8G8B8A8_UNORM;
     expectEveryLevelIsTheMeanOfTheLevelAbove(maps, stripeMap, eightBit ? 0 : 1e-6, eightBit ? 0.5 / 255 + 1e-6 : 1e-7);
 

@@ -25,7 +25,7 @@ bool hasDefine(const PlannedPipeline& p, const std::string& name) {
 TEST(RenderPlan, PlainGltfSceneHasNoComputePassAndNoEffectCode) {
     const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), {});
     EXPECT_TRUE(plan.maps.empty());
-    EXPECT_TRUE(plan.luts.empty());
+    EXPECT_TRUE(plan.shadingTables.empty());
     ASSERT_EQ(plan.passes.size(), 1u);
     EXPECT_EQ(plan.passes[0].kind, "graphics");
     for (const auto& p : plan.pipelines)
@@ -72,7 +72,7 @@ TEST(RenderPlan, AMapSampledByThreeMaterialsIsBuiltOnce) {
 TEST(RenderPlan, EachEffectDeclaresItsVariantAndMaps) {
     const RenderPlan shading = buildRenderPlan(load("effect_texture_shading.gltf"), {});
     EXPECT_EQ(shading.pipelines.size(), 2u) << "per vertex and per fragment are two variants";
-    EXPECT_EQ(shading.luts.size(), 1u) << "both materials use the same table";
+    EXPECT_EQ(shading.shadingTables.size(), 1u) << "both materials use the same table";
     const RenderPlan bump = buildRenderPlan(load("effect_bump_mapping.gltf"), {});
     ASSERT_EQ(bump.pipelines.size(), 1u);
     EXPECT_TRUE(hasDefine(bump.pipelines[0], "BUMP"));

@@ -116,12 +116,12 @@ scene::Scene mirrorSphereScene(bool cube, int size, int k, MapFormat format, int
 // the analytic sphere (the same N.L, V.R definitions as docs/scene-format.md).
 const glm::vec3 kLightDirection = glm::normalize(glm::vec3(-0.5f, -0.6f, -0.62f)); // the direction light travels
 
-scene::Scene shadingScene(int slices, int lutSize, bool perVertex, MapFormat format) {
+scene::Scene shadingScene(int slices, int tableSize, bool perVertex, MapFormat format) {
     scene::Material m;
     m.unlit = false;
     scene::TextureShadingExtension ts;
     ts.model = scene::ShadingModel::Phong;
-    ts.lutSize = lutSize;
+    ts.tableSize = tableSize;
     ts.evaluate = perVertex ? scene::Evaluate::Vertex : scene::Evaluate::Fragment;
     m.textureShading = ts;
     scene::Scene s =
@@ -170,7 +170,7 @@ Reference phongReference(const scene::Scene& s, uint32_t w, uint32_t h) {
 constexpr double kStripeWidth = 0.25;
 constexpr glm::vec3 kPlaneOrigin{-20, 0, 4}, kPlaneU{40, 0, 0}, kPlaneV{0, 0, -60};
 
-scene::Scene stripesScene(int size, bool mips) {
+scene::Scene contourStripesScene(int size, bool mips) {
     scene::Material m;
     m.unlit = true;
     scene::TexgenExtension tg;
@@ -194,7 +194,7 @@ scene::Scene stripesScene(int size, bool mips) {
     return s;
 }
 
-Reference stripesReference(const scene::Scene& s, uint32_t w, uint32_t h, int ss) {
+Reference contourStripesReference(const scene::Scene& s, uint32_t w, uint32_t h, int ss) {
     const ViewSetup view = cameraView(s, -1, float(w) / float(h));
     const glm::dmat4 eyeToWorld = glm::inverse(view.view);
     const glm::dvec3 origin = glm::dvec3(eyeToWorld * glm::dvec4(0, 0, 0, 1));
@@ -441,17 +441,20 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 run.run(
                     r, [&] { return s; }, plan, render, ref, ErrorSpace::Display, true);
             }
-        const std::vector<int> luts =
+        const std::vector<int> tableSizes =
             config.quick ? std::vector<int>{16, 64, 1024} : std::vector<int>{8, 16, 32, 64, 128, 512, 1024};
-        for (int lut : luts) {
+        for (int tableSize : tableSizes) {
             CaseResult r;
             r.technique = "texture_shading";
-            r.name = "per pixel sphere 256 table " + std::to_string(lut);
-            r.settings = {
-                {"evaluate", "fragment"}, {"sphere_slices", 256}, {"lut_size", lut}, {"format", "rgba16f"}, {"knob", "lut_size"}};
+            r.name = "per pixel sphere 256 table " + std::to_string(tableSize);
+            r.settings = {{"evaluate", "fragment"},
+                          {"sphere_slices", 256},
+                          {"lut_size", tableSize},
+                          {"format", "rgba16f"},
+                          {"knob", "lut_size"}};
             run.run(
-                r, [&] { return shadingScene(256, lut, false, MapFormat::RGBA16F); }, plan, render, ref, ErrorSpace::Display,
-                true);
+                r, [&] { return shadingScene(256, tableSize, false, MapFormat::RGBA16F); }, plan, render, ref,
+                ErrorSpace::Display, true);
         }
         for (MapFormat f : {MapFormat::RGBA8, MapFormat::RGBA32F}) {
             CaseResult r;
@@ -469,7 +472,7 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
 
     // ---- contouring stripes: mipmaps or not, stripe texture size, vs analytic box-filtered stripes ----
     {
-        LazyReference ref{[&] { return stripesReference(stripesScene(16, true), W, W, 8); }};
+        LazyReference ref{[&] { return contourStripesReference(contourStripesScene(16, true), W, W, 8); }};
         const std::vector<int> sizes = config.quick ? std::vector<int>{16, 256} : std::vector<int>{4, 16, 64, 256, 1024};
         for (bool mips : {false, true})
             for (int size : sizes) {
@@ -478,7 +481,7 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 r.name = std::string(mips ? "trilinear mips" : "no mips") + " stripe texture " + std::to_string(size);
                 r.settings = {{"mipmaps", mips}, {"size", size}, {"knob", "mipmaps/size"}};
                 run.run(
-                    r, [&] { return stripesScene(size, mips); }, plan, render, ref, ErrorSpace::Display, false);
+                    r, [&] { return contourStripesScene(size, mips); }, plan, render, ref, ErrorSpace::Display, false);
             }
     }
 

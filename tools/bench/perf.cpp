@@ -318,9 +318,9 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
              }},
             {"contour stripes (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(m, scene::GeneratedMap::Stripes, TexgenMode::ObjectLinear, 1);
+                 texgenGenerated(m, scene::GeneratedMap::ContourStripes, TexgenMode::ObjectLinear, 1);
                  m.texgen->coords[0].plane = {0, 8, 0, 0};
-                 s.environment->stripesSize = 256;
+                 s.environment->contourStripesSize = 256;
              }},
             {"bump (height 256)",
              [](scene::Scene&, scene::Material& m) {

@@ -27,7 +27,7 @@ uint32_t generatedMapSize(const scene::Scene& s, scene::GeneratedMap map) {
         case scene::GeneratedMap::SphereMap: size = env->sphereMapSize; break;
         case scene::GeneratedMap::CubeMap: size = env->cubeMapSize; break;
         case scene::GeneratedMap::PhongMap: size = env->phongMapSize; break;
-        case scene::GeneratedMap::Stripes: size = env->stripesSize; break;
+        case scene::GeneratedMap::ContourStripes: size = env->contourStripesSize; break;
         case scene::GeneratedMap::RayTraced: break;
         }
     }
@@ -118,7 +118,7 @@ struct FixedFunctionGl::Impl {
                                         "\", which GL does not have (give its image in Options::generatedMaps)");
         const uint32_t size = generatedMapSize(scene, src.generated);
         if (cube) return makeStandInCube(size);
-        if (src.generated == scene::GeneratedMap::Stripes)
+        if (src.generated == scene::GeneratedMap::ContourStripes)
             return makeStandIn2D(size, 1, scene::Sampler{9729, 9987, 10497, 10497}); // repeat, trilinear
         return makeStandIn2D(size, size, scene::Sampler{9729, 9729, 33071, 33071});
     }

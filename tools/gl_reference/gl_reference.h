@@ -34,8 +34,8 @@
 namespace obscura::gl_reference {
 
 // A caller-supplied picture of a map that Obscura builds with a compute pass (for instance
-// computed on the CPU by render/maps/map_reference): one image (sphere, Phong map, stripes)
-// or six cube faces (+X, -X, +Y, -Y, +Z, -Z).
+// computed on the CPU by render/maps/map_reference): one image (sphere, Phong map, contouring
+// stripes) or six cube faces (+X, -X, +Y, -Y, +Z, -Z).
 struct MapImages {
     std::vector<scene::Image> images;
     scene::Sampler sampler{9729, 9729, 33071, 33071}; // glTF codes; default LINEAR, clamp

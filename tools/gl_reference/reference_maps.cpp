@@ -106,11 +106,11 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
             images.sampler = kTrilinearClamp;
             break;
         }
-        case GeneratedMap::Stripes: {
-            const int N = sizeOr(env.stripesSize);
-            // Stripes are always RGBA8 (docs/scene-format.md).
+        case GeneratedMap::ContourStripes: {
+            const int N = sizeOr(env.contourStripesSize);
+            // Contouring stripes are always RGBA8 (docs/scene-format.md).
             images.images.push_back(mapImage(N, 1, scene::MapFormat::RGBA8, [&](int i, int) {
-                return glm::dvec3(reference::stripesTexel(i, N, k, env.stripesWidth));
+                return glm::dvec3(reference::contourStripeTexel(i, N, k, env.contourStripesWidth));
             }));
             images.sampler = scene::Sampler{9729, 9987, 10497, 33071}; // trilinear, repeat along s (the contract's stripes)
             break;

@@ -16,7 +16,7 @@ glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback) {
 
 scene::Image shadingTableImage(const scene::TextureShadingExtension& ts) {
     scene::Image img;
-    const int n = std::max(ts.lutSize, 1);
+    const int n = std::max(ts.tableSize, 1);
     img.width = img.height = uint32_t(n);
     img.rgba32f.reserve(size_t(n) * size_t(n) * 4);
     for (int j = 0; j < n; ++j)

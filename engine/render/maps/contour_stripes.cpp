@@ -1,5 +1,5 @@
 // The contouring stripe texture: N x 1, white with one black stripe, repeated
-// (shaders/contour_stripes.comp; CPU reference reference::stripesTexel).
+// (shaders/contour_stripes.comp; CPU reference reference::contourStripeTexel).
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 
@@ -8,7 +8,7 @@ namespace {
 
 uint32_t writeContourStripesParams(const MapBuildInputs& in, void* out) {
     gpu::ContourStripesParams p{};
-    if (in.environment) p.stripeWidth = glm::vec4(in.environment->stripesWidth, 0.0f, 0.0f, 0.0f);
+    if (in.environment) p.stripeWidth = glm::vec4(in.environment->contourStripesWidth, 0.0f, 0.0f, 0.0f);
     p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
     return copyParams(p, out);
 }

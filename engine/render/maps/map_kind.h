@@ -18,7 +18,7 @@ namespace obscura {
 // What a map's parameters may be computed from, at build time.
 struct MapBuildInputs {
     const PlannedMap& plan;
-    const PlannedLut* table = nullptr;                        // texture-shading tables only
+    const PlannedShadingTable* table = nullptr;               // texture-shading tables only
     const scene::EnvironmentExtension* environment = nullptr; // the scene's OBSCURA_environment
     glm::mat3 eyeToWorld{1};                                  // the current view's rotation, inverted
     glm::vec3 sunDirection{0};                                // world, unit: the analytic sky's sun

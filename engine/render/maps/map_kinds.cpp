@@ -10,7 +10,7 @@ const MapKind& mapKindOf(scene::GeneratedMap kind) {
     case scene::GeneratedMap::SphereMap: return kSphereMapKind;
     case scene::GeneratedMap::CubeMap: return kCubeMapKind;
     case scene::GeneratedMap::PhongMap: return kPhongMapKind;
-    case scene::GeneratedMap::Stripes: return kContourStripesKind;
+    case scene::GeneratedMap::ContourStripes: return kContourStripesKind;
     case scene::GeneratedMap::RayTraced: break; // traced per pixel: no map
     }
     throw DeviceError(std::string("no map kind for \"") + scene::toString(kind) + "\"");

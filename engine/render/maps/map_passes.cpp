@@ -62,7 +62,7 @@ glm::vec3 skySunDirection(const scene::Scene& scene) {
 struct MapPasses::BuiltMap {
     const MapKind* kind = nullptr;
     PlannedMap plan;
-    int tableIndex = -1; // >= 0: the texture-shading table plan.luts[tableIndex]
+    int tableIndex = -1; // >= 0: the texture-shading table plan.shadingTables[tableIndex]
     std::string name;
     Image image;
     Unique<VkImageView> storageView;
@@ -75,7 +75,7 @@ struct MapPasses::BuiltMap {
     glm::vec3 builtLight{0};
     bool pendingTiming = false;
     int builtFromSceneCube = 0; // the scene cube's build count this map was built from
-    PlannedLut table;
+    PlannedShadingTable table;
     double lastMs = 0;
     int builds = 0;
 };
@@ -93,16 +93,16 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
               {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
-    const uint32_t count = uint32_t(plan.maps.size() + plan.luts.size());
+    const uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
     pool_ = createDescriptorPool(ctx, count,
                                  {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
     std::vector<std::pair<PlannedMap, int>> builds;
     for (const auto& planned : plan.maps) builds.push_back({planned, -1});
-    for (size_t i = 0; i < plan.luts.size(); ++i) {
+    for (size_t i = 0; i < plan.shadingTables.size(); ++i) {
         PlannedMap asMap;
-        asMap.size = plan.luts[i].size;
-        asMap.format = plan.luts[i].format;
+        asMap.size = plan.shadingTables[i].size;
+        asMap.format = plan.shadingTables[i].format;
         builds.push_back({asMap, int(i)});
     }
     for (const auto& [planned, tableIndex] : builds) {
@@ -111,7 +111,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         map->kind = &kind;
         map->plan = planned;
         map->tableIndex = tableIndex;
-        if (tableIndex >= 0) map->table = plan.luts[size_t(tableIndex)];
+        if (tableIndex >= 0) map->table = plan.shadingTables[size_t(tableIndex)];
         map->name = tableIndex >= 0 ? map->table.name : planned.name();
         const bool cube = kind.shape == MapKind::Shape::Cube;
         ImageDesc desc;
@@ -235,13 +235,13 @@ VkSampler MapPasses::sampler(GeneratedMap kind) const {
     throw DeviceError(std::string("map ") + scene::toString(kind) + " is not in the render plan");
 }
 
-const Image& MapPasses::lutImage(int index) const {
+const Image& MapPasses::shadingTableImage(int index) const {
     for (const auto& m : maps_)
         if (m->tableIndex == index) return m->image;
     throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");
 }
 
-VkSampler MapPasses::lutSampler(int index) const {
+VkSampler MapPasses::shadingTableSampler(int index) const {
     for (const auto& m : maps_)
         if (m->tableIndex == index) return m->sampler;
     throw DeviceError("texture-shading table " + std::to_string(index) + " is not in the render plan");

@@ -1,7 +1,7 @@
 #pragma once
-// The compute passes that build the generated maps a render plan asks for (sphere map,
-// cube map, Phong map, stripes, texture-shading tables), each only when some material samples
-// it, rebuilt only when its inputs (view rotation, first light) change.
+// The compute passes that build the generated maps a render plan asks for (sphere map, cube
+// map, Phong map, contouring stripes, texture-shading tables), each only when some material
+// samples it, rebuilt only when its inputs (view rotation, first light) change.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -40,9 +40,9 @@ public:
 
     const Image& image(scene::GeneratedMap kind) const;
     VkSampler sampler(scene::GeneratedMap kind) const;
-    // The texture-shading table plan.luts[index] (clamp-to-edge, linear).
-    const Image& lutImage(int index) const;
-    VkSampler lutSampler(int index) const;
+    // The texture-shading table plan.shadingTables[index] (clamp-to-edge, linear).
+    const Image& shadingTableImage(int index) const;
+    VkSampler shadingTableSampler(int index) const;
     nlohmann::json toJson() const;
     // Texels of one mip level of one layer of a map image, as linear floats (row 0 first, RGBA).
     std::vector<float> readTexels(const Image& image, uint32_t layer, uint32_t mip = 0);

@@ -67,7 +67,7 @@ glm::dvec3 phongMapTexel(int i, int j, int N, int k, glm::dvec3 L, glm::dvec3 sp
     return sum / double(k * k);
 }
 
-double stripesTexel(int i, int N, int k, double width) {
+double contourStripeTexel(int i, int N, int k, double width) {
     double white = 0;
     for (int a = 0; a < k; ++a) white += ((i + (a + 0.5) / k) / N < width) ? 0.0 : 1.0;
     return white / k;

@@ -16,7 +16,7 @@ glm::dvec3 sphereMapTexel(int i, int j, int N, int k, const glm::dmat3& eyeToWor
 glm::dvec3 cubeDirection(int face, glm::dvec2 c);
 glm::dvec3 cubeMapTexel(int face, int i, int j, int N, int k, glm::dvec3 sun);
 glm::dvec3 phongMapTexel(int i, int j, int N, int k, glm::dvec3 eyeLightDirection, glm::dvec3 specular, double shininess);
-double stripesTexel(int i, int N, int k, double width);
+double contourStripeTexel(int i, int N, int k, double width);
 // pow with the shaders' conventions (common_math.glsl safePow).
 double safePow(double x, double n);
 glm::dvec3 phongTable(double s, double t, glm::dvec3 ambient, glm::dvec3 diffuse, glm::dvec3 specular, double n);
