@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "render/maps/map_kind.h"
 #include "render/maps/map_passes.h"
 #include "vk/pipelines.h"
 
@@ -105,8 +106,7 @@ void MaterialBindings::bindGeneratedMaps(const MapPasses& maps) {
         const scene::Material& m = scene::materialOf(scene_, material);
         if (!samplesTexgenTexture(plan_, m, material)) continue;
         const auto& src = m.texgen->source;
-        // A ray-traced source is traced per pixel: no map.
-        if (src.kind == scene::TextureSourceKind::Generated && src.generated != scene::GeneratedMap::RayTraced)
+        if (builtMapKindOf(src)) // a ray-traced source is traced per pixel: no map
             writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, kSampled, maps.image(src.generated).view,
                                  maps.sampler(src.generated), kReadOnly);
     }
@@ -133,9 +133,8 @@ void MaterialBindings::update(const ViewSetup& view) {
             glm::dmat4 textureMatrix = tg.textureMatrix;
             // Cube lookups in "world" space (the default) take the eye-space vectors to the world
             // first, T = textureMatrix * R_view^-1; "eye" is GL's own, T = textureMatrix.
-            const bool cube =
-                tg.source.kind == scene::TextureSourceKind::Cube ||
-                (tg.source.kind == scene::TextureSourceKind::Generated && tg.source.generated == scene::GeneratedMap::CubeMap);
+            const MapKind* built = builtMapKindOf(tg.source);
+            const bool cube = tg.source.kind == scene::TextureSourceKind::Cube || (built && built->shape == MapKind::Shape::Cube);
             if (cube && tg.cubeSpace == scene::CubeSpace::World) textureMatrix = textureMatrix * eyeToWorldRotation;
             data.textureMatrix = glm::mat4(textureMatrix);
         }

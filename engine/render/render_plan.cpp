@@ -140,8 +140,8 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
         for (int c = 0; c < 4; ++c) f.texgenModes[c] = m.texgen->coords[c].mode;
         f.combine = m.texgen->combine;
         const auto& src = m.texgen->source;
-        f.effectCube = src.kind == scene::TextureSourceKind::Cube ||
-                       (src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::CubeMap);
+        const MapKind* built = builtMapKindOf(src);
+        f.effectCube = src.kind == scene::TextureSourceKind::Cube || (built && built->shape == MapKind::Shape::Cube);
         f.rayTraced = src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::RayTraced;
     }
     (void)scene;
@@ -308,8 +308,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     const bool sceneSource = scene.environment && scene.environment->hasSource &&
                              scene.environment->sourceKind == scene::EnvironmentSourceKind::SceneNode;
     for (const auto& map : plan.maps)
-        if (sceneSource && (map.kind == GeneratedMap::SphereMap || map.kind == GeneratedMap::CubeMap))
-            plan.sceneEnvironment = true;
+        if (sceneSource && mapKindOf(map.kind).samplesEnvironment) plan.sceneEnvironment = true;
     if (sceneSource && plan.drawsEnvironmentBackground()) plan.sceneEnvironment = true;
     if (plan.sceneEnvironment) plan.passes.push_back({"build sceneCube", "graphics"});
     for (const auto& map : plan.maps) plan.passes.push_back({"build " + map.name(), "compute"});
@@ -337,7 +336,7 @@ std::string RenderPlan::describe() const {
     }
     if (!maps.empty() || !shadingTables.empty()) out << "maps:\n";
     for (const auto& m : maps) {
-        out << "  " << m.name() << "  " << m.size << (m.kind == GeneratedMap::ContourStripes ? "x1" : "") << " "
+        out << "  " << m.name() << "  " << m.size << (mapKindOf(m.kind).shape == MapKind::Shape::Row ? "x1" : "") << " "
             << scene::toString(m.format) << ", " << m.samples << "x" << m.samples << " samples"
             << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "") << "\n";
     }

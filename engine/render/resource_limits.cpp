@@ -1,5 +1,6 @@
 #include "render/resource_limits.h"
 
+#include "render/maps/map_kind.h"
 #include "util/error.h"
 
 namespace obscura {
@@ -39,9 +40,10 @@ ResourceEstimate estimateResources(const scene::Scene& scene, const RenderPlan& 
         e.images += withMips(bytes) + bytes;
     }
     for (const auto& map : plan.maps) {
-        const uint64_t texels = map.kind == scene::GeneratedMap::ContourStripes ? uint64_t(map.size)
-                                : map.kind == scene::GeneratedMap::CubeMap      ? uint64_t(map.size) * map.size * 6
-                                                                                : uint64_t(map.size) * map.size;
+        const MapKind::Shape shape = mapKindOf(map.kind).shape;
+        const uint64_t texels = shape == MapKind::Shape::Row    ? uint64_t(map.size)
+                                : shape == MapKind::Shape::Cube ? uint64_t(map.size) * map.size * 6
+                                                                : uint64_t(map.size) * map.size;
         e.maps += withMips(texels * texelBytes(map.format));
     }
     for (const auto& mesh : scene.meshes)
@@ -70,7 +72,7 @@ void checkDeviceLimits(const VkPhysicalDeviceLimits& limits, const scene::Scene&
                              std::to_string(limits.maxImageDimension2D));
     }
     for (const auto& map : plan.maps) {
-        const bool cube = map.kind == scene::GeneratedMap::CubeMap;
+        const bool cube = mapKindOf(map.kind).shape == MapKind::Shape::Cube;
         const uint32_t limit = cube ? limits.maxImageDimensionCube : limits.maxImageDimension2D;
         if (map.size > limit)
             throw InputError(scene.source.string() + ": extensions.OBSCURA_environment." + map.name() + ".size " +

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "raytrace/ray_scene.h"
+#include "render/maps/map_kind.h"
 #include "vk/pipelines.h"
 
 namespace obscura {
@@ -139,9 +140,8 @@ void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptor
         if (filter.skipNode >= 0 && scene_.instances[size_t(d.instance)].node == filter.skipNode) continue;
         if (filter.skipEnvironmentMaps) {
             const auto& tg = scene::materialOf(scene_, d.material).texgen;
-            if (tg && tg->source.kind == scene::TextureSourceKind::Generated &&
-                (tg->source.generated == scene::GeneratedMap::SphereMap || tg->source.generated == scene::GeneratedMap::CubeMap))
-                continue;
+            const MapKind* built = tg ? builtMapKindOf(tg->source) : nullptr;
+            if (built && built->samplesEnvironment) continue;
         }
         const int pipeline = plan_.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;

@@ -60,7 +60,7 @@ enum class Evaluate { Vertex, Fragment };
 
 struct TextureShadingExtension {
     ShadingModel model = ShadingModel::Phong;
-    int tableSize = 256;
+    int tableSize = 256; // the shading table's N x N (JSON "lutSize")
     Evaluate evaluate = Evaluate::Vertex;
     glm::vec3 ambient{0.1f}, diffuse{0.7f}, specular{0.5f};
     float shininess = 32.0f;

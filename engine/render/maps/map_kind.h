@@ -53,6 +53,9 @@ template <class Params> uint32_t copyParams(const Params& params, void* out) {
 
 // The kinds of scene::GeneratedMap that are maps (not RayTraced), and the texture-shading table.
 const MapKind& mapKindOf(scene::GeneratedMap kind);
+// The kind of map a texgen source samples when a compute pass builds it; null for a texture, a
+// cube texture or a ray-traced source.
+const MapKind* builtMapKindOf(const scene::TextureSource& source);
 const MapKind& shadingTableKind();
 
 // Each kind's entry, defined in its own file (environment_maps.cpp, phong_map.cpp, ...), listed in map_kinds.cpp.

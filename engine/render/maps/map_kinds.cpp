@@ -16,6 +16,11 @@ const MapKind& mapKindOf(scene::GeneratedMap kind) {
     throw DeviceError(std::string("no map kind for \"") + scene::toString(kind) + "\"");
 }
 
+const MapKind* builtMapKindOf(const scene::TextureSource& source) {
+    if (source.kind != scene::TextureSourceKind::Generated || source.generated == scene::GeneratedMap::RayTraced) return nullptr;
+    return &mapKindOf(source.generated);
+}
+
 const MapKind& shadingTableKind() { return kShadingTableKind; }
 
 } // namespace obscura
