@@ -1,6 +1,7 @@
 // Orientation, winding, texture origin, cameras and determinism, on scenes built in code
 // so each test controls exactly what it checks.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/image_compare.h"
 #include "support/test_gpu.h"
@@ -173,6 +174,47 @@ TEST_F(RenderBasics, ResizeRemakesOnlyTheTarget) {
     const Rendered reference = render(s, fresh);
     ASSERT_EQ(resized.pixels.size(), reference.image.pixels.size());
     EXPECT_TRUE(resized.pixels == reference.image.pixels);
+}
+
+// What outlives a target is shared: a second target of the same SceneResources uploads no
+// texture, rebuilds no map (the same camera rotation), and draws what a renderer of its own
+// draws; the first target's frames are unchanged by it.
+TEST_F(RenderBasics, TwoTargetsShareOneSceneResources) {
+    scene::Scene s = scene::loadScene(sourcePath("scenes/showcase.gltf"));
+    RenderPlan plan = buildRenderPlan(s, PlanOptions{});
+    SceneResources resources(context(), compiler(), s, plan);
+    RenderOptions first;
+    first.width = 96;
+    first.height = 64;
+    FrameRenderer a(resources, first);
+    a.renderFrame();
+    const Rgba8Image aBefore = a.readRgba8();
+    auto mapBuilds = [&] {
+        int builds = 0;
+        for (const auto& m : resources.mapsJson()) builds += m["builds"].get<int>();
+        return builds;
+    };
+    const int buildsBefore = mapBuilds();
+    ASSERT_GT(buildsBefore, 0) << "showcase builds maps";
+    const int64_t textureBytes = resources.gpuScene().textureBytes();
+
+    RenderOptions second;
+    second.width = 128;
+    second.height = 96;
+    FrameRenderer b(resources, second);
+    b.renderFrame();
+    EXPECT_EQ(resources.gpuScene().textureBytes(), textureBytes);
+    EXPECT_EQ(mapBuilds(), buildsBefore);
+
+    RenderSettings fresh;
+    fresh.width = 128;
+    fresh.height = 96;
+    const Rendered reference = render(s, fresh);
+    const Rgba8Image bImage = b.readRgba8();
+    ASSERT_EQ(bImage.pixels.size(), reference.image.pixels.size());
+    EXPECT_TRUE(bImage.pixels == reference.image.pixels);
+    a.renderFrame();
+    EXPECT_TRUE(a.readRgba8().pixels == aBefore.pixels);
 }
 
 } // namespace
