@@ -166,28 +166,14 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
         return InputError(scene.source.string() + ": " + where + " uses the generated map \"" + scene::toString(kind) +
                           "\", but extensions.OBSCURA_environment has no \"" + field + "\"");
     };
-    switch (kind) {
-    case GeneratedMap::SphereMap:
-        if (!env.sphereMapSize) throw missing("sphereMap");
-        map.size = uint32_t(env.sphereMapSize);
-        break;
-    case GeneratedMap::CubeMap:
-        if (!env.cubeMapSize) throw missing("cubeMap");
-        map.size = uint32_t(env.cubeMapSize);
-        break;
-    case GeneratedMap::PhongMap:
-        if (!env.phongMapSize) throw missing("phongMap");
-        map.size = uint32_t(env.phongMapSize);
-        break;
-    case GeneratedMap::ContourStripes:
-        if (!env.contourStripesSize) throw missing("stripes");
-        map.size = uint32_t(env.contourStripesSize);
-        map.format = scene::MapFormat::RGBA8; // black and white: 8 bits are exact
-        break;
-    case GeneratedMap::RayTraced: return; // traced per pixel, no map (buildRenderPlan)
-    }
-    map.viewDependent = mapKindOf(kind).followsViewRotation;
-    map.lightDependent = mapKindOf(kind).followsLight;
+    if (kind == GeneratedMap::RayTraced) return; // traced per pixel, no map (buildRenderPlan)
+    const MapKind& built = mapKindOf(kind);
+    const int size = env.*built.size;
+    if (!size) throw missing(built.environmentField);
+    map.size = uint32_t(size);
+    if (built.format) map.format = *built.format;
+    map.viewDependent = built.followsViewRotation;
+    map.lightDependent = built.followsLight;
     map.materials.push_back(material);
     plan.maps.push_back(map);
 }

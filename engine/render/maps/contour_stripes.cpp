@@ -18,6 +18,9 @@ uint32_t writeContourStripesParams(const MapBuildInputs& in, void* out) {
 const MapKind kContourStripesKind = {
     .name = "stripes",
     .shader = "contour_stripes.comp",
+    .environmentField = "stripes",
+    .size = &scene::EnvironmentExtension::contourStripesSize,
+    .format = scene::MapFormat::RGBA8, // black and white: 8 bits are exact
     .shape = MapKind::Shape::Row,
     .wrapU = VK_SAMPLER_ADDRESS_MODE_REPEAT, // contours repeat along s
     .localSizeX = 64,

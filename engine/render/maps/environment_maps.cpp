@@ -19,6 +19,8 @@ uint32_t writeEnvironmentParams(const MapBuildInputs& in, void* out) {
 const MapKind kSphereMapKind = {
     .name = "sphereMap",
     .shader = "sphere_map.comp",
+    .environmentField = "sphereMap",
+    .size = &scene::EnvironmentExtension::sphereMapSize,
     .shape = MapKind::Shape::Square,
     .samplesEnvironment = true,
     .followsViewRotation = true, // a sphere map is built for the camera's rotation, as in GL
@@ -28,6 +30,8 @@ const MapKind kSphereMapKind = {
 const MapKind kCubeMapKind = {
     .name = "cubeMap",
     .shader = "cube_map.comp",
+    .environmentField = "cubeMap",
+    .size = &scene::EnvironmentExtension::cubeMapSize,
     .shape = MapKind::Shape::Cube,
     .samplesEnvironment = true,
     .writeParams = writeEnvironmentParams, // world-fixed: eyeToWorld unused

@@ -5,6 +5,7 @@
 // in map_kinds.cpp. MapPasses builds every kind through this interface alone.
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -31,6 +32,10 @@ struct MapKind {
     enum class Shape { Square, Cube, Row }; // N x N, six N x N faces, N x 1
     const char* name;
     const char* shader; // the compute shader in shaders/
+    // Its size: the field of OBSCURA_environment (docs/scene-format.md) and where the loader keeps it.
+    const char* environmentField = nullptr;
+    int scene::EnvironmentExtension::*size = nullptr;
+    std::optional<scene::MapFormat> format; // a fixed texel format; unset: the environment's `format`
     Shape shape = Shape::Square;
     bool samplesEnvironment = false; // binds the environment source, compiled with ENV_SOURCE
     bool mipmapped = true;           // tables are looked up at exact (s, t): no mips

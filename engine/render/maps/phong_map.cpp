@@ -20,6 +20,8 @@ uint32_t writePhongMapParams(const MapBuildInputs& in, void* out) {
 const MapKind kPhongMapKind = {
     .name = "phongMap",
     .shader = "phong_map.comp",
+    .environmentField = "phongMap",
+    .size = &scene::EnvironmentExtension::phongMapSize,
     .shape = MapKind::Shape::Square,
     .followsViewRotation = true,
     .followsLight = true,
