@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -56,14 +57,60 @@ glm::vec3 rgb(const json& j, const std::string& path) {
     return c;
 }
 
-Combine parseCombine(const json& j, const std::string& path) {
-    const std::string s = string(j, path);
-    if (s == "MODULATE") return Combine::Modulate;
-    if (s == "REPLACE") return Combine::Replace;
-    if (s == "DECAL") return Combine::Decal;
-    if (s == "ADD") return Combine::Add;
-    fail(path, "expected MODULATE, REPLACE, DECAL or ADD, got \"" + s + "\"");
+// Each enumeration's names, written once: read by the parser and by toString.
+template <class E> struct EnumName {
+    E value;
+    const char* name;
+};
+constexpr EnumName<TexgenMode> kTexgenModeNames[] = {{TexgenMode::None, "NONE"},
+                                                     {TexgenMode::ObjectLinear, "OBJECT_LINEAR"},
+                                                     {TexgenMode::EyeLinear, "EYE_LINEAR"},
+                                                     {TexgenMode::SphereMap, "SPHERE_MAP"},
+                                                     {TexgenMode::ReflectionMap, "REFLECTION_MAP"},
+                                                     {TexgenMode::NormalMap, "NORMAL_MAP"}};
+constexpr EnumName<Combine> kCombineNames[] = {
+    {Combine::Modulate, "MODULATE"}, {Combine::Replace, "REPLACE"}, {Combine::Decal, "DECAL"}, {Combine::Add, "ADD"}};
+constexpr EnumName<GeneratedMap> kGeneratedMapNames[] = {{GeneratedMap::SphereMap, "sphereMap"},
+                                                         {GeneratedMap::CubeMap, "cubeMap"},
+                                                         {GeneratedMap::PhongMap, "phongMap"},
+                                                         {GeneratedMap::ContourStripes, "stripes"},
+                                                         {GeneratedMap::RayTraced, "rayTraced"}};
+constexpr EnumName<MapFormat> kMapFormatNames[] = {
+    {MapFormat::RGBA8, "rgba8"}, {MapFormat::RGBA16F, "rgba16f"}, {MapFormat::RGBA32F, "rgba32f"}};
+constexpr EnumName<EyePlaneSpace> kEyePlaneSpaceNames[] = {{EyePlaneSpace::Eye, "eye"}, {EyePlaneSpace::World, "world"}};
+constexpr EnumName<CubeSpace> kCubeSpaceNames[] = {{CubeSpace::World, "world"}, {CubeSpace::Eye, "eye"}};
+constexpr EnumName<EnvironmentSourceKind> kEnvironmentSourceNames[] = {{EnvironmentSourceKind::Equirect, "equirect"},
+                                                                       {EnvironmentSourceKind::CubeFaces, "cubeFaces"},
+                                                                       {EnvironmentSourceKind::ProceduralSky, "procedural sky"},
+                                                                       {EnvironmentSourceKind::SceneNode, "scene"}};
+
+template <class E, size_t N> const char* nameOf(const EnumName<E> (&names)[N], E value) {
+    for (const auto& n : names)
+        if (n.value == value) return n.name;
+    return "?";
 }
+
+template <class E, size_t N> std::optional<E> valueOf(const EnumName<E> (&names)[N], const std::string& text, size_t first = 0) {
+    for (size_t i = first; i < N; ++i)
+        if (text == names[i].name) return names[i].value;
+    return std::nullopt;
+}
+
+// The string at `path` as one of names[first..]; otherwise an error listing them ("A, B or C",
+// each in quotes when `quoted`).
+template <class E, size_t N>
+E parseName(const json& j, const std::string& path, const EnumName<E> (&names)[N], bool quoted, size_t first = 0) {
+    const std::string text = string(j, path);
+    if (auto value = valueOf(names, text, first)) return *value;
+    std::string expected;
+    for (size_t i = first; i < N; ++i) {
+        if (i > first) expected += i + 1 == N ? " or " : ", ";
+        expected += quoted ? "\"" + std::string(names[i].name) + "\"" : names[i].name;
+    }
+    fail(path, "expected " + expected + ", got \"" + text + "\"");
+}
+
+Combine parseCombine(const json& j, const std::string& path) { return parseName(j, path, kCombineNames, false); }
 
 constexpr int kMaxMapSize = 16384;
 
@@ -74,54 +121,13 @@ int mapSize(const json& parent, const std::string& path) {
 
 } // namespace
 
-const char* toString(TexgenMode mode) {
-    switch (mode) {
-    case TexgenMode::None: return "NONE";
-    case TexgenMode::ObjectLinear: return "OBJECT_LINEAR";
-    case TexgenMode::EyeLinear: return "EYE_LINEAR";
-    case TexgenMode::SphereMap: return "SPHERE_MAP";
-    case TexgenMode::ReflectionMap: return "REFLECTION_MAP";
-    case TexgenMode::NormalMap: return "NORMAL_MAP";
-    }
-    return "?";
-}
+const char* toString(TexgenMode mode) { return nameOf(kTexgenModeNames, mode); }
+const char* toString(Combine combine) { return nameOf(kCombineNames, combine); }
+const char* toString(GeneratedMap map) { return nameOf(kGeneratedMapNames, map); }
+const char* toString(MapFormat format) { return nameOf(kMapFormatNames, format); }
+const char* toString(EnvironmentSourceKind kind) { return nameOf(kEnvironmentSourceNames, kind); }
 
-const char* toString(Combine combine) {
-    switch (combine) {
-    case Combine::Modulate: return "MODULATE";
-    case Combine::Replace: return "REPLACE";
-    case Combine::Decal: return "DECAL";
-    case Combine::Add: return "ADD";
-    }
-    return "?";
-}
-
-const char* toString(GeneratedMap map) {
-    switch (map) {
-    case GeneratedMap::SphereMap: return "sphereMap";
-    case GeneratedMap::CubeMap: return "cubeMap";
-    case GeneratedMap::PhongMap: return "phongMap";
-    case GeneratedMap::ContourStripes: return "stripes";
-    case GeneratedMap::RayTraced: return "rayTraced";
-    }
-    return "?";
-}
-
-const char* toString(MapFormat format) {
-    switch (format) {
-    case MapFormat::RGBA8: return "rgba8";
-    case MapFormat::RGBA16F: return "rgba16f";
-    case MapFormat::RGBA32F: return "rgba32f";
-    }
-    return "?";
-}
-
-std::optional<GeneratedMap> generatedMapFromString(const std::string& name) {
-    for (GeneratedMap m : {GeneratedMap::SphereMap, GeneratedMap::CubeMap, GeneratedMap::PhongMap, GeneratedMap::ContourStripes,
-                           GeneratedMap::RayTraced})
-        if (name == toString(m)) return m;
-    return std::nullopt;
-}
+std::optional<GeneratedMap> generatedMapFromString(const std::string& name) { return valueOf(kGeneratedMapNames, name); }
 
 TexgenExtension parseTexgen(const json& j, const std::string& path) {
     rejectUnknownFields(
@@ -137,21 +143,7 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
         const json& cj = j[names[c]];
         rejectUnknownFields(cj, cpath, {"mode", "plane"});
         if (!cj.contains("mode")) fail(cpath, "missing \"mode\"");
-        const std::string mode = string(cj["mode"], cpath + ".mode");
-        TexgenMode m;
-        if (mode == "OBJECT_LINEAR")
-            m = TexgenMode::ObjectLinear;
-        else if (mode == "EYE_LINEAR")
-            m = TexgenMode::EyeLinear;
-        else if (mode == "SPHERE_MAP")
-            m = TexgenMode::SphereMap;
-        else if (mode == "REFLECTION_MAP")
-            m = TexgenMode::ReflectionMap;
-        else if (mode == "NORMAL_MAP")
-            m = TexgenMode::NormalMap;
-        else
-            fail(cpath + ".mode",
-                 "expected OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP, got \"" + mode + "\"");
+        const TexgenMode m = parseName(cj["mode"], cpath + ".mode", kTexgenModeNames, false, /*first=*/1); // not NONE
         // GL 2.1, 2.12.4: SPHERE_MAP only for s and t; REFLECTION_MAP and NORMAL_MAP not for q.
         if (m == TexgenMode::SphereMap && c >= 2) fail(cpath + ".mode", "SPHERE_MAP is allowed only for s and t");
         if ((m == TexgenMode::ReflectionMap || m == TexgenMode::NormalMap) && c == 3)
@@ -163,15 +155,8 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
             for (int i = 0; i < 4; ++i) ext.coords[c].plane[i] = number(p[i], cpath + ".plane[" + std::to_string(i) + "]");
         }
     }
-    if (j.contains("eyePlaneSpace")) {
-        const std::string s = string(j["eyePlaneSpace"], path + ".eyePlaneSpace");
-        if (s == "eye")
-            ext.eyePlaneSpace = EyePlaneSpace::Eye;
-        else if (s == "world")
-            ext.eyePlaneSpace = EyePlaneSpace::World;
-        else
-            fail(path + ".eyePlaneSpace", "expected \"eye\" or \"world\", got \"" + s + "\"");
-    }
+    if (j.contains("eyePlaneSpace"))
+        ext.eyePlaneSpace = parseName(j["eyePlaneSpace"], path + ".eyePlaneSpace", kEyePlaneSpaceNames, true);
     if (j.contains("textureMatrix")) {
         const json& m = j["textureMatrix"];
         if (!m.is_array() || m.size() != 16) fail(path + ".textureMatrix", "expected 16 numbers (column-major)");
@@ -196,24 +181,11 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
             ext.source.faces[i] = integer(t["faces"][i], path + ".cubeTexture.faces[" + std::to_string(i) + "]", 0, 1 << 30);
         if (t.contains("sampler")) ext.source.cubeSampler = integer(t["sampler"], path + ".cubeTexture.sampler", 0, 1 << 30);
     } else {
-        const std::string name = string(j["generated"], path + ".generated");
-        auto map = generatedMapFromString(name);
-        if (!map)
-            fail(path + ".generated",
-                 "expected \"sphereMap\", \"cubeMap\", \"phongMap\", \"stripes\" or \"rayTraced\", got \"" + name + "\"");
         ext.source.kind = TextureSourceKind::Generated;
-        ext.source.generated = *map;
+        ext.source.generated = parseName(j["generated"], path + ".generated", kGeneratedMapNames, true);
     }
     if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
-    if (j.contains("cubeSpace")) {
-        const std::string s = string(j["cubeSpace"], path + ".cubeSpace");
-        if (s == "world")
-            ext.cubeSpace = CubeSpace::World;
-        else if (s == "eye")
-            ext.cubeSpace = CubeSpace::Eye;
-        else
-            fail(path + ".cubeSpace", "expected \"world\" or \"eye\", got \"" + s + "\"");
-    }
+    if (j.contains("cubeSpace")) ext.cubeSpace = parseName(j["cubeSpace"], path + ".cubeSpace", kCubeSpaceNames, true);
     return ext;
 }
 
@@ -329,17 +301,7 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
         }
     }
     if (j.contains("samples")) env.samples = integer(j["samples"], path + ".samples", 1, 64);
-    if (j.contains("format")) {
-        const std::string f = string(j["format"], path + ".format");
-        if (f == "rgba8")
-            env.format = MapFormat::RGBA8;
-        else if (f == "rgba16f")
-            env.format = MapFormat::RGBA16F;
-        else if (f == "rgba32f")
-            env.format = MapFormat::RGBA32F;
-        else
-            fail(path + ".format", "expected \"rgba8\", \"rgba16f\" or \"rgba32f\", got \"" + f + "\"");
-    }
+    if (j.contains("format")) env.format = parseName(j["format"], path + ".format", kMapFormatNames, true);
     if (j.contains("background")) {
         const json& b = j["background"];
         const std::string bpath = path + ".background";
@@ -360,16 +322,6 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
         env.background = background;
     }
     return env;
-}
-
-const char* toString(EnvironmentSourceKind kind) {
-    switch (kind) {
-    case EnvironmentSourceKind::Equirect: return "equirect";
-    case EnvironmentSourceKind::CubeFaces: return "cubeFaces";
-    case EnvironmentSourceKind::ProceduralSky: return "procedural sky";
-    case EnvironmentSourceKind::SceneNode: return "scene";
-    }
-    return "?";
 }
 
 Background parseBackgroundOption(const std::string& text, const std::string& what) {
