@@ -78,6 +78,8 @@ constexpr EnumName<GeneratedMap> kGeneratedMapNames[] = {{GeneratedMap::SphereMa
 constexpr EnumName<MapFormat> kMapFormatNames[] = {
     {MapFormat::RGBA8, "rgba8"}, {MapFormat::RGBA16F, "rgba16f"}, {MapFormat::RGBA32F, "rgba32f"}};
 constexpr EnumName<EyePlaneSpace> kEyePlaneSpaceNames[] = {{EyePlaneSpace::Eye, "eye"}, {EyePlaneSpace::World, "world"}};
+constexpr EnumName<ShadingModel> kShadingModelNames[] = {{ShadingModel::Phong, "phong"}, {ShadingModel::Seeliger, "seeliger"}};
+constexpr EnumName<Evaluate> kEvaluateNames[] = {{Evaluate::Vertex, "vertex"}, {Evaluate::Fragment, "fragment"}};
 constexpr EnumName<CubeSpace> kCubeSpaceNames[] = {{CubeSpace::World, "world"}, {CubeSpace::Eye, "eye"}};
 constexpr EnumName<EnvironmentSourceKind> kEnvironmentSourceNames[] = {{EnvironmentSourceKind::Equirect, "equirect"},
                                                                        {EnvironmentSourceKind::CubeFaces, "cubeFaces"},
@@ -202,25 +204,9 @@ BumpExtension parseBump(const json& j, const std::string& path) {
 TextureShadingExtension parseTextureShading(const json& j, const std::string& path) {
     rejectUnknownFields(j, path, {"model", "lutSize", "evaluate", "ambient", "diffuse", "specular", "shininess", "combine"});
     TextureShadingExtension ext;
-    if (j.contains("model")) {
-        const std::string m = string(j["model"], path + ".model");
-        if (m == "phong")
-            ext.model = ShadingModel::Phong;
-        else if (m == "seeliger")
-            ext.model = ShadingModel::Seeliger;
-        else
-            fail(path + ".model", "expected \"phong\" or \"seeliger\", got \"" + m + "\"");
-    }
+    if (j.contains("model")) ext.model = parseName(j["model"], path + ".model", kShadingModelNames, true);
     if (j.contains("lutSize")) ext.tableSize = integer(j["lutSize"], path + ".lutSize", 2, kMaxMapSize);
-    if (j.contains("evaluate")) {
-        const std::string e = string(j["evaluate"], path + ".evaluate");
-        if (e == "vertex")
-            ext.evaluate = Evaluate::Vertex;
-        else if (e == "fragment")
-            ext.evaluate = Evaluate::Fragment;
-        else
-            fail(path + ".evaluate", "expected \"vertex\" or \"fragment\", got \"" + e + "\"");
-    }
+    if (j.contains("evaluate")) ext.evaluate = parseName(j["evaluate"], path + ".evaluate", kEvaluateNames, true);
     if (j.contains("ambient")) ext.ambient = rgb(j["ambient"], path + ".ambient");
     if (j.contains("diffuse")) ext.diffuse = rgb(j["diffuse"], path + ".diffuse");
     if (j.contains("specular")) ext.specular = rgb(j["specular"], path + ".specular");
