@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "bench.h"
+#include "render/maps/map_kind.h"
 #include "scene/gltf_loader.h"
 
 namespace obscura::bench {
@@ -280,7 +281,9 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             std::string name;
             std::function<void(scene::Scene&, scene::Material&)> apply;
         };
-        auto texgenGenerated = [](scene::Material& m, scene::GeneratedMap map, TexgenMode mode, int coords) {
+        // A generated map of size 256 (its size field in the environment named by its MapKind).
+        auto texgenGenerated = [](scene::Scene& s, scene::Material& m, scene::GeneratedMap map, TexgenMode mode, int coords) {
+            (*s.environment).*mapKindOf(map).size = 256;
             scene::TexgenExtension tg;
             for (int i = 0; i < coords; ++i) tg.coords[size_t(i)].mode = mode;
             tg.source.kind = scene::TextureSourceKind::Generated;
@@ -303,24 +306,20 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
              }},
             {"sphere map (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(m, scene::GeneratedMap::SphereMap, TexgenMode::SphereMap, 2);
-                 s.environment->sphereMapSize = 256;
+                 texgenGenerated(s, m, scene::GeneratedMap::SphereMap, TexgenMode::SphereMap, 2);
              }},
             {"cube reflection (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(m, scene::GeneratedMap::CubeMap, TexgenMode::ReflectionMap, 3);
-                 s.environment->cubeMapSize = 256;
+                 texgenGenerated(s, m, scene::GeneratedMap::CubeMap, TexgenMode::ReflectionMap, 3);
              }},
             {"phong map (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(m, scene::GeneratedMap::PhongMap, TexgenMode::SphereMap, 2);
-                 s.environment->phongMapSize = 256;
+                 texgenGenerated(s, m, scene::GeneratedMap::PhongMap, TexgenMode::SphereMap, 2);
              }},
             {"contour stripes (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(m, scene::GeneratedMap::ContourStripes, TexgenMode::ObjectLinear, 1);
+                 texgenGenerated(s, m, scene::GeneratedMap::ContourStripes, TexgenMode::ObjectLinear, 1);
                  m.texgen->coords[0].plane = {0, 8, 0, 0};
-                 s.environment->contourStripesSize = 256;
              }},
             {"bump (height 256)",
              [](scene::Scene&, scene::Material& m) {
