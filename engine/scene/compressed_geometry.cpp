@@ -370,6 +370,20 @@ CompressedParts prepareCompressed(json& doc, const std::string& name) {
                 if (m.buffer == buffer)
                     fail(name, "bufferViews[" + std::to_string(m.view) + "].extensions.EXT_meshopt_compression.buffer",
                          "buffers[" + std::to_string(buffer) + "] is a fallback buffer; the compressed bytes must be stored");
+            // tinygltf decodes images while it parses, before any meshopt view is decoded: an image
+            // in the stub would be read past its 4 bytes.
+            if (doc.contains("images") && doc["images"].is_array())
+                for (size_t i = 0; i < doc["images"].size(); ++i) {
+                    const json& image = doc["images"][i];
+                    if (!image.is_object() || !image.contains("bufferView") || !image["bufferView"].is_number_unsigned())
+                        continue;
+                    const size_t view = image["bufferView"].get<size_t>();
+                    if (view < views.size() && views[view].is_object() && views[view].contains("buffer") &&
+                        views[view]["buffer"] == buffer)
+                        fail(name, "images[" + std::to_string(i) + "].bufferView",
+                             "bufferViews[" + std::to_string(view) + "] lies in buffers[" + std::to_string(buffer) +
+                                 "], a meshopt fallback buffer whose bytes are not stored; an image's bytes must be stored");
+                }
         }
     }
     if (doc.contains("meshes") && doc["meshes"].is_array()) {

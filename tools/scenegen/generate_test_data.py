@@ -544,6 +544,9 @@ def write_compressed_cases():
     def ext(view, **kv):
         return lambda d, b: d["bufferViews"][view]["extensions"]["EXT_meshopt_compression"].update(**kv)
     case("meshopt_truncated.glb", mesh, ext(1, byteLength=20), [M, "does not decode (meshoptimizer error"])
+    # Found by the fuzzer: an image in the fallback buffer (tinygltf decodes it from the 4-byte stub).
+    case("meshopt_image_in_fallback_buffer.glb", mesh, lambda d, b: d.update(images=[{"bufferView": 1, "mimeType": "image/png"}]),
+         ["images[0].bufferView", "meshopt fallback buffer"])
     case("meshopt_bad_header.glb", mesh, lambda d, b: b.__setitem__(12, 0xFF), [M, "does not decode (meshoptimizer error"])
     case("meshopt_count_past_view.glb", mesh, ext(1, count=50), [M, "50 elements of 8 bytes need 400 bytes", "byteLength is 40"])
     case("meshopt_stride_not_multiple_of_4.glb", mesh, ext(1, byteStride=6), [M + ".byteStride", "multiple of 4"])
