@@ -1,18 +1,15 @@
 # The engine in three layers, each its own library; the build enforces the layering: vk/ knows
 # Vulkan and nothing of glTF, scene/ knows glTF and nothing of Vulkan, render/ joins them.
 # Third-party libraries are PRIVATE where no public header exposes them.
-set(OBSCURA_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
 # util/: errors, logging, printf into strings and files written whole, shared by every layer.
 add_library(obscura_util STATIC util/log.cpp util/atomic_file.cpp util/formatted.cpp)
 target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(obscura_util PRIVATE ${OBSCURA_WARNINGS})
 
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
 # render-test metric); the stb implementation
 # lives here, and scene/ decodes glTF images with it.
 add_library(obscura_image STATIC image/image_io.cpp image/image_compare.cpp image/mip_chain.cpp)
-target_compile_options(obscura_image PRIVATE ${OBSCURA_WARNINGS})
 target_include_directories(obscura_image SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(obscura_image PUBLIC obscura_util PRIVATE PkgConfig::SPNG)
 
@@ -28,7 +25,6 @@ add_library(obscura_vk STATIC
   vk/shader_compiler.cpp
   ${OBSCURA_EMBEDDED_SHADERS})
 add_dependencies(obscura_vk obscura_shader_check)
-target_compile_options(obscura_vk PRIVATE ${OBSCURA_WARNINGS})
 target_link_libraries(obscura_vk
   PUBLIC obscura_util Vulkan::Vulkan glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
@@ -44,7 +40,6 @@ add_library(obscura_scene STATIC
   scene/obscura_extensions.cpp
   scene/procedural.cpp
   scene/webp_image.cpp)
-target_compile_options(obscura_scene PRIVATE ${OBSCURA_WARNINGS})
 target_link_libraries(obscura_scene
   PUBLIC obscura_util glm::glm
   PRIVATE obscura_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer
@@ -78,7 +73,6 @@ add_library(obscura_render STATIC
   raytrace/ray_traced_cube.cpp
   raytrace/reflection_methods.cpp
   texgen/texgen_reference.cpp)
-target_compile_options(obscura_render PRIVATE ${OBSCURA_WARNINGS})
 target_include_directories(obscura_render PUBLIC ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(obscura_render
   PUBLIC obscura_vk obscura_scene obscura_image nlohmann_json::nlohmann_json glm::glm

@@ -15,6 +15,5 @@ add_executable(obscura-view
   effect_toggles.cpp
   overlay.cpp
   script.cpp)
-target_compile_options(obscura-view PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 target_link_libraries(obscura-view PRIVATE obscura_engine CLI11::CLI11 glfw PkgConfig::IMGUI)
 install(TARGETS obscura-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
