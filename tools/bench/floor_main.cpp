@@ -7,12 +7,14 @@
 #include <exception>
 
 #include "bench.h"
+#include "util/heap_reuse.h"
 
 int main(int argc, char** argv) {
     if (argc != 3) {
         std::fprintf(stderr, "usage: obscura-bench-floor PHASE BYTES (PHASE: init, upload, upload-mips, draw, readback)\n");
         return 2;
     }
+    obscura::keepFreedHeapMemoryForReuse(); // a floor is at least as well placed as obscura-render
     try {
         return obscura::bench::runFloorChild(argv[1], std::strtoull(argv[2], nullptr, 10));
     } catch (const std::exception& e) {

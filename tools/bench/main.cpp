@@ -19,6 +19,7 @@
 #include "bench.h"
 #include "util/error.h"
 #include "util/formatted.h"
+#include "util/heap_reuse.h"
 
 namespace fs = std::filesystem;
 using namespace obscura;
@@ -270,7 +271,11 @@ int main(int argc, char** argv) {
     try {
         c.lighting = *lightingModeFromString(lighting);
         if (!frameChild.empty()) return runFrameChild(frameChild, 1024);
+        // The GL child is the peer as a GL program runs: glibc's allocator defaults. Everything
+        // else in this process (Obscura's cases, and the GL frames timed beside them) keeps its
+        // freed memory as obscura-render does.
         if (!glChild.empty()) return runGlChild(glChild, 1024);
+        keepFreedHeapMemoryForReuse();
 
         const auto start = std::chrono::steady_clock::now();
         c.selfPath = fs::canonical("/proc/self/exe").string();

@@ -18,6 +18,7 @@
 #include "image/image_compare.h"
 #include "render_job.h"
 #include "util/error.h"
+#include "util/heap_reuse.h"
 
 namespace {
 
@@ -55,6 +56,7 @@ and exits with the most severe code among its scenes: 3, then 1, then 4.)";
 } // namespace
 
 int main(int argc, char** argv) {
+    obscura::keepFreedHeapMemoryForReuse();
     CLI::App app{"obscura-render: render glTF 2.0 scenes (with the OBSCURA_* extensions) offscreen to PNG"};
     app.footer(kFooter);
     Arguments args;

@@ -15,6 +15,7 @@
 #include "scene/gltf_loader.h"
 #include "script.h"
 #include "util/error.h"
+#include "util/heap_reuse.h"
 #include "viewer.h"
 
 namespace {
@@ -28,6 +29,7 @@ bool envFlag(const char* name) {
 
 int main(int argc, char** argv) {
     using namespace obscura;
+    keepFreedHeapMemoryForReuse();
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
     std::string color = "srgb", present = "fifo", lighting = "fragment", background;
