@@ -36,6 +36,7 @@ add_library(obscura_scene STATIC
   scene/extension_support.cpp
   scene/geometry.cpp
   scene/gltf_loader.cpp
+  scene/data_uri.cpp
   scene/input_guard.cpp
   scene/obscura_extensions.cpp
   scene/procedural.cpp

@@ -17,6 +17,7 @@
 
 #include "scene/accessor_reader.h"
 #include "scene/compressed_geometry.h"
+#include "scene/data_uri.h"
 #include "scene/extension_support.h"
 #include "scene/geometry.h"
 #include "scene/input_guard.h"
@@ -47,8 +48,28 @@ fs::path untangle(const std::string& path, const InputGuard& guard) {
     return path.rfind(prefix, 0) == 0 ? fs::path(path.substr(prefix.size() - 1)) : fs::path(path);
 }
 
+// What the file callbacks may read: the files InputGuard allows, and the decoded data URIs.
+struct FileAccess {
+    const InputGuard& guard;
+    const DataUriPayloads& payloads;
+
+    // The decoded bytes if `path` is the scene's folder joined with a stand-in URI.
+    const std::vector<unsigned char>* inMemory(const std::string& path) const {
+        const std::string folder = guard.folder.string();
+        if (payloads.empty() || path.rfind(folder, 0) != 0) return nullptr;
+        size_t at = folder.size();
+        if (at < path.size() && path[at] == '/') ++at;
+        return payloads.find(path.substr(at));
+    }
+};
+
 bool readConfined(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-    const auto* guard = static_cast<const InputGuard*>(user);
+    const auto& access = *static_cast<const FileAccess*>(user);
+    if (const auto* bytes = access.inMemory(path)) {
+        *out = *bytes;
+        return true;
+    }
+    const InputGuard* guard = &access.guard;
     std::error_code ec;
     const fs::path real = fs::weakly_canonical(untangle(path, *guard), ec);
     if (ec) {
@@ -77,8 +98,9 @@ bool readConfined(std::vector<unsigned char>* out, std::string* err, const std::
 }
 
 bool fileExists(const std::string& path, void* user) {
+    const auto& access = *static_cast<const FileAccess*>(user);
     std::error_code ec;
-    return fs::is_regular_file(untangle(path, *static_cast<const InputGuard*>(user)), ec);
+    return access.inMemory(path) || fs::is_regular_file(untangle(path, access.guard), ec);
 }
 std::string expandNothing(const std::string& path, void*) { return path; }
 bool writeNothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
@@ -191,24 +213,6 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std:
     image->height = h;
     image->component = 4;
     return true;
-}
-
-// tinygltf decodes data URIs of PNG and JPEG images only: a WebP (or ignored KTX2, AVIF, DDS)
-// image given as a data URI is handed over as octet-stream bytes, which decodeImage then
-// recognises by their magic. Returns whether anything changed.
-bool retypeImageDataUris(json& doc) {
-    if (!doc.contains("images") || !doc["images"].is_array()) return false;
-    bool changed = false;
-    for (json& image : doc["images"]) {
-        if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
-        const std::string uri = image["uri"].get<std::string>();
-        for (const char* media : {"data:image/webp;", "data:image/ktx2;", "data:image/avif;", "data:image/vnd-ms.dds;"})
-            if (uri.rfind(media, 0) == 0) {
-                image["uri"] = "data:application/octet-stream;" + uri.substr(std::strlen(media));
-                changed = true;
-            }
-    }
-    return changed;
 }
 
 struct Loader {
@@ -863,8 +867,9 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
     json doc = guard.checkDocument(guard.jsonText(bytes, binary));
     // Compressed geometry: the JSON tinygltf sees is rewritten where it would refuse it.
     const CompressedParts compressed = prepareCompressed(doc, name);
-    const bool retyped = retypeImageDataUris(doc);
-    const bool rewrite = !compressed.empty() || retyped;
+    // Every data URI decoded here, in any image format decodeImage knows by its magic.
+    const DataUriPayloads payloads = takeDataUris(doc, name);
+    const bool rewrite = !compressed.empty() || !payloads.empty();
     const std::string text = rewrite ? doc.dump(-1, ' ', false, json::error_handler_t::replace) : std::string();
     const std::vector<unsigned char> rewritten = rewrite ? replaceJson(bytes, binary, text) : std::vector<unsigned char>();
     const std::vector<unsigned char>& input = rewrite ? rewritten : bytes;
@@ -873,7 +878,8 @@ Scene loadSceneFromMemory(const std::vector<unsigned char>& bytes, const std::st
                        imagesOfIgnoredTextureExtensions(doc)};
     tinygltf::TinyGLTF gltf;
     gltf.SetStoreOriginalJSONForExtrasAndExtensions(true);
-    gltf.SetFsCallbacks({&fileExists, &expandNothing, &readConfined, &writeNothing, &guard});
+    FileAccess access{guard, payloads};
+    gltf.SetFsCallbacks({&fileExists, &expandNothing, &readConfined, &writeNothing, &access});
     gltf.SetImageLoader(&decodeImage, &limits);
 
     tinygltf::Model model;

@@ -216,7 +216,7 @@ json InputGuard::checkDocument(const std::string& text) const {
             }
             if (!item.contains("uri")) continue;
             if (!item["uri"].is_string()) throw InputError(name + ": " + where + ".uri: expected a string");
-            const std::string uri = item["uri"].get<std::string>();
+            const std::string& uri = item["uri"].get_ref<const std::string&>();
             if (startsWith(uri, "data:")) {
                 bool base64 = false;
                 const std::string media = dataUriMediaType(uri, &base64);

@@ -5,5 +5,6 @@ obscura_add_gtest(loader_tests
   loader_test.cpp
   loader_render_test.cpp
   compressed_corpus_test.cpp
-  decoded_geometry_test.cpp)
+  decoded_geometry_test.cpp
+  data_uri_test.cpp)
 add_dependencies(loader_tests obscura-render)

@@ -604,7 +604,17 @@ def write_bad():
 
     # --- buffers, views, accessors
     bad_doc("buffer_bytelength_mismatch.gltf", lambda d: d["buffers"][0].update(byteLength=d["buffers"][0]["byteLength"] + 100),
-            ["buffer_bytelength_mismatch.gltf", "buffer"])
+            ["buffer_bytelength_mismatch.gltf", "buffers[0].uri", "the data URI decodes to %d bytes, the buffer's byteLength is %d" %
+             (doc_of(triangle())["buffers"][0]["byteLength"], doc_of(triangle())["buffers"][0]["byteLength"] + 100)])
+
+    def corrupt_base64(d, key, at, char):
+        uri = d[key][0]["uri"]
+        comma = uri.index(",") + 1
+        d[key][0]["uri"] = uri[:comma + at] + char + uri[comma + at + 1:]
+    bad_doc("buffer_data_uri_bad_character.gltf", lambda d: corrupt_base64(d, "buffers", 17, "*"),
+            ["buffer_data_uri_bad_character.gltf", "buffers[0].uri", "'*' at character 17 of the base64 payload"])
+    bad_doc("buffer_data_uri_bad_length.gltf", lambda d: d["buffers"][0].update(uri=d["buffers"][0]["uri"].rstrip("=") + "A"),
+            ["buffer_data_uri_bad_length.gltf", "buffers[0].uri", "cannot encode whole bytes"])
     bad_doc("bufferview_past_buffer.gltf", lambda d: d["bufferViews"][0].update(byteLength=4096),
             ["bufferview_past_buffer.gltf", "bufferViews[0]", "runs past the end of buffers[0]"])
     bad_doc("accessor_past_bufferview.gltf", lambda d: d["accessors"][0].update(count=1000),
@@ -743,6 +753,9 @@ def write_bad():
             ["buffer_data_uri_text.gltf", "buffers[0].uri", "media type \"text/plain\""])
     bad_doc("buffer_data_uri_not_base64.gltf", lambda d: d["buffers"][0].update(uri="data:application/octet-stream,abc"),
             ["buffer_data_uri_not_base64.gltf", "buffers[0].uri", "base64"])
+    bad_doc("image_data_uri_bad_character.gltf", lambda d: with_texture(d, {"uri": "data:image/png;base64," + base64.b64encode(
+        tiny_png).decode()[:40] + "\n" + base64.b64encode(tiny_png).decode()[40:]}),
+            ["image_data_uri_bad_character.gltf", "images[0].uri", "0x0a at character 40 of the base64 payload"])
     bad_doc("image_big_for_budget.gltf", lambda d: with_texture(d, {"uri": "data:image/png;base64," + base64.b64encode(
         png_bytes(1024, 1024, lambda x, y: (0, 0, 0, 255))).decode()}),
             ["image_big_for_budget.gltf", "images[0]", "memory budget"], args=["--memory-budget", "2"])
