@@ -54,7 +54,8 @@ TEST(DataUri, RefusesWhatIsNotBase64AndSaysWhere) {
 }
 
 TEST(DataUri, ReplacesEachDataUriByAStandInServedFromMemory) {
-    nlohmann::json doc = nlohmann::json::parse(R"({"buffers": [{"byteLength": 3, "uri": "data:application/octet-stream;base64,Zm9v"},
+    nlohmann::json doc =
+        nlohmann::json::parse(R"({"buffers": [{"byteLength": 3, "uri": "data:application/octet-stream;base64,Zm9v"},
         {"byteLength": 4, "uri": "outside.bin"}], "images": [{"uri": "data:image/png;base64,Zm9vYmFy"}]})");
     const scene::DataUriPayloads payloads = scene::takeDataUris(doc, "scene.gltf");
     EXPECT_EQ(doc["buffers"][0]["uri"], "obscura-data:buffers/0");

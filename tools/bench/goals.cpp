@@ -246,6 +246,18 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
             goals.push_back(g);
             report(g);
         }
+        // What goal 1 asks of the whole process, held against the floors alone: the least any
+        // Vulkan program on lavapipe spends on this scene's work (instance and device, one
+        // pipeline's first draw, copy-out and PNG), without process start or scene loading.
+        double glProcessMs = 0;
+        for (const auto& row : process)
+            if (row["scene"] == kPhaseScene) glProcessMs = row["gl_ms"].get<double>();
+        const Goal floorSum =
+            ratioGoal("whole-process-floor", "floors alone: init + one first draw + readback + PNG / GL process" + scene,
+                      "GL child", init.wallMs + draw.wallMs + readback.wallMs + readback.pngMs, glProcessMs, 0.6,
+                      "a bound, not Obscura: where it is above the target, no program on this stack meets whole-process");
+        goals.push_back(floorSum);
+        report(floorSum);
     }
 
     // ---- PNG encoding of a rendered 1024x1024 frame: libspng against 25 ms and against stb ----
