@@ -11,6 +11,7 @@
 #include "image/image_compare.h"
 #include "outcome.h"
 #include "render_job.h"
+#include "scene_prefetch.h"
 #include "reports.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -113,7 +114,14 @@ int runBatch(const Arguments& args) {
     std::vector<JobOutcome> outcomes;
     const bool reportEachJob = jobs.size() > 1 || !args.expects.empty() || !args.list.empty() || !args.suite.empty() ||
                                args.update || !args.junit.empty() || !args.html.empty();
-    for (const auto& job : jobs) {
+    // Job i's scene is read while the device starts (i = 0) or while job i - 1 renders.
+    ScenePrefetch next(args, jobs[0]);
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        const Job& job = jobs[i];
+        ScenePrefetch current = std::move(next);
+        auto readNext = [&] {
+            if (i + 1 < jobs.size() && !next.started()) next = ScenePrefetch(args, jobs[i + 1]);
+        };
         JobOutcome o;
         o.job = job;
         const auto start = Clock::now();
@@ -126,10 +134,12 @@ int runBatch(const Arguments& args) {
                 deviceName = ctx->deviceName();
                 validationEnabled = ctx->validationEnabled();
             }
+            const LoadedScene loaded = current.take();
+            readNext();
             createParentFolder(job.output);
             if (args.update) createParentFolder(job.expected);
             const uint32_t messagesBefore = ctx->validationMessageCount();
-            RenderedJob rendered = renderJob(*ctx, compiler, args, job);
+            RenderedJob rendered = renderJob(*ctx, compiler, args, job, loaded);
             o.stats = std::move(rendered.stats);
             const uint32_t messages = ctx->validationMessageCount() - messagesBefore;
             validationMessages += messages;
@@ -149,6 +159,7 @@ int runBatch(const Arguments& args) {
             o.status = Status::DeviceFailure;
             o.message = e.what();
         }
+        readNext(); // after a failed job too
         o.seconds = secondsSince(start);
         if (o.stats.is_null()) o.stats = {{"scene", job.scene}, {"error", o.message}, {"exit_code", o.exitCode()}};
         if (reportEachJob)

@@ -48,18 +48,19 @@ OutputSize outputSizeFor(const Arguments& args, const scene::Scene& scene) {
     return outputSize(scene, args.camera, given(args.width), given(args.height));
 }
 
-RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job) {
+RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job,
+                      const LoadedScene& loaded) {
     const auto jobStart = Clock::now();
     const ShaderCompilerStats shadersBefore = compiler.stats();
     RenderedJob result;
     nlohmann::json& stats = result.stats;
 
     auto t = Clock::now();
-    const scene::Scene scene = scene::loadScene(job.scene, loadOptionsFor(args));
+    const scene::Scene& scene = loaded.scene;
     const PlanOptions planOptions = planOptionsFor(args);
     const RenderPlan plan = buildRenderPlan(scene, planOptions);
     const OutputSize size = outputSizeFor(args, scene);
-    const double loadMs = msSince(t);
+    const double loadMs = loaded.loadMs + msSince(t); // the read ran on its own thread, beside init or the job before
     // Refused before anything is allocated on the device.
     checkMemoryBudget(estimateResources(scene, plan, size.width, size.height, args.samples, !args.floatOutput.empty()),
                       args.memoryBudgetMb << 20, job.scene);

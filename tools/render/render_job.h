@@ -5,6 +5,7 @@
 #include "image/image_io.h"
 #include "jobs.h"
 #include "options.h"
+#include "scene_prefetch.h"
 #include "render/camera.h"
 #include "render/render_plan.h"
 #include "scene/gltf_loader.h"
@@ -19,8 +20,10 @@ struct RenderedJob {
     size_t nonFiniteValues = 0; // NaN/Inf in the float target
 };
 
-// Throws InputError (bad scene) or DeviceError.
-RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job);
+// Plans and renders `loaded` (job.scene, read by a ScenePrefetch). Throws InputError (bad scene)
+// or DeviceError.
+RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job,
+                      const LoadedScene& loaded);
 
 scene::LoadOptions loadOptionsFor(const Arguments& args);
 PlanOptions planOptionsFor(const Arguments& args);
