@@ -36,8 +36,9 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
     desc.depthFormat = depthFormat;
     desc.samples = samples;
     desc.cullMode = VK_CULL_MODE_NONE;
-    desc.depthTest = false; // drawn first, over the cleared depth, which it leaves as it is
-    desc.depthWrite = false;
+    desc.depthTest = true; // at the far plane (depth 1): only where the cleared depth is left
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    desc.depthWrite = false; // the blended meshes drawn after it test against the opaque ones
     pipeline_ = createGraphicsPipeline(ctx, desc);
 }
 

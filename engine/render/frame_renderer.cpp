@@ -98,8 +98,13 @@ void FrameRenderer::recordScenePass(VkCommandBuffer cmd) {
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
-    if (background_) background_->record(cmd, view_, {target_.width, target_.height});
-    resources_.draws().record(cmd, view_, frame_.set(), pipelines_, {target_.width, target_.height});
+    // Opaque meshes, then the background where they left the cleared depth, then blended
+    // meshes over both.
+    const VkExtent2D extent{target_.width, target_.height};
+    const SceneDraws& draws = resources_.draws();
+    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Opaque});
+    if (background_) background_->record(cmd, view_, extent);
+    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Blended});
     vkCmdEndRendering(cmd);
     transitionImage(cmd, target_.color,
                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorOut,

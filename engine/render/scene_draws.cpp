@@ -113,20 +113,6 @@ GpuFrameData SceneDraws::frameData(const ViewSetup& view, const std::vector<scen
 
 void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
                         VkExtent2D extent, const DrawFilter& filter) const {
-    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    VkDeviceSize zeros[2] = {0, 0};
-    VkBuffer vbs[2] = {gpuScene_.vertexBuffer(), gpuScene_.instanceBuffer()};
-    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, zeros);
-    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet, 0, nullptr);
-    if (rayScene_) {
-        VkDescriptorSet rt = rayScene_->set();
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 2, 1, &rt, 0, nullptr);
-    }
-
     // Opaque and masked first, grouped by pipeline; blended last, back to front.
     struct Ordered {
         const DrawItem* item;
@@ -145,6 +131,7 @@ void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptor
         }
         const int pipeline = plan_.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
+        if (blend ? filter.groups == DrawGroups::Opaque : filter.groups == DrawGroups::Blended) continue;
         const glm::dvec4 eye =
             view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
@@ -154,6 +141,21 @@ void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptor
         if (a.blend) return a.depth < b.depth; // more negative z = farther
         return a.pipeline < b.pipeline;
     });
+    if (order.empty()) return;
+
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    VkDeviceSize zeros[2] = {0, 0};
+    VkBuffer vbs[2] = {gpuScene_.vertexBuffer(), gpuScene_.instanceBuffer()};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, zeros);
+    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &frameSet, 0, nullptr);
+    if (rayScene_) {
+        VkDescriptorSet rt = rayScene_->set();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 2, 1, &rt, 0, nullptr);
+    }
     int boundPipeline = -1, boundMaterial = -2;
     for (const auto& o : order) {
         const DrawItem& d = *o.item;

@@ -34,10 +34,16 @@ struct DrawTargetFormat {
 // The plan's mesh pipelines, one per RenderPlan::pipelines entry, for one DrawTargetFormat.
 using MeshPipelines = std::vector<Unique<VkPipeline>>;
 
+// Which draws a recording holds: the opaque and masked ones (they write depth) and the
+// blended ones drawn over them. The scene pass records them apart, with the environment
+// background between the two.
+enum class DrawGroups { OpaqueAndBlended, Opaque, Blended };
+
 // Draws left out (the scene cube leaves out what would see itself).
 struct DrawFilter {
     int skipNode = -1;                // the glTF node whose meshes are not drawn
     bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment
+    DrawGroups groups = DrawGroups::OpaqueAndBlended;
 };
 
 // One view's frame uniforms (set 0): its projection and the lights in its eye space.
@@ -66,9 +72,9 @@ public:
     MaterialBindings& materials() { return materials_; }
 
     // Inside a dynamic rendering of `extent`: sets viewport and scissor, then draws opaque and
-    // masked primitives grouped by pipeline and blended ones back to front, with `pipelines`
-    // (made by createPipelines for the rendering's format) and `frameSet` (the view's
-    // FrameUniforms).
+    // masked primitives grouped by pipeline and blended ones back to front (those of
+    // `filter.groups`), with `pipelines` (made by createPipelines for the rendering's format)
+    // and `frameSet` (the view's FrameUniforms). Records nothing when no draw is left.
     void record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
                 VkExtent2D extent, const DrawFilter& filter = {}) const;
 

@@ -221,6 +221,64 @@ TEST_F(Background, EnvironmentIsTheCubeFacesInEachPixelsDirection) {
     EXPECT_GT(swapped.failed, swapped.compared / 5);
 }
 
+// The box straight ahead of the camera with an unlit red material of the given alpha (blended
+// below 1) over the sky background, in legacy colour (8-bit values blended as they are). Each
+// pixel must be the sky, or where the box covers it the box's colour over the sky:
+// red * alpha + sky * (1 - alpha) (the blend equation of glTF's BLEND mode), within 2/255.
+struct Coverage {
+    size_t box = 0, sky = 0, neither = 0;
+};
+Coverage boxOverSky(const Rgba8Image& image, double alpha) {
+    Coverage c;
+    const Reference sky = skyReference(kDefaultSun, false);
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            const auto behind = sky(pixelDirection(kTilted, kYfov, image.width, image.height, x, y));
+            if (!behind) continue; // the sun disc's edge
+            const glm::dvec3 over = glm::dvec3(255.0 * alpha, 0.0, 0.0) + *behind * (1.0 - alpha);
+            const uint8_t* p = &image.pixels[(size_t(y) * image.width + x) * 4];
+            auto near = [&](const glm::dvec3& v) {
+                for (int k = 0; k < 3; ++k)
+                    if (std::fabs(double(p[k]) - v[k]) > 2.0) return false;
+                return true;
+            };
+            if (near(over))
+                c.box++;
+            else if (near(*behind))
+                c.sky++;
+            else
+                c.neither++;
+        }
+    std::printf("  alpha %.2f: %zu box pixels, %zu sky, %zu neither\n", alpha, c.box, c.sky, c.neither);
+    return c;
+}
+
+TEST_F(Background, OpaqueGeometryCoversItAndBlendedGeometryShowsItThrough) {
+    // The environment is drawn after the opaque meshes where they left the cleared depth, and
+    // before the blended ones: a box in front must hide it when opaque and show it through
+    // when blended, whatever the order of the scene pass.
+    const glm::dvec3 ahead = kTilted * glm::dvec3(0.0, 0.0, -3.0);
+    for (const double alpha : {1.0, 0.5}) {
+        ContractScene s(alpha < 1 ? "background_blended_box" : "background_opaque_box", kTilted, kYfov, double(kWidth) / kHeight,
+                        ahead);
+        s.environment({{"source", {{"procedural", "sky"}}}, {"background", "environment"}});
+        s.doc["extensionsUsed"].push_back("KHR_materials_unlit");
+        auto& material = s.doc["materials"][0];
+        material["extensions"]["KHR_materials_unlit"] = nlohmann::json::object();
+        material["pbrMetallicRoughness"]["baseColorFactor"] = {1.0, 0.0, 0.0, alpha};
+        if (alpha < 1) material["alphaMode"] = "BLEND";
+        const Rendered r = renderScene(s.write(), ColorMode::Legacy);
+        const Coverage c = boxOverSky(r.image, alpha);
+        // The unit box at distance 3 spans about a fifth of the 1-radian field of view: several
+        // percent of the pixels, every other pixel the sky.
+        EXPECT_GT(c.box, size_t(kWidth * kHeight / 50)) << "the box is missing (alpha " << alpha << ")";
+        EXPECT_GT(c.sky, size_t(kWidth * kHeight / 2));
+        EXPECT_EQ(c.neither, 0u) << "pixels neither sky nor box over sky (alpha " << alpha << ")";
+        // Negative control: the other alpha's colour is not what the box shows.
+        EXPECT_EQ(boxOverSky(r.image, alpha < 1 ? 1.0 : 0.5).box, 0u);
+    }
+}
+
 // Every pixel of an image equal to one colour (8-bit), within `tolerance`.
 size_t pixelsOtherThan(const Rgba8Image& img, std::array<int, 4> rgba, int tolerance = 0) {
     size_t n = 0;
