@@ -116,11 +116,16 @@ struct FixedFunctionGl::Impl {
             throw std::invalid_argument(std::string("gl_reference: ") + scene.source.string() + " samples the generated map \"" +
                                         scene::toString(src.generated) +
                                         "\", which GL does not have (give its image in Options::generatedMaps)");
+        // As Obscura samples its generated maps (engine/render/maps/map_passes.cpp): mipmapped,
+        // trilinear, clamped (the stripes repeat along s), in the scene's map format (the
+        // stripes always RGBA8).
         const uint32_t size = generatedMapSize(scene, src.generated);
-        if (cube) return makeStandInCube(size);
+        const scene::Sampler trilinearClamp{9729, 9987, 33071, 33071};
+        const scene::MapFormat format = scene.environment ? scene.environment->format : scene::MapFormat::RGBA16F;
+        if (cube) return makeStandInCube(size, trilinearClamp, format);
         if (src.generated == scene::GeneratedMap::ContourStripes)
-            return makeStandIn2D(size, 1, scene::Sampler{9729, 9987, 10497, 10497}); // repeat, trilinear
-        return makeStandIn2D(size, size, scene::Sampler{9729, 9729, 33071, 33071});
+            return makeStandIn2D(size, 1, scene::Sampler{9729, 9987, 10497, 10497}, scene::MapFormat::RGBA8);
+        return makeStandIn2D(size, size, trilinearClamp, format);
     }
 
     void uploadTextures() {

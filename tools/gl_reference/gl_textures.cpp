@@ -56,6 +56,19 @@ scene::Image grey(uint32_t w, uint32_t h) {
     return img;
 }
 
+// Level 0 of a stand-in in the internal format Obscura gives the map.
+void uploadGrey(GLenum target, uint32_t w, uint32_t h, scene::MapFormat format) {
+    const scene::Image img = grey(w, h);
+    if (format == scene::MapFormat::RGBA8) {
+        glTexImage2D(target, 0, GL_RGBA8, GLsizei(img.width), GLsizei(img.height), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     img.rgba8.data());
+        return;
+    }
+    const std::vector<float> texels(img.rgba8.size(), 200.0f / 255.0f);
+    glTexImage2D(target, 0, format == scene::MapFormat::RGBA16F ? GL_RGBA16F : GL_RGBA32F, GLsizei(img.width),
+                 GLsizei(img.height), 0, GL_RGBA, GL_FLOAT, texels.data());
+}
+
 } // namespace
 
 scene::Sampler defaultCubeSampler() { return scene::Sampler{9729, 9729, 33071, 33071}; } // GL_LINEAR, GL_LINEAR
@@ -74,13 +87,18 @@ GlTexture makeCube(const std::array<const scene::Image*, 6>& faces, const scene:
     return t;
 }
 
-GlTexture makeStandIn2D(uint32_t width, uint32_t height, const scene::Sampler& sampler) {
-    return make2D(grey(width, height), sampler, false);
+GlTexture makeStandIn2D(uint32_t width, uint32_t height, const scene::Sampler& sampler, scene::MapFormat format) {
+    GlTexture t = create(GL_TEXTURE_2D);
+    uploadGrey(GL_TEXTURE_2D, width, height, format);
+    applySampler(GL_TEXTURE_2D, sampler, false);
+    return t;
 }
 
-GlTexture makeStandInCube(uint32_t size) {
-    const scene::Image face = grey(size, size);
-    return makeCube({&face, &face, &face, &face, &face, &face}, defaultCubeSampler(), false);
+GlTexture makeStandInCube(uint32_t size, const scene::Sampler& sampler, scene::MapFormat format) {
+    GlTexture t = create(GL_TEXTURE_CUBE_MAP);
+    for (int f = 0; f < 6; ++f) uploadGrey(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), size, size, format);
+    applySampler(GL_TEXTURE_CUBE_MAP, sampler, true);
+    return t;
 }
 
 } // namespace obscura::gl_reference
