@@ -309,7 +309,7 @@ std::string RenderPlan::describe() const {
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy") << ", lighting "
         << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
     out << "background: " << scene::describe(background)
-        << (drawsEnvironmentBackground() ? " (" + environmentSource + ", the background pipeline drawn first in the scene pass)"
+        << (drawsEnvironmentBackground() ? " (" + environmentSource + ", the background pipeline drawn after the opaque meshes)"
                                          : std::string(" (the clear colour)"))
         << "\n";
     out << "passes:\n";

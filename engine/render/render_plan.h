@@ -122,8 +122,8 @@ struct RenderPlan {
     bool rayTracing = false;       // some material traces the scene: the BVH is built and bound
     bool sceneEnvironment = false; // OBSCURA_environment source "scene": the cube is rendered from a node
     // What shows where no geometry is drawn. Kind::Environment: the background pipeline
-    // (render/background_pass.h) draws the environment first in the scene pass; a colour is
-    // the clear colour.
+    // (render/background_pass.h) draws the environment in the scene pass after the opaque
+    // meshes, where they left the far plane; a colour is the clear colour.
     scene::Background background;
     std::string environmentSource; // the source's name where one is given ("procedural sky", "equirect", ...)
     bool drawsEnvironmentBackground() const { return background.kind == scene::Background::Kind::Environment; }

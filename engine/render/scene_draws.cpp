@@ -113,10 +113,12 @@ GpuFrameData SceneDraws::frameData(const ViewSetup& view, const std::vector<scen
 
 void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
                         VkExtent2D extent, const DrawFilter& filter) const {
-    // Opaque and masked first, grouped by pipeline; blended last, back to front.
+    // Opaque and masked first, front to back (the depth test then rejects the fragments they
+    // hide before those run their shader; equal depths grouped by pipeline); blended last,
+    // back to front. Depth: the eye-space z of the centre of the draw's bounds.
     struct Ordered {
         const DrawItem* item;
-        double depth;
+        double depth; // eye-space z: more negative = farther
         bool blend;
         int pipeline;
     };
@@ -138,7 +140,8 @@ void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptor
     }
     std::stable_sort(order.begin(), order.end(), [](const Ordered& a, const Ordered& b) {
         if (a.blend != b.blend) return !a.blend;
-        if (a.blend) return a.depth < b.depth; // more negative z = farther
+        if (a.blend) return a.depth < b.depth;            // back to front
+        if (a.depth != b.depth) return a.depth > b.depth; // front to back
         return a.pipeline < b.pipeline;
     });
     if (order.empty()) return;

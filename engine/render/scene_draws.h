@@ -72,7 +72,7 @@ public:
     MaterialBindings& materials() { return materials_; }
 
     // Inside a dynamic rendering of `extent`: sets viewport and scissor, then draws opaque and
-    // masked primitives grouped by pipeline and blended ones back to front (those of
+    // masked primitives front to back and blended ones back to front (those of
     // `filter.groups`), with `pipelines` (made by createPipelines for the rendering's format)
     // and `frameSet` (the view's FrameUniforms). Records nothing when no draw is left.
     void record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
