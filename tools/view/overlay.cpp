@@ -83,7 +83,9 @@ void Overlay::build(const OverlayContent& c) {
                     c.sceneMs, std::max(0.0, c.renderMs - c.mapsMs - c.sceneMs));
         ImGui::TextUnformatted(c.device.c_str());
         ImGui::TextUnformatted(c.status.c_str());
-        if (ImGui::CollapsingHeader("render plan", ImGuiTreeNodeFlags_DefaultOpen)) ImGui::TextUnformatted(c.plan.c_str());
+        // Closed at first: open, its long pipeline lines widen the window over most of the
+        // picture, and llvmpipe pays for every blended glyph and pixel of it each frame.
+        if (ImGui::CollapsingHeader("render plan")) ImGui::TextUnformatted(c.plan.c_str());
         if (ImGui::CollapsingHeader("effects (key: state)", ImGuiTreeNodeFlags_DefaultOpen))
             ImGui::TextUnformatted(c.toggles.c_str());
         if (ImGui::CollapsingHeader("keys")) ImGui::TextUnformatted(c.help.c_str());

@@ -1,7 +1,7 @@
 #pragma once
 // The on-screen overlay: Dear ImGui (Debian's libimgui-dev, with its GLFW and Vulkan
-// backends) drawn in the presenter's overlay pass. It shows the frame time, the render plan
-// and the knobs; H hides it.
+// backends) drawn in the presenter's overlay pass. It shows the frame time and its split, the
+// knobs and (a click opens it) the render plan; H hides it.
 #include <string>
 
 #include <vulkan/vulkan.h>
