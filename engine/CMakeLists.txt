@@ -9,7 +9,7 @@ target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
 # render-test metric); the stb implementation
 # lives here, and scene/ decodes glTF images with it.
-add_library(obscura_image STATIC image/image_io.cpp image/image_compare.cpp image/mip_chain.cpp)
+add_library(obscura_image STATIC image/image_io.cpp image/png_encoder.cpp image/image_compare.cpp image/mip_chain.cpp)
 target_include_directories(obscura_image SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(obscura_image PUBLIC obscura_util PRIVATE PkgConfig::SPNG)
 

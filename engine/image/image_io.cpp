@@ -1,18 +1,18 @@
 #include "image/image_io.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
-
-#include <spng.h>
-#include <zlib.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "image/png_encoder.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -21,39 +21,29 @@ namespace obscura {
 std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what) {
     if (image.pixels.size() != size_t(image.width) * image.height * 4)
         throw std::runtime_error("writePng: " + what + ": pixel count does not match the size");
-    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
-    if (!ctx) throw std::runtime_error("cannot write PNG " + what + ": out of memory");
-    auto check = [&](int error, const char* step) {
-        if (error) throw std::runtime_error("cannot write PNG " + what + ": " + step + ": " + spng_strerror(error));
-    };
-    // Speed over size: zlib's fastest level and no row filter. On rendered frames (large even
-    // areas) this is both the fastest and the smallest of the filter choices at level 1; the
-    // figures are in README.md (Benchmarks).
-    check(spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1), "buffer");
-    check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), "compression level");
-    check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_DEFAULT_STRATEGY), "compression strategy");
-    check(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_NONE), "filter choice");
-    spng_ihdr ihdr{};
-    ihdr.width = image.width;
-    ihdr.height = image.height;
-    ihdr.bit_depth = 8;
-    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
-    check(spng_set_ihdr(ctx.get(), &ihdr), "header");
-    check(spng_encode_image(ctx.get(), image.pixels.data(), image.pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE), "encode");
-    size_t size = 0;
-    int error = 0;
-    std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(ctx.get(), &size, &error), std::free);
-    check(error, "buffer");
-    const auto* bytes = static_cast<const uint8_t*>(buffer.get());
-    return std::vector<uint8_t>(bytes, bytes + size);
+    PngRowEncoder encoder(image.width, image.height, what);
+    encoder.writeRows(image.pixels.data(), image.height);
+    return encoder.takeBytes();
 }
 
 void writePng(const std::filesystem::path& file, const Rgba8Image& image) {
-    const std::vector<uint8_t> bytes = encodePng(image, file.string());
+    if (image.pixels.size() != size_t(image.width) * image.height * 4)
+        throw std::runtime_error("writePng: " + file.string() + ": pixel count does not match the size");
+    writePngRows(file, image.width, image.height, [&](const Rgba8RowSink& sink) { sink(image.pixels.data(), image.height); });
+}
+
+void writePngRows(const std::filesystem::path& file, uint32_t width, uint32_t height,
+                  const std::function<void(const Rgba8RowSink&)>& produceRows) {
     writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
         std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(tmp.string().c_str(), "wb"), std::fclose);
-        if (!out || std::fwrite(bytes.data(), 1, bytes.size(), out.get()) != bytes.size() || std::fflush(out.get()) != 0)
-            throw std::runtime_error("cannot write PNG " + file.string());
+        if (!out) throw std::runtime_error("cannot write PNG " + file.string() + " (" + std::strerror(errno) + ")");
+        PngRowEncoder encoder(width, height, file.string(), out.get());
+        produceRows([&](const uint8_t* rows, uint32_t count) { encoder.writeRows(rows, count); });
+        if (!encoder.complete())
+            throw std::runtime_error("cannot write PNG " + file.string() + ": the image's rows stopped short of its height " +
+                                     std::to_string(height));
+        if (std::ferror(out.get()) || std::fflush(out.get()) != 0)
+            throw std::runtime_error("cannot write PNG " + file.string() + " (" + std::strerror(errno) + ")");
     });
 }
 

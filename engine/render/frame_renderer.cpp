@@ -147,6 +147,15 @@ Rgba8Image FrameRenderer::readRgba8() {
     return out;
 }
 
+void FrameRenderer::readRgba8Rows(const Rgba8RowSink& sink) {
+    if (floatTarget_) throw DeviceError("readRgba8Rows: the target is a float target");
+    // 64 rows of a 1024-wide target: small enough to stay in the cache between the copy and
+    // the consumer, large enough that the per-band submission costs little.
+    const size_t bandBytes = size_t(256) << 10;
+    readImageBands(resources_.runner(), target_.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, bandBytes,
+                   [&](const uint8_t* rows, uint32_t, uint32_t rowCount) { sink(rows, rowCount); });
+}
+
 RgbaFloatImage FrameRenderer::readFloat() {
     if (!floatTarget_) throw DeviceError("readFloat: the target is not a float target");
     const auto bytes = readImage(resources_.runner(), target_.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);

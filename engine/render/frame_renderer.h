@@ -53,6 +53,9 @@ public:
     // scene, maps, pipelines and descriptor sets are kept and nothing is uploaded.
     void resizeTarget(uint32_t width, uint32_t height);
     Rgba8Image readRgba8();
+    // The 8-bit target's rows, top first, in bands through a small staging buffer (for writing
+    // a PNG as they come without holding the whole image: writePngRows in image/image_io.h).
+    void readRgba8Rows(const Rgba8RowSink& sink);
     RgbaFloatImage readFloat();
 
     SceneResources& resources() { return resources_; }

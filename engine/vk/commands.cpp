@@ -156,25 +156,44 @@ void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t b
 
 std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer, uint32_t mip) {
     const uint32_t w = std::max(1u, image.desc.width >> mip), h = std::max(1u, image.desc.height >> mip);
-    const size_t bytes = size_t(w) * h * bytesPerTexel(image.desc.format);
-    Buffer staging = createBuffer(runner.context(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
-    runner.run([&](VkCommandBuffer cmd) {
-        const VkPipelineStageFlags2 all = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        transitionImage(cmd, image,
-                        {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, all, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                         VK_ACCESS_2_MEMORY_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-        VkBufferImageCopy region{};
-        region.imageSubresource = {image.aspect, mip, layer, 1};
-        region.imageExtent = {w, h, 1};
-        vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
-        transitionImage(cmd, image,
-                        {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_TRANSFER_BIT, all,
-                         VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT});
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                      VK_ACCESS_2_HOST_READ_BIT);
-    });
-    const auto* p = static_cast<const uint8_t*>(staging.mapped);
-    return std::vector<uint8_t>(p, p + bytes);
+    const size_t rowBytes = size_t(w) * bytesPerTexel(image.desc.format);
+    std::vector<uint8_t> out;
+    out.reserve(rowBytes * h);
+    // One band: the whole image in one submission.
+    readImageBands(
+        runner, image, layout, rowBytes * h,
+        [&](const uint8_t* rows, uint32_t, uint32_t rowCount) { out.insert(out.end(), rows, rows + rowCount * rowBytes); }, layer,
+        mip);
+    return out;
+}
+
+void readImageBands(CommandRunner& runner, const Image& image, VkImageLayout layout, size_t bandBytes, const ImageBandSink& sink,
+                    uint32_t layer, uint32_t mip) {
+    const uint32_t w = std::max(1u, image.desc.width >> mip), h = std::max(1u, image.desc.height >> mip);
+    const size_t rowBytes = size_t(w) * bytesPerTexel(image.desc.format);
+    const uint32_t bandRows = uint32_t(std::clamp<size_t>(bandBytes / rowBytes, 1, h));
+    Buffer staging =
+        createBuffer(runner.context(), rowBytes * bandRows, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+    for (uint32_t firstRow = 0; firstRow < h; firstRow += bandRows) {
+        const uint32_t rowCount = std::min(bandRows, h - firstRow);
+        runner.run([&](VkCommandBuffer cmd) {
+            const VkPipelineStageFlags2 all = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+            transitionImage(cmd, image,
+                            {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, all, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                             VK_ACCESS_2_MEMORY_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+            VkBufferImageCopy region{};
+            region.imageSubresource = {image.aspect, mip, layer, 1};
+            region.imageOffset = {0, int32_t(firstRow), 0};
+            region.imageExtent = {w, rowCount, 1};
+            vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
+            transitionImage(cmd, image,
+                            {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_TRANSFER_BIT, all,
+                             VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT});
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                          VK_ACCESS_2_HOST_READ_BIT);
+        });
+        sink(static_cast<const uint8_t*>(staging.mapped), firstRow, rowCount);
+    }
 }
 
 GpuTimer::GpuTimer(VulkanContext& ctx, uint32_t maxIntervals) : ctx_(ctx), count_(maxIntervals * 2) {

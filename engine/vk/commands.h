@@ -58,6 +58,15 @@ void uploadBuffer(CommandRunner& runner, Buffer& dst, const void* data, size_t b
 std::vector<uint8_t> readImage(CommandRunner& runner, const Image& image, VkImageLayout layout, uint32_t layer = 0,
                                uint32_t mip = 0);
 
+// Receives `rowCount` tightly packed rows starting at row `firstRow`; the memory is valid only
+// during the call.
+using ImageBandSink = std::function<void(const uint8_t* rows, uint32_t firstRow, uint32_t rowCount)>;
+// The same readback in bands of whole rows, top first, each copied through one host-visible
+// staging buffer of at most `bandBytes` (at least one row) that is reused for every band, so
+// no whole copy of the image is ever held: one submission per band.
+void readImageBands(CommandRunner& runner, const Image& image, VkImageLayout layout, size_t bandBytes, const ImageBandSink& sink,
+                    uint32_t layer = 0, uint32_t mip = 0);
+
 // Device-time measurement with timestamp queries; falls back to nothing (ms() < 0) when the
 // queue has no timestamps.
 class GpuTimer {

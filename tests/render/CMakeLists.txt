@@ -3,6 +3,7 @@ obscura_add_gtest(render_tests
   render_basics_test.cpp
   render_cli_test.cpp
   png_io_test.cpp
+  readback_bands_test.cpp
   render_test_command_test.cpp
   image_compare_test.cpp
   light_kinds_test.cpp

@@ -1,5 +1,7 @@
 // PNG writing (libspng) checked by other code: stb_image decodes the file back to the exact
 // pixels, and every chunk's CRC matches zlib's crc32 (strict decoders refuse a bad one).
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -99,6 +101,44 @@ TEST(PngWriting, FileOnDiskDecodesToTheExactPixels) {
     const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_TRUE(bytes == encodePng(image)) << "the file holds what encodePng returns";
     EXPECT_TRUE(readPng(file).pixels == image.pixels);
+}
+
+std::vector<uint8_t> fileBytes(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// obscura-render writes a frame as its readback bands come (writePngRows): the file is the one
+// the whole image gives, whatever the bands.
+TEST(PngWriting, RowsWrittenInBandsGiveTheSameFileAsTheWholeImage) {
+    const Rgba8Image image = frameLikeImage(300, 257);
+    const std::vector<uint8_t> whole = encodePng(image);
+    const size_t rowBytes = size_t(image.width) * 4;
+    const std::string file = outputDir() + "/png_rows.png";
+    for (uint32_t band : {1u, 7u, 64u, 257u}) {
+        writePngRows(file, image.width, image.height, [&](const Rgba8RowSink& sink) {
+            for (uint32_t row = 0; row < image.height; row += band)
+                sink(&image.pixels[row * rowBytes], std::min(band, image.height - row));
+        });
+        EXPECT_TRUE(fileBytes(file) == whole) << "bands of " << band << " rows";
+        EXPECT_TRUE(readPng(file).pixels == image.pixels) << "bands of " << band << " rows";
+    }
+}
+
+TEST(PngWriting, TooFewOrTooManyRowsAreRefusedAndLeaveNoFile) {
+    const Rgba8Image image = frameLikeImage(16, 10);
+    const std::string file = outputDir() + "/png_rows_refused.png";
+    std::filesystem::remove(file);
+    for (uint32_t rows : {9u, 11u}) {
+        const std::vector<uint8_t> pixels(size_t(image.width) * 4 * rows, 128);
+        try {
+            writePngRows(file, image.width, image.height, [&](const Rgba8RowSink& sink) { sink(pixels.data(), rows); });
+            ADD_FAILURE() << rows << " rows of 10 were accepted";
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << "the error names the file: " << e.what();
+        }
+        EXPECT_FALSE(std::filesystem::exists(file)) << rows << " rows of 10 left a file";
+    }
 }
 
 TEST(PngWriting, RefusesAMismatchedPixelCountAndAnUnwritablePath) {

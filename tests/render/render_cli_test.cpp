@@ -39,6 +39,21 @@ TEST(RenderCli, WritesPngAndStatsWithTheDocumentedKeys) {
     EXPECT_EQ(j["validation"]["messages"], 0);
 }
 
+// Without --expect the PNG is written as the readback's bands of rows come (250 rows of 320:
+// a band of 204 rows and one of 46); with --expect the image is read whole to be compared.
+// Both give the same pixels: the second run compares against the first with no tolerance.
+TEST(RenderCli, PngWrittenInBandsHoldsTheImageReadWhole) {
+    const std::string banded = outputDir() + "/cli_banded.png", whole = outputDir() + "/cli_whole.png";
+    const std::string scene = sourcePath("scenes/showcase.gltf") + " --width 320 --height 250";
+    auto first = runCommand(render() + " " + scene + " -o " + banded);
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    auto second = runCommand(render() + " " + scene + " -o " + whole + " --expect " + banded +
+                             " --tolerance mean=0,threshold=0,outliers=0");
+    EXPECT_EQ(second.exitCode, 0) << second.output;
+    EXPECT_TRUE(readPng(banded).pixels == readPng(whole).pixels);
+    EXPECT_GT(nonBackgroundShare(readPng(banded)), 0.2);
+}
+
 TEST(RenderCli, SecondRunTakesShadersFromTheCache) {
     const std::string cache = outputDir() + "/cli_cache";
     runCommand("rm -rf " + cache);

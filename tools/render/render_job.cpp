@@ -94,6 +94,10 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
         for (float v : image.pixels) result.nonFiniteValues += !std::isfinite(v);
         stats["non_finite_values"] = result.nonFiniteValues;
         writeHdr(args.floatOutput, image);
+    } else if (job.expected.empty()) {
+        // Nothing compares the image: its rows go from the staging buffer into the PNG as they
+        // come, with no whole copy in memory.
+        writePngRows(job.output, size.width, size.height, [&](const Rgba8RowSink& sink) { renderer.readRgba8Rows(sink); });
     } else {
         result.image = renderer.readRgba8();
         if (!job.output.empty()) writePng(job.output, result.image);

@@ -16,7 +16,7 @@ namespace obscura::render_tool {
 
 struct RenderedJob {
     nlohmann::json stats;
-    Rgba8Image image;           // empty with --float-output
+    Rgba8Image image;           // only for a job with an expected image (read whole to compare)
     size_t nonFiniteValues = 0; // NaN/Inf in the float target
 };
 

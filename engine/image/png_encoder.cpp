@@ -1,0 +1,69 @@
+#include "image/png_encoder.h"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include <spng.h>
+#include <zlib.h>
+
+namespace obscura {
+
+PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file)
+    : ctx_(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free), width_(width), height_(height), what_(std::move(what)),
+      toMemory_(file == nullptr) {
+    if (!ctx_) throw std::runtime_error("cannot write PNG " + what_ + ": out of memory");
+    auto check = [&](int error, const char* step) {
+        if (error) fail(step, error);
+    };
+    if (toMemory_)
+        check(spng_set_option(ctx_.get(), SPNG_ENCODE_TO_BUFFER, 1), "buffer");
+    else
+        check(spng_set_png_file(ctx_.get(), file), "file");
+    // On rendered frames (large even areas) no filter at level 1 is both the fastest and the
+    // smallest of the filter choices.
+    check(spng_set_option(ctx_.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), "compression level");
+    check(spng_set_option(ctx_.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_DEFAULT_STRATEGY), "compression strategy");
+    check(spng_set_option(ctx_.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_NONE), "filter choice");
+    spng_ihdr ihdr{};
+    ihdr.width = width;
+    ihdr.height = height;
+    ihdr.bit_depth = 8;
+    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+    check(spng_set_ihdr(ctx_.get(), &ihdr), "header");
+    check(spng_encode_image(ctx_.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
+          "start");
+}
+
+PngRowEncoder::~PngRowEncoder() = default;
+
+void PngRowEncoder::fail(const std::string& step, int error) const {
+    throw std::runtime_error("cannot write PNG " + what_ + ": " + step + ": " + spng_strerror(error));
+}
+
+void PngRowEncoder::writeRows(const uint8_t* rows, uint32_t count) {
+    if (count > height_ - rowsWritten_)
+        throw std::runtime_error("cannot write PNG " + what_ + ": " + std::to_string(rowsWritten_ + count) + " rows for an image of " +
+                                 std::to_string(height_));
+    const size_t rowBytes = size_t(width_) * 4;
+    for (uint32_t i = 0; i < count; ++i) {
+        const int error = spng_encode_row(ctx_.get(), rows + i * rowBytes, rowBytes);
+        ++rowsWritten_;
+        // The last row finishes the PNG and answers SPNG_EOI.
+        if (error && !(error == SPNG_EOI && complete())) fail("row " + std::to_string(rowsWritten_ - 1), error);
+    }
+}
+
+std::vector<uint8_t> PngRowEncoder::takeBytes() {
+    if (!toMemory_ || !complete())
+        throw std::runtime_error("cannot write PNG " + what_ + ": " +
+                                 (toMemory_ ? std::to_string(rowsWritten_) + " of " + std::to_string(height_) + " rows written"
+                                            : std::string("encoded into a file, not memory")));
+    size_t size = 0;
+    int error = 0;
+    std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(ctx_.get(), &size, &error), std::free);
+    if (error) fail("buffer", error);
+    const auto* data = static_cast<const uint8_t*>(buffer.get());
+    return std::vector<uint8_t>(data, data + size);
+}
+
+} // namespace obscura
