@@ -91,7 +91,8 @@ struct GlPeer {
     static Spread frameTimes(const scene::Scene& scene, const ViewSetup& view, uint32_t width, uint32_t height, int warmup,
                              int runs, std::string& note);
 };
-int runGlChild(const std::string& scenePath, uint32_t size); // whole-process GL render (RSS, time)
+// Whole-process GL render (RSS, time): load, draw once, and with `outputPng` read back + write the PNG.
+int runGlChild(const std::string& scenePath, uint32_t size, const std::string& outputPng);
 
 // A child process: argv with extra environment variables; stdout captured, peak RSS from GNU time.
 struct ChildResult {

@@ -9,6 +9,7 @@
 
 #include "bench.h"
 #include "gl_reference.h"
+#include "image/image_io.h"
 #include "scene/gltf_loader.h"
 
 namespace obscura::bench {
@@ -48,12 +49,14 @@ Spread GlPeer::frameTimes(const scene::Scene& s, const ViewSetup& view, uint32_t
     }
 }
 
-int runGlChild(const std::string& scenePath, uint32_t size) {
+int runGlChild(const std::string& scenePath, uint32_t size, const std::string& outputPng) {
     const auto start = Clock::now();
     try {
         const scene::Scene s = scene::loadScene(scenePath, {});
         gl_reference::FixedFunctionGl gl(s, peerOptions(cameraView(s, -1, 1.0f), size, size));
         gl.draw();
+        // As obscura-render ends: the frame read back and written by the same PNG writer.
+        if (!outputPng.empty()) writePng(outputPng, gl.read());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "obscura-bench --gl-child: %s\n", e.what());
         return 3;

@@ -7,5 +7,5 @@ Spread GlPeer::frameTimes(const scene::Scene&, const ViewSetup&, uint32_t, uint3
     note = "built without OSMesa";
     return {};
 }
-int runGlChild(const std::string&, uint32_t) { return 3; }
+int runGlChild(const std::string&, uint32_t, const std::string&) { return 3; }
 } // namespace obscura::bench

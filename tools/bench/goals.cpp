@@ -158,7 +158,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         for (int i = 0; i < reps; ++i) {
             renderProcess(sceneName, wall, rss, sceneName == kPhaseScene ? &phaseStats : nullptr);
             if (!GlPeer::available()) continue;
-            const ChildResult g = runChild({c.selfPath, "--gl-child", scenesDir + "/" + sceneName}, {});
+            const ChildResult g = runChild(
+                {c.selfPath, "--gl-child", scenesDir + "/" + sceneName, "--gl-child-output", (tmp / "gl.png").string()}, {});
             if (g.status == 0) glWall.push_back(g.wallMs), glRss.push_back(g.maxRssMb);
         }
         const double w = least(wall), gw = least(glWall), m = least(rss), gm = least(glRss);
@@ -178,7 +179,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         Goal g;
         g.id = "whole-process";
         g.what = "worst texgen scene, Obscura / GL, 1024x1024 PNG";
-        g.peer = "GL child (OSMesa, draws, no PNG)";
+        g.peer = "GL child (OSMesa: load, draw, read back, the same libspng PNG)";
         g.measuredOk = processMeasured;
         g.ratio = worstProcess;
         g.measured = worstProcess;

@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
     Config c;
     c.outDir = "bench-out";
     bool perf = false;
-    std::string frameChild, glChild;
+    std::string frameChild, glChild, glChildOutput;
     app.add_option("--out", c.outDir, "output folder");
     app.add_flag("--quick", c.quick, "the short suite (under 3 minutes on 2 cores)");
     app.add_flag("--perf", perf, "also the performance suite");
@@ -263,6 +263,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"fragment", "gl"}));
     app.add_option("--frame-child", frameChild, "internal: time one scene's frames, JSON to stdout")->group("");
     app.add_option("--gl-child", glChild, "internal: render one scene with GL (OSMesa) once")->group("");
+    app.add_option("--gl-child-output", glChildOutput, "internal: the GL child's PNG")->group("");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -274,7 +275,7 @@ int main(int argc, char** argv) {
         // The GL child is the peer as a GL program runs: glibc's allocator defaults. Everything
         // else in this process (Obscura's cases, and the GL frames timed beside them) keeps its
         // freed memory as obscura-render does.
-        if (!glChild.empty()) return runGlChild(glChild, 1024);
+        if (!glChild.empty()) return runGlChild(glChild, 1024, glChildOutput);
         keepFreedHeapMemoryForReuse();
 
         const auto start = std::chrono::steady_clock::now();

@@ -439,7 +439,8 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             if (GlPeer::available() && sceneName != "showcase.gltf") {
                 std::vector<double> wall, rss;
                 for (int i = 0; i < (c.quick ? 2 : 3); ++i) {
-                    const ChildResult r = runChild({c.selfPath, "--gl-child", scenePath}, {});
+                    const ChildResult r =
+                        runChild({c.selfPath, "--gl-child", scenePath, "--gl-child-output", (tmp / "gl.png").string()}, {});
                     if (r.status != 0) continue;
                     wall.push_back(r.wallMs);
                     rss.push_back(r.maxRssMb);
