@@ -42,13 +42,16 @@ SceneDraws::SceneDraws(VulkanContext& ctx, ShaderCompiler& compiler, const scene
 }
 
 MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
-    MeshPipelines out;
+    // SPIR-V first (the compiler and its cache are single-threaded), then every pipeline at once.
+    std::vector<std::vector<uint32_t>> spirv;
+    spirv.reserve(2 * plan_.pipelines.size());
+    std::vector<GraphicsPipelineDesc> descs;
     for (const auto& planned : plan_.pipelines) {
-        const auto vert = compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines);
-        const auto frag = compiler_.compile(ShaderStage::Fragment, "mesh.frag", planned.defines);
+        spirv.push_back(compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines));
+        spirv.push_back(compiler_.compile(ShaderStage::Fragment, "mesh.frag", planned.defines));
         GraphicsPipelineDesc desc;
-        desc.vertexSpirv = &vert;
-        desc.fragmentSpirv = &frag;
+        desc.vertexSpirv = &spirv[spirv.size() - 2];
+        desc.fragmentSpirv = &spirv.back();
         desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
                                {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
         desc.vertexAttributes = {
@@ -73,9 +76,10 @@ MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
         const bool blend = planned.features.alphaMode == scene::AlphaMode::Blend;
         desc.depthWrite = !blend;
         desc.alphaBlend = blend;
-        out.push_back(createGraphicsPipeline(ctx_, desc));
-        pipelinesCreated_++;
+        descs.push_back(std::move(desc));
     }
+    MeshPipelines out = createGraphicsPipelines(ctx_, descs);
+    pipelinesCreated_ += uint32_t(out.size());
     return out;
 }
 

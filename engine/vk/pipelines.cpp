@@ -1,6 +1,9 @@
 #include "vk/pipelines.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 
 #include "util/error.h"
 #include "vk/check.h"
@@ -136,6 +139,30 @@ Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipe
     VkPipeline pipeline = VK_NULL_HANDLE;
     VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
     return Unique<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
+}
+
+std::vector<Unique<VkPipeline>> createGraphicsPipelines(VulkanContext& ctx, const std::vector<GraphicsPipelineDesc>& descs) {
+    std::vector<Unique<VkPipeline>> pipelines(descs.size());
+    std::vector<std::exception_ptr> failures(descs.size());
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t i = next++; i < descs.size(); i = next++) {
+            try {
+                pipelines[i] = createGraphicsPipeline(ctx, descs[i]);
+            } catch (...) {
+                failures[i] = std::current_exception();
+            }
+        }
+    };
+    const size_t helpers = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), descs.size()) - 1;
+    {
+        std::vector<std::jthread> threads;
+        for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+        work();
+    }
+    for (const auto& f : failures)
+        if (f) std::rethrow_exception(f);
+    return pipelines;
 }
 
 Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes) {

@@ -42,6 +42,11 @@ struct GraphicsPipelineDesc {
     bool alphaBlend = false; // premultiplied-free "over": src alpha, one minus src alpha
 };
 Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc);
+// The same for several, on as many threads as the machine has cores: lavapipe turns SPIR-V into
+// optimised NIR inside vkCreateGraphicsPipelines, on the calling thread (5-10 ms for a mesh
+// variant), and pipeline creation is free-threaded in Vulkan. Results in the order of `descs`;
+// the first failure is rethrown after every thread has finished.
+std::vector<Unique<VkPipeline>> createGraphicsPipelines(VulkanContext& ctx, const std::vector<GraphicsPipelineDesc>& descs);
 
 // A descriptor pool sized for `sets` sets of the given bindings (each binding counted per set).
 Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes);
