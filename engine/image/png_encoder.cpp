@@ -30,8 +30,7 @@ PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, 
     ihdr.bit_depth = 8;
     ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
     check(spng_set_ihdr(ctx_.get(), &ihdr), "header");
-    check(spng_encode_image(ctx_.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
-          "start");
+    check(spng_encode_image(ctx_.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE), "start");
 }
 
 PngRowEncoder::~PngRowEncoder() = default;
@@ -42,8 +41,8 @@ void PngRowEncoder::fail(const std::string& step, int error) const {
 
 void PngRowEncoder::writeRows(const uint8_t* rows, uint32_t count) {
     if (count > height_ - rowsWritten_)
-        throw std::runtime_error("cannot write PNG " + what_ + ": " + std::to_string(rowsWritten_ + count) + " rows for an image of " +
-                                 std::to_string(height_));
+        throw std::runtime_error("cannot write PNG " + what_ + ": " + std::to_string(rowsWritten_ + count) +
+                                 " rows for an image of " + std::to_string(height_));
     const size_t rowBytes = size_t(width_) * 4;
     for (uint32_t i = 0; i < count; ++i) {
         const int error = spng_encode_row(ctx_.get(), rows + i * rowBytes, rowBytes);
