@@ -16,13 +16,16 @@ double msSince(Clock::time_point start) { return std::chrono::duration<double, s
 
 VkFormat targetFormat(const RenderPlan& plan, const RenderOptions& options) {
     if (options.floatTarget) return VK_FORMAT_R32G32B32A32_SFLOAT;
-    return plan.options.color == ColorMode::Srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    const bool srgb = plan.options.color == ColorMode::Srgb;
+    if (options.bgraTarget) return srgb ? VK_FORMAT_B8G8R8A8_SRGB : VK_FORMAT_B8G8R8A8_UNORM;
+    return srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
 }
 
 } // namespace
 
 FrameRenderer::FrameRenderer(SceneResources& resources, const RenderOptions& options)
-    : ctx_(resources.context()), resources_(resources), floatTarget_(options.floatTarget), timer_(ctx_, 16) {
+    : ctx_(resources.context()), resources_(resources), floatTarget_(options.floatTarget),
+      bgraTarget_(options.bgraTarget && !options.floatTarget), timer_(ctx_, 16) {
     const RenderPlan& plan = resources.plan();
     scene::Background background = plan.background;
     if (options.background) background = {scene::Background::Kind::Color, *options.background};
@@ -140,6 +143,7 @@ void FrameRenderer::renderFrame() {
 
 Rgba8Image FrameRenderer::readRgba8() {
     if (floatTarget_) throw DeviceError("readRgba8: the target is a float target");
+    if (bgraTarget_) throw DeviceError("readRgba8: the target is BGRA (RenderOptions::bgraTarget)");
     Rgba8Image out;
     out.width = target_.width;
     out.height = target_.height;
@@ -149,6 +153,7 @@ Rgba8Image FrameRenderer::readRgba8() {
 
 void FrameRenderer::readRgba8Rows(const Rgba8RowSink& sink) {
     if (floatTarget_) throw DeviceError("readRgba8Rows: the target is a float target");
+    if (bgraTarget_) throw DeviceError("readRgba8Rows: the target is BGRA (RenderOptions::bgraTarget)");
     // 64 rows of a 1024-wide target: small enough to stay in the cache between the copy and
     // the consumer, large enough that the per-band submission costs little.
     const size_t bandBytes = size_t(256) << 10;

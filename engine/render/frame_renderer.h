@@ -25,6 +25,9 @@ struct RenderOptions {
     uint32_t width = 1024, height = 1024;
     int camera = -1;          // -1: the scene's first camera (or a framing of the bounds)
     bool floatTarget = false; // RGBA32F target (for NaN/Inf scans); otherwise 8-bit
+    // An 8-bit target with its channels in B, G, R, A order (same encoding): the viewer's
+    // swapchain images are so, and a copy presents it as it is. readRgba8(Rows) refuse it.
+    bool bgraTarget = false;
     // A clear colour (linear) replacing the plan's background (the bench masks its clear
     // colour); unset: the plan's background (render_plan.h).
     std::optional<glm::vec4> background;
@@ -70,7 +73,7 @@ private:
 
     VulkanContext& ctx_;
     SceneResources& resources_;
-    bool floatTarget_ = false;
+    bool floatTarget_ = false, bgraTarget_ = false;
     glm::vec4 clearColor_{0};
     RenderTarget target_;
     ViewSetup view_;

@@ -78,9 +78,14 @@ void Overlay::build(const OverlayContent& c) {
         ImGui::SetNextWindowBgAlpha(0.75f);
         ImGui::Begin("obscura-view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
         ImGui::Text("%.2f ms/frame  %.1f fps", c.frameMs, c.fps);
-        ImGui::Text("renderFrame %.2f ms, overlay + blit + present %.2f ms", c.renderMs, c.presentMs);
+        const char* copy = c.present.blitted ? "blit" : "copy";
+        ImGui::Text("renderFrame %.2f ms, overlay + %s + present %.2f ms", c.renderMs, copy, c.presentMs);
         ImGui::Text("  of renderFrame (device): maps %.2f ms (%d rebuilt), scene %.2f ms, rest %.2f ms", c.mapsMs, c.mapBuilds,
                     c.sceneMs, std::max(0.0, c.renderMs - c.mapsMs - c.sceneMs));
+        // vkQueuePresentKHR waits for the copy and the overlay on lavapipe, then the window
+        // system takes the pixels; the rest is ImGui's UI and the recording.
+        ImGui::Text("  of presenting: %s %.2f ms, overlay %.2f ms (device); vkQueuePresentKHR %.2f ms", copy, c.present.copyMs,
+                    c.present.overlayMs, c.present.presentCallMs);
         ImGui::TextUnformatted(c.device.c_str());
         ImGui::TextUnformatted(c.status.c_str());
         // Closed at first: open, its long pipeline lines widen the window over most of the

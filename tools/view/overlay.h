@@ -6,6 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "presenter.h"
 #include "vk/context.h"
 #include "vk/handle.h"
 
@@ -19,7 +20,8 @@ namespace obscura::view {
 
 struct OverlayContent {
     double frameMs = 0, fps = 0;
-    double renderMs = 0, presentMs = 0; // the last frame's renderFrame() and overlay + blit + present
+    double renderMs = 0, presentMs = 0; // the last frame's renderFrame() and overlay + copy + present
+    PresentTimings present;             // where the presenting went (the frame before)
     // Inside renderFrame, device time of the last frame: map and table (re)builds, the scene
     // pass, and how many maps were rebuilt (a view-dependent map only when the view turned).
     double mapsMs = 0, sceneMs = 0;

@@ -1,10 +1,11 @@
 #include "presenter.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
 
 #include "util/error.h"
 #include "vk/check.h"
-#include "vk/commands.h"
 
 namespace obscura::view {
 namespace {
@@ -15,12 +16,10 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImag
     transitionImage(cmd, image, {from, to, srcStage, dstStage, srcAccess, dstAccess});
 }
 
-bool isBgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM; }
-
 } // namespace
 
 Presenter::Presenter(VulkanContext& ctx, VkSurfaceKHR surface, bool srgb, PresentModeChoice mode, VkExtent2D wanted)
-    : ctx_(ctx), surface_(surface), mode_(mode) {
+    : ctx_(ctx), surface_(surface), mode_(mode), timer_(ctx, 2) {
     VkDevice device = ctx.device();
     VkBool32 supported = VK_FALSE;
     VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice(), ctx.queueFamily(), surface, &supported));
@@ -95,6 +94,9 @@ void Presenter::waitForFrame() {
     VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
     VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
     frameInFlight_ = false;
+    lastTimings_ = inFlightTimings_;
+    lastTimings_.copyMs = std::max(0.0, timer_.ms(0));
+    lastTimings_.overlayMs = std::max(0.0, timer_.ms(1));
 }
 
 void Presenter::recreate(VkExtent2D wanted) {
@@ -123,25 +125,41 @@ Presenter::Result Presenter::present(const Image& source, const std::function<vo
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
 
-    // The acquire semaphore is waited at the blit stage; the layout change chains after it.
-    imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
-                 VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    VkImageBlit region{};
-    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.srcOffsets[1] = {int32_t(source.desc.width), int32_t(source.desc.height), 1};
-    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
-    // Same size: NEAREST copies texels exactly. A smaller render (render scale) is filtered up.
+    timer_.reset(cmd_);
+    timer_.begin(cmd_, 0);
+    // The acquire semaphore is waited at the transfer stage; the layout change chains after it.
+    imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     const bool sameSize = source.desc.width == extent.width && source.desc.height == extent.height;
-    VkFormatProperties sourceFormat;
-    vkGetPhysicalDeviceFormatProperties(ctx_.physicalDevice(), source.desc.format, &sourceFormat);
-    const bool linear = !sameSize && (sourceFormat.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
-    vkCmdBlitImage(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                   &region, linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
+    inFlightTimings_ = {};
+    inFlightTimings_.blitted = !sameSize || source.desc.format != swapchain_->format();
+    if (!inFlightTimings_.blitted) { // the texels as they are: a copy, no shader
+        VkImageCopy region{};
+        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.extent = {extent.width, extent.height, 1};
+        vkCmdCopyImage(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                       &region);
+    } else {
+        VkImageBlit region{};
+        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.srcOffsets[1] = {int32_t(source.desc.width), int32_t(source.desc.height), 1};
+        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
+        // Same size: NEAREST converts texels exactly. A smaller render (render scale) is filtered up.
+        VkFormatProperties sourceFormat;
+        vkGetPhysicalDeviceFormatProperties(ctx_.physicalDevice(), source.desc.format, &sourceFormat);
+        const bool linear = !sameSize && (sourceFormat.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+        vkCmdBlitImage(cmd_, source.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                       &region, linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
+    }
     imageBarrier(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    timer_.end(cmd_, 0);
 
+    timer_.begin(cmd_, 1);
     VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     pass.renderPass = renderPass_;
     pass.framebuffer = framebuffers_[index];
@@ -149,13 +167,14 @@ Presenter::Result Presenter::present(const Image& source, const std::function<vo
     vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
     if (drawOverlay) drawOverlay(cmd_);
     vkCmdEndRenderPass(cmd_);
+    timer_.end(cmd_, 1);
 
     captureReady_ = false;
     if (capture) {
         const bool fromSwapchain = swapchain_->canReadBack();
         captureWidth_ = fromSwapchain ? extent.width : source.desc.width;
         captureHeight_ = fromSwapchain ? extent.height : source.desc.height;
-        captureBgra_ = fromSwapchain && isBgra(swapchain_->format());
+        captureBgra_ = isBgra(fromSwapchain ? swapchain_->format() : source.desc.format);
         const VkDeviceSize bytes = VkDeviceSize(captureWidth_) * captureHeight_ * 4;
         if (captureBuffer_.size < bytes)
             captureBuffer_ = createBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
@@ -187,7 +206,7 @@ Presenter::Result Presenter::present(const Image& source, const std::function<vo
 
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = imageAcquired_;
-    wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+    wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     signal.semaphore = renderDone_[index];
     signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
@@ -212,7 +231,10 @@ Presenter::Result Presenter::present(const Image& source, const std::function<vo
     presentInfo.swapchainCount = 1;
     presentInfo.pSwapchains = &swapchain;
     presentInfo.pImageIndices = &index;
+    const auto presentStart = std::chrono::steady_clock::now();
     const VkResult presented = vkQueuePresentKHR(ctx_.queue(), &presentInfo);
+    inFlightTimings_.presentCallMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - presentStart).count();
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
         return Result::PresentedStale; // drawn and submitted; the window system may have dropped it
     VK_CHECK(presented);

@@ -32,6 +32,8 @@ PresentModeChoice presentModeFromString(const std::string& name) {
     throw InputError("--present: expected fifo, mailbox or immediate, got '" + name + "'");
 }
 
+bool isBgra(VkFormat format) { return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_B8G8R8A8_UNORM; }
+
 VkSurfaceFormatKHR chooseSurfaceFormat(VkPhysicalDevice physicalDevice, VkSurfaceKHR surface, bool srgb) {
     uint32_t count = 0;
     VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(physicalDevice, surface, &count, nullptr));
@@ -76,7 +78,7 @@ Swapchain::Swapchain(VulkanContext& ctx, VkSurfaceKHR surface, VkSurfaceFormatKH
     if (caps.maxImageCount > 0) minImageCount_ = std::min(minImageCount_, caps.maxImageCount);
     canReadBack_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
     if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
-        throw DeviceError("the window surface does not allow TRANSFER_DST images: cannot blit the render into it");
+        throw DeviceError("the window surface does not allow TRANSFER_DST images: cannot copy the render into it");
 
     VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
     info.surface = surface;

@@ -16,10 +16,13 @@ namespace obscura::view {
 enum class PresentModeChoice { Fifo, Mailbox, Immediate };
 PresentModeChoice presentModeFromString(const std::string& name); // throws InputError
 
-// Picks the surface format whose encoding matches the offscreen target: an sRGB target is
-// blitted into an sRGB swapchain image (decode + encode: exact for 8 bits), a UNORM one into a
-// UNORM image, so the presented pixels equal the offscreen render's bytes.
+// Picks the surface format whose encoding matches the offscreen target: an sRGB target goes
+// into an sRGB swapchain image, a UNORM one into a UNORM image (copied where the channel order
+// matches too, else blitted: decode + encode, exact for 8 bits), so the presented pixels equal
+// the offscreen render's bytes.
 VkSurfaceFormatKHR chooseSurfaceFormat(VkPhysicalDevice physicalDevice, VkSurfaceKHR surface, bool srgb);
+// B8G8R8A8 (sRGB or UNORM): the renderer's target is made so too, and copied as it is.
+bool isBgra(VkFormat format);
 
 class Swapchain {
 public:

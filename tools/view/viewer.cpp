@@ -98,6 +98,13 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
     });
     glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) { viewerOf(w)->onCursor(x, y); });
     glfwSetScrollCallback(window_.handle(), [](GLFWwindow* w, double, double dy) { viewerOf(w)->onScroll(dy); });
+    // The size as the window system reports it in events: asking for it each frame
+    // (glfwGetFramebufferSize) is a round trip that waits for the X server to finish the
+    // previous frame's image.
+    framebufferSize_ = framebufferExtent(window_);
+    glfwSetFramebufferSizeCallback(window_.handle(), [](GLFWwindow* w, int width, int height) {
+        viewerOf(w)->framebufferSize_ = {uint32_t(std::max(width, 0)), uint32_t(std::max(height, 0))};
+    });
 
     overlayRunner_ = std::make_unique<CommandRunner>(ctx_);
     overlay_ = std::make_unique<Overlay>(ctx_, *overlayRunner_, window_.handle(), presenter_->overlayPass(),
@@ -119,7 +126,7 @@ float Viewer::aspect() const {
 }
 
 void Viewer::rebuildRenderer() {
-    renderer_.reset(); // waits for the device: the presenter's last blit read its target
+    renderer_.reset(); // waits for the device: the presenter's last copy read its target
     sceneResources_.reset();
     working_ = toggles_.apply(original_);
     plan_ = buildRenderPlan(working_, toggles_.planOptions(options_.planOptions()));
@@ -128,18 +135,17 @@ void Viewer::rebuildRenderer() {
     renderOptions.width = size.width;
     renderOptions.height = size.height;
     renderOptions.camera = camera_.cameraIndex();
+    // The swapchain's channel order: the presenter then copies the target instead of blitting it.
+    renderOptions.bgraTarget = isBgra(presenter_->swapchain().format());
     sceneResources_ = std::make_unique<SceneResources>(ctx_, compiler_, working_, plan_);
     renderer_ = std::make_unique<FrameRenderer>(*sceneResources_, renderOptions);
     framesSinceRebuild_ = 0;
 }
 
 void Viewer::followWindowSize() {
-    VkExtent2D fb = framebufferExtent(window_);
     // Minimised: nothing to present to until the window comes back.
-    while ((fb.width == 0 || fb.height == 0) && !window_.shouldClose()) {
-        glfwWaitEvents();
-        fb = framebufferExtent(window_);
-    }
+    while ((framebufferSize_.width == 0 || framebufferSize_.height == 0) && !window_.shouldClose()) glfwWaitEvents();
+    const VkExtent2D fb = framebufferSize_;
     if (window_.shouldClose()) return;
     if (fb.width != presenter_->extent().width || fb.height != presenter_->extent().height) {
         presenter_->recreate(fb);
@@ -239,6 +245,7 @@ OverlayContent Viewer::overlayContent() const {
     c.frameMs = smoothedMs_;
     c.renderMs = lastRenderMs_;
     c.presentMs = lastPresentMs_;
+    c.present = presenter_->lastTimings();
     for (const auto& pass : renderer_->lastPasses()) {
         if (pass.kind == "compute") {
             c.mapsMs += pass.ms;
@@ -286,6 +293,8 @@ void Viewer::noteFrameTime(double ms) {
         frameMs_.push_back(ms);
         renderMsSum_ += lastRenderMs_;
         presentMsSum_ += lastPresentMs_;
+        const PresentTimings& p = presenter_->lastTimings();
+        copyMsSum_ += p.copyMs, overlayMsSum_ += p.overlayMs, presentCallMsSum_ += p.presentCallMs;
         for (const auto& pass : renderer_->lastPasses()) {
             if (pass.kind == "compute")
                 mapsMsSum_ += pass.ms, ++mapBuildsSum_;
@@ -321,14 +330,18 @@ void Viewer::renderAndPresent(const std::string& captureFile) {
             renderer_->target().color, [&](VkCommandBuffer cmd) { overlay_->draw(cmd); }, capture);
         lastPresentMs_ = std::chrono::duration<double, std::milli>(Clock::now() - presentStart).count();
         if (result == Presenter::Result::NotPresented) {
-            presenter_->recreate(framebufferExtent(window_));
+            framebufferSize_ = framebufferExtent(window_);
+            presenter_->recreate(framebufferSize_);
             continue;
         }
         if (capture) {
             writePng(captureFile, presenter_->takeCapture());
             std::printf("obscura-view: wrote %s\n", captureFile.c_str());
         }
-        if (result == Presenter::Result::PresentedStale) presenter_->recreate(framebufferExtent(window_));
+        if (result == Presenter::Result::PresentedStale) {
+            framebufferSize_ = framebufferExtent(window_);
+            presenter_->recreate(framebufferSize_);
+        }
         break;
     }
     frames_++;
@@ -397,6 +410,7 @@ ViewerResult Viewer::run() {
     vkDeviceWaitIdle(ctx_.device());
     const VkExtent2D extent = presenter_->extent();
     const char* presentMode = presentModeName(presenter_->swapchain().presentMode());
+    const char* copyVerb = presenter_->lastTimings().blitted ? "blit" : "copy";
     // Release every Vulkan object now, so messages about their destruction are counted.
     overlay_.reset();
     overlayRunner_.reset();
@@ -414,11 +428,13 @@ ViewerResult Viewer::run() {
             const double mean = std::accumulate(frameMs_.begin(), frameMs_.end(), 0.0) / double(frameMs_.size());
             const double n = double(frameMs_.size());
             std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; of which "
-                        "renderFrame %.2f ms (device: maps %.2f ms, %.2f rebuilds a frame; scene %.2f ms), overlay + blit + "
-                        "present %.2f ms; %ux%u, %s, %s)\n",
+                        "renderFrame %.2f ms (device: maps %.2f ms, %.2f rebuilds a frame; scene %.2f ms), overlay + %s + "
+                        "present %.2f ms (device: %s %.2f ms, overlay %.2f ms; vkQueuePresentKHR %.2f ms), input and the rest "
+                        "%.2f ms; %ux%u, %s, %s)\n",
                         1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), renderMsSum_ / n, mapsMsSum_ / n,
-                        double(mapBuildsSum_) / n, sceneMsSum_ / n, presentMsSum_ / n, extent.width, extent.height,
-                        ctx_.deviceName().c_str(), presentMode);
+                        double(mapBuildsSum_) / n, sceneMsSum_ / n, copyVerb, presentMsSum_ / n, copyVerb, copyMsSum_ / n,
+                        overlayMsSum_ / n, presentCallMsSum_ / n, std::max(0.0, mean - (renderMsSum_ + presentMsSum_) / n),
+                        extent.width, extent.height, ctx_.deviceName().c_str(), presentMode);
         }
     }
     ViewerResult r;

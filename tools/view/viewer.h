@@ -102,6 +102,8 @@ private:
     std::unique_ptr<CommandRunner> overlayRunner_;
     std::unique_ptr<Overlay> overlay_;
 
+    VkExtent2D framebufferSize_{}; // the window's, from its size events (followWindowSize)
+
     // Mouse drag state.
     bool orbiting_ = false, panning_ = false;
     double lastX_ = 0, lastY_ = 0;
@@ -111,8 +113,9 @@ private:
     Clock::time_point lastFrame_{};
     double smoothedMs_ = 0;
     std::vector<double> frameMs_;
-    double renderMsSum_ = 0, presentMsSum_ = 0; // over the frames in frameMs_
-    double mapsMsSum_ = 0, sceneMsSum_ = 0;     // device time of map rebuilds and scene passes, same frames
+    double renderMsSum_ = 0, presentMsSum_ = 0;                      // over the frames in frameMs_
+    double mapsMsSum_ = 0, sceneMsSum_ = 0;                          // device time of map rebuilds and scene passes, same frames
+    double copyMsSum_ = 0, overlayMsSum_ = 0, presentCallMsSum_ = 0; // the presenter's split (PresentTimings), same frames
     uint64_t mapBuildsSum_ = 0;
     double lastRenderMs_ = 0, lastPresentMs_ = 0;
     uint64_t frames_ = 0;
