@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <thread>
 
 #include "util/error.h"
@@ -141,27 +142,44 @@ Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipe
     return Unique<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
 }
 
-std::vector<Unique<VkPipeline>> createGraphicsPipelines(VulkanContext& ctx, const std::vector<GraphicsPipelineDesc>& descs) {
-    std::vector<Unique<VkPipeline>> pipelines(descs.size());
-    std::vector<std::exception_ptr> failures(descs.size());
+namespace {
+
+// job(0) .. job(count - 1) on as many threads as the machine has cores (this one included);
+// the first failure is rethrown once every thread has finished.
+void onEveryCore(size_t count, const std::function<void(size_t)>& job) {
+    std::vector<std::exception_ptr> failures(count);
     std::atomic<size_t> next{0};
     auto work = [&] {
-        for (size_t i = next++; i < descs.size(); i = next++) {
+        for (size_t i = next++; i < count; i = next++) {
             try {
-                pipelines[i] = createGraphicsPipeline(ctx, descs[i]);
+                job(i);
             } catch (...) {
                 failures[i] = std::current_exception();
             }
         }
     };
-    const size_t helpers = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), descs.size()) - 1;
+    const size_t cores = std::max(1u, std::thread::hardware_concurrency());
     {
         std::vector<std::jthread> threads;
-        for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+        for (size_t t = 1; t < std::min(cores, count); ++t) threads.emplace_back(work);
         work();
     }
     for (const auto& f : failures)
         if (f) std::rethrow_exception(f);
+}
+
+} // namespace
+
+std::vector<Unique<VkPipeline>> createGraphicsPipelines(VulkanContext& ctx, const std::vector<GraphicsPipelineDesc>& descs) {
+    std::vector<Unique<VkPipeline>> pipelines(descs.size());
+    onEveryCore(descs.size(), [&](size_t i) { pipelines[i] = createGraphicsPipeline(ctx, descs[i]); });
+    return pipelines;
+}
+
+std::vector<Unique<VkPipeline>> createComputePipelines(VulkanContext& ctx, VkPipelineLayout layout,
+                                                       const std::vector<std::vector<uint32_t>>& spirv) {
+    std::vector<Unique<VkPipeline>> pipelines(spirv.size());
+    onEveryCore(spirv.size(), [&](size_t i) { pipelines[i] = createComputePipeline(ctx, layout, spirv[i]); });
     return pipelines;
 }
 

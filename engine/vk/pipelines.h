@@ -21,6 +21,9 @@ Unique<VkDescriptorSetLayout> createDescriptorSetLayout(VulkanContext& ctx, cons
 Unique<VkPipelineLayout> createPipelineLayout(VulkanContext& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                               uint32_t pushConstantBytes, VkShaderStageFlags pushStages);
 Unique<VkPipeline> createComputePipeline(VulkanContext& ctx, VkPipelineLayout layout, const std::vector<uint32_t>& spirv);
+// One per SPIR-V module, all with `layout`, made on every core at once (as createGraphicsPipelines).
+std::vector<Unique<VkPipeline>> createComputePipelines(VulkanContext& ctx, VkPipelineLayout layout,
+                                                       const std::vector<std::vector<uint32_t>>& spirv);
 
 // Everything that varies between the graphics pipelines Obscura makes; the rest is fixed:
 // triangle lists, one colour attachment (dynamic rendering), dynamic viewport and scissor.

@@ -105,6 +105,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         asMap.format = plan.shadingTables[i].format;
         builds.push_back({asMap, int(i)});
     }
+    std::vector<std::vector<uint32_t>> spirv; // one per map; the pipelines are made together below
     for (const auto& [planned, tableIndex] : builds) {
         auto map = std::make_unique<BuiltMap>();
         const MapKind& kind = tableIndex >= 0 ? shadingTableKind() : mapKindOf(planned.kind);
@@ -141,7 +142,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
         if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
         if (kind.addDefines) kind.addDefines(inputs, defines);
-        map->pipeline = createComputePipeline(ctx, pipelineLayout_, compiler.compile(ShaderStage::Compute, kind.shader, defines));
+        spirv.push_back(compiler.compile(ShaderStage::Compute, kind.shader, defines));
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
         writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView,
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
@@ -152,6 +153,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         maps_.push_back(std::move(map));
     }
+    std::vector<Unique<VkPipeline>> pipelines = createComputePipelines(ctx, pipelineLayout_, spirv);
+    for (size_t i = 0; i < maps_.size(); ++i) maps_[i]->pipeline = std::move(pipelines[i]);
 }
 
 MapPasses::~MapPasses() = default;
