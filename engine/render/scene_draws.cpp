@@ -115,39 +115,39 @@ GpuFrameData SceneDraws::frameData(const ViewSetup& view, const std::vector<scen
     return data;
 }
 
-void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
-                        VkExtent2D extent, const DrawFilter& filter) const {
-    // Opaque and masked first, front to back (the depth test then rejects the fragments they
-    // hide before those run their shader; equal depths grouped by pipeline); blended last,
-    // back to front. Depth: the eye-space z of the centre of the draw's bounds.
-    struct Ordered {
-        const DrawItem* item;
-        double depth; // eye-space z: more negative = farther
-        bool blend;
-        int pipeline;
-    };
-    std::vector<Ordered> order;
-    order.reserve(gpuScene_.draws().size());
-    for (const auto& d : gpuScene_.draws()) {
-        if (filter.skipNode >= 0 && scene_.instances[size_t(d.instance)].node == filter.skipNode) continue;
+std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan& plan, const std::vector<DrawItem>& draws,
+                                    const ViewSetup& view, const DrawFilter& filter) {
+    std::vector<OrderedDraw> order;
+    order.reserve(draws.size());
+    for (const auto& d : draws) {
+        if (filter.skipNode >= 0 && scene.instances[size_t(d.instance)].node == filter.skipNode) continue;
         if (filter.skipEnvironmentMaps) {
-            const auto& tg = scene::materialOf(scene_, d.material).texgen;
+            const auto& tg = scene::materialOf(scene, d.material).texgen;
             const MapKind* built = tg ? builtMapKindOf(tg->source) : nullptr;
             if (built && built->samplesEnvironment) continue;
         }
-        const int pipeline = plan_.pipelineOf(d.material);
-        const bool blend = scene::materialOf(scene_, d.material).alphaMode == scene::AlphaMode::Blend;
+        const int pipeline = plan.pipelineOf(d.material);
+        const bool blend = scene::materialOf(scene, d.material).alphaMode == scene::AlphaMode::Blend;
         if (blend ? filter.groups == DrawGroups::Opaque : filter.groups == DrawGroups::Blended) continue;
         const glm::dvec4 eye =
-            view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
+            view.view * glm::dmat4(drawWorld(scene.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
     }
-    std::stable_sort(order.begin(), order.end(), [](const Ordered& a, const Ordered& b) {
+    // Opaque and masked first, front to back (the depth test then rejects the fragments they
+    // hide before those run their shader; equal depths grouped by pipeline); blended last, back
+    // to front. Stable: equal keys keep the scene's order.
+    std::stable_sort(order.begin(), order.end(), [](const OrderedDraw& a, const OrderedDraw& b) {
         if (a.blend != b.blend) return !a.blend;
         if (a.blend) return a.depth < b.depth;            // back to front
         if (a.depth != b.depth) return a.depth > b.depth; // front to back
         return a.pipeline < b.pipeline;
     });
+    return order;
+}
+
+void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptorSet frameSet, const MeshPipelines& pipelines,
+                        VkExtent2D extent, const DrawFilter& filter) const {
+    const std::vector<OrderedDraw> order = orderDraws(scene_, plan_, gpuScene_.draws(), view, filter);
     if (order.empty()) return;
 
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};

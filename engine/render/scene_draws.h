@@ -46,6 +46,19 @@ struct DrawFilter {
     DrawGroups groups = DrawGroups::OpaqueAndBlended;
 };
 
+// A draw in the order SceneDraws::record draws it.
+struct OrderedDraw {
+    const DrawItem* item = nullptr;
+    double depth = 0; // eye-space z of the centre of the draw's bounds: more negative = farther
+    bool blend = false;
+    int pipeline = -1; // RenderPlan::pipelines index
+};
+
+// The draws of `filter`, opaque and masked ones front to back (equal depths by pipeline), then
+// blended ones back to front; equal keys keep the order of `draws`.
+std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan& plan, const std::vector<DrawItem>& draws,
+                                    const ViewSetup& view, const DrawFilter& filter);
+
 // One view's frame uniforms (set 0): its projection and the lights in its eye space.
 class FrameUniforms {
 public:
