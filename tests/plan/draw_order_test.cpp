@@ -54,7 +54,7 @@ TEST(DrawOrder, OpaqueFrontToBackThenBlendedBackToFront) {
     // world z:    -5    -2    -3     -8     -9    -2
     const DrawScene s({0, 1, 2, 3, 0, 1}, {-5, -2, -3, -8, -9, -2});
     ASSERT_NE(s.plan.pipelineOf(0), s.plan.pipelineOf(1)) << s.plan.describe(); // textured, untextured
-    const ViewSetup ahead;                                                       // the eye at the origin, looking down -z
+    const ViewSetup ahead;                                                      // the eye at the origin, looking down -z
     // Opaque nearest first: 1 and 5 (z -2, one pipeline, the scene's order), 0 (-5), 4 (-9);
     // blended farthest first: 3 (-8), 2 (-3).
     EXPECT_EQ(s.order(ahead), (std::vector<int>{1, 5, 0, 4, 3, 2}));

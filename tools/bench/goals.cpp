@@ -142,9 +142,15 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         wall.push_back(r.wallMs);
         rss.push_back(r.maxRssMb);
         if (phases) {
+            // Each phase's least over the runs, as for the whole process (one run's phases are noisy).
             std::ifstream in(stats);
-            const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-            if (!j.is_discarded()) *phases = j;
+            nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+            if (j.is_discarded()) return;
+            if (phases->is_object() && phases->contains("timings_ms"))
+                for (auto& [k, v] : j["timings_ms"].items())
+                    if (v.is_number() && (*phases)["timings_ms"].contains(k))
+                        v = std::min(v.get<double>(), (*phases)["timings_ms"][k].get<double>());
+            *phases = std::move(j);
         }
     };
     double worstProcess = 0, worstRss = 0;
