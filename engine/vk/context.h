@@ -52,6 +52,9 @@ public:
     uint32_t validationMessageCount() const { return validationMessages_.load(); }
 
     uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags wanted) const;
+    VkMemoryPropertyFlags memoryTypeFlags(uint32_t typeIndex) const {
+        return memoryProperties_.memoryTypes[typeIndex].propertyFlags;
+    }
     VkSampleCountFlagBits supportedSampleCount(uint32_t requested) const;
 
     // Names of every physical device, for error messages and --list-devices.

@@ -8,13 +8,17 @@
 namespace obscura {
 namespace {
 
-Unique<VkDeviceMemory> allocate(VulkanContext& ctx, const VkMemoryRequirements& req, MemoryUse use) {
-    VkMemoryPropertyFlags wanted = use == MemoryUse::HostVisible
-                                       ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+constexpr VkMemoryPropertyFlags kHostCoherent = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+// `flags`, if given, receives the property flags of the memory type chosen.
+Unique<VkDeviceMemory> allocate(VulkanContext& ctx, const VkMemoryRequirements& req, MemoryUse use,
+                                VkMemoryPropertyFlags* flags = nullptr) {
+    VkMemoryPropertyFlags wanted =
+        use == MemoryUse::HostVisible ? kHostCoherent : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
     info.memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, wanted);
+    if (flags) *flags = ctx.memoryTypeFlags(info.memoryTypeIndex);
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
     ctx.noteAllocation(int64_t(req.size));
@@ -42,9 +46,14 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
     buffer.size = size;
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device, raw, &req);
-    buffer.memory = allocate(ctx, req, use);
+    VkMemoryPropertyFlags flags = 0;
+    buffer.memory = allocate(ctx, req, use, &flags);
     VK_CHECK(vkBindBufferMemory(device, raw, buffer.memory, 0));
-    if (use == MemoryUse::HostVisible) VK_CHECK(vkMapMemory(device, buffer.memory, 0, VK_WHOLE_SIZE, 0, &buffer.mapped));
+    // Device-local memory that the host also sees coherently (lavapipe's only memory type, and
+    // integrated GPUs') is mapped too: uploadBuffer then writes it directly, without a staging
+    // buffer, a copy command and a wait.
+    if (use == MemoryUse::HostVisible || (flags & kHostCoherent) == kHostCoherent)
+        VK_CHECK(vkMapMemory(device, buffer.memory, 0, VK_WHOLE_SIZE, 0, &buffer.mapped));
     return buffer;
 }
 

@@ -11,7 +11,7 @@ namespace obscura {
 struct Buffer {
     Unique<VkBuffer> buffer;
     Unique<VkDeviceMemory> memory;
-    void* mapped = nullptr; // host-visible buffers stay mapped for their lifetime
+    void* mapped = nullptr; // host-visible buffers (and device-local ones the host sees) stay mapped for their lifetime
     VkDeviceSize size = 0;
 };
 
