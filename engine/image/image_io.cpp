@@ -18,17 +18,24 @@
 
 namespace obscura {
 
-std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what) {
+namespace {
+
+void checkPixelCount(const Rgba8Image& image, const std::string& what) {
     if (image.pixels.size() != size_t(image.width) * image.height * 4)
         throw std::runtime_error("writePng: " + what + ": pixel count does not match the size");
+}
+
+} // namespace
+
+std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what) {
+    checkPixelCount(image, what);
     PngRowEncoder encoder(image.width, image.height, what);
     encoder.writeRows(image.pixels.data(), image.height);
     return encoder.takeBytes();
 }
 
 void writePng(const std::filesystem::path& file, const Rgba8Image& image) {
-    if (image.pixels.size() != size_t(image.width) * image.height * 4)
-        throw std::runtime_error("writePng: " + file.string() + ": pixel count does not match the size");
+    checkPixelCount(image, file.string());
     writePngRows(file, image.width, image.height, [&](const Rgba8RowSink& sink) { sink(image.pixels.data(), image.height); });
 }
 

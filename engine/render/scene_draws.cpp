@@ -43,15 +43,12 @@ SceneDraws::SceneDraws(VulkanContext& ctx, ShaderCompiler& compiler, const scene
 
 MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
     // SPIR-V first (the compiler and its cache are single-threaded), then every pipeline at once.
-    std::vector<std::vector<uint32_t>> spirv;
-    spirv.reserve(2 * plan_.pipelines.size());
+    std::vector<std::vector<uint32_t>> spirv; // vertex and fragment modules of pipeline i at 2i, 2i + 1
     std::vector<GraphicsPipelineDesc> descs;
     for (const auto& planned : plan_.pipelines) {
         spirv.push_back(compiler_.compile(ShaderStage::Vertex, "mesh.vert", planned.defines));
         spirv.push_back(compiler_.compile(ShaderStage::Fragment, "mesh.frag", planned.defines));
         GraphicsPipelineDesc desc;
-        desc.vertexSpirv = &spirv[spirv.size() - 2];
-        desc.fragmentSpirv = &spirv.back();
         desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
                                {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
         desc.vertexAttributes = {
@@ -77,6 +74,10 @@ MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
         desc.depthWrite = !blend;
         desc.alphaBlend = blend;
         descs.push_back(std::move(desc));
+    }
+    for (size_t i = 0; i < descs.size(); ++i) {
+        descs[i].vertexSpirv = &spirv[2 * i];
+        descs[i].fragmentSpirv = &spirv[2 * i + 1];
     }
     MeshPipelines out = createGraphicsPipelines(ctx_, descs);
     pipelinesCreated_ += uint32_t(out.size());

@@ -69,23 +69,22 @@ bool readConfined(std::vector<unsigned char>* out, std::string* err, const std::
         *out = *bytes;
         return true;
     }
-    const InputGuard* guard = &access.guard;
+    const InputGuard& guard = access.guard;
     std::error_code ec;
-    const fs::path real = fs::weakly_canonical(untangle(path, *guard), ec);
+    const fs::path real = fs::weakly_canonical(untangle(path, guard), ec);
     if (ec) {
         *err = "cannot resolve '" + path + "': " + ec.message();
         return false;
     }
-    const bool ok = std::any_of(guard->allowed.begin(), guard->allowed.end(),
+    const bool ok = std::any_of(guard.allowed.begin(), guard.allowed.end(),
                                 [&](const fs::path& folder) { return isInsideFolder(real, folder); });
     if (!ok) {
         *err = "'" + path + "' is outside the scene's folder (pass --allow-outside FOLDER to permit it)";
         return false;
     }
     const uint64_t size = fs::is_regular_file(real, ec) ? fs::file_size(real, ec) : 0;
-    if (ec || size > guard->maxFileBytes) {
-        *err =
-            "cannot read '" + path + "' (not a regular file, or larger than " + std::to_string(guard->maxFileBytes) + " bytes)";
+    if (ec || size > guard.maxFileBytes) {
+        *err = "cannot read '" + path + "' (not a regular file, or larger than " + std::to_string(guard.maxFileBytes) + " bytes)";
         return false;
     }
     std::ifstream in(real, std::ios::binary);

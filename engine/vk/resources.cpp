@@ -49,10 +49,10 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
     VkMemoryPropertyFlags flags = 0;
     buffer.memory = allocate(ctx, req, use, &flags);
     VK_CHECK(vkBindBufferMemory(device, raw, buffer.memory, 0));
-    // Device-local memory that the host also sees coherently (lavapipe's only memory type, and
-    // integrated GPUs') is mapped too: uploadBuffer then writes it directly, without a staging
-    // buffer, a copy command and a wait.
-    if (use == MemoryUse::HostVisible || (flags & kHostCoherent) == kHostCoherent)
+    // Mapped whenever the host sees the memory coherently: every HostVisible buffer, and device-local
+    // memory that is host-visible too (lavapipe's only memory type, integrated GPUs'), which
+    // uploadBuffer then writes directly, without a staging buffer, a copy command and a wait.
+    if ((flags & kHostCoherent) == kHostCoherent)
         VK_CHECK(vkMapMemory(device, buffer.memory, 0, VK_WHOLE_SIZE, 0, &buffer.mapped));
     return buffer;
 }
