@@ -1,7 +1,7 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
 //   obscura-view SCENE [--width W --height H] [--background environment|R,G,B,A] [--device NAME] [--camera N] [--samples N]
 //                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting fragment|gl]
-//                [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
+//                [--present-path auto|swapchain|shm] [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
 //                [--validation]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
 // validation message included).
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     keepFreedHeapMemoryForReuse();
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
-    std::string color = "srgb", present = "fifo", lighting = "fragment", background;
+    std::string color = "srgb", present = "fifo", presentPath = "auto", lighting = "fragment", background;
     uint32_t width = 0, height = 0;
     bool noOverlay = false;
     app.add_option("scene", options.scene, "glTF scene (.gltf or .glb)")->required();
@@ -54,7 +54,11 @@ int main(int argc, char** argv) {
     app.add_option("--lighting", lighting,
                    "lighting of plain glTF materials: fragment (per pixel) or gl (OpenGL 2.1, per vertex); O toggles it")
         ->check(CLI::IsMember({"fragment", "gl"}));
-    app.add_option("--present", present, "present mode: fifo (default), mailbox or immediate")
+    app.add_option("--present-path", presentPath,
+                   "how frames reach the window: auto (default: MIT-SHM for a software device on an X server with MIT-SHM, "
+                   "else a swapchain), swapchain or shm")
+        ->check(CLI::IsMember({"auto", "swapchain", "shm"}));
+    app.add_option("--present", present, "swapchain present mode: fifo (default), mailbox or immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
     app.add_flag("--no-overlay", noOverlay, "start with the overlay hidden (H shows it)");
     app.add_flag("--print-fps", options.printFps, "print the measured frame rate at exit");
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
 
     try {
         options.presentMode = view::presentModeFromString(present);
+        options.presentPath = view::presentPathFromString(presentPath);
         // Everything about the input is checked before a window opens.
         scene::Scene scene = scene::loadScene(options.scene);
         if (!background.empty()) options.background = scene::parseBackgroundOption(background, "--background");

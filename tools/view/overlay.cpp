@@ -1,6 +1,7 @@
 #include "overlay.h"
 
 #include <algorithm>
+#include <string>
 
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -82,10 +83,11 @@ void Overlay::build(const OverlayContent& c) {
         ImGui::Text("renderFrame %.2f ms, overlay + %s + present %.2f ms", c.renderMs, copy, c.presentMs);
         ImGui::Text("  of renderFrame (device): maps %.2f ms (%d rebuilt), scene %.2f ms, rest %.2f ms", c.mapsMs, c.mapBuilds,
                     c.sceneMs, std::max(0.0, c.renderMs - c.mapsMs - c.sceneMs));
-        // vkQueuePresentKHR waits for the copy and the overlay on lavapipe, then the window
-        // system takes the pixels; the rest is ImGui's UI and the recording.
-        ImGui::Text("  of presenting: %s %.2f ms, overlay %.2f ms (device); vkQueuePresentKHR %.2f ms", copy, c.present.copyMs,
-                    c.present.overlayMs, c.present.presentCallMs);
+        // The presenter's split (its path is named in the status below), a line per "; " part
+        // to keep the window narrow; the rest is ImGui's UI and the recording.
+        std::string split = "  of presenting: " + c.presentSplit;
+        for (size_t at = split.find("; "); at != std::string::npos; at = split.find("; ", at)) split.replace(at, 2, "\n    ");
+        ImGui::TextUnformatted(split.c_str());
         ImGui::TextUnformatted(c.device.c_str());
         ImGui::TextUnformatted(c.status.c_str());
         // Closed at first: open, its long pipeline lines widen the window over most of the

@@ -22,6 +22,7 @@ struct OverlayContent {
     double frameMs = 0, fps = 0;
     double renderMs = 0, presentMs = 0; // the last frame's renderFrame() and overlay + copy + present
     PresentTimings present;             // where the presenting went (the frame before)
+    std::string presentSplit;           // the presenter's words for it
     // Inside renderFrame, device time of the last frame: map and table (re)builds, the scene
     // pass, and how many maps were rebuilt (a view-dependent map only when the view turned).
     double mapsMs = 0, sceneMs = 0;

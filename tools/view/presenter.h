@@ -1,87 +1,82 @@
 #pragma once
-// Puts a rendered image on the screen: acquires a swapchain image, copies the renderer's
-// offscreen target into it (vkCmdCopyImage where the target has the swapchain's format and
-// size, as the viewer makes it; else vkCmdBlitImage converts and scales), runs the overlay's
-// render pass on top, presents. One frame in flight: the renderer itself waits for its frame,
-// so a second one would buy nothing. Optionally copies the presented image back (screenshots).
-// Times its part of the frame (PresentTimings) for the overlay's split.
+// How the viewer puts a rendered image on the screen. Two presenters share this interface
+// (present_path.cpp picks one): SwapchainPresenter, a VkSwapchainKHR (real GPUs, X servers
+// without MIT-SHM), and ShmPresenter, for a software device on an X server with MIT-SHM (the
+// pixels reach the server through shared memory instead of the X socket). Both copy the
+// renderer's offscreen target into an image of the window's size, run the overlay's render pass
+// on it and can keep the presented pixels (screenshots). One frame in flight.
 #include <functional>
-#include <memory>
-#include <vector>
+#include <string>
 
 #include <vulkan/vulkan.h>
 
 #include "image/image_io.h"
-#include "swapchain.h"
-#include "vk/commands.h"
-#include "vk/context.h"
 #include "vk/handle.h"
 #include "vk/resources.h"
 
 namespace obscura::view {
 
-// The last completed frame's presenting: device time of the copy (or blit) into the swapchain
-// image and of the overlay pass (timestamps), and the wall time of vkQueuePresentKHR, which
-// on lavapipe waits for both and hands the pixels to the window system (Xvfb copies them).
+enum class PresentPath { Auto, Swapchain, Shm };
+PresentPath presentPathFromString(const std::string& name); // throws InputError
+const char* presentPathName(PresentPath path);               // "auto", "swapchain", "shm"
+
+// The last completed frame's presenting. Device times come from timestamps; host times are wall time.
 struct PresentTimings {
-    double copyMs = 0, overlayMs = 0, presentCallMs = 0;
-    bool blitted = false; // formats or sizes differed: vkCmdBlitImage converted or scaled
+    double copyMs = 0;     // device: the renderer's target copied (or blitted) into the presented image
+    double overlayMs = 0;  // device: the overlay pass
+    double readbackMs = 0; // device, shm: the presented image copied into host memory
+    double hostCopyMs = 0; // shm: that memory copied into the X shared-memory segment
+    double serverWaitMs = 0; // shm: waiting until the X server had read the segment's previous frame
+    double handOverMs = 0; // shm: XShmPutImage and the flush; swapchain: vkQueuePresentKHR (on lavapipe it waits
+                           // for the device, then sends the pixels through the X socket)
+    bool blitted = false;  // formats or sizes differed: vkCmdBlitImage converted or scaled
+
+    PresentTimings& operator+=(const PresentTimings& other);
+    PresentTimings dividedBy(double n) const;
 };
 
 class Presenter {
 public:
-    Presenter(VulkanContext& ctx, VkSurfaceKHR surface, bool srgb, PresentModeChoice mode, VkExtent2D wanted);
-    ~Presenter();
-    Presenter(const Presenter&) = delete;
-    Presenter& operator=(const Presenter&) = delete;
-
-    const Swapchain& swapchain() const { return *swapchain_; }
-    VkExtent2D extent() const { return swapchain_->extent(); }
-    // The overlay draws in this pass (one colour attachment: the swapchain image, loaded).
-    VkRenderPass overlayPass() const { return renderPass_; }
-    uint32_t recreations() const { return recreations_; }
-
-    // Waits for the device, then replaces the swapchain (the old one is handed over).
-    void recreate(VkExtent2D wanted);
+    virtual ~Presenter() = default;
 
     enum class Result {
         Presented,
         PresentedStale, // presented, but the swapchain no longer matches the window: recreate it
         NotPresented,   // the swapchain was out of date before anything was drawn: recreate, retry
     };
+
+    virtual PresentPath path() const = 0;
+    // One line for the overlay and --print-fps: the path and its state ("swapchain, present fifo, recreated 1x").
+    virtual std::string describe() const = 0;
+    // Where the presenting time of `t` went, in this path's terms.
+    virtual std::string describeTimings(const PresentTimings& t) const = 0;
+
+    virtual VkExtent2D extent() const = 0;
+    virtual VkFormat format() const = 0; // of the presented image: the renderer's target is made so too
+    // The overlay draws in this pass (one colour attachment of format(), loaded).
+    virtual VkRenderPass overlayPass() const = 0;
+    virtual uint32_t minImageCount() const = 0;
+    virtual uint32_t imageCount() const = 0;
+
+    // Waits for the device, then makes the presented images at the window's new size.
+    virtual void recreate(VkExtent2D wanted) = 0;
     // `source` must be in TRANSFER_SRC_OPTIMAL (the renderer leaves its target so) and stays so.
     // With capture, the presented pixels are kept for takeCapture().
-    Result present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay, bool capture);
+    virtual Result present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay, bool capture) = 0;
     // The pixels of the last captured frame, RGBA (waits for that frame).
-    Rgba8Image takeCapture();
-    // The last frame whose commands completed (the one before the frame just presented, or
-    // that one after takeCapture).
-    const PresentTimings& lastTimings() const { return lastTimings_; }
-
-private:
-    void createFramebuffers();
-    void waitForFrame();
-
-    VulkanContext& ctx_;
-    VkSurfaceKHR surface_;
-    VkSurfaceFormatKHR format_{};
-    PresentModeChoice mode_;
-    std::unique_ptr<Swapchain> swapchain_;
-    Unique<VkRenderPass> renderPass_;
-    std::vector<Unique<VkFramebuffer>> framebuffers_;
-    std::vector<Unique<VkSemaphore>> renderDone_; // one per swapchain image
-    Unique<VkSemaphore> imageAcquired_;
-    Unique<VkCommandPool> pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    Unique<VkFence> frameDone_;
-    bool frameInFlight_ = false;
-    uint32_t recreations_ = 0;
-    GpuTimer timer_; // intervals: 0 the copy or blit, 1 the overlay pass
-    PresentTimings inFlightTimings_, lastTimings_;
-
-    Buffer captureBuffer_;
-    uint32_t captureWidth_ = 0, captureHeight_ = 0;
-    bool captureBgra_ = false, captureReady_ = false;
+    virtual Rgba8Image takeCapture() = 0;
+    virtual const PresentTimings& lastTimings() const = 0;
 };
+
+// Records the copy of `source` (TRANSFER_SRC_OPTIMAL) into `target` (TRANSFER_DST_OPTIMAL, of
+// `format` and `extent`): vkCmdCopyImage where format and size agree, else vkCmdBlitImage
+// (NEAREST at the same size converts exactly; a smaller render is filtered up). True: blitted.
+bool recordCopyIntoPresented(VkCommandBuffer cmd, VkPhysicalDevice physicalDevice, const Image& source, VkImage target,
+                             VkFormat format, VkExtent2D extent);
+// The overlay pass: one colour attachment of `format`, loaded, drawn over and stored, in
+// COLOR_ATTACHMENT_OPTIMAL before and after (layouts change by barriers outside the pass).
+Unique<VkRenderPass> createOverlayPass(VkDevice device, VkFormat format);
+// RGBA pixels from 32-bit pixels in memory (B G R A order where bgra), rows of rowBytes.
+Rgba8Image capturedPixels(const void* pixels, uint32_t width, uint32_t height, size_t rowBytes, bool bgra);
 
 } // namespace obscura::view

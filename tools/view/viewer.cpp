@@ -38,16 +38,6 @@ VkExtent2D framebufferExtent(const Window& window) {
 
 Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
 
-const char* presentModeName(VkPresentModeKHR m) {
-    switch (m) {
-    case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
-    case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
-    case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
-    case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo relaxed";
-    default: return "other";
-    }
-}
-
 const char* kHelp = "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
                     "1-9: the scene's cameras    0 or R: back to the start camera\n"
                     "L / shift+L: turn the first light    S: render scale    H: overlay    P or F12: screenshot\n"
@@ -78,10 +68,9 @@ std::pair<uint32_t, uint32_t> initialWindowSize(const scene::Scene& scene, int c
 Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<ScriptCommand> script)
     : options_(options), original_(std::move(scene)), script_(std::move(script)),
       window_(int(options.width), int(options.height), "obscura-view: " + options.scene), ctx_(contextOptions(options_, glfw_)),
-      surface_(ctx_.instance(), window_),
-      presenter_(std::make_unique<Presenter>(ctx_, surface_.get(), options.color == ColorMode::Srgb, options.presentMode,
-                                             VkExtent2D{options.width, options.height})),
-      toggles_(original_) {
+      presenting_(choosePresenter(ctx_, window_, options.presentPath, options.color == ColorMode::Srgb, options.presentMode,
+                                  VkExtent2D{options.width, options.height})),
+      presenter_(presenting_.presenter.get()), toggles_(original_) {
     lights_ = original_.lights;
     renderScale_ = options.renderScale;
     camera_.reset(original_, options.camera);
@@ -108,7 +97,7 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
 
     overlayRunner_ = std::make_unique<CommandRunner>(ctx_);
     overlay_ = std::make_unique<Overlay>(ctx_, *overlayRunner_, window_.handle(), presenter_->overlayPass(),
-                                         presenter_->swapchain().minImageCount(), presenter_->swapchain().imageCount());
+                                         presenter_->minImageCount(), presenter_->imageCount());
     overlay_->setVisible(options.overlay);
     rebuildRenderer();
 }
@@ -135,8 +124,8 @@ void Viewer::rebuildRenderer() {
     renderOptions.width = size.width;
     renderOptions.height = size.height;
     renderOptions.camera = camera_.cameraIndex();
-    // The swapchain's channel order: the presenter then copies the target instead of blitting it.
-    renderOptions.bgraTarget = isBgra(presenter_->swapchain().format());
+    // The presented image's channel order: the presenter then copies the target instead of blitting it.
+    renderOptions.bgraTarget = isBgra(presenter_->format());
     sceneResources_ = std::make_unique<SceneResources>(ctx_, compiler_, working_, plan_);
     renderer_ = std::make_unique<FrameRenderer>(*sceneResources_, renderOptions);
     framesSinceRebuild_ = 0;
@@ -149,7 +138,7 @@ void Viewer::followWindowSize() {
     if (window_.shouldClose()) return;
     if (fb.width != presenter_->extent().width || fb.height != presenter_->extent().height) {
         presenter_->recreate(fb);
-        overlay_->setMinImageCount(presenter_->swapchain().minImageCount());
+        overlay_->setMinImageCount(presenter_->minImageCount());
     }
     const VkExtent2D r = renderSize();
     if (renderer_->target().width != r.width || renderer_->target().height != r.height) {
@@ -246,6 +235,7 @@ OverlayContent Viewer::overlayContent() const {
     c.renderMs = lastRenderMs_;
     c.presentMs = lastPresentMs_;
     c.present = presenter_->lastTimings();
+    c.presentSplit = presenter_->describeTimings(c.present);
     for (const auto& pass : renderer_->lastPasses()) {
         if (pass.kind == "compute") {
             c.mapsMs += pass.ms;
@@ -257,9 +247,8 @@ OverlayContent Viewer::overlayContent() const {
     c.fps = smoothedMs_ > 0 ? 1000.0 / smoothedMs_ : 0;
     c.device = ctx_.deviceName();
     std::ostringstream status;
-    status << presenter_->extent().width << "x" << presenter_->extent().height << ", present "
-           << presentModeName(presenter_->swapchain().presentMode()) << ", swapchain recreated " << presenter_->recreations()
-           << "x\ncamera: "
+    status << presenter_->extent().width << "x" << presenter_->extent().height << ", present path: " << presenter_->describe()
+           << "\ncamera: "
            << (original_.cameras.empty() ? std::string("framing of the bounds")
                                          : "scene camera " + std::to_string(std::max(camera_.cameraIndex(), 0)))
            << (camera_.moved() ? " (orbited)" : "") << "\n";
@@ -293,8 +282,7 @@ void Viewer::noteFrameTime(double ms) {
         frameMs_.push_back(ms);
         renderMsSum_ += lastRenderMs_;
         presentMsSum_ += lastPresentMs_;
-        const PresentTimings& p = presenter_->lastTimings();
-        copyMsSum_ += p.copyMs, overlayMsSum_ += p.overlayMs, presentCallMsSum_ += p.presentCallMs;
+        presentSum_ += presenter_->lastTimings();
         for (const auto& pass : renderer_->lastPasses()) {
             if (pass.kind == "compute")
                 mapsMsSum_ += pass.ms, ++mapBuildsSum_;
@@ -409,14 +397,18 @@ ViewerResult Viewer::run() {
     }
     vkDeviceWaitIdle(ctx_.device());
     const VkExtent2D extent = presenter_->extent();
-    const char* presentMode = presentModeName(presenter_->swapchain().presentMode());
-    const char* copyVerb = presenter_->lastTimings().blitted ? "blit" : "copy";
+    const std::string presentPath = presenter_->describe() + "; " + presenting_.reason;
+    const std::string presentSplit =
+        frameMs_.empty() ? "" : presenter_->describeTimings(presentSum_.dividedBy(double(frameMs_.size())));
+    const char* copyVerb = presentSum_.blitted ? "blit" : "copy";
     // Release every Vulkan object now, so messages about their destruction are counted.
     overlay_.reset();
     overlayRunner_.reset();
     renderer_.reset();
     sceneResources_.reset();
-    presenter_.reset();
+    presenter_ = nullptr;
+    presenting_.presenter.reset();
+    presenting_.surface.reset();
 
     if (options_.printFps) {
         if (frameMs_.empty()) {
@@ -429,12 +421,11 @@ ViewerResult Viewer::run() {
             const double n = double(frameMs_.size());
             std::printf("obscura-view: fps %.1f (mean %.2f ms, median %.2f ms over %zu frames after warm-up; of which "
                         "renderFrame %.2f ms (device: maps %.2f ms, %.2f rebuilds a frame; scene %.2f ms), overlay + %s + "
-                        "present %.2f ms (device: %s %.2f ms, overlay %.2f ms; vkQueuePresentKHR %.2f ms), input and the rest "
-                        "%.2f ms; %ux%u, %s, %s)\n",
+                        "present %.2f ms (%s), input and the rest %.2f ms; %ux%u, %s, present path: %s)\n",
                         1000.0 / mean, mean, sorted[sorted.size() / 2], frameMs_.size(), renderMsSum_ / n, mapsMsSum_ / n,
-                        double(mapBuildsSum_) / n, sceneMsSum_ / n, copyVerb, presentMsSum_ / n, copyVerb, copyMsSum_ / n,
-                        overlayMsSum_ / n, presentCallMsSum_ / n, std::max(0.0, mean - (renderMsSum_ + presentMsSum_) / n),
-                        extent.width, extent.height, ctx_.deviceName().c_str(), presentMode);
+                        double(mapBuildsSum_) / n, sceneMsSum_ / n, copyVerb, presentMsSum_ / n, presentSplit.c_str(),
+                        std::max(0.0, mean - (renderMsSum_ + presentMsSum_) / n), extent.width, extent.height,
+                        ctx_.deviceName().c_str(), presentPath.c_str());
         }
     }
     ViewerResult r;

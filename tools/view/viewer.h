@@ -12,7 +12,7 @@
 #include "effect_toggles.h"
 #include "orbit_camera.h"
 #include "overlay.h"
-#include "presenter.h"
+#include "present_path.h"
 #include "script.h"
 #include "window.h"
 
@@ -32,7 +32,8 @@ struct ViewerOptions {
     std::string device;
     ColorMode color = ColorMode::Srgb;
     LightingMode lighting = LightingMode::Fragment;
-    PresentModeChoice presentMode = PresentModeChoice::Fifo;
+    PresentModeChoice presentMode = PresentModeChoice::Fifo; // the swapchain path's
+    PresentPath presentPath = PresentPath::Auto;
     bool validation = false;
     bool synchronizationValidation = false; // OBSCURA_SYNC_VALIDATION=1
     bool overlay = true;
@@ -89,9 +90,9 @@ private:
     GlfwLibrary glfw_;
     Window window_;
     VulkanContext ctx_;
-    Surface surface_;
     ShaderCompiler compiler_;
-    std::unique_ptr<Presenter> presenter_;
+    PresenterChoice presenting_; // its surface (swapchain path) outlives its presenter
+    Presenter* presenter_ = nullptr;
     EffectToggles toggles_;
     OrbitCamera camera_;
     std::vector<scene::Light> lights_;
@@ -113,9 +114,9 @@ private:
     Clock::time_point lastFrame_{};
     double smoothedMs_ = 0;
     std::vector<double> frameMs_;
-    double renderMsSum_ = 0, presentMsSum_ = 0;                      // over the frames in frameMs_
-    double mapsMsSum_ = 0, sceneMsSum_ = 0;                          // device time of map rebuilds and scene passes, same frames
-    double copyMsSum_ = 0, overlayMsSum_ = 0, presentCallMsSum_ = 0; // the presenter's split (PresentTimings), same frames
+    double renderMsSum_ = 0, presentMsSum_ = 0; // over the frames in frameMs_
+    double mapsMsSum_ = 0, sceneMsSum_ = 0;     // device time of map rebuilds and scene passes, same frames
+    PresentTimings presentSum_;                 // the presenter's split, same frames
     uint64_t mapBuildsSum_ = 0;
     double lastRenderMs_ = 0, lastPresentMs_ = 0;
     uint64_t frames_ = 0;
