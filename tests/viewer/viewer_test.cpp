@@ -3,6 +3,8 @@
 // OBSCURA_VALIDATION=1, and the viewer exits 3 on any validation message).
 // Screenshots are compared with obscura-render by the render tests' metric
 // (tests/support/image_compare.h: mean |d| <= 0.5, <= 0.2 % of pixels with d > 8).
+// The viewer presents through MIT-SHM on lavapipe under Xvfb by default; the tests of
+// ViewerOnBothPaths and ViewerOnScreen run on that path and on the swapchain path.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -37,6 +39,7 @@ protected:
     // Runs obscura-view with `arguments` on the showcase; a script given as text is written to a file.
     CommandResult view(const std::string& name, const std::string& arguments, const std::string& script = "") {
         std::string command = xvfb_->environment() + binary("obscura-view") + " " + sourcePath(kScene) + " " + arguments;
+        if (!presentPath_.empty()) command += " --present-path " + presentPath_;
         if (!script.empty()) {
             const std::string file = outputDir() + "/viewer_" + name + ".script";
             std::ofstream(file) << script;
@@ -147,18 +150,72 @@ protected:
     }
 
     std::unique_ptr<XvfbDisplay> xvfb_;
+    std::string presentPath_; // --present-path; empty: the viewer's choice
 };
 
-TEST_F(Viewer, ScreenshotMatchesTheOffscreenRender) {
-    const auto r = view("frames", "--width 320 --height 240 --camera 0 --no-overlay --frames 3 --screenshot " + shot("frames"));
+// "present path: NAME" as the viewer prints it at start.
+::testing::AssertionResult presentedBy(const std::string& output, const std::string& path) {
+    if (output.find("obscura-view: present path: " + path + " (") != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "not presented by the " << path << " path:\n" << output;
+}
+
+// The tests that exercise presenting, once per path (--present-path shm and swapchain).
+class ViewerOnBothPaths : public Viewer, public ::testing::WithParamInterface<std::string> {
+protected:
+    void SetUp() override {
+        Viewer::SetUp();
+        presentPath_ = GetParam();
+    }
+    std::string named(const std::string& name) const { return name + "_" + GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(PresentPaths, ViewerOnBothPaths, ::testing::Values("shm", "swapchain"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+TEST_P(ViewerOnBothPaths, ScreenshotMatchesTheOffscreenRender) {
+    const std::string name = named("frames");
+    const auto r = view(name, "--width 320 --height 240 --camera 0 --no-overlay --frames 3 --screenshot " + shot(name));
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(presentedBy(r.output, GetParam()));
     EXPECT_NE(r.output.find("validation messages: 0"), std::string::npos) << "the suite runs the viewer with validation on\n"
                                                                           << r.output;
-    const Rgba8Image image = readPng(shot("frames"));
+    const Rgba8Image image = readPng(shot(name));
     ASSERT_EQ(image.width, 320u);
     ASSERT_EQ(image.height, 240u);
     EXPECT_GT(nonBackgroundShare(image), 0.2) << "the presented image is (nearly) blank";
-    EXPECT_TRUE(matches(image, offscreen(320, 240), "frames"));
+    EXPECT_TRUE(matches(image, offscreen(320, 240), name));
+}
+
+// Under Xvfb (no DRI3: lavapipe's swapchain would send each frame through the X socket) on
+// lavapipe, a software device, the viewer picks MIT-SHM by itself, and says where the time went.
+TEST_F(Viewer, PicksTheShmPathForASoftwareDeviceUnderXvfb) {
+    const auto r = view("default_path", "--width 160 --height 120 --frames 12 --print-fps --no-overlay");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(presentedBy(r.output, "shm"));
+    EXPECT_NE(r.output.find("software device, X server with MIT-SHM"), std::string::npos) << r.output;
+    const size_t fps = r.output.find("obscura-view: fps ");
+    ASSERT_NE(fps, std::string::npos) << r.output;
+    const std::string line = r.output.substr(fps, r.output.find('\n', fps) - fps);
+    EXPECT_NE(line.find("XShmPutImage"), std::string::npos) << "the split names the shm path's parts: " << line;
+    EXPECT_NE(line.find("present path: shm ("), std::string::npos) << line;
+}
+
+// An X server without MIT-SHM: auto falls back to the swapchain (and still presents the
+// picture), a forced shm path is a device failure that names the missing extension.
+TEST(ViewerPresentPath, WithoutMitShmAutoUsesTheSwapchainAndShmIsRefused) {
+    XvfbDisplay x("", {"-extension", "MIT-SHM"});
+    if (!x.running()) GTEST_SKIP() << "no X server for the viewer: " << x.error();
+    const std::string viewer = x.environment() + binary("obscura-view") + " " + sourcePath(kScene) +
+                               " --width 320 --height 240 --camera 0 --no-overlay --frames 2";
+    const std::string shot = outputDir() + "/viewer_no_mit_shm.png";
+    const auto fallback = runCommand(viewer + " --screenshot " + shot);
+    ASSERT_EQ(fallback.exitCode, 0) << fallback.output;
+    EXPECT_TRUE(presentedBy(fallback.output, "swapchain"));
+    EXPECT_NE(fallback.output.find("does not offer MIT-SHM"), std::string::npos) << "the reason is given\n" << fallback.output;
+    EXPECT_GT(nonBackgroundShare(readPng(shot)), 0.2) << "the swapchain path presented a (nearly) blank image";
+    const auto forced = runCommand(viewer + " --present-path shm");
+    EXPECT_EQ(forced.exitCode, 3) << forced.output;
+    EXPECT_NE(forced.output.find("does not offer MIT-SHM"), std::string::npos) << forced.output;
 }
 
 // The background (OBSCURA_environment.background, --background) in the window is obscura-render's:
@@ -195,17 +252,19 @@ TEST_F(Viewer, ScreenshotShowsTheSameBackgroundAsObscuraRender) {
     }
 }
 
-TEST_F(Viewer, ResizeDuringTheRunLeavesNoValidationMessage) {
+TEST_P(ViewerOnBothPaths, ResizeDuringTheRunLeavesNoValidationMessage) {
     const std::string script = "frame\nresize 400 300\nframe 2\nresize 160 120\nframe\nresize 200 150\n";
-    const auto r = view("resize", "--width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot("resize"), script);
+    const std::string name = named("resize");
+    const auto r = view(name, "--width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot(name), script);
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(presentedBy(r.output, GetParam()));
     EXPECT_NE(r.output.find("validation messages: 0"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("validation "), r.output.find("validation messages: 0")) << "a validation message:\n" << r.output;
-    const Rgba8Image image = readPng(shot("resize"));
-    ASSERT_EQ(image.width, 200u) << "the swapchain did not follow the window";
+    const Rgba8Image image = readPng(shot(name));
+    ASSERT_EQ(image.width, 200u) << "the presented image did not follow the window";
     ASSERT_EQ(image.height, 150u);
     // The renderer was rebuilt at the new size and aspect: the same picture as obscura-render's.
-    EXPECT_TRUE(matches(image, offscreen(200, 150), "resize"));
+    EXPECT_TRUE(matches(image, offscreen(200, 150), name));
 }
 
 TEST_F(Viewer, TextureToggleChangesThePictureAndTogglingBackRestoresIt) {
@@ -266,8 +325,8 @@ TEST_F(Viewer, MouseDragOrbitsAndTheWheelZooms) {
     }
 }
 
-TEST_F(Viewer, HalfRenderScaleIsScaledUpToFillTheWindow) {
-    const Rgba8Image image = scripted("render_scale", "frame\n", "--render-scale 0.5");
+TEST_P(ViewerOnBothPaths, HalfRenderScaleIsScaledUpToFillTheWindow) {
+    const Rgba8Image image = scripted(named("render_scale"), "frame\n", "--render-scale 0.5");
     ASSERT_EQ(image.width, 320u);
     ASSERT_EQ(image.height, 240u);
     // The method: a 160x120 render blitted up with LINEAR filtering. The same scene rendered
@@ -276,7 +335,7 @@ TEST_F(Viewer, HalfRenderScaleIsScaledUpToFillTheWindow) {
     // picture, by the render tests' metric (its mean of 0.5 covers the 8-bit roundings of the
     // filter's weights and of the sRGB encode, up to 1 level each).
     const Rgba8Image expected = upscaledLinear(offscreen(160, 120), 320, 240);
-    EXPECT_TRUE(matches(image, expected, "render_scale"));
+    EXPECT_TRUE(matches(image, expected, named("render_scale")));
     // Control: the full-resolution picture is not it (the scale reached the renderer).
     EXPECT_FALSE(compareImages(image, offscreen(320, 240)).passed);
 }
@@ -290,13 +349,15 @@ TEST_F(Viewer, LightKeyTurnsTheFirstLight) {
     EXPECT_TRUE(differs(turned, offscreen(320, 240)));
 }
 
-TEST_F(Viewer, OverlayIsDrawnOverThePicture) {
-    const auto r = view("overlay", "--width 320 --height 240 --camera 0 --frames 2 --screenshot " + shot("overlay"));
+TEST_P(ViewerOnBothPaths, OverlayIsDrawnOverThePicture) {
+    const std::string name = named("overlay");
+    const auto r = view(name, "--width 320 --height 240 --camera 0 --frames 2 --screenshot " + shot(name));
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(presentedBy(r.output, GetParam()));
     // The overlay is an ImGui window placed at (8, 8) over the picture: the pixels that differ
     // from obscura-render's must start there and cover a window's worth; every pixel outside
     // their bounding box must be the picture, by the render-test metric.
-    const Rgba8Image shotImage = readPng(shot("overlay")), reference = offscreen(320, 240);
+    const Rgba8Image shotImage = readPng(shot(name)), reference = offscreen(320, 240);
     ASSERT_EQ(shotImage.width, 320u);
     uint32_t x0 = 320, y0 = 240, x1 = 0, y1 = 0;
     for (uint32_t y = 0; y < 240; ++y)
@@ -315,7 +376,7 @@ TEST_F(Viewer, OverlayIsDrawnOverThePicture) {
     for (uint32_t y = y0; y <= y1; ++y)
         for (uint32_t x = x0; x <= x1; ++x)
             std::copy_n(&reference.pixels[(size_t(y) * 320 + x) * 4], 4, &outside.pixels[(size_t(y) * 320 + x) * 4]);
-    EXPECT_TRUE(matches(outside, reference, "overlay_outside")) << "the overlay changed the picture outside its window";
+    EXPECT_TRUE(matches(outside, reference, name + "_outside")) << "the overlay changed the picture outside its window";
 }
 
 TEST_F(Viewer, EscapeClosesTheWindowAndExitsCleanly) {
@@ -349,21 +410,33 @@ TEST_F(Viewer, RebuildsViewDependentMapsOnlyWhenTheViewTurns) {
     EXPECT_GE(rebuildsPerFrame("maps_orbit", " --spin 2"), 1.0) << "the sphere map did not follow the orbiting camera";
 }
 
-// The screenshot is read back from the swapchain image; this checks that the same pixels
-// reach the X server's screen (Xvfb keeps it as an XWD file), i.e. that presenting works.
-TEST(ViewerOnScreen, PresentedPixelsReachTheXServer) {
-    const std::string fbdir = outputDir() + "/viewer_fb";
+// The screenshot holds the presented pixels (read back from the swapchain image, or the
+// MIT-SHM segment the X server was given); this checks that the X server's screen (Xvfb keeps
+// it as an XWD file, decoded by its own masks) shows exactly them, and that they are
+// obscura-render's picture. The run resizes the window and orbits before the last frame, and
+// that frame alone has the scene camera at the new size: a frame presented late (a stale
+// one), a segment or swapchain left at the old size or a wrong channel order fails.
+class ViewerOnScreen : public ::testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P(PresentPaths, ViewerOnScreen, ::testing::Values("shm", "swapchain"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+TEST_P(ViewerOnScreen, PresentedPixelsReachTheXServer) {
+    const std::string name = "viewer_onscreen_" + GetParam();
+    const std::string fbdir = outputDir() + "/" + name + "_fb";
     std::filesystem::create_directories(fbdir);
     XvfbDisplay x(fbdir);
     if (!x.running()) GTEST_SKIP() << "no X server for the viewer: " << x.error();
-    const std::string shot = outputDir() + "/viewer_onscreen.png", rc = outputDir() + "/viewer_onscreen.rc",
-                      script = outputDir() + "/viewer_onscreen.script", log = outputDir() + "/viewer_onscreen.log";
+    const std::string shot = outputDir() + "/" + name + ".png", rc = outputDir() + "/" + name + ".rc",
+                      script = outputDir() + "/" + name + ".script", log = outputDir() + "/" + name + ".log";
     std::filesystem::remove(shot);
     std::filesystem::remove(rc);
-    std::ofstream(script) << "frame 3\nscreenshot " << shot << "\nframe\nsleep 4000\n";
+    constexpr uint32_t width = 400, height = 300;
+    std::ofstream(script) << "frame 3\nresize " << width << " " << height << "\norbit 30 0\nframe 2\nkey 1\nscreenshot " << shot
+                          << "\nframe\nsleep 4000\n";
     runCommand("(" + x.environment() + binary("obscura-view") + " " + sourcePath(kScene) +
-               " --width 320 --height 240 --camera 0 --no-overlay --script " + script + " > " + log + " 2>&1; echo $? > " + rc +
-               ") > /dev/null 2>&1 &");
+               " --width 320 --height 240 --camera 0 --no-overlay --present-path " + GetParam() + " --script " + script + " > " +
+               log + " 2>&1; echo $? > " + rc + ") > /dev/null 2>&1 &");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     Rgba8Image presented;
     while (presented.pixels.empty() && std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(rc)) {
@@ -382,17 +455,31 @@ TEST(ViewerOnScreen, PresentedPixelsReachTheXServer) {
     int exitCode = -1;
     std::ifstream(rc) >> exitCode;
     ASSERT_EQ(exitCode, 0) << output;
+    EXPECT_TRUE(presentedBy(output, GetParam()));
     ASSERT_FALSE(presented.pixels.empty()) << output;
-    ASSERT_GE(screen.width, 320u) << "could not read the Xvfb screen from " << fbdir;
+    ASSERT_EQ(presented.width, width) << "the presented image did not follow the window";
+    ASSERT_EQ(presented.height, height);
+    ASSERT_GE(screen.width, width) << "could not read the Xvfb screen from " << fbdir;
     // Without a window manager the window sits at the screen's origin. X keeps no alpha.
-    Rgba8Image window{320, 240, std::vector<uint8_t>(320 * 240 * 4)};
-    for (uint32_t y = 0; y < 240; ++y)
-        std::copy_n(&screen.pixels[size_t(y) * screen.width * 4], 320 * 4, &window.pixels[size_t(y) * 320 * 4]);
+    Rgba8Image window{width, height, std::vector<uint8_t>(size_t(width) * height * 4)};
+    for (uint32_t y = 0; y < height; ++y)
+        std::copy_n(&screen.pixels[size_t(y) * screen.width * 4], width * 4, &window.pixels[size_t(y) * width * 4]);
     for (size_t i = 3; i < presented.pixels.size(); i += 4) presented.pixels[i] = 255;
     EXPECT_GT(nonBackgroundShare(window), 0.2) << "the window on the screen is (nearly) blank";
     const CompareResult c = compareImages(window, presented, CompareTolerance{0.0, 0, 0.0});
-    if (!c.passed) writePng(outputDir() + "/viewer_onscreen.screen.png", window);
+    if (!c.passed) writePng(outputDir() + "/" + name + ".screen.png", window);
     EXPECT_TRUE(c.passed) << "the X server shows something else than the presented image: " << c.describe();
+
+    const std::string reference = outputDir() + "/" + name + ".reference.png";
+    const auto r = runCommand(binary("obscura-render") + " " + sourcePath(kScene) + " --camera 0 --width " +
+                              std::to_string(width) + " --height " + std::to_string(height) + " -o " + reference);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    Rgba8Image expected = readPng(reference);
+    for (size_t i = 3; i < expected.pixels.size(); i += 4) expected.pixels[i] = 255;
+    const CompareResult onScreen = compareImages(window, expected);
+    std::cout << "[viewer] " << name << " screen against obscura-render: " << onScreen.describe() << "\n";
+    if (!onScreen.passed) writePng(outputDir() + "/" + name + ".screen.png", window);
+    EXPECT_TRUE(onScreen.passed) << "the screen does not show the scene camera's picture: " << onScreen.describe();
 }
 
 // Bad input is reported before any window opens, so these run without a display.

@@ -13,7 +13,8 @@
 
 namespace obscura::test {
 
-XvfbDisplay::XvfbDisplay(const std::string& framebufferDir) : framebufferDir_(framebufferDir) {
+XvfbDisplay::XvfbDisplay(const std::string& framebufferDir, const std::vector<std::string>& serverArguments)
+    : framebufferDir_(framebufferDir) {
     int fds[2];
     if (pipe(fds) != 0) {
         error_ = std::string("pipe: ") + std::strerror(errno);
@@ -40,6 +41,7 @@ XvfbDisplay::XvfbDisplay(const std::string& framebufferDir) : framebufferDir_(fr
             args.push_back("-fbdir");
             args.push_back(framebufferDir.c_str());
         }
+        for (const std::string& a : serverArguments) args.push_back(a.c_str());
         args.push_back(nullptr);
         execvp("Xvfb", const_cast<char* const*>(args.data()));
         _exit(127);

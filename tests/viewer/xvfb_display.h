@@ -2,6 +2,7 @@
 // A private X server for one test: Xvfb started with -displayfd (it picks a free display
 // number itself, so parallel ctest runs do not collide) and stopped by its pid.
 #include <string>
+#include <vector>
 
 #include <sys/types.h>
 
@@ -12,7 +13,8 @@ namespace obscura::test {
 class XvfbDisplay {
 public:
     // framebufferDir: also keep the screen as an XWD file there (Xvfb -fbdir), for screen().
-    explicit XvfbDisplay(const std::string& framebufferDir = "");
+    // serverArguments: more Xvfb options (e.g. "-extension", "MIT-SHM" to switch one off).
+    explicit XvfbDisplay(const std::string& framebufferDir = "", const std::vector<std::string>& serverArguments = {});
     ~XvfbDisplay();
     XvfbDisplay(const XvfbDisplay&) = delete;
     XvfbDisplay& operator=(const XvfbDisplay&) = delete;

@@ -18,18 +18,18 @@ namespace obscura::view {
 
 enum class PresentPath { Auto, Swapchain, Shm };
 PresentPath presentPathFromString(const std::string& name); // throws InputError
-const char* presentPathName(PresentPath path);               // "auto", "swapchain", "shm"
+const char* presentPathName(PresentPath path);              // "auto", "swapchain", "shm"
 
 // The last completed frame's presenting. Device times come from timestamps; host times are wall time.
 struct PresentTimings {
-    double copyMs = 0;     // device: the renderer's target copied (or blitted) into the presented image
-    double overlayMs = 0;  // device: the overlay pass
-    double readbackMs = 0; // device, shm: the presented image copied into host memory
-    double hostCopyMs = 0; // shm: that memory copied into the X shared-memory segment
+    double copyMs = 0;       // device: the renderer's target copied (or blitted) into the presented image
+    double overlayMs = 0;    // device: the overlay pass
+    double readbackMs = 0;   // device, shm: the presented image copied into host memory
+    double hostCopyMs = 0;   // shm: that memory copied into the X shared-memory segment
     double serverWaitMs = 0; // shm: waiting until the X server had read the segment's previous frame
-    double handOverMs = 0; // shm: XShmPutImage and the flush; swapchain: vkQueuePresentKHR (on lavapipe it waits
-                           // for the device, then sends the pixels through the X socket)
-    bool blitted = false;  // formats or sizes differed: vkCmdBlitImage converted or scaled
+    double handOverMs = 0;   // shm: XShmPutImage and the flush; swapchain: vkQueuePresentKHR (on lavapipe it waits
+                             // for the device, then sends the pixels through the X socket)
+    bool blitted = false;    // formats or sizes differed: vkCmdBlitImage converted or scaled
 
     PresentTimings& operator+=(const PresentTimings& other);
     PresentTimings dividedBy(double n) const;

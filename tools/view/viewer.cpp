@@ -71,6 +71,7 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
       presenting_(choosePresenter(ctx_, window_, options.presentPath, options.color == ColorMode::Srgb, options.presentMode,
                                   VkExtent2D{options.width, options.height})),
       presenter_(presenting_.presenter.get()), toggles_(original_) {
+    std::printf("obscura-view: present path: %s; %s\n", presenter_->describe().c_str(), presenting_.reason.c_str());
     lights_ = original_.lights;
     renderScale_ = options.renderScale;
     camera_.reset(original_, options.camera);

@@ -132,7 +132,7 @@ XShmWindow::Segment::Segment(XShmWindow& owner, uint32_t width, uint32_t height)
 
 XShmWindow::Segment::~Segment() {
     try {
-        owner_.waitUntilRead(*this); // the server may still be reading it
+        owner_.waitUntilRead(*this);  // the server may still be reading it
     } catch (const std::exception&) { // a wedged server: detach anyway
     }
 }
