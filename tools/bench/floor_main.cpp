@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: obscura-bench-floor PHASE BYTES (PHASE: init, upload, upload-mips, draw, readback)\n");
         return 2;
     }
-    obscura::keepFreedHeapMemoryForReuse(); // a floor is at least as well placed as obscura-render
+    obscura::configureHeapForFewPageFaults(); // a floor is at least as well placed as obscura-render
     try {
         return obscura::bench::runFloorChild(argv[1], std::strtoull(argv[2], nullptr, 10));
     } catch (const std::exception& e) {

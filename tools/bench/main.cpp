@@ -276,7 +276,7 @@ int main(int argc, char** argv) {
         // else in this process (Obscura's cases, and the GL frames timed beside them) keeps its
         // freed memory as obscura-render does.
         if (!glChild.empty()) return runGlChild(glChild, 1024, glChildOutput);
-        keepFreedHeapMemoryForReuse();
+        configureHeapForFewPageFaults();
 
         const auto start = std::chrono::steady_clock::now();
         c.selfPath = fs::canonical("/proc/self/exe").string();

@@ -56,7 +56,7 @@ and exits with the most severe code among its scenes: 3, then 1, then 4.)";
 } // namespace
 
 int main(int argc, char** argv) {
-    obscura::keepFreedHeapMemoryForReuse();
+    obscura::configureHeapForFewPageFaults();
     CLI::App app{"obscura-render: render glTF 2.0 scenes (with the OBSCURA_* extensions) offscreen to PNG"};
     app.footer(kFooter);
     Arguments args;

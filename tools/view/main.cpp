@@ -29,7 +29,7 @@ bool envFlag(const char* name) {
 
 int main(int argc, char** argv) {
     using namespace obscura;
-    keepFreedHeapMemoryForReuse();
+    configureHeapForFewPageFaults();
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
     std::string color = "srgb", present = "fifo", presentPath = "auto", lighting = "fragment", background;
