@@ -1,6 +1,7 @@
 #include "x_shm_window.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
