@@ -37,23 +37,33 @@ int lightCount() {
 #endif
 }
 
+// Light slots the per-fragment lighting receives from the vertex shader: the compiled-in lights, or
+// all MAX_LIGHTS when the count is read from the frame data.
+#ifdef LIGHT_COUNT
+#define LIGHT_SLOTS LIGHT_COUNT
+#else
+#define LIGHT_SLOTS MAX_LIGHTS
+#endif
+
 // Unit vector from point P (eye space) to light i of the given kind, and its attenuation at P.
-vec3 lightDirection(int i, vec3 P, out float attenuation) {
-    LightData light = frame.lights[i];
+// `position` is the light's LightData.position (w = 0: xyz is the direction towards it); the range
+// and cone, read only for the kinds that have them, come from the frame data.
+vec3 lightDirection(int i, vec4 position, vec3 P, out float attenuation) {
     int kind = lightKind(i);
     attenuation = 1.0;
-    if (kind == LIGHT_KIND_DIRECTIONAL) return light.position.xyz;
-    vec3 toLight = light.position.xyz - P;
+    if (kind == LIGHT_KIND_DIRECTIONAL) return position.xyz;
+    vec3 toLight = position.xyz - P;
     float d2 = max(dot(toLight, toLight), 1e-12);
     float d = sqrt(d2);
     // KHR_lights_punctual: inverse square, windowed smoothly to zero at the range.
     attenuation = 1.0 / d2;
     if (kind == LIGHT_KIND_POINT_RANGE || kind == LIGHT_KIND_SPOT_RANGE) {
-        float ratio = d / light.params.y;
+        float ratio = d / frame.lights[i].params.y;
         attenuation *= clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
     }
     vec3 L = toLight / d;
     if (kind == LIGHT_KIND_SPOT || kind == LIGHT_KIND_SPOT_RANGE) {
+        LightData light = frame.lights[i];
         float cosOuter = light.spotDirection.w, cosInner = light.params.x;
         float cd = dot(-L, light.spotDirection.xyz);
         attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cd);
@@ -61,15 +71,39 @@ vec3 lightDirection(int i, vec3 P, out float attenuation) {
     return L;
 }
 
-vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, vec3 ks, float shininess) {
+// The material and light constants of the lighting equation, as the mesh vertex shader passes them
+// to the fragment shader in flat inputs (mesh.vert). In a fragment shader lavapipe reads a member
+// of a uniform block with a per-lane gather and a bounds check (about 20 instructions per component
+// for 8 pixels); a flat input is one broadcast per block of pixels. The vertex shader reads the blocks
+// once per vertex instead.
+struct LitConstants {
+    vec4 emissiveShininess; // rgb = ke, a = n
+    vec4 diffuse;           // rgb = kd factor (times the vertex colour and texel per pixel)
+    vec4 specular;          // rgb = ks
+    vec4 ambientLight;      // rgb = La
+};
+
+LitConstants litConstants() {
+    LitConstants c;
+    c.emissiveShininess = vec4(material.emissiveAlphaCutoff.rgb, material.specularShininess.a);
+    c.diffuse = vec4(material.diffuseMetallic.rgb, 0.0);
+    c.specular = vec4(material.specularShininess.rgb, 0.0);
+    c.ambientLight = vec4(frame.ambientLight.rgb, 0.0);
+    return c;
+}
+
+// lights[2i] = light i's position (LightData.position), lights[2i + 1] = its colour.
+vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, LitConstants c, vec4 lights[2 * LIGHT_SLOTS]) {
     vec3 V = safeNormalize(-P, vec3(0.0, 0.0, 1.0));
-    vec3 color = ka * frame.ambientLight.rgb;
+    vec3 ks = c.specular.rgb;
+    float shininess = c.emissiveShininess.a;
+    vec3 color = c.emissiveShininess.rgb + ka * c.ambientLight.rgb;
     for (int i = 0; i < lightCount(); ++i) {
         float attenuation;
-        vec3 L = lightDirection(i, P, attenuation);
+        vec3 L = lightDirection(i, lights[2 * i], P, attenuation);
         float NdotL = dot(N, L);
         vec3 R = 2.0 * NdotL * N - L;
-        vec3 Ld = frame.lights[i].color.rgb * attenuation;
+        vec3 Ld = lights[2 * i + 1].rgb * attenuation;
         vec3 contribution = kd * Ld * NdotL + ks * Ld * safePow(max(dot(V, R), 0.0), shininess);
         // Selected, not branched on (see safeNormalize): nothing where the light is behind or out of reach.
         color += (NdotL <= 0.0 || attenuation <= 0.0) ? vec3(0.0) : contribution;
@@ -83,7 +117,7 @@ vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, vec3 ks, float shininess
 // lighting equation, no highlight on the side facing away from the light.
 vec2 textureShadingCoordinates(vec3 P, vec3 N, int model) {
     float attenuation;
-    vec3 L = lightDirection(0, P, attenuation);
+    vec3 L = lightDirection(0, frame.lights[0].position, P, attenuation);
     vec3 V = safeNormalize(-P, vec3(0.0, 0.0, 1.0));
     float NdotL = dot(N, L);
     float s = clamp(NdotL, 0.0, 1.0);

@@ -33,6 +33,10 @@ layout(location = 8) in vec4 inFrontColor;
 layout(location = 9) in vec4 inBackColor;
 #endif
 #endif
+#ifdef LIGHTING_PER_FRAGMENT
+layout(location = 10) flat in LitConstants inLitConstants; // from mesh.vert
+layout(location = 14) flat in vec4 inLights[2 * LIGHT_SLOTS];
+#endif
 #if defined(BUMP) || defined(NORMAL_TEXTURE)
 layout(set = SET_MATERIAL, binding = BINDING_DETAIL_TEXTURE) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
 #endif
@@ -114,14 +118,12 @@ void main() {
 #if defined(LIT) || defined(TEXTURE_SHADING) || defined(DEBUG_EYE_NORMAL) || defined(TEXGEN_PER_FRAGMENT)
     vec3 N = shadingNormal(); // texgen, in the vertex shader, uses the normal as given (GL)
 #endif
-#if defined(LIT) && !defined(TEXTURE_SHADING)
-    vec3 kd = material.diffuseMetallic.rgb * inColor.rgb;
+#ifdef LIGHTING_PER_FRAGMENT
+    vec3 kd = inLitConstants.diffuse.rgb * inColor.rgb;
 #ifdef HAS_BASE_COLOR_TEXTURE
     kd *= baseTexel.rgb;
 #endif
-    color.rgb = material.emissiveAlphaCutoff.rgb +
-                evaluateLighting(inEyePosition, N, base.rgb, kd, material.specularShininess.rgb,
-                                 material.specularShininess.a);
+    color.rgb = evaluateLighting(inEyePosition, N, base.rgb, kd, inLitConstants, inLights);
 #endif
 #ifdef LIGHTING_GL
     // Lit per vertex (gl_lighting.glsl); the side by the triangle's facing on screen, as GL's

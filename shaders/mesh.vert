@@ -4,7 +4,7 @@
 #include "variants.glsl"
 #include "common.glsl"
 #include "texgen.glsl"
-#ifdef TEXTURE_SHADING
+#if defined(TEXTURE_SHADING) || defined(LIGHTING_PER_FRAGMENT)
 #include "lighting.glsl"
 #endif
 #ifdef LIGHTING_GL
@@ -43,6 +43,11 @@ layout(location = 8) out vec4 outFrontColor; // GL's lit colour, clamped, for th
 layout(location = 9) out vec4 outBackColor; // and with the flipped normal, for the back face
 #endif
 #endif
+#ifdef LIGHTING_PER_FRAGMENT
+// The same for every vertex of a draw: flat, so the fragment shader reads them without interpolation.
+layout(location = 10) flat out LitConstants outLitConstants; // locations 10-13
+layout(location = 14) flat out vec4 outLights[2 * LIGHT_SLOTS]; // position, colour of each light
+#endif
 
 void main() {
     vec4 objectPosition = vec4(inPosition, 1.0);
@@ -67,6 +72,13 @@ void main() {
 #ifdef LIGHTING_GL_TWO_SIDED
     outBackColor = glLightingColor(eyePosition.xyz, -litNormal, base);
 #endif
+#endif
+#ifdef LIGHTING_PER_FRAGMENT
+    outLitConstants = litConstants();
+    for (int i = 0; i < LIGHT_SLOTS; ++i) {
+        outLights[2 * i] = frame.lights[i].position;
+        outLights[2 * i + 1] = frame.lights[i].color;
+    }
 #endif
 #ifdef TEXGEN_PER_FRAGMENT
     outObjectPosition = objectPosition;

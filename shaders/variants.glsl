@@ -26,6 +26,12 @@
 #define COMBINE COMBINE_MODULATE
 #endif
 
+// The lighting equation per fragment (lighting.glsl's evaluateLighting), with its constants passed
+// from the vertex shader in flat inputs.
+#if defined(LIT) && !defined(TEXTURE_SHADING)
+#define LIGHTING_PER_FRAGMENT 1
+#endif
+
 // Bump mapping with texgen: the texture coordinates come from the perturbed normal, so texgen
 // runs per fragment (the reflection of a bumpy mirror); otherwise per vertex, as in GL.
 #if defined(BUMP) && defined(TEXGEN)
