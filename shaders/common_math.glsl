@@ -2,16 +2,20 @@
 #ifndef OBSCURA_COMMON_MATH_GLSL
 #define OBSCURA_COMMON_MATH_GLSL
 
-// Normalize with a stated fallback: zero, denormal or non-finite vectors return `fallback`.
-// Scaling by the largest component first keeps tiny but non-zero vectors normalisable.
-// Denormal-only vectors are compared against FLT_MIN explicitly: whether a device flushes
-// denormals is not fixed by Vulkan (lavapipe keeps them), so `m > 0` alone would differ.
+// Normalize with a stated fallback: zero, denormal or non-finite vectors (a component Inf or NaN)
+// return `fallback`. The vector is first scaled by an exact power of two that brings its largest
+// component into [2, 4) (from the exponent bits, no division), so tiny but non-zero vectors stay
+// normalisable and huge ones do not overflow dot(w, w). The tests are on the largest component's
+// exponent bits: zero means zero or denormal, whether or not a device flushes denormals (Vulkan does
+// not fix it; lavapipe keeps them), all ones means Inf or NaN.
 // Both results are computed and one selected: lavapipe runs a branch on a per-pixel condition as
 // masked SIMD with mask bookkeeping, which costs more than this arithmetic.
 vec3 safeNormalize(vec3 v, vec3 fallback) {
-    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    bool degenerate = !(m >= 1.17549435e-38) || isinf(m) || isnan(m);
-    vec3 w = v / m;
+    uvec3 magnitudes = floatBitsToUint(v) & 0x7FFFFFFFu; // ordered as the |v_i| they encode
+    uint exponentBits = max(max(magnitudes.x, magnitudes.y), magnitudes.z) & 0x7F800000u;
+    bool degenerate = exponentBits == 0u || exponentBits == 0x7F800000u;
+    // 2^(128 - e) for the largest component's biased exponent e in [1, 254]: a normal float.
+    vec3 w = v * uintBitsToFloat(0x7F800000u - exponentBits);
     vec3 normalized = w * inversesqrt(dot(w, w));
     return degenerate ? fallback : normalized;
 }

@@ -446,6 +446,15 @@ TEST_F(TexgenHardCases, TinyAndHugeNormalsKeepTheirDirection) {
     EXPECT_EQ(glm::vec3(runOne(kNormal, withEyeAndNormal({1, 2, -4, 1}, {kInf, 0, 0})).generated), glm::vec3(0, 0, 1));
 }
 
+TEST_F(TexgenHardCases, NanNormalFallsBackLikeZero) {
+    // A NaN component has no direction, whichever component it is and whatever the others are:
+    // safeNormalize tests the largest component's exponent bits, which are all ones for NaN as
+    // for Inf (common_math.glsl), so the result is the fallback (0,0,1), never NaN.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (glm::vec3 n : {glm::vec3(nan, 0, 0), glm::vec3(0.3f, nan, -0.5f), glm::vec3(1e-37f, 0, -nan), glm::vec3(nan)})
+        EXPECT_EQ(glm::vec3(runOne(kNormal, withEyeAndNormal({1, 2, -4, 1}, n)).generated), glm::vec3(0, 0, 1));
+}
+
 TEST_F(TexgenHardCases, NonNormalisedNormalsGiveTheUnitNormalsResult) {
     // GL normalises n' (GL_NORMALIZE); a scaled normal must give the same coordinates.
     std::mt19937_64 rng(11);
