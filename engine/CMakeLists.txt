@@ -56,6 +56,7 @@ add_library(obscura_render STATIC
   render/resource_limits.cpp
   render/material_bindings.cpp
   render/scene_draws.cpp
+  render/normal_matrix.cpp
   render/scene_resources.cpp
   render/frame_renderer.cpp
   render/maps/map_kinds.cpp

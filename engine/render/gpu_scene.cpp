@@ -4,6 +4,7 @@
 
 #include "image/mip_chain.h"
 #include "render/gpu_types.h"
+#include "render/normal_matrix.h"
 
 #include "util/error.h"
 
@@ -45,7 +46,7 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
             for (size_t k = i; k < scene.instances.size() && scene.instances[k].batch == inst.batch; ++k) {
                 GpuInstance g;
                 g.local = scene.instances[k].local;
-                const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(g.local)));
+                const glm::mat3 n(normalMatrixOf(glm::dmat3(g.local)));
                 for (int c = 0; c < 3; ++c) g.normalColumns[c] = glm::vec4(n[c], 0);
                 instanceData.push_back(g);
             }

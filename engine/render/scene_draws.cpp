@@ -6,6 +6,7 @@
 
 #include "raytrace/ray_scene.h"
 #include "render/maps/map_kind.h"
+#include "render/normal_matrix.h"
 #include "vk/pipelines.h"
 
 namespace obscura {
@@ -180,7 +181,7 @@ void SceneDraws::record(VkCommandBuffer cmd, const ViewSetup& view, VkDescriptor
         GpuDrawData push{};
         const glm::dmat4 modelView = view.view * glm::dmat4(drawWorld(scene_.instances[size_t(d.instance)]));
         push.modelView = glm::mat4(modelView);
-        push.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(modelView)))));
+        push.normalMatrix = glm::mat4(glm::mat3(normalMatrixOf(glm::dmat3(modelView))));
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
         vkCmdDrawIndexed(cmd, d.indexCount, d.instanceCount, d.firstIndex, d.vertexOffset, d.firstInstance);
     }
