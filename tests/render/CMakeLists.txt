@@ -7,7 +7,8 @@ obscura_add_gtest(render_tests
   render_test_command_test.cpp
   image_compare_test.cpp
   light_kinds_test.cpp
-  mip_chain_test.cpp)
+  mip_chain_test.cpp
+  normal_matrix_test.cpp)
 add_dependencies(render_tests obscura-render)
 find_package(ZLIB REQUIRED) # crc32 for the PNG chunk check
 target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
