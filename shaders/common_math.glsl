@@ -20,14 +20,15 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
     return degenerate ? fallback : normalized;
 }
 
-// Normalize a vector of moderate length, |v| in [1e-15, 1e15]; outside that range (zero, Inf and
-// NaN included) `fallback`. Cheaper than safeNormalize (no scaling): for the fragment shader's
-// interpolated normal, whose vertex normals come through a normal matrix scaled into a moderate
-// range (engine/render/normal_matrix.h), and the direction to the eye. Selected, not branched on.
-vec3 normalizeModerate(vec3 v, vec3 fallback) {
+// Normalize a vector of moderate length, |v| in [1e-15, 1e15], and multiply by `side` (+1 or -1,
+// folded into the scale); outside that range (zero, Inf and NaN included) `fallback * side`.
+// Cheaper than safeNormalize (no scaling): for the fragment shader's interpolated normal, whose
+// vertex normals come through a normal matrix scaled into a moderate range
+// (engine/render/normal_matrix.h), and the direction to the eye. Selected, not branched on.
+vec3 normalizeModerate(vec3 v, vec3 fallback, float side) {
     float d = dot(v, v);
     bool moderate = d >= 1e-30 && d <= 1e30; // false for NaN
-    return moderate ? v * inversesqrt(d) : fallback;
+    return moderate ? v * (side * inversesqrt(d)) : fallback * side;
 }
 
 // pow(x, n) with GLSL's undefined cases given values: x <= 0 gives 0 except n == 0, which gives 1

@@ -94,7 +94,7 @@ LitConstants litConstants() {
 
 // lights[2i] = light i's position (LightData.position), lights[2i + 1] = its colour.
 vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, LitConstants c, vec4 lights[2 * LIGHT_SLOTS]) {
-    vec3 V = normalizeModerate(-P, vec3(0.0, 0.0, 1.0)); // a point within 1e-15 of the eye sees it along +z
+    vec3 V = normalizeModerate(-P, vec3(0.0, 0.0, 1.0), 1.0); // a point within 1e-15 of the eye sees it along +z
     vec3 ks = c.specular.rgb;
     float shininess = c.emissiveShininess.a;
     vec3 color = c.emissiveShininess.rgb + ka * c.ambientLight.rgb;

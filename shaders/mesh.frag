@@ -75,8 +75,7 @@ vec4 combine(vec4 Cf, vec4 Ct) {
 // The normal lighting and texture shading use: the interpolated normal, flipped on back faces
 // (glTF double-sided), then perturbed by the normal texture or Blinn's bump mapping.
 vec3 shadingNormal() {
-    vec3 N = normalizeModerate(inEyeNormal, vec3(0.0, 0.0, 1.0));
-    if (!gl_FrontFacing) N = -N;
+    vec3 N = normalizeModerate(inEyeNormal, vec3(0.0, 0.0, 1.0), gl_FrontFacing ? 1.0 : -1.0);
 #ifdef NORMAL_TEXTURE
     vec3 T = safeNormalize(inEyeTangent.xyz - N * dot(N, inEyeTangent.xyz), vec3(1.0, 0.0, 0.0));
     vec3 B = cross(N, T) * (inEyeTangent.w < 0.0 ? -1.0 : 1.0);
