@@ -3,6 +3,8 @@
 // with the texels that were uploaded.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "support/test_gpu.h"
 #include "vk/commands.h"
 #include "vk/resources.h"
@@ -48,6 +50,34 @@ TEST_F(ReadbackBands, EveryBandSizeGivesEachRowOnceInOrder) {
         EXPECT_TRUE(read == pattern) << bandBytes << " bytes a band: texels differ from the uploaded pattern";
     }
     // The image is left in its layout: a whole readback still sees the pattern.
+    EXPECT_TRUE(readImage(runner, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL) == pattern);
+}
+
+// A sink that fails part-way (a full disk while the PNG is written) leaves through the
+// exception with no copy still running into the staging buffer it frees (the validation layer
+// would report that), and the device is ready for the next readback.
+TEST_F(ReadbackBands, ASinkThatThrowsLeavesNoCopyRunning) {
+    const uint32_t width = 16, height = 12;
+    const size_t rowBytes = size_t(width) * 4;
+    std::vector<uint8_t> pattern(rowBytes * height);
+    for (size_t i = 0; i < pattern.size(); ++i) pattern[i] = uint8_t(i * 7);
+    ImageDesc desc;
+    desc.width = width;
+    desc.height = height;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    Image image = createImage(context(), desc);
+    CommandRunner runner(context());
+    uploadImage(runner, image, pattern.data(), pattern.size());
+    for (uint32_t failingBand : {0u, 1u, 5u}) {
+        uint32_t bandsSeen = 0;
+        EXPECT_THROW(readImageBands(runner, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, rowBytes * 2,
+                                    [&](const uint8_t*, uint32_t, uint32_t) {
+                                        if (bandsSeen++ == failingBand) throw std::runtime_error("sink failed");
+                                    }),
+                     std::runtime_error)
+            << "band " << failingBand;
+        EXPECT_EQ(bandsSeen, failingBand + 1);
+    }
     EXPECT_TRUE(readImage(runner, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL) == pattern);
 }
 
