@@ -82,7 +82,7 @@ void runPerfSuite(const Config& config, VulkanContext& ctx, ShaderCompiler& comp
 // Child-process entry (LP_NUM_THREADS comparison): frame timings of one scene, JSON on stdout.
 int runFrameChild(const std::string& scenePath, uint32_t size);
 // Child-process entry: the floor program of one whole-process phase (floors.cpp), JSON on stdout.
-int runFloorChild(const std::string& phase, uint64_t bytes);
+int runFloorChild(const std::string& phase, uint64_t bytes, const std::string& framePng = {});
 
 // The OpenGL fixed-function peer (OSMesa); available() is false when built without it.
 struct GlPeer {

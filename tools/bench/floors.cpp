@@ -8,7 +8,10 @@
 //             upload-mips also fills the mip chain by linear blits
 //   draw      one trivial pipeline's first draw into a 1024x1024 RGBA8 target (lavapipe compiles
 //             the shaders at that draw; run it twice so Mesa's shader cache is warm)
-//   readback  a 1024x1024 RGBA8 image copied to a host buffer and into a vector, then PNG-encoded
+//   readback  an RGBA8 image copied to a host buffer and into a vector, then PNG-encoded; given
+//             a PNG (obscura-render's own output for the phase scene) the image is that frame, of
+//             its size, so the encoder works on the same pixels as obscura-render's (deflate's
+//             time depends on them), else an even colour at 1024x1024
 // Each prints one JSON object on stdout: the phase's wall and CPU time (ms).
 #include <sys/resource.h>
 #include <time.h>
@@ -164,41 +167,56 @@ void floorDraw(CommandRunner& runner, const std::vector<uint32_t>& vs, const std
     });
 }
 
-void floorReadback(CommandRunner& runner, double& readMs, double& readCpuMs, double& encodeMs) {
-    const uint32_t size = 1024;
-    const VkDeviceSize bytes = VkDeviceSize(size) * size * 4;
-    Image image = colourImage(runner.context(), size, 1, VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    Buffer staging = createBuffer(runner.context(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
-    // Give the image content (a clear) outside the timed part, as a rendered frame has.
-    runner.run([&](VkCommandBuffer cmd) {
-        transitionImage(cmd, image, anyToAny(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL));
-        const VkClearColorValue clear{{0.25f, 0.5f, 0.75f, 1.0f}};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
-    });
+void floorReadback(CommandRunner& runner, const std::string& framePng, double& readMs, double& readCpuMs, double& encodeMs) {
+    VulkanContext& ctx = runner.context();
+    const Rgba8Image frame = framePng.empty() ? Rgba8Image{} : readPng(framePng);
+    const uint32_t width = framePng.empty() ? 1024 : frame.width, height = framePng.empty() ? 1024 : frame.height;
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * 4;
+    ImageDesc desc;
+    desc.width = width;
+    desc.height = height;
+    desc.usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    Image image = createImage(ctx, desc);
+    Buffer staging = createBuffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+    // Give the image content (the frame, or a clear) outside the timed part, as a rendered frame has.
+    if (!framePng.empty()) {
+        uploadImage(runner, image, frame.pixels.data(), frame.pixels.size());
+        runner.run([&](VkCommandBuffer cmd) {
+            transitionImage(cmd, image, anyToAny(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL));
+        });
+    } else {
+        runner.run([&](VkCommandBuffer cmd) {
+            transitionImage(cmd, image, anyToAny(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL));
+            const VkClearColorValue clear{{0.25f, 0.5f, 0.75f, 1.0f}};
+            const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+            vkCmdClearColorImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
+        });
+    }
 
     const PhaseTimer timer;
     runner.run([&](VkCommandBuffer cmd) {
         transitionImage(cmd, image, anyToAny(VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL));
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {size, size, 1};
+        region.imageExtent = {width, height, 1};
         vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
     });
-    Rgba8Image out{size, size, std::vector<uint8_t>(bytes)};
+    Rgba8Image out{width, height, std::vector<uint8_t>(bytes)};
     std::memcpy(out.pixels.data(), staging.mapped, bytes);
     readMs = timer.wallMs();
     readCpuMs = timer.cpuMs();
-    // The encode floor: the same library call obscura-render makes, on an even image.
+    // The encode floor: the same library call obscura-render makes, on the same pixels.
     const auto t = Clock::now();
     const std::vector<uint8_t> png = encodePng(out);
     encodeMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
     if (png.empty()) throw std::runtime_error("floor: empty PNG");
+    if (!framePng.empty() && out.pixels != frame.pixels)
+        throw std::runtime_error("floor: the frame read back differs from " + framePng);
 }
 
 } // namespace
 
-int runFloorChild(const std::string& phase, uint64_t arg) {
+int runFloorChild(const std::string& phase, uint64_t arg, const std::string& framePng) {
     nlohmann::json out{{"phase", phase}};
     const ContextOptions plain; // no validation, no swapchain: what obscura-render's device is
     if (phase == "init") {
@@ -228,7 +246,7 @@ int runFloorChild(const std::string& phase, uint64_t arg) {
         VulkanContext ctx(plain);
         CommandRunner runner(ctx);
         double readMs = 0, readCpuMs = 0, encodeMs = 0;
-        floorReadback(runner, readMs, readCpuMs, encodeMs);
+        floorReadback(runner, framePng, readMs, readCpuMs, encodeMs);
         out["wall_ms"] = readMs;
         out["cpu_ms"] = readCpuMs;
         out["png_encode_ms"] = encodeMs;

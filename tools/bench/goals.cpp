@@ -79,10 +79,12 @@ struct Floor {
     double wallMs = 0, cpuMs = 0, pngMs = 0;
 };
 Floor floorOf(const Config& c, const std::string& phase, uint64_t arg, int runs,
-              const std::vector<std::pair<std::string, std::string>>& env) {
+              const std::vector<std::pair<std::string, std::string>>& env, const std::string& framePng = {}) {
     std::vector<double> wall, cpu, png;
     for (int i = 0; i < runs; ++i) {
-        const ChildResult r = runChild({c.floorPath, phase, std::to_string(arg)}, env);
+        std::vector<std::string> argv = {c.floorPath, phase, std::to_string(arg)};
+        if (!framePng.empty()) argv.push_back(framePng);
+        const ChildResult r = runChild(argv, env);
         const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
         if (r.status != 0 || j.is_discarded()) {
             progress("[goals] floor " + phase + " failed (exit " + std::to_string(r.status) + ")");
@@ -132,11 +134,13 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
     std::sort(texgenScenes.begin(), texgenScenes.end());
     nlohmann::json process = nlohmann::json::array();
     nlohmann::json phaseStats;
+    // Each scene's frame keeps its own file: the readback floor encodes the phase scene's.
+    auto framePng = [&](const std::string& sceneName) { return (tmp / (fs::path(sceneName).stem().string() + ".png")).string(); };
     auto renderProcess = [&](const std::string& sceneName, std::vector<double>& wall, std::vector<double>& rss,
                              nlohmann::json* phases) {
         const fs::path stats = tmp / "stats.json";
-        const ChildResult r = runChild({c.renderPath, scenesDir + "/" + sceneName, "-o", (tmp / "out.png").string(), "--color",
-                                        "legacy", "--stats", stats.string()},
+        const ChildResult r = runChild({c.renderPath, scenesDir + "/" + sceneName, "-o", framePng(sceneName), "--color", "legacy",
+                                        "--stats", stats.string()},
                                        warmEnv);
         if (r.status != 0) return;
         wall.push_back(r.wallMs);
@@ -224,7 +228,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         const Floor uploadMips = floorOf(c, "upload-mips", std::max<uint64_t>(textureBytes, 4), reps, warmEnv);
         floorOf(c, "draw", 0, 1, warmEnv); // warms Mesa's cache for the floor's own shaders
         const Floor draw = floorOf(c, "draw", 0, reps, warmEnv);
-        const Floor readback = floorOf(c, "readback", 0, reps, warmEnv);
+        const Floor readback = floorOf(c, "readback", 0, reps, warmEnv, framePng(kPhaseScene));
         size_t pipelines = phaseStats["pipelines"].size();
         for (const auto& p : phaseStats["passes"])
             if (p.value("kind", std::string()) == "compute") ++pipelines;
@@ -247,7 +251,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
                            std::to_string(pipelines) + " x one pipeline's first draw",
                            t.value("setup", 0.0) + t.value("render", 0.0), double(pipelines) * draw.wallMs, 1.5,
                            "includes the map builds"),
-                 ratioGoal("phase-readback", "readback + PNG" + scene, "copy-out + libspng of an even frame",
+                 ratioGoal("phase-readback", "readback + PNG" + scene, "copy-out + libspng of the same frame",
                            t.value("readback", 0.0), readback.wallMs + readback.pngMs, 1.5),
              }) {
             goals.push_back(g);
