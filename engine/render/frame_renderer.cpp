@@ -115,6 +115,7 @@ void FrameRenderer::recordScenePass(VkCommandBuffer cmd) {
 }
 
 void FrameRenderer::renderFrame() {
+    resources_.gpuScene().finishUploads(); // the textures' mip chains were built beside the set-up
     const int64_t allocatedBefore = ctx_.allocatedBytes();
     frame_.write(SceneDraws::frameData(view_, resources_.lights()));
     resources_.prepareFrame(view_);

@@ -89,16 +89,25 @@ const Image& GpuScene::texture2D(int imageIndex, bool colorData) {
     desc.format = src.isHdr() ? VK_FORMAT_R32G32B32A32_SFLOAT : (srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
     desc.mipLevels = mipLevelCount(src.width, src.height);
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    Image image = createImage(ctx_, desc);
-    if (src.isHdr()) {
-        const MipChain<float> mips = buildMipChain(src.rgba32f.data(), src.width, src.height, 1, desc.mipLevels);
-        uploadImage(runner_, image, mips.data.data(), mips.data.size() * sizeof(float), levelOffsets(mips.levels));
-    } else {
-        const MipChain<uint8_t> mips = buildMipChain(src.rgba8.data(), src.width, src.height, 1, desc.mipLevels,
-                                                     srgb ? MipColorSpace::Srgb : MipColorSpace::Linear);
-        uploadImage(runner_, image, mips.data.data(), mips.data.size(), levelOffsets(mips.levels));
-    }
-    return textures_.emplace(key, std::move(image)).first->second;
+    Image& image = textures_.emplace(key, createImage(ctx_, desc)).first->second;
+    const uint32_t levels = desc.mipLevels;
+    const MipColorSpace space = srgb ? MipColorSpace::Srgb : MipColorSpace::Linear;
+    // The source image lives in the scene, which outlives this GpuScene.
+    pending_.push_back({&image, std::async(std::launch::async, [&src, levels, space] {
+                            TextureLevels out;
+                            if (src.isHdr()) {
+                                const MipChain<float> mips = buildMipChain(src.rgba32f.data(), src.width, src.height, 1, levels);
+                                out.bytes.resize(mips.data.size() * sizeof(float));
+                                std::memcpy(out.bytes.data(), mips.data.data(), out.bytes.size());
+                                out.offsets = levelOffsets(mips.levels);
+                            } else {
+                                MipChain<uint8_t> mips = buildMipChain(src.rgba8.data(), src.width, src.height, 1, levels, space);
+                                out.bytes = std::move(mips.data);
+                                out.offsets = levelOffsets(mips.levels);
+                            }
+                            return out;
+                        })});
+    return image;
 }
 
 const Image& GpuScene::cubeTexture(const std::array<int, 6>& faces, bool colorData, const std::string& where) {
@@ -123,11 +132,14 @@ const Image& GpuScene::cubeTexture(const std::array<int, 6>& faces, bool colorDa
     desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
     desc.mipLevels = mipLevelCount(size, size);
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    Image image = createImage(ctx_, desc);
-    const MipChain<uint8_t> mips =
-        buildMipChain(data.data(), size, size, 6, desc.mipLevels, srgb ? MipColorSpace::Srgb : MipColorSpace::Linear);
-    uploadImage(runner_, image, mips.data.data(), mips.data.size(), levelOffsets(mips.levels));
-    return cubes_.emplace(key, std::move(image)).first->second;
+    Image& image = cubes_.emplace(key, createImage(ctx_, desc)).first->second;
+    const uint32_t levels = desc.mipLevels;
+    const MipColorSpace space = srgb ? MipColorSpace::Srgb : MipColorSpace::Linear;
+    pending_.push_back({&image, std::async(std::launch::async, [faces = std::move(data), size, levels, space] {
+                            MipChain<uint8_t> mips = buildMipChain(faces.data(), size, size, 6, levels, space);
+                            return TextureLevels{std::move(mips.data), levelOffsets(mips.levels)};
+                        })});
+    return image;
 }
 
 namespace {
@@ -185,6 +197,14 @@ const Image& GpuScene::placeholder() {
         uploadImage(runner_, placeholder_, white, sizeof(white));
     }
     return placeholder_;
+}
+
+void GpuScene::finishUploads() {
+    for (PendingUpload& p : pending_) {
+        const TextureLevels levels = p.levels.get(); // rethrows what the build threw
+        uploadImage(runner_, *p.image, levels.bytes.data(), levels.bytes.size(), levels.offsets);
+    }
+    pending_.clear();
 }
 
 int64_t GpuScene::textureBytes() const {

@@ -1,7 +1,13 @@
 #pragma once
 // The scene's geometry and textures on the device: one vertex and one index buffer for all
-// primitives, textures uploaded with mips on first use, glTF samplers as VkSamplers.
+// primitives, textures with mips, glTF samplers as VkSamplers.
+//
+// A texture's image exists from its first request (its view can go into descriptor sets at
+// once); its mip chain is built on the CPU on a thread of its own, beside whatever the caller
+// does next (more materials, pipelines), and uploaded by finishUploads(), which must run before
+// the device first samples it (FrameRenderer calls it before each frame's submission).
 #include <array>
+#include <future>
 #include <map>
 #include <memory>
 #include <vector>
@@ -49,8 +55,21 @@ public:
     const Image& placeholder();
     VkSampler placeholderSampler() { return sampler(-1); }
     int64_t textureBytes() const;
+    // Waits for the mip chains still being built and uploads them (one submission each); a
+    // no-op when nothing is pending. The texel data of every texture requested so far is on the
+    // device when it returns.
+    void finishUploads();
 
 private:
+    struct TextureLevels {
+        std::vector<uint8_t> bytes;  // every level, tightly packed
+        std::vector<size_t> offsets; // of each level in bytes
+    };
+    struct PendingUpload {
+        Image* image;
+        std::future<TextureLevels> levels;
+    };
+
     VulkanContext& ctx_;
     CommandRunner& runner_;
     const scene::Scene& scene_;
@@ -63,6 +82,7 @@ private:
     std::map<int, Unique<VkSampler>> samplers_;
     Unique<VkSampler> cubeSampler_;
     Image placeholder_;
+    std::vector<PendingUpload> pending_; // last, so its futures are waited for before the images go
 };
 
 } // namespace obscura
