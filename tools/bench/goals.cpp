@@ -185,6 +185,23 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         if (m > 0 && gm > 0 && m / gm > worstRss) worstRss = m / gm, worstRssScene = sceneName;
     }
     detail["whole_process"] = process;
+    // The GL child given the allocator set-up every Obscura program makes first
+    // (engine/util/heap_reuse), through glibc's tunables: what of the whole-process ratio is the
+    // allocator, which any program could adopt, and what is the renderer.
+    const std::string sameHeapTunables = "glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1:glibc.malloc.mmap_threshold=33554432:"
+                                         "glibc.malloc.trim_threshold=1073741824";
+    std::vector<double> glSameHeap;
+    double obscuraPhaseSceneMs = 0;
+    if (GlPeer::available()) {
+        for (int i = 0; i < reps; ++i) {
+            const ChildResult g = runChild(
+                {c.selfPath, "--gl-child", scenesDir + "/" + kPhaseScene, "--gl-child-output", (tmp / "gl.png").string()},
+                {{"GLIBC_TUNABLES", sameHeapTunables}});
+            if (g.status == 0) glSameHeap.push_back(g.wallMs);
+        }
+        for (const auto& row : process)
+            if (row["scene"] == kPhaseScene) obscuraPhaseSceneMs = row["obscura_ms"].get<double>();
+    }
     {
         Goal g;
         g.id = "whole-process";
@@ -208,6 +225,14 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         r.note = "worst: " + worstRssScene;
         goals.push_back(r);
         report(r);
+    }
+    {
+        const std::string scene = " (" + kPhaseScene.substr(0, kPhaseScene.size() - 5) + ")";
+        const Goal g = ratioGoal("whole-process-same-heap", "Obscura / GL child with Obscura's allocator set-up" + scene,
+                                 "GL child, GLIBC_TUNABLES " + sameHeapTunables, obscuraPhaseSceneMs, least(glSameHeap), 0.6,
+                                 "not a goal of its own: the allocator's part of whole-process");
+        goals.push_back(g);
+        report(g);
     }
     {
         std::vector<double> wall, rss;
