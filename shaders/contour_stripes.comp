@@ -9,7 +9,7 @@ layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly imag
 layout(push_constant, std430) uniform Push { ContourStripesParams params; };
 
 void main() {
-    const int N = params.sizes.x, k = params.sizes.y;
+    const int N = params.sizes.x, k = MAP_SAMPLES;
     uint i = gl_GlobalInvocationID.x;
     if (i >= uint(N)) return;
     float white = 0.0;

@@ -11,7 +11,7 @@ layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly imag
 layout(push_constant, std430) uniform Push { EnvironmentMapParams params; };
 
 void main() {
-    const int N = params.sizes.x, k = params.sizes.y;
+    const int N = params.sizes.x, k = MAP_SAMPLES;
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= uint(N) || id.y >= uint(N)) return;
     int face = int(id.z);

@@ -10,6 +10,12 @@
 #ifndef MAP_FORMAT
 #define MAP_FORMAT rgba16f
 #endif
+// k, the builders' k x k supersamples a texel, is compiled in (engine/render/maps/map_passes.cpp):
+// lavapipe runs a loop whose count comes from a push constant as a masked SIMD loop, the
+// unrolled one without its bookkeeping (a 512 sphere map at k = 2: 10.6 -> 4.7 ms to build).
+#ifndef MAP_SAMPLES
+#define MAP_SAMPLES 1
+#endif
 
 // Each builder declares its own push constants, one struct per kind of map in
 // shader_interface.h: layout(push_constant, std430) uniform Push { SphereMapParams params; };

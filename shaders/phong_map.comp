@@ -11,7 +11,7 @@ layout(set = 0, binding = BINDING_MAP_OUTPUT, MAP_FORMAT) uniform writeonly imag
 layout(push_constant, std430) uniform Push { PhongMapParams params; };
 
 void main() {
-    const int N = params.sizes.x, k = params.sizes.y;
+    const int N = params.sizes.x, k = MAP_SAMPLES;
     uvec2 texel = gl_GlobalInvocationID.xy;
     if (texel.x >= uint(N) || texel.y >= uint(N)) return;
     vec3 sum = vec3(0.0);

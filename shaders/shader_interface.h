@@ -95,7 +95,8 @@ struct DrawData { // push constants of the mesh pipelines, std430, at most 128 b
 };
 
 // ---- Push constants of the map-building compute passes, one struct per kind of map (each at
-// most 128 bytes). sizes: x = map size N, y = k (k*k supersamples per texel).
+// most 128 bytes). sizes: x = map size N, y = k (k*k supersamples per texel; the builders
+// use k as compiled in, MAP_SAMPLES in map_common.glsl).
 struct EnvironmentMapParams { // sphere map, cube map, the scene cube's sky
     vec4 eyeToWorld[3]; // columns of the inverse view's rotation (sphere maps are view-dependent)
     vec4 sunDirection;  // world, unit: the analytic sky's sun

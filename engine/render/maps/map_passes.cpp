@@ -139,7 +139,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
 
         const MapBuildInputs inputs{map->plan, tableIndex >= 0 ? &map->table : nullptr,
                                     scene.environment ? &*scene.environment : nullptr};
-        ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}};
+        ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}, {"MAP_SAMPLES", std::to_string(planned.samples)}};
         if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
         if (kind.addDefines) kind.addDefines(inputs, defines);
         spirv.push_back(compiler.compile(ShaderStage::Compute, kind.shader, defines));

@@ -75,9 +75,10 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
 
     skyLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
     skyPipelineLayout_ = createPipelineLayout(ctx, {skyLayout_}, sizeof(gpu::EnvironmentMapParams), VK_SHADER_STAGE_COMPUTE_BIT);
-    skyPipeline_ = createComputePipeline(ctx, skyPipelineLayout_,
-                                         compiler.compile(ShaderStage::Compute, "cube_map.comp",
-                                                          {{"MAP_FORMAT", "rgba16f"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
+    skyPipeline_ = createComputePipeline(
+        ctx, skyPipelineLayout_,
+        compiler.compile(ShaderStage::Compute, "cube_map.comp",
+                         {{"MAP_FORMAT", "rgba16f"}, {"MAP_SAMPLES", "1"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
     pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     skySet_ = allocateDescriptorSet(ctx, pool_, skyLayout_);
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
