@@ -21,9 +21,9 @@ void configureHeapForFewPageFaults() {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     // Free memory at the top of a heap is returned only when more than 1 GiB of it has piled up.
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    // One arena for every thread: lavapipe's queue and rasterizer threads would otherwise get
-    // arenas of their own, mapped outside the reserve below.
-    mallopt(M_ARENA_MAX, 1);
+    // The other threads keep arenas of their own (outside the reserve below): with one arena for
+    // all, lavapipe's compute threads wait on its lock (a 6x512 cube map built in 46.6 ms instead
+    // of 13.6).
     // Grow the heap once by 256 MiB of address space (an allocation with a large top pad) and
     // mark the grown part for huge pages; what the process allocates later comes from it. The
     // pad goes back to glibc's default (128 KiB) afterwards.

@@ -12,8 +12,8 @@
 //    steady frames, the viewer and batch runs fault-free.
 //  - The first touch of what a process allocates (a 1024x1024 target and its depth buffer are
 //    8 MiB, 2048 faults) is paid once a process; in 2 MiB pages it is 512 times fewer faults.
-//    The heap gets a reserve of address space marked MADV_HUGEPAGE, and every thread allocates
-//    from it. The kernel setting "never" (/sys/kernel/mm/transparent_hugepage/enabled) turns
+//    The heap gets a reserve of address space marked MADV_HUGEPAGE that the main thread (which
+//    allocates device memory: targets, textures, buffers) allocates from. The kernel setting "never" (/sys/kernel/mm/transparent_hugepage/enabled) turns
 //    this off, "madvise" and "always" allow it; the reserve costs address space, not memory.
 // Peak RSS grows a little (memory is resident in 2 MiB steps) and no longer shrinks after the
 // peak. Call once, first thing in main(), before any thread starts.

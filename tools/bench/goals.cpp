@@ -188,7 +188,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
     // The GL child given the allocator set-up every Obscura program makes first
     // (engine/util/heap_reuse), through glibc's tunables: what of the whole-process ratio is the
     // allocator, which any program could adopt, and what is the renderer.
-    const std::string sameHeapTunables = "glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1:glibc.malloc.mmap_threshold=33554432:"
+    const std::string sameHeapTunables = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:"
                                          "glibc.malloc.trim_threshold=1073741824";
     std::vector<double> glSameHeap;
     double obscuraPhaseSceneMs = 0;
