@@ -51,11 +51,15 @@ CommandRunner::CommandRunner(VulkanContext& ctx) : ctx_(ctx) {
     fence_ = createFence(ctx);
 }
 
-void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+void beginOneTimeCommands(VkCommandBuffer cmd) {
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+}
+
+void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
+    beginOneTimeCommands(cmd_);
     work(cmd_);
     VK_CHECK(vkEndCommandBuffer(cmd_));
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};

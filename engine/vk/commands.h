@@ -27,6 +27,9 @@ private:
     Unique<VkFence> fence_;
 };
 
+// Resets `cmd` and begins it for one submission (its pool must allow resetting buffers).
+void beginOneTimeCommands(VkCommandBuffer cmd);
+
 // The command objects every submitter needs, owned.
 Unique<VkCommandPool> createCommandPool(VulkanContext& ctx); // resettable buffers, the context's queue family
 VkCommandBuffer allocateCommandBuffer(VulkanContext& ctx, VkCommandPool pool);

@@ -14,7 +14,19 @@ namespace {
 
 uint8_t texel(uint32_t x, uint32_t y, uint32_t channel) { return uint8_t((x * 7 + y * 13 + channel * 61) ^ (y >> 2)); }
 
-class ReadbackBands : public GpuTest {};
+class ReadbackBands : public GpuTest {
+protected:
+    // An RGBA8 image of width x height holding `texels`, in SHADER_READ_ONLY_OPTIMAL.
+    Image imageHolding(CommandRunner& runner, uint32_t width, uint32_t height, const std::vector<uint8_t>& texels) {
+        ImageDesc desc;
+        desc.width = width;
+        desc.height = height;
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        Image image = createImage(context(), desc);
+        uploadImage(runner, image, texels.data(), texels.size());
+        return image;
+    }
+};
 
 TEST_F(ReadbackBands, EveryBandSizeGivesEachRowOnceInOrder) {
     const uint32_t width = 37, height = 29; // 29 rows: bands of 4 or 8 rows leave a remainder
@@ -23,13 +35,8 @@ TEST_F(ReadbackBands, EveryBandSizeGivesEachRowOnceInOrder) {
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x)
             for (uint32_t c = 0; c < 4; ++c) pattern[y * rowBytes + x * 4 + c] = texel(x, y, c);
-    ImageDesc desc;
-    desc.width = width;
-    desc.height = height;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    Image image = createImage(context(), desc);
     CommandRunner runner(context());
-    uploadImage(runner, image, pattern.data(), pattern.size());
+    Image image = imageHolding(runner, width, height, pattern);
 
     // 1 byte asks for less than a row (one row a band); the largest takes the image in one.
     for (size_t bandBytes : {size_t(1), rowBytes, rowBytes * 4, rowBytes * 8 + 5, rowBytes * 1000}) {
@@ -61,13 +68,8 @@ TEST_F(ReadbackBands, ASinkThatThrowsLeavesNoCopyRunning) {
     const size_t rowBytes = size_t(width) * 4;
     std::vector<uint8_t> pattern(rowBytes * height);
     for (size_t i = 0; i < pattern.size(); ++i) pattern[i] = uint8_t(i * 7);
-    ImageDesc desc;
-    desc.width = width;
-    desc.height = height;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    Image image = createImage(context(), desc);
     CommandRunner runner(context());
-    uploadImage(runner, image, pattern.data(), pattern.size());
+    Image image = imageHolding(runner, width, height, pattern);
     for (uint32_t failingBand : {0u, 1u, 5u}) {
         uint32_t bandsSeen = 0;
         EXPECT_THROW(readImageBands(runner, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, rowBytes * 2,

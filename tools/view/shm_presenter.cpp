@@ -81,10 +81,7 @@ std::string ShmPresenter::describeTimings(const PresentTimings& t) const {
 Presenter::Result ShmPresenter::present(const Image& source, const std::function<void(VkCommandBuffer)>& drawOverlay,
                                         bool capture) {
     PresentTimings t;
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    beginOneTimeCommands(cmd_);
     timer_.reset(cmd_);
 
     timer_.begin(cmd_, 0);

@@ -122,10 +122,7 @@ Presenter::Result SwapchainPresenter::present(const Image& source, const std::fu
     const VkImage image = swapchain_->image(index);
     const VkExtent2D extent = swapchain_->extent();
 
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    beginOneTimeCommands(cmd_);
 
     timer_.reset(cmd_);
     timer_.begin(cmd_, 0);
