@@ -115,7 +115,9 @@ void FrameRenderer::recordScenePass(VkCommandBuffer cmd) {
 }
 
 void FrameRenderer::renderFrame() {
+    const auto uploadStart = Clock::now();
     resources_.gpuScene().finishUploads(); // the textures' mip chains were built beside the set-up
+    textureUploadMs_ += msSince(uploadStart);
     const int64_t allocatedBefore = ctx_.allocatedBytes();
     frame_.write(SceneDraws::frameData(view_, resources_.lights()));
     resources_.prepareFrame(view_);

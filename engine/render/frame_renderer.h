@@ -66,6 +66,9 @@ public:
     const std::vector<PassTiming>& lastPasses() const { return lastPasses_; }
     RendererCounters counters() const;
     double pipelineCreateMs() const { return pipelineCreateMs_; }
+    // Wall time the frames so far spent waiting for and uploading the textures' mip chains
+    // (GpuScene::finishUploads: the first frame's, since later ones have nothing to upload).
+    double textureUploadMs() const { return textureUploadMs_; }
     nlohmann::json memoryJson() const;
 
 private:
@@ -84,6 +87,7 @@ private:
     std::vector<PassTiming> lastPasses_;
     uint32_t frames_ = 0, steadyStateAllocations_ = 0;
     double pipelineCreateMs_ = 0;
+    double textureUploadMs_ = 0;
 };
 
 } // namespace obscura

@@ -56,6 +56,8 @@ public:
     MapPasses* maps() { return maps_.get(); }                  // null when the plan builds no map or table
     SceneCubePass* sceneCube() { return sceneCube_.get(); }    // plan.sceneEnvironment
     raytrace::RayScene* rayScene() { return rayScene_.get(); } // plan.rayTracing: the BVH, descriptor set 2
+    // Geometry, texture images and materials made on the device; the textures' texels follow in
+    // the first frame (FrameRenderer::textureUploadMs).
     double uploadMs() const { return uploadMs_; }
     uint32_t descriptorSetsAllocated() const { return draws_->materials().setsAllocated(); }
 

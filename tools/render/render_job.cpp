@@ -80,7 +80,8 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
     // frames are the steady state, which must allocate and create nothing.
     t = Clock::now();
     renderer.renderFrame();
-    const double firstFrameMs = msSince(t);
+    // The textures' upload, which the first frame finishes, counts as upload, not as render.
+    const double firstFrameMs = msSince(t) - renderer.textureUploadMs();
     std::vector<double> frameMs;
     for (uint32_t f = 1; f < args.frames; ++f) {
         const auto ft = Clock::now();
@@ -127,7 +128,7 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
                          {"steady_state_allocations", renderer.counters().steadyStateAllocations}};
     nlohmann::json timings = {{"load", loadMs},
                               {"compile", (shaders.compileMs - shadersBefore.compileMs) + renderer.pipelineCreateMs()},
-                              {"upload", resources.uploadMs()},
+                              {"upload", resources.uploadMs() + renderer.textureUploadMs()},
                               {"setup", setupMs},
                               {"render", firstFrameMs},
                               {"readback", readbackMs},
