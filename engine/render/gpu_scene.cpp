@@ -1,6 +1,7 @@
 #include "render/gpu_scene.h"
 
 #include <cstring>
+#include <type_traits>
 
 #include "image/mip_chain.h"
 #include "render/gpu_types.h"
@@ -17,6 +18,18 @@ std::vector<size_t> levelOffsets(const std::vector<MipLevel>& levels) {
     return offsets;
 }
 } // namespace
+
+template <typename Texel> GpuScene::TextureLevels GpuScene::levelsOf(MipChain<Texel> mips) {
+    TextureLevels out;
+    if constexpr (std::is_same_v<Texel, uint8_t>) {
+        out.bytes = std::move(mips.data);
+    } else {
+        out.bytes.resize(mips.data.size() * sizeof(Texel));
+        std::memcpy(out.bytes.data(), mips.data.data(), out.bytes.size());
+    }
+    out.offsets = levelOffsets(mips.levels);
+    return out;
+}
 
 GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene& scene, ColorMode color)
     : ctx_(ctx), runner_(runner), scene_(scene), color_(color) {
@@ -94,18 +107,9 @@ const Image& GpuScene::texture2D(int imageIndex, bool colorData) {
     const MipColorSpace space = srgb ? MipColorSpace::Srgb : MipColorSpace::Linear;
     // The source image lives in the scene, which outlives this GpuScene.
     pending_.push_back({&image, std::async(std::launch::async, [&src, levels, space] {
-                            TextureLevels out;
-                            if (src.isHdr()) {
-                                const MipChain<float> mips = buildMipChain(src.rgba32f.data(), src.width, src.height, 1, levels);
-                                out.bytes.resize(mips.data.size() * sizeof(float));
-                                std::memcpy(out.bytes.data(), mips.data.data(), out.bytes.size());
-                                out.offsets = levelOffsets(mips.levels);
-                            } else {
-                                MipChain<uint8_t> mips = buildMipChain(src.rgba8.data(), src.width, src.height, 1, levels, space);
-                                out.bytes = std::move(mips.data);
-                                out.offsets = levelOffsets(mips.levels);
-                            }
-                            return out;
+                            return src.isHdr()
+                                       ? levelsOf(buildMipChain(src.rgba32f.data(), src.width, src.height, 1, levels))
+                                       : levelsOf(buildMipChain(src.rgba8.data(), src.width, src.height, 1, levels, space));
                         })});
     return image;
 }
@@ -136,8 +140,7 @@ const Image& GpuScene::cubeTexture(const std::array<int, 6>& faces, bool colorDa
     const uint32_t levels = desc.mipLevels;
     const MipColorSpace space = srgb ? MipColorSpace::Srgb : MipColorSpace::Linear;
     pending_.push_back({&image, std::async(std::launch::async, [faces = std::move(data), size, levels, space] {
-                            MipChain<uint8_t> mips = buildMipChain(faces.data(), size, size, 6, levels, space);
-                            return TextureLevels{std::move(mips.data), levelOffsets(mips.levels)};
+                            return levelsOf(buildMipChain(faces.data(), size, size, 6, levels, space));
                         })});
     return image;
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "image/mip_chain.h"
 #include "render/render_plan.h"
 #include "scene/scene.h"
 #include "vk/commands.h"
@@ -65,6 +66,8 @@ private:
         std::vector<uint8_t> bytes;  // every level, tightly packed
         std::vector<size_t> offsets; // of each level in bytes
     };
+    // Every level of a chain as the bytes uploadImage copies.
+    template <typename Texel> static TextureLevels levelsOf(MipChain<Texel> mips);
     struct PendingUpload {
         Image* image;
         std::future<TextureLevels> levels;
