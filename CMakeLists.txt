@@ -13,7 +13,7 @@ option(OBSCURA_BUILD_TESTS "Build the test suite" ON)
 option(OBSCURA_BUILD_VIEWER "Build the GLFW viewer" ON)
 option(OBSCURA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-option(OBSCURA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tools/fuzz.sh)" OFF)
+option(OBSCURA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tests/runners/fuzz.sh)" OFF)
 
 # -fno-sanitize=vptr: glslang is built without RTTI, so UBSan's vptr check cannot link against it.
 if(OBSCURA_SANITIZE)

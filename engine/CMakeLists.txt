@@ -46,7 +46,8 @@ target_link_libraries(obscura_scene
   PRIVATE obscura_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer
           PkgConfig::WEBP)
 
-# render/ (with raytrace/, texgen/): executes a scene's render plan on a device.
+# render/ (with raytrace/): executes a scene's render plan on a device. The CPU twins the tests
+# compare it with are a library of their own, tools/cpu_reference, which it does not link.
 # shaders/ is on its include path for shaders/shader_interface.h, shared with the GLSL.
 add_library(obscura_render STATIC
   render/camera.cpp
@@ -68,13 +69,11 @@ add_library(obscura_render STATIC
   render/maps/environment_source.cpp
   render/maps/map_passes.cpp
   render/maps/mip_downsampler.cpp
-  render/maps/map_reference.cpp
+  render/maps/cube_faces.cpp
   render/maps/scene_cube_pass.cpp
   raytrace/bvh.cpp
   raytrace/ray_scene.cpp
-  raytrace/ray_traced_cube.cpp
-  raytrace/reflection_methods.cpp
-  texgen/texgen_reference.cpp)
+  raytrace/ray_traced_cube.cpp)
 target_include_directories(obscura_render PUBLIC ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(obscura_render
   PUBLIC obscura_vk obscura_scene obscura_image nlohmann_json::nlohmann_json glm::glm

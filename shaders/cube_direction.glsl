@@ -1,6 +1,6 @@
 // Direction of face coordinate (sc, tc) in [-1, 1] on cube `face` (Vulkan spec, "Cube Map Face
 // Selection"; faces +X, -X, +Y, -Y, +Z, -Z), shared by cube_map.comp and raytrace_cube.comp;
-// engine/render/maps/map_reference.cpp cubeDirection is its CPU twin.
+// engine/render/maps/cube_faces.cpp cubeDirection is its CPU twin.
 #ifndef OBSCURA_CUBE_DIRECTION_GLSL
 #define OBSCURA_CUBE_DIRECTION_GLSL
 vec3 cubeDirection(int face, vec2 c) {

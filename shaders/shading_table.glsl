@@ -1,5 +1,5 @@
 // The texture-shading tables of OBSCURA_texture_shading (docs/scene-format.md), shared by the
-// table-building compute pass and its CPU twin (engine/render/maps/map_reference.cpp).
+// table-building compute pass and its CPU twin (tools/cpu_reference/map_reference.cpp).
 #ifndef OBSCURA_SHADING_TABLE_GLSL
 #define OBSCURA_SHADING_TABLE_GLSL
 #include "common_math.glsl"

@@ -1,6 +1,6 @@
 // The analytic sky of OBSCURA_environment {"procedural": "sky"} (docs/scene-format.md):
 // linear RGB for a unit world direction d (y up). Its exact value in any direction makes it
-// the reference for the accuracy benchmark; engine/render/maps/map_reference.cpp is the C++ twin.
+// the reference for the accuracy benchmark; tools/cpu_reference/map_reference.cpp is the C++ twin.
 #ifndef OBSCURA_SKY_GLSL
 #define OBSCURA_SKY_GLSL
 

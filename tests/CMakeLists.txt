@@ -12,7 +12,7 @@ add_library(obscura_test_support STATIC
 target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(obscura_test_support PUBLIC
   OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(obscura_test_support PUBLIC obscura_engine GTest::gtest)
+target_link_libraries(obscura_test_support PUBLIC obscura_engine obscura_cpu_reference GTest::gtest)
 
 # obscura_add_gtest(NAME SOURCES...): a GoogleTest executable (main in support/test_main.cpp);
 # each test is its own ctest entry.
@@ -52,17 +52,17 @@ if(NODE_EXECUTABLE)
   add_test(NAME GltfValidator.ScenesHaveNoErrors
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
             ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/scenes)
-  # The compressed corpus (tools/make-compressed-corpus.sh) is valid glTF as the tools wrote it.
+  # The compressed corpus (tools/dev/make-compressed-corpus.sh) is valid glTF as the tools wrote it.
   add_test(NAME GltfValidator.CompressedCorpusHasNoErrors
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
             ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/tests/data/compressed)
 endif()
 
-# The C++ tree follows .clang-format (tools/format.sh formats it).
+# The C++ tree follows .clang-format (tools/dev/format.sh formats it).
 find_program(CLANG_FORMAT_EXECUTABLE clang-format REQUIRED)
-add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_SOURCE_DIR}/tools/format.sh --check)
+add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_SOURCE_DIR}/tools/dev/format.sh --check)
 
-# Every mutant of tools/mutants.txt still applies (its line occurs once) and its test filters
-# select tests, so the mutation run (tools/mutate.sh) cannot rot silently.
-add_test(NAME Mutants.EveryMutantAppliesToTheTree COMMAND bash ${CMAKE_SOURCE_DIR}/tools/mutate.sh --verify ${CMAKE_BINARY_DIR})
+# Every mutant of tests/runners/mutants.txt still applies (its line occurs once) and its test filters
+# select tests, so the mutation run (tests/runners/mutate.sh) cannot rot silently.
+add_test(NAME Mutants.EveryMutantAppliesToTheTree COMMAND bash ${CMAKE_SOURCE_DIR}/tests/runners/mutate.sh --verify ${CMAKE_BINARY_DIR})
 set_tests_properties(Mutants.EveryMutantAppliesToTheTree PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")

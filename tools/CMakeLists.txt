@@ -1,7 +1,10 @@
+# What users run: render/, view/, bench/. What only tests and the bench compare with:
+# cpu_reference/ (the CPU twins) and gl_reference/ (the OpenGL peer). dev/: development tools.
+add_subdirectory(cpu_reference)
 add_subdirectory(gl_reference)
 add_subdirectory(render)
 add_subdirectory(bench)
-add_subdirectory(gallery)
+add_subdirectory(dev/gallery)
 if(OBSCURA_BUILD_VIEWER)
   add_subdirectory(view)
 endif()

@@ -14,13 +14,13 @@ if [ ! -d "$root/build/node_modules/mocha-junit-reporter" ]; then
   npm install --silent --no-audit --no-fund --prefix "$root/build" mocha-junit-reporter@2.2.1
 fi
 cd "$root/build"
-# Skips are never silent: tools/check-test-run.py lists every test that did not run and why,
+# Skips are never silent: tests/runners/check-test-run.py lists every test that did not run and why,
 # and fails the run when one is not in tests/expected-skips.txt or a group of
 # tests/required-tests.txt (OSMesa, validator, viewer, ...) has no test that ran.
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 600 --output-junit "$root/build/ctest-junit.xml" || status=$?
-python3 "$root/tools/check-test-run.py" "$root/build/ctest-junit.xml" || status=1
+python3 "$root/tests/runners/check-test-run.py" "$root/build/ctest-junit.xml" || status=1
 [ "$status" -eq 0 ] || exit "$status"
 # Bad-input corpus under AddressSanitizer + UndefinedBehaviorSanitizer, the render tests again
 # with synchronization validation, and a bounded fuzzing run (README, "Bad input and robustness").
-bash "$root/tools/run-robustness.sh"
+bash "$root/tests/runners/run-robustness.sh"

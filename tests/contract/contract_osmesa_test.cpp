@@ -2,7 +2,7 @@
 // cube lookups in "world" and "eye" space (OBSCURA_texgen.cubeSpace) with both cube sources
 // and the default cube sampler (LINEAR) under a rotated camera; the stripes and the Phong map
 // in scenes whose OBSCURA_environment has no source, GL given the maps computed on the CPU
-// (render/maps/map_reference, double precision from the contract's formulas); legacy renders
+// (tools/cpu_reference/map_reference, double precision from the contract's formulas); legacy renders
 // of a plain glTF scene showing GL's default clear colour where nothing is drawn. Each
 // comparison has a negative control that must fail: GL given the other space, another map,
 // or the old grey background.
@@ -18,7 +18,7 @@
 #include "contract/contract_scenes.h"
 #include "gl_reference.h"
 #include "render/camera.h"
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 #include "scene/procedural.h"
 #include "support/test_gpu.h"
 

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "render/maps/map_passes.h"
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 #include "effects/effect_scenes.h"
 #include "effects/texture_shading_reference.h"
 #include "support/image_compare.h"

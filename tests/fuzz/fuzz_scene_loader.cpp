@@ -3,7 +3,7 @@
 // a Scene or an InputError: a crash, a sanitizer report, a hang or a std::bad_alloc is a bug.
 //
 // The input is tried as it is (its own magic decides .gltf or .glb). Relative URIs resolve
-// inside $OBSCURA_FUZZ_FOLDER (tools/fuzz.sh points it at a copy of the seed scenes' folders,
+// inside $OBSCURA_FUZZ_FOLDER (tests/runners/fuzz.sh points it at a copy of the seed scenes' folders,
 // so their textures load) or else an empty private folder.
 #include <cstdint>
 #include <cstdlib>

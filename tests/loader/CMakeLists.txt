@@ -1,4 +1,4 @@
-# glTF loader unit tests on tests/data (tools/scenegen/generate_test_data.py) and render
+# glTF loader unit tests on tests/data (tools/dev/scenegen/generate_test_data.py) and render
 # tests of the Box-like assets by pixel probes; the compressed corpus (tests/data/compressed)
 # rendered against its uncompressed sources.
 obscura_add_gtest(loader_tests

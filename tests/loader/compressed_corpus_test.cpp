@@ -1,4 +1,4 @@
-// tests/data/compressed: files written by glTF Transform and gltfpack (tools/make-compressed-corpus.sh)
+// tests/data/compressed: files written by glTF Transform and gltfpack (tools/dev/make-compressed-corpus.sh)
 // from our own uncompressed scenes, each rendered against its source. Lossless encodings
 // (WebP lossless, weld + dedup) must give identical pixels; instancing, whose transforms are
 // multiplied on the GPU where the source's nodes have them pre-multiplied, may differ by the
@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Compressed, CompressedCorpus, ::testing::ValuesIn(corpu
 // What the corpus must cover, so that regenerating it cannot quietly drop a decoder path.
 TEST(CompressedCorpusCoverage, EveryEncodingModeAndFilterIsPresent) {
     const auto cases = corpus();
-    ASSERT_GE(cases.size(), 10u) << "tests/data/compressed/corpus.json missing or short: run tools/make-compressed-corpus.sh";
+    ASSERT_GE(cases.size(), 10u) << "tests/data/compressed/corpus.json missing or short: run tools/dev/make-compressed-corpus.sh";
     std::set<std::string> used, required, modes, filters;
     int identical = 0;
     for (const auto& c : cases) {
@@ -170,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.index == 0 ? std::string("texgen_draco") : std::string("texture_shading_meshopt"); });
 
 // --stats counts the instanced draws: gt_instance.glb draws three spheres and three tori
-// (tools/make-compressed-corpus.sh) as one instanced draw each.
+// (tools/dev/make-compressed-corpus.sh) as one instanced draw each.
 TEST(CompressedCorpusStats, InstancedDrawsAreCountedInStats) {
     const std::string stats = outputDir() + "/compressed_instance_stats.json";
     const CommandResult r =

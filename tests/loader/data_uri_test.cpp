@@ -1,5 +1,5 @@
 // The loader's own base64 decoder (engine/scene/data_uri) against the test vectors of RFC 4648,
-// section 10, and against bytes encoded by Python's base64 module (tools/scenegen writes every
+// section 10, and against bytes encoded by Python's base64 module (tools/dev/scenegen writes every
 // data URI of tests/data and scenes/ with it); its refusals name the character and position.
 #include <gtest/gtest.h>
 

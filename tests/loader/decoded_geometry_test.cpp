@@ -1,5 +1,5 @@
 // Decoded data against the uncompressed files the tools were given (tests/data/compressed,
-// tools/make-compressed-corpus.sh): Draco vertices within the quantization step the encoder
+// tools/dev/make-compressed-corpus.sh): Draco vertices within the quantization step the encoder
 // was told to use, WebP pixels equal to the PNG's, EXT_mesh_gpu_instancing transforms equal to
 // the source's nodes; and a KTX2 texture with a PNG fallback drawn from the fallback.
 #include <cmath>

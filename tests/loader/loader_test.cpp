@@ -1,5 +1,5 @@
 // obscura::scene::loadScene on the files of tests/data (written by
-// tools/scenegen/generate_test_data.py, which states the values asserted here): every
+// tools/dev/scenegen/generate_test_data.py, which states the values asserted here): every
 // component type, normalized integers, sparse accessors, strips and fans, interleaved views,
 // missing attributes, .glb, node hierarchies, cameras, samplers, texture transforms.
 #include <cmath>

@@ -1,12 +1,12 @@
 // The compute-built maps against their double-precision CPU references
-// (engine/render/maps/map_reference.h), plus the singular rim and cube seams.
+// (tools/cpu_reference/map_reference.h), plus the singular rim and cube seams.
 #include <cmath>
 #include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "render/maps/map_passes.h"
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 #include "support/box_filter.h"
 #include "support/direction_cube.h"
 #include "support/test_gpu.h"

@@ -15,8 +15,8 @@ target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
 
 # The README gallery: every committed docs/gallery picture against what the renderer makes now
 # (obscura-render --expect's metric; report in test-output/gallery/*.html). A change that alters
-# them regenerates them on purpose: bash tools/make-gallery.sh.
+# them regenerates them on purpose: bash tools/dev/make-gallery.sh.
 add_test(NAME Gallery.CommittedPicturesMatchTheRenderer
-  COMMAND bash ${CMAKE_SOURCE_DIR}/tools/make-gallery.sh --check ${CMAKE_BINARY_DIR}/test-output/gallery)
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tools/dev/make-gallery.sh --check ${CMAKE_BINARY_DIR}/test-output/gallery)
 set_tests_properties(Gallery.CommittedPicturesMatchTheRenderer PROPERTIES ENVIRONMENT
   "OBSCURA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;OBSCURA_VALIDATION=1;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;OBSCURA_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/obscura;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/mesa")

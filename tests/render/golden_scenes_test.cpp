@@ -47,7 +47,7 @@ INSTANTIATE_TEST_SUITE_P(
                       GoldenCase{"effect_phong_map.gltf", "effect_phong_map"},
                       GoldenCase{"effect_environment_maps.gltf", "effect_environment_maps"},
                       GoldenCase{"effect_sphere_cube_rim.gltf", "effect_sphere_cube_rim"},
-                      // effects on decoded meshes (tools/make-compressed-corpus.sh)
+                      // effects on decoded meshes (tools/dev/make-compressed-corpus.sh)
                       GoldenCase{"effect_compressed_texgen.glb", "effect_compressed_texgen"},
                       GoldenCase{"effect_compressed_texture_shading.glb", "effect_compressed_texture_shading"}),
     [](const auto& info) { return std::string(info.param.golden); });

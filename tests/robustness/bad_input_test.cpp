@@ -1,4 +1,4 @@
-// The bad-input corpus, tests/data/bad (written by tools/scenegen/generate_test_data.py):
+// The bad-input corpus, tests/data/bad (written by tools/dev/scenegen/generate_test_data.py):
 // cases.json gives per file the obscura-render arguments and the substrings the message must
 // contain (the file, the JSON path or object index, what is wrong). Each file must give exit
 // code 1 with that message, within seconds, and no sanitizer report; in-process, loadScene
@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInputAtLoad, ::testing::ValuesIn(loadStageCa
                          [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.testName; });
 
 TEST(BadInputCorpus, HasAtLeastFortyCasesAndEveryFileIsListed) {
-    ASSERT_GE(cases().size(), 40u) << "tests/data/bad/cases.json missing or short: run tools/scenegen/generate_test_data.py";
+    ASSERT_GE(cases().size(), 40u) << "tests/data/bad/cases.json missing or short: run tools/dev/scenegen/generate_test_data.py";
     std::set<std::string> listed;
     for (const auto& c : cases()) listed.insert(c.file);
     for (const auto& entry : std::filesystem::directory_iterator(badDir())) {

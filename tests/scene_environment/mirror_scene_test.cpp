@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "raytrace/ray_scene.h"
-#include "raytrace/reflection_methods.h"
+#include "reflection_methods.h"
 #include "render/maps/scene_cube_pass.h"
 #include "scene/gltf_loader.h"
 #include "support/image_compare.h"

@@ -1,5 +1,5 @@
 // The GLSL texgen include (shaders/texgen.glsl, run by shaders/texgen_probe.comp on the test
-// device) against the double-precision CPU reference (engine/texgen/texgen_reference.h).
+// device) against the double-precision CPU reference (tools/cpu_reference/texgen_reference.h).
 //
 // Error bounds, per output, with the reference evaluated on the exact float32 inputs the
 // shader received (README, "Texgen accuracy"):
@@ -27,7 +27,7 @@
 #include "effects/grid_reference.h"
 #include "support/test_gpu.h"
 #include "texgen/texgen_probe.h"
-#include "texgen/texgen_reference.h"
+#include "texgen_reference.h"
 
 namespace obscura::test {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "texgen/texgen_reference.h"
+#include "texgen_reference.h"
 #include "vk/context.h"
 #include "vk/shader_compiler.h"
 

@@ -12,8 +12,8 @@
 #include "bench.h"
 #include "render/maps/map_passes.h"
 #include "image/image_io.h"
-#include "render/maps/map_reference.h"
-#include "raytrace/reflection_methods.h"
+#include "map_reference.h"
+#include "reflection_methods.h"
 #include "scene/gltf_loader.h"
 
 namespace obscura::bench {

@@ -14,7 +14,7 @@ if(OSMESA_FOUND)
     osmesa_context.cpp
     reference_maps.cpp)
   target_include_directories(obscura_gl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(obscura_gl_reference PUBLIC obscura_engine PRIVATE PkgConfig::OSMESA)
+  target_link_libraries(obscura_gl_reference PUBLIC obscura_engine PRIVATE obscura_cpu_reference PkgConfig::OSMESA)
 else()
   message(WARNING "OSMesa not found (apt-get install libosmesa6-dev): no OpenGL reference, so no GL differential tests and no GL peer in obscura-bench")
 endif()

@@ -34,7 +34,7 @@
 namespace obscura::gl_reference {
 
 // A caller-supplied picture of a map that Obscura builds with a compute pass (for instance
-// computed on the CPU by render/maps/map_reference): one image (sphere, Phong map, contouring
+// computed on the CPU by tools/cpu_reference/map_reference): one image (sphere, Phong map, contouring
 // stripes) or six cube faces (+X, -X, +Y, -Y, +Z, -Z).
 struct MapImages {
     std::vector<scene::Image> images;

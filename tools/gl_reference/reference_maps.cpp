@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "render/maps/map_passes.h"
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 
 namespace obscura::gl_reference {
 namespace {

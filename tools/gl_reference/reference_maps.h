@@ -1,6 +1,6 @@
 #pragma once
 // The maps Obscura builds with compute passes, computed on the CPU instead, by the
-// double-precision twins of the map shaders (engine/render/maps/map_reference.h), in the
+// double-precision twins of the map shaders (tools/cpu_reference/map_reference.h), in the
 // texel format the scene asks for: what FixedFunctionGl needs (Options::generatedMaps) to draw
 // a scene that samples a generated map, as a GL program would upload a map it made itself.
 #include <map>

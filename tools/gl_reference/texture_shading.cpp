@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 
 namespace obscura::gl_reference {
 namespace {

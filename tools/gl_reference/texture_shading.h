@@ -1,6 +1,6 @@
 #pragma once
 // OBSCURA_texture_shading as a GL program does it: the lookup table is an ordinary texture
-// (computed here on the CPU, render/maps/map_reference), and the program computes (s, t) per
+// (computed here on the CPU, tools/cpu_reference/map_reference), and the program computes (s, t) per
 // vertex from the first light and passes them with glTexCoord; GL interpolates them (Gouraud).
 #include <vector>
 

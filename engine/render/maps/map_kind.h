@@ -1,8 +1,9 @@
 #pragma once
 // One kind of generated map: what the engine needs to know to build it, in one struct, so a
 // new kind is its own file (its MapKind, beside its compute shader in shaders/, its push-constant
-// struct in shaders/shader_interface.h and its CPU reference in map_reference.h) plus one line
-// in map_kinds.cpp. MapPasses builds every kind through this interface alone.
+// struct in shaders/shader_interface.h and its CPU reference in
+// tools/cpu_reference/map_reference.h) plus one line in map_kinds.cpp. MapPasses builds every
+// kind through this interface alone.
 #include <cstdint>
 #include <cstring>
 #include <optional>

@@ -3,8 +3,8 @@
 #include <cstring>
 
 #include "render/gpu_types.h"
+#include "render/maps/cube_faces.h"
 #include "render/maps/map_passes.h"
-#include "render/maps/map_reference.h"
 #include "util/error.h"
 #include "vk/pipelines.h"
 
@@ -17,9 +17,9 @@ constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 } // namespace
 
 ViewSetup SceneCubePass::faceView(glm::dvec3 origin, int face, float znear) {
-    const glm::dvec3 forward = reference::cubeDirection(face, {0, 0});
-    const glm::dvec3 right = reference::cubeDirection(face, {1, 0}) - forward;
-    const glm::dvec3 up = forward - reference::cubeDirection(face, {0, 1});
+    const glm::dvec3 forward = cubeDirection(face, {0, 0});
+    const glm::dvec3 right = cubeDirection(face, {1, 0}) - forward;
+    const glm::dvec3 up = forward - cubeDirection(face, {0, 1});
     ViewSetup v;
     const glm::dvec3 rows[3] = {right, up, -forward};
     v.view = glm::dmat4(1.0);

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Mutation run: do the tests catch the bugs they are named for?
 #
-#   bash tools/mutate.sh [--list] [--only SUBSTRING] [--verify [BUILD_DIR]]
+#   bash tests/runners/mutate.sh [--list] [--only SUBSTRING] [--verify [BUILD_DIR]]
 #
 # --verify checks the table against the tree without building or mutating anything: every
 # mutant's `from` text occurs exactly once in its file, and (with BUILD_DIR, whose bin/ holds
 # the test binaries) every test filter selects at least one test. ctest runs it
 # (Mutants.EveryMutantAppliesToTheTree), so a change that moves a mutated line or renames a
-# test must update tools/mutants.txt with it.
+# test must update tests/runners/mutants.txt with it.
 #
-# Each mutant of tools/mutants.txt is a one-line change a user would see as wrong output or a
+# Each mutant of tests/runners/mutants.txt is a one-line change a user would see as wrong output or a
 # crash on bad input. The script never touches the checkout it is run from: it checks out the
 # current commit (HEAD: commit what you want mutated) into a scratch worktree
 # ($OBSCURA_MUTATE_DIR, default build-mutate/tree, ignored by git), builds there (build/, with
@@ -22,7 +22,7 @@
 # Prints a Markdown table and writes it to $OBSCURA_MUTATE_DIR/mutation-report.md.
 # Not part of CI: a full run takes tens of minutes (README, "Mutation testing").
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 scratch="${OBSCURA_MUTATE_DIR:-$root/build-mutate/tree}"
 jobs="${OBSCURA_MUTATE_JOBS:-2}"
 only="" list=0 verify=0 verify_build=""
@@ -38,7 +38,7 @@ done
 
 # The mutant table, parsed once: name, technique, file, from, to, tests (binary:gtest-filter;...).
 parse() {
-  python3 - "$root/tools/mutants.txt" "$only" <<'EOF'
+  python3 - "$root/tests/runners/mutants.txt" "$only" <<'EOF'
 import sys
 path, only = sys.argv[1], sys.argv[2]
 blocks, cur = [], {}
@@ -105,7 +105,7 @@ for line in sys.stdin.read().splitlines():
         if not selects(tests_of(exe), spec):
             print(f"mutate.sh: mutant \"{name}\": {binary} --gtest_filter={spec} selects no test", file=sys.stderr); problems += 1
 if problems:
-    sys.exit(f"mutate.sh: {problems} problems in tools/mutants.txt")
+    sys.exit(f"mutate.sh: {problems} problems in tests/runners/mutants.txt")
 print(f"mutate.sh: all {count} mutants apply to the tree" + (f" and select tests in {build}" if build else ""))
 ' "$root" "$verify_build"
   exit $?

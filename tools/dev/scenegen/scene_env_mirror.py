@@ -9,7 +9,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 from gltf_builder import GltfBuilder, quat_axis_angle  # noqa: E402
 import shapes  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 SCENES = os.path.join(ROOT, "scenes")
 
 

@@ -5,10 +5,10 @@
 #         AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ (any report fails)
 #   sync  the tests of build/ that render, again with synchronization validation
 #         (VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT; any message fails)
-#   fuzz  tools/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60); fails when clang++ is missing
-# usage: bash tools/run-robustness.sh [asan] [sync] [fuzz]     (no argument: all three)
+#   fuzz  tests/runners/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60); fails when clang++ is missing
+# usage: bash tests/runners/run-robustness.sh [asan] [sync] [fuzz]     (no argument: all three)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(asan sync fuzz)
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
@@ -39,10 +39,10 @@ for stage in "${stages[@]}"; do
     # for fuzzing and did none must not pass.
     if ! command -v clang++ >/dev/null 2>&1; then
       echo "run-robustness: the fuzz stage needs clang++ (tools/install-packages.sh installs clang);" \
-           "run 'bash tools/run-robustness.sh asan sync' to leave fuzzing out on purpose" >&2
+           "run 'bash tests/runners/run-robustness.sh asan sync' to leave fuzzing out on purpose" >&2
       exit 1
     fi
-    bash "$root/tools/fuzz.sh" "${OBSCURA_FUZZ_SECONDS:-60}"
+    bash "$root/tests/runners/fuzz.sh" "${OBSCURA_FUZZ_SECONDS:-60}"
     ;;
   *) echo "run-robustness: unknown stage '$stage' (asan, sync, fuzz)" >&2; exit 2 ;;
   esac

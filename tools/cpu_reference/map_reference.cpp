@@ -1,4 +1,4 @@
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,17 +33,6 @@ glm::dvec3 sphereMapTexel(int i, int j, int N, int k, const glm::dmat3& eyeToWor
         for (int a = 0; a < k; ++a)
             sum += skyColor(glm::normalize(eyeToWorld * sphereMapReflection(discPoint(i, j, a, b, N, k))), sun);
     return sum / double(k * k);
-}
-
-glm::dvec3 cubeDirection(int face, glm::dvec2 c) {
-    switch (face) {
-    case 0: return {1.0, -c.y, -c.x};
-    case 1: return {-1.0, -c.y, c.x};
-    case 2: return {c.x, 1.0, c.y};
-    case 3: return {c.x, -1.0, -c.y};
-    case 4: return {c.x, -c.y, 1.0};
-    default: return {-c.x, -c.y, -1.0};
-    }
 }
 
 glm::dvec3 cubeMapTexel(int face, int i, int j, int N, int k, glm::dvec3 sun) {

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # The README gallery, made from scenes/ by the built binaries:
-#   bash tools/make-gallery.sh            regenerates docs/gallery/ and the README's gallery section
-#   bash tools/make-gallery.sh --check DIR renders the gallery again into DIR and compares it with
+#   bash tools/dev/make-gallery.sh            regenerates docs/gallery/ and the README's gallery section
+#   bash tools/dev/make-gallery.sh --check DIR renders the gallery again into DIR and compares it with
 #                                         the committed images (obscura-render --expect's metric,
 #                                         default tolerance); exit 4 when one no longer matches,
 #                                         report in DIR/index.html. tests/CMakeLists.txt runs this.
 # Obscura's pictures: obscura-render, 384 pixels wide, the scene's camera and aspect ratio.
-# Mesa GL's pictures (obscura-gl-picture, tools/gallery, on tools/gl_reference) of the scenes GL can draw, beside
+# Mesa GL's pictures (obscura-gl-picture, tools/dev/gallery, on tools/gl_reference) of the scenes GL can draw, beside
 # Obscura's of the same scene in the same colour handling (legacy: GL 2.1 has no sRGB) and with
 # GL's lighting equation, and the PSNR between the two measured by obscura-render --expect.
 # The bench's accuracy plots (docs/bench/*.svg) are shown as they are.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 bin="${OBSCURA_BIN_DIR:-$root/build/bin}"
 gallery="$root/docs/gallery"
 width=384
@@ -133,11 +133,11 @@ fi
 # The README section between its markers.
 section="$work/section.md"
 {
-  echo "<!-- gallery: made by tools/make-gallery.sh from scenes/; do not edit by hand -->"
+  echo "<!-- gallery: made by tools/dev/make-gallery.sh from scenes/; do not edit by hand -->"
   echo "Each picture is \`obscura-render\` at $width pixels wide with the scene's camera (\`scenes/\`)."
   echo "Where Mesa's OpenGL fixed function can draw the scene, GL's picture (OSMesa, \`tools/gl_reference\`,"
   echo "\`obscura-gl-picture\`; maps that Obscura builds with compute passes are given to GL as their CPU twins"
-  echo "from \`engine/render/maps/map_reference.h\`) stands beside Obscura's of the same scene"
+  echo "from \`tools/cpu_reference/map_reference.h\`) stands beside Obscura's of the same scene"
   echo "in GL 2.1's colour handling (\`--color legacy\`${gl_lighting:+, \`$gl_lighting\`}), with the PSNR between the two"
   echo "(\`obscura-render --expect\`'s metric)."
   echo

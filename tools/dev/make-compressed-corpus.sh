@@ -4,13 +4,13 @@
 # corpus.json (per file: its uncompressed source, how close it must render, the extensions it uses).
 # tests/loader/compressed_corpus_test.cpp renders each file against its source. The output is
 # committed, so the tests need no network; rerun this only to change the corpus:
-#   bash tools/make-compressed-corpus.sh          (needs node and npm; installs the two tools
+#   bash tools/dev/make-compressed-corpus.sh          (needs node and npm; installs the two tools
 #                                                  at the versions below into a temporary folder)
-# Then: python3 tools/scenegen/generate_test_data.py (its corrupt-stream cases read these files)
+# Then: python3 tools/dev/scenegen/generate_test_data.py (its corrupt-stream cases read these files)
 # It also writes scenes/effect_compressed_texgen.glb and effect_compressed_texture_shading.glb
 # (effects on decoded meshes; their goldens in tests/golden).
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="$root/tests/data/compressed"
 gltf_transform_version=4.5.1
 gltfpack_version=1.3.0

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes every scene in scenes/ (and its textures). Run from anywhere:
-    python3 tools/scenegen/generate_scenes.py
+    python3 tools/dev/scenegen/generate_scenes.py
 The output is deterministic; commit the regenerated files."""
 import math
 import os
@@ -11,7 +11,7 @@ from gltf_builder import GltfBuilder, png_bytes, quat_axis_angle  # noqa: E402
 import shapes  # noqa: E402
 from scene_env_mirror import scene_env_mirror  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 SCENES = os.path.join(ROOT, "scenes")
 TEXTURES = os.path.join(SCENES, "textures")
 

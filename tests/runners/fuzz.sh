@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target tests/fuzz/fuzz_scene_loader.cpp (clang, ASan + UBSan) in
 # build-fuzz/ and runs it for a bounded time:
-#   bash tools/fuzz.sh [SECONDS (default 60)] [more libFuzzer flags]
+#   bash tests/runners/fuzz.sh [SECONDS (default 60)] [more libFuzzer flags]
 # The corpus grows in build-fuzz/corpus, seeded from scenes/ and tests/data/ (bad inputs
 # included). A crash, leak, timeout or out-of-memory leaves its input in build-fuzz/crashes/
 # and makes this script fail; copy it to tests/data/bad/ with an expected message (see
 # tests/robustness/) once it is fixed.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 seconds="${1:-60}"
 shift || true
 build="$root/build-fuzz"

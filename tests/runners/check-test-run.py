@@ -58,7 +58,7 @@ def skip_reason(case):
 
 
 def main():
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("junit")
     p.add_argument("--expected-skips", default=os.path.join(root, "tests", "expected-skips.txt"))

@@ -1,4 +1,4 @@
-#include "texgen/texgen_reference.h"
+#include "texgen_reference.h"
 
 #include <algorithm>
 #include <cfloat>

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the glTF files of the loader and robustness tests. Run from anywhere:
-    python3 tools/scenegen/generate_test_data.py
+    python3 tools/dev/scenegen/generate_test_data.py
 Output (deterministic; commit it):
   tests/data/*.gltf, *.glb, *.bin, textures/   files a correct loader must read, with known values
                                                (equivalents of the Khronos sample assets Box,
@@ -24,7 +24,7 @@ from gltf_builder import (ARRAY_BUFFER, BYTE, ELEMENT_ARRAY_BUFFER, FLOAT, SHORT
                           GltfBuilder, look_at_matrix, png_bytes, quat_axis_angle)
 import shapes  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 DATA = os.path.join(ROOT, "tests", "data")
 BAD = os.path.join(DATA, "bad")
 TEXTURES = os.path.join(DATA, "textures")
@@ -486,7 +486,7 @@ COMPRESSED = os.path.join(DATA, "compressed")
 
 
 def glb_parts(name):
-    """The JSON and BIN chunk of tests/data/compressed/NAME (tools/make-compressed-corpus.sh)."""
+    """The JSON and BIN chunk of tests/data/compressed/NAME (tools/dev/make-compressed-corpus.sh)."""
     with open(os.path.join(COMPRESSED, name), "rb") as f:
         data = f.read()
     json_len = struct.unpack("<I", data[12:16])[0]
@@ -705,7 +705,7 @@ def write_bad():
             ["translation_two_numbers.gltf", "nodes[0].translation", "expected 3 numbers"])
     bad_doc("rotation_three_numbers.gltf", lambda d: d["nodes"][0].update(rotation=[0, 0, 1]),
             ["rotation_three_numbers.gltf", "nodes[0].rotation", "expected 4 numbers"])
-    # Fuzzer reproducers (kept as found; tools/fuzz.sh): a node rotation of 2 numbers read past its array.
+    # Fuzzer reproducers (kept as found; tests/runners/fuzz.sh): a node rotation of 2 numbers read past its array.
     bad("fuzz_crash_9ce201c3.gltf", None, ["fuzz_crash_9ce201c3.gltf", "nodes[", "expected"])
     bad_doc("primitive_mode_unknown.gltf", lambda d: d["meshes"][0]["primitives"][0].update(mode=9),
             ["primitive_mode_unknown.gltf", "meshes[0].primitives[0].mode", "unknown mode 9"])

@@ -1,4 +1,4 @@
-#include "raytrace/reflection_methods.h"
+#include "reflection_methods.h"
 
 #include <algorithm>
 #include <cmath>

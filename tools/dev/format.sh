@@ -3,7 +3,7 @@
 # the files that do not follow it and exits 1. shaders/ is GLSL (shader_interface.h included):
 # it is not formatted as C++.
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"
 mapfile -t files < <(git ls-files '*.cpp' '*.h' | grep -v '^shaders/')
 if [ "${1:-}" = "--check" ]; then

@@ -1,0 +1,10 @@
+# The CPU twins of the renderer, in double precision: texgen (texgen_reference), the generated
+# maps (map_reference) and the scenes the accuracy bench reflects by each method
+# (reflection_methods). The tests, the bench and tools/gl_reference compare with them; the
+# renderer, the viewer and obscura-render do not link them.
+add_library(obscura_cpu_reference STATIC
+  texgen_reference.cpp
+  map_reference.cpp
+  reflection_methods.cpp)
+target_include_directories(obscura_cpu_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(obscura_cpu_reference PUBLIC obscura_engine)
