@@ -3,7 +3,7 @@
 # Third-party libraries are PRIVATE where no public header exposes them.
 
 # util/: errors, logging, printf into strings and files written whole, shared by every layer.
-add_library(obscura_util STATIC util/log.cpp util/atomic_file.cpp util/formatted.cpp util/heap_reuse.cpp)
+add_library(obscura_util STATIC util/log.cpp util/error.cpp util/atomic_file.cpp util/formatted.cpp util/heap_reuse.cpp)
 target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the

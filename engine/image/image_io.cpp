@@ -43,14 +43,14 @@ void writePngRows(const std::filesystem::path& file, uint32_t width, uint32_t he
                   const std::function<void(const Rgba8RowSink&)>& produceRows) {
     writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
         std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(tmp.string().c_str(), "wb"), std::fclose);
-        if (!out) throw std::runtime_error("cannot write PNG " + file.string() + " (" + std::strerror(errno) + ")");
+        if (!out) throw ioError("write", file, errno);
         PngRowEncoder encoder(width, height, file.string(), out.get());
         produceRows([&](const uint8_t* rows, uint32_t count) { encoder.writeRows(rows, count); });
         if (!encoder.complete())
             throw std::runtime_error("cannot write PNG " + file.string() + ": the image's rows stopped short of its height " +
                                      std::to_string(height));
-        if (std::ferror(out.get()) || std::fflush(out.get()) != 0)
-            throw std::runtime_error("cannot write PNG " + file.string() + " (" + std::strerror(errno) + ")");
+        if (std::ferror(out.get()) || std::fflush(out.get()) != 0) throw ioError("write", file, errno);
+        if (std::fclose(out.release()) != 0) throw ioError("write", file, errno);
     });
 }
 
@@ -58,8 +58,23 @@ void writeHdr(const std::filesystem::path& file, const RgbaFloatImage& image) {
     if (image.pixels.size() != size_t(image.width) * image.height * 4)
         throw std::runtime_error("writeHdr: " + file.string() + ": pixel count does not match the size");
     writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
-        if (!stbi_write_hdr(tmp.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data()))
-            throw std::runtime_error("cannot write HDR " + file.string());
+        // stb's own file writer ignores failed writes; this callback keeps the first errno.
+        struct Sink {
+            FILE* file;
+            int error;
+        };
+        std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(tmp.string().c_str(), "wb"), std::fclose);
+        if (!out) throw ioError("write", file, errno);
+        Sink sink{out.get(), 0};
+        auto put = [](void* context, void* data, int size) {
+            auto* s = static_cast<Sink*>(context);
+            if (!s->error && std::fwrite(data, 1, size_t(size), s->file) != size_t(size)) s->error = errno ? errno : EIO;
+        };
+        if (!stbi_write_hdr_to_func(put, &sink, int(image.width), int(image.height), 4, image.pixels.data()))
+            throw std::runtime_error("cannot write HDR " + file.string() + ": encoding failed");
+        if (sink.error) throw ioError("write", file, sink.error);
+        if (std::fflush(out.get()) != 0) throw ioError("write", file, errno);
+        if (std::fclose(out.release()) != 0) throw ioError("write", file, errno);
     });
 }
 

@@ -1,16 +1,19 @@
 #include "image/png_encoder.h"
 
+#include <cerrno>
 #include <cstdlib>
 #include <stdexcept>
 
 #include <spng.h>
 #include <zlib.h>
 
+#include "util/error.h"
+
 namespace obscura {
 
 PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file)
     : ctx_(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free), width_(width), height_(height), what_(std::move(what)),
-      toMemory_(file == nullptr) {
+      toMemory_(file == nullptr), file_(file) {
     if (!ctx_) throw std::runtime_error("cannot write PNG " + what_ + ": out of memory");
     auto check = [&](int error, const char* step) {
         if (error) fail(step, error);
@@ -18,7 +21,7 @@ PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, 
     if (toMemory_)
         check(spng_set_option(ctx_.get(), SPNG_ENCODE_TO_BUFFER, 1), "buffer");
     else
-        check(spng_set_png_file(ctx_.get(), file), "file");
+        check(spng_set_png_stream(ctx_.get(), &PngRowEncoder::writeToFile, this), "file");
     // On rendered frames (large even areas) no filter at level 1 is both the fastest and the
     // smallest of the filter choices.
     check(spng_set_option(ctx_.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), "compression level");
@@ -35,7 +38,16 @@ PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, 
 
 PngRowEncoder::~PngRowEncoder() = default;
 
+// libspng's own file writer keeps no errno; this one does, so a full disk is told as one.
+int PngRowEncoder::writeToFile(spng_ctx*, void* user, void* data, size_t length) {
+    auto* self = static_cast<PngRowEncoder*>(user);
+    if (std::fwrite(data, 1, length, self->file_) == length) return 0;
+    self->writeErrno_ = errno ? errno : EIO;
+    return SPNG_IO_ERROR;
+}
+
 void PngRowEncoder::fail(const std::string& step, int error) const {
+    if (writeErrno_) throw ioError("write PNG", what_, writeErrno_);
     throw std::runtime_error("cannot write PNG " + what_ + ": " + step + ": " + spng_strerror(error));
 }
 

@@ -17,7 +17,8 @@ class PngRowEncoder {
 public:
     // Encodes into memory (takeBytes() returns the file), or straight into `file` when one is given
     // (open for binary writing; the caller closes it). `what` names the image in errors.
-    // Throws std::runtime_error naming `what` (a zero width or height, out of memory).
+    // Throws std::runtime_error naming `what` (a zero width or height, out of memory), or an
+    // IoError with the OS reason when writing `file` fails (a full disk, a file size limit).
     PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file = nullptr);
     ~PngRowEncoder();
     PngRowEncoder(const PngRowEncoder&) = delete;
@@ -32,11 +33,14 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& step, int error) const;
+    static int writeToFile(spng_ctx* ctx, void* user, void* data, size_t length);
 
     std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx_;
     uint32_t width_, height_;
     std::string what_;
     bool toMemory_;
+    std::FILE* file_;
+    int writeErrno_ = 0; // errno of the file write that failed
     uint32_t rowsWritten_ = 0;
 };
 

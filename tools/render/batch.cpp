@@ -73,7 +73,7 @@ void checkExpectation(const Arguments& args, const CompareTolerance& tolerance, 
 }
 
 std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
-    size_t counts[6] = {};
+    size_t counts[7] = {};
     for (const auto& o : outcomes) counts[size_t(o.status)]++;
     std::string s = std::to_string(outcomes.size()) + (outcomes.size() == 1 ? " scene: " : " scenes: ");
     std::vector<std::string> parts;
@@ -84,6 +84,7 @@ std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
     add(Status::Differs, "differ");
     add(Status::BadInput, "bad input");
     add(Status::DeviceFailure, "device error");
+    add(Status::IoFailure, "I/O error");
     add(Status::Updated, "updated");
     add(Status::Rendered, "rendered");
     for (size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
@@ -95,7 +96,11 @@ std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
 int runBatch(const Arguments& args) {
     const auto totalStart = Clock::now();
     const CompareTolerance tolerance = parseTolerance(args.tolerance);
-    if (!args.outDir.empty()) fs::create_directories(args.outDir);
+    if (!args.outDir.empty()) {
+        std::error_code ec;
+        fs::create_directories(args.outDir, ec);
+        if (ec) throw ioError("create the folder", args.outDir, ec);
+    }
     const std::vector<Job> jobs = collectJobs(args);
     if (jobs.empty()) throw InputError("no scene given");
     for (const auto& job : jobs)
@@ -151,6 +156,9 @@ int runBatch(const Arguments& args) {
         } catch (const InputError& e) {
             o.status = Status::BadInput;
             o.message = e.what();
+        } catch (const IoError& e) {
+            o.status = Status::IoFailure; // the device is fine: the next scene uses it
+            o.message = e.what();
         } catch (const DeviceError& e) {
             o.status = Status::DeviceFailure;
             o.message = e.what();
@@ -168,6 +176,8 @@ int runBatch(const Arguments& args) {
             std::fprintf(stderr, "obscura-render: error: %s\n", o.message.c_str());
         else if (o.status == Status::DeviceFailure)
             std::fprintf(stderr, "obscura-render: device error: %s\n", o.message.c_str());
+        else if (o.status == Status::IoFailure)
+            std::fprintf(stderr, "obscura-render: I/O error: %s\n", o.message.c_str());
         outcomes.push_back(std::move(o));
     }
 
@@ -184,6 +194,9 @@ int runBatch(const Arguments& args) {
         try {
             createParentFolder(file);
             writeTextFile(file, text);
+        } catch (const IoError& e) {
+            std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
+            exitCode = worseExitCode(exitCode, kIoFailure);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
             exitCode = worseExitCode(exitCode, kDeviceFailure);

@@ -6,7 +6,8 @@
 //                  [--memory-budget MB] [--float-output OUT.hdr]
 // Several scenes render in one process (batch mode), sharing the device and the compiled shaders.
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device or Vulkan failure, 4 an image differs
-// from its expected image; a batch exits with the most severe of its scenes' codes (3, 1, 4).
+// from its expected image, 5 an output could not be written; a batch exits with the most severe
+// of its scenes' codes (3, 5, 1, 4).
 #include <cstdio>
 #include <iostream>
 
@@ -49,9 +50,11 @@ const char* kFooter = R"(Render tests:
   --update writes the rendered images as the expected ones (look at them before committing).
 
 Exit codes: 0 success, 1 bad input, 2 usage, 3 device or Vulkan failure (or a validation
-message, or NaN/Inf with --float-output), 4 an image differs from its expected image.
-A batch renders every scene whatever happens to one, prints a line per scene and a summary,
-and exits with the most severe code among its scenes: 3, then 1, then 4.)";
+message, or NaN/Inf with --float-output), 4 an image differs from its expected image, 5 an
+I/O error: an output (image, report, stats, --dump-maps) could not be written (full disk, a
+folder that cannot be written, an output path that is a folder; the message names the path
+and the reason). A batch renders every scene whatever happens to one, prints a line per scene
+and a summary, and exits with the most severe code among its scenes: 3, then 5, then 1, then 4.)";
 
 } // namespace
 
@@ -135,6 +138,9 @@ int main(int argc, char** argv) {
     } catch (const obscura::InputError& e) {
         std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
         return kBadInput;
+    } catch (const obscura::IoError& e) {
+        std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
+        return kIoFailure;
     } catch (const obscura::DeviceError& e) {
         std::fprintf(stderr, "obscura-render: device error: %s\n", e.what());
         return kDeviceFailure;

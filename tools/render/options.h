@@ -34,16 +34,17 @@ struct Arguments {
     uint64_t memoryBudgetMb = 4096;
 };
 
-// Exit codes. A batch ends with the most severe code among its scenes: 3, then 1, then 4.
+// Exit codes. A batch ends with the most severe code among its scenes: 3, then 5, then 1, then 4.
 enum ExitCode : int {
     kSuccess = 0,
     kBadInput = 1,
     kUsage = 2,
     kDeviceFailure = 3,
     kImagesDiffer = 4,
+    kIoFailure = 5, // a file could not be written (full disk, a folder that cannot be written, ...)
 };
 
-// The more severe of two exit codes (3 > 1 > 4 > 0).
+// The more severe of two exit codes (3 > 5 > 2 > 1 > 4 > 0).
 int worseExitCode(int a, int b);
 
 } // namespace obscura::render_tool

@@ -9,7 +9,8 @@ int worseExitCode(int a, int b) {
         case kImagesDiffer: return 1;
         case kBadInput: return 2;
         case kUsage: return 3;
-        default: return 4; // kDeviceFailure and anything unexpected
+        case kIoFailure: return 4;
+        default: return 5; // kDeviceFailure and anything unexpected
         }
     };
     return rank(a) >= rank(b) ? a : b;
@@ -23,6 +24,7 @@ int JobOutcome::exitCode() const {
     case Status::Differs: return kImagesDiffer;
     case Status::BadInput: return kBadInput;
     case Status::DeviceFailure: return kDeviceFailure;
+    case Status::IoFailure: return kIoFailure;
     }
     return kDeviceFailure;
 }
@@ -34,7 +36,8 @@ const char* JobOutcome::word() const {
     case Status::Updated: return "UPDATED";
     case Status::Differs: return "FAIL";
     case Status::BadInput:
-    case Status::DeviceFailure: return "ERROR";
+    case Status::DeviceFailure:
+    case Status::IoFailure: return "ERROR";
     }
     return "ERROR";
 }
@@ -44,6 +47,7 @@ std::string JobOutcome::line() const {
     if (!message.empty()) s += ": " + message;
     if (status == Status::BadInput) s += " (bad input, exit 1)";
     if (status == Status::DeviceFailure) s += " (device, exit 3)";
+    if (status == Status::IoFailure) s += " (I/O, exit 5)";
     if (status == Status::Differs && !diff.empty()) s += "; difference image " + diff;
     return s;
 }

@@ -17,6 +17,7 @@ enum class Status {
     Differs,       // exit code 4
     BadInput,      // exit code 1
     DeviceFailure, // exit code 3 (Vulkan error, validation message, NaN/Inf in the float target)
+    IoFailure,     // exit code 5 (an output could not be written)
 };
 
 struct JobOutcome {
@@ -29,7 +30,10 @@ struct JobOutcome {
     nlohmann::json stats;
 
     int exitCode() const;
-    bool failed() const { return status == Status::Differs || status == Status::BadInput || status == Status::DeviceFailure; }
+    bool failed() const {
+        return status == Status::Differs || status == Status::BadInput || status == Status::DeviceFailure ||
+               status == Status::IoFailure;
+    }
     // "PASS", "FAIL", "ERROR", "UPDATED", "OK"
     const char* word() const;
     // One line for the terminal: "PASS scenes/a.gltf: mean 0.010/255, ..."

@@ -74,6 +74,7 @@ std::string linkTo(const std::string& file, const std::string& htmlFolder) {
 int severity(const JobOutcome& o) {
     switch (o.status) {
     case Status::DeviceFailure: return 0;
+    case Status::IoFailure: return 0;
     case Status::BadInput: return 1;
     case Status::Differs: return 2;
     case Status::Updated: return 3;
@@ -97,7 +98,7 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
     size_t failures = 0, errors = 0;
     for (const auto& o : outcomes) {
         failures += o.status == Status::Differs;
-        errors += o.status == Status::BadInput || o.status == Status::DeviceFailure;
+        errors += o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure;
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     x += "<testsuite name=\"" + escape(context.suiteName) + "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" +
@@ -120,9 +121,12 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
             x += ">\n    <failure type=\"ImagesDiffer\" message=\"" + escape(o.message) + "\">" +
                  escape(o.message + "\ntolerance: " + context.tolerance.describe() + "\n" + details) +
                  "</failure>\n  </testcase>\n";
-        } else if (o.status == Status::BadInput || o.status == Status::DeviceFailure) {
-            x += ">\n    <error type=\"" + std::string(o.status == Status::BadInput ? "BadInput" : "DeviceFailure") +
-                 "\" message=\"" + escape(o.message) + "\">" + escape(o.message + "\n" + details) + "</error>\n  </testcase>\n";
+        } else if (o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure) {
+            const char* type = o.status == Status::BadInput    ? "BadInput"
+                               : o.status == Status::IoFailure ? "IoError"
+                                                               : "DeviceFailure";
+            x += ">\n    <error type=\"" + std::string(type) + "\" message=\"" + escape(o.message) + "\">" +
+                 escape(o.message + "\n" + details) + "</error>\n  </testcase>\n";
         } else {
             x += "/>\n";
         }

@@ -286,7 +286,7 @@ std::vector<float> MapPasses::readTexels(const Image& image, uint32_t layer, uin
 void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    if (ec) throw ioError("create the folder", dir, ec);
     static const char* faceNames[6] = {"_px", "_nx", "_py", "_ny", "_pz", "_nz"};
     for (const auto& m : maps_) {
         const uint32_t layers = m->image.desc.layers;

@@ -1,0 +1,4 @@
+# Faults outside the scene, as a CI machine meets them: outputs that cannot be written (exit 5).
+obscura_add_gtest(fault_tests
+  io_errors_test.cpp)
+add_dependencies(fault_tests obscura-render)
