@@ -23,6 +23,7 @@ add_library(obscura_vk STATIC
   vk/commands.cpp
   vk/pipelines.cpp
   vk/shader_compiler.cpp
+  vk/shader_cache.cpp
   ${OBSCURA_EMBEDDED_SHADERS})
 add_dependencies(obscura_vk obscura_shader_check)
 target_link_libraries(obscura_vk

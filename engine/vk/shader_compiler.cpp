@@ -1,13 +1,13 @@
 #include "vk/shader_compiler.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <mutex>
-#include <sstream>
-#include <unistd.h>
 
+#include <glslang/build_info.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -19,14 +19,6 @@
 
 namespace obscura {
 namespace {
-
-uint64_t fnv1a(const std::string& text, uint64_t hash = 1469598103934665603ull) {
-    for (unsigned char c : text) {
-        hash ^= c;
-        hash *= 1099511628211ull;
-    }
-    return hash;
-}
 
 const std::string& shaderSource(const std::string& name) {
     const auto& sources = embeddedShaders();
@@ -42,6 +34,17 @@ std::filesystem::path defaultCacheDir() {
     return {};
 }
 
+bool cacheTurnedOff() {
+    const char* toggle = std::getenv("OBSCURA_SHADER_CACHE");
+    return toggle && std::strcmp(toggle, "0") == 0;
+}
+
+uint64_t cacheBound() {
+    const char* text = std::getenv("OBSCURA_SHADER_CACHE_MAX_MB");
+    const double mb = text && *text ? std::strtod(text, nullptr) : 256.0;
+    return uint64_t(std::max(mb, 0.0) * 1024.0 * 1024.0);
+}
+
 std::once_flag glslangInit;
 
 } // namespace
@@ -52,65 +55,47 @@ std::string describeDefines(const ShaderDefines& defines) {
     return out;
 }
 
-ShaderCompiler::ShaderCompiler(std::filesystem::path cacheDir) {
-    cacheDir_ = cacheDir.empty() ? defaultCacheDir() : std::move(cacheDir);
-    const char* toggle = std::getenv("OBSCURA_SHADER_CACHE");
-    cacheEnabled_ = !cacheDir_.empty() && !(toggle && std::strcmp(toggle, "0") == 0);
-    // The cache key covers every embedded source, so any shader edit invalidates it.
-    std::string all = "glslang-12;";
+ShaderCompiler::ShaderCompiler(std::filesystem::path cacheDir)
+    : cacheDir_(cacheDir.empty() ? defaultCacheDir() : std::move(cacheDir)),
+      cache_(cacheTurnedOff() ? std::filesystem::path() : cacheDir_, cacheBound()) {
+    // The key covers the compiler's version and every embedded source, so a new glslang or
+    // any shader edit misses.
+    std::string all;
     for (const auto& [name, text] : embeddedShaders()) all += name + "\n" + text + "\n";
-    sourcesHash_ = fnv1a(all);
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", (unsigned long long)fnv1a64(all.data(), all.size()));
+    sourcesId_ = "glslang " + std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+                 std::to_string(GLSLANG_VERSION_PATCH) + GLSLANG_VERSION_FLAVOR + "; sources " + hash;
 }
 
 ShaderCompiler::~ShaderCompiler() = default;
 
+std::string ShaderCompiler::cacheKey(ShaderStage stage, const std::string& file, const ShaderDefines& defines) const {
+    return sourcesId_ + "; " + file + "|" + std::to_string(int(stage)) + "|" + describeDefines(defines);
+}
+
 std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::string& file, const ShaderDefines& defines) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(); };
-    std::string key = file + "|" + std::to_string(int(stage)) + "|" + describeDefines(defines);
-    char name[40];
-    std::snprintf(name, sizeof(name), "%016llx.spv", (unsigned long long)fnv1a(key, sourcesHash_));
-    const std::filesystem::path cached = cacheDir_ / name;
-    if (auto it = inMemory_.find(name); it != inMemory_.end()) {
+    const std::string key = cacheKey(stage, file, defines);
+    if (auto it = inMemory_.find(key); it != inMemory_.end()) {
         stats_.reused++;
         stats_.compileMs += elapsed();
         return it->second;
     }
-
-    if (cacheEnabled_) {
-        std::ifstream in(cached, std::ios::binary);
-        if (in) {
-            std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-            if (bytes.size() >= 20 && bytes.size() % 4 == 0) {
-                std::vector<uint32_t> spirv(bytes.size() / 4);
-                std::memcpy(spirv.data(), bytes.data(), bytes.size());
-                if (spirv[0] == 0x07230203u) {
-                    inMemory_[name] = spirv;
-                    stats_.cached++;
-                    stats_.compileMs += elapsed();
-                    return spirv;
-                }
-            }
-        }
+    const uint32_t damagedBefore = cache_.stats().damaged;
+    if (auto spirv = cache_.load(key)) {
+        inMemory_[key] = *spirv;
+        stats_.cached++;
+        stats_.compileMs += elapsed();
+        return std::move(*spirv);
     }
+    stats_.damaged += cache_.stats().damaged - damagedBefore;
 
     std::vector<uint32_t> spirv = compileWithGlslang(stage, file, defines);
     stats_.compiled++;
-    inMemory_[name] = spirv;
-
-    if (cacheEnabled_) {
-        std::error_code ec;
-        std::filesystem::create_directories(cacheDir_, ec);
-        const auto tmp = cached.string() + ".tmp" + std::to_string(::getpid());
-        std::ofstream out(tmp, std::ios::binary);
-        if (out && out.write(reinterpret_cast<const char*>(spirv.data()), std::streamsize(spirv.size() * 4))) {
-            out.close();
-            std::filesystem::rename(tmp, cached, ec);
-        } else {
-            std::filesystem::remove(tmp, ec);
-        }
-        if (ec) warnOnce("shader-cache", "cannot write the shader cache in " + cacheDir_.string() + ": " + ec.message());
-    }
+    inMemory_[key] = spirv;
+    cache_.store(key, spirv);
     stats_.compileMs += elapsed();
     return spirv;
 }

@@ -118,7 +118,8 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
     const ShaderCompilerStats& shaders = compiler.stats();
     stats["shaders"] = {{"compiled", shaders.compiled - shadersBefore.compiled},
                         {"cached", shaders.cached - shadersBefore.cached},
-                        {"reused", shaders.reused - shadersBefore.reused}};
+                        {"reused", shaders.reused - shadersBefore.reused},
+                        {"damaged", shaders.damaged - shadersBefore.damaged}};
     stats["plan"] = plan.toJson();
     stats["memory"] = renderer.memoryJson();
     stats["geometry"] = resources.geometryJson();
