@@ -1,6 +1,7 @@
 add_executable(obscura-render
   main.cpp
   batch.cpp
+  interrupt.cpp
   jobs.cpp
   outcome.cpp
   render_job.cpp

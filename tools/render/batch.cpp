@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include "image/image_compare.h"
+#include "interrupt.h"
 #include "outcome.h"
 #include "render_job.h"
 #include "scene_prefetch.h"
@@ -73,7 +74,7 @@ void checkExpectation(const Arguments& args, const CompareTolerance& tolerance, 
 }
 
 std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
-    size_t counts[7] = {};
+    size_t counts[8] = {};
     for (const auto& o : outcomes) counts[size_t(o.status)]++;
     std::string s = std::to_string(outcomes.size()) + (outcomes.size() == 1 ? " scene: " : " scenes: ");
     std::vector<std::string> parts;
@@ -87,7 +88,9 @@ std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
     add(Status::IoFailure, "I/O error");
     add(Status::Updated, "updated");
     add(Status::Rendered, "rendered");
+    add(Status::NotRun, "not run");
     for (size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
+    if (interruptSignal()) s += std::string(" (interrupted by ") + signalName(interruptSignal()) + ")";
     return s + "; exit code " + std::to_string(exitCode);
 }
 
@@ -95,6 +98,7 @@ std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
 
 int runBatch(const Arguments& args) {
     const auto totalStart = Clock::now();
+    const InterruptHandling interrupts;
     const CompareTolerance tolerance = parseTolerance(args.tolerance);
     if (!args.outDir.empty()) {
         std::error_code ec;
@@ -123,6 +127,18 @@ int runBatch(const Arguments& args) {
     ScenePrefetch next(args, jobs[0]);
     for (size_t i = 0; i < jobs.size(); ++i) {
         const Job& job = jobs[i];
+        if (interruptSignal()) {
+            // The rest are not run: the reports list them as such.
+            for (size_t j = i; j < jobs.size(); ++j) {
+                JobOutcome skipped;
+                skipped.job = jobs[j];
+                skipped.status = Status::NotRun;
+                skipped.message = std::string("not run: the batch was interrupted by ") + signalName(interruptSignal());
+                skipped.stats = {{"scene", jobs[j].scene}, {"not_run", true}};
+                outcomes.push_back(std::move(skipped));
+            }
+            break;
+        }
         ScenePrefetch current = std::move(next);
         auto readNext = [&] {
             if (i + 1 < jobs.size() && !next.started()) next = ScenePrefetch(args, jobs[i + 1]);
@@ -183,6 +199,9 @@ int runBatch(const Arguments& args) {
 
     int exitCode = kSuccess;
     for (const auto& o : outcomes) exitCode = worseExitCode(exitCode, o.exitCode());
+    // An interrupted batch exits as the signal asks (130 for SIGINT, 143 for SIGTERM), whatever
+    // its scenes gave.
+    if (interruptSignal()) exitCode = 128 + interruptSignal();
     const std::string summary = summaryLine(outcomes, exitCode);
 
     ReportContext report;
@@ -223,8 +242,8 @@ int runBatch(const Arguments& args) {
         stats["peak_rss_bytes"] = int64_t(usage.ru_maxrss) * 1024;
         writeReport(args.stats, stats.dump(2) + "\n");
     }
-    if (reportEachJob) std::cout << "obscura-render: " << summary << std::endl;
-    return exitCode;
+    if (reportEachJob || interruptSignal()) std::cout << "obscura-render: " << summary << std::endl;
+    return interruptSignal() ? 128 + interruptSignal() : exitCode;
 }
 
 } // namespace obscura::render_tool

@@ -54,7 +54,9 @@ message, or NaN/Inf with --float-output), 4 an image differs from its expected i
 I/O error: an output (image, report, stats, --dump-maps) could not be written (full disk, a
 folder that cannot be written, an output path that is a folder; the message names the path
 and the reason). A batch renders every scene whatever happens to one, prints a line per scene
-and a summary, and exits with the most severe code among its scenes: 3, then 5, then 1, then 4.)";
+and a summary, and exits with the most severe code among its scenes: 3, then 5, then 1, then 4.
+SIGINT or SIGTERM ends a batch after the scene in flight: the summary and the reports are
+written, the scenes not run marked so, and the exit code is 130 (SIGINT) or 143 (SIGTERM).)";
 
 } // namespace
 

@@ -20,7 +20,8 @@ int JobOutcome::exitCode() const {
     switch (status) {
     case Status::Rendered:
     case Status::Passed:
-    case Status::Updated: return kSuccess;
+    case Status::Updated:
+    case Status::NotRun: return kSuccess;
     case Status::Differs: return kImagesDiffer;
     case Status::BadInput: return kBadInput;
     case Status::DeviceFailure: return kDeviceFailure;
@@ -34,6 +35,7 @@ const char* JobOutcome::word() const {
     case Status::Rendered: return "OK";
     case Status::Passed: return "PASS";
     case Status::Updated: return "UPDATED";
+    case Status::NotRun: return "NOT-RUN";
     case Status::Differs: return "FAIL";
     case Status::BadInput:
     case Status::DeviceFailure:

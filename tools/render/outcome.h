@@ -18,6 +18,7 @@ enum class Status {
     BadInput,      // exit code 1
     DeviceFailure, // exit code 3 (Vulkan error, validation message, NaN/Inf in the float target)
     IoFailure,     // exit code 5 (an output could not be written)
+    NotRun,        // the batch was interrupted before it (SIGINT, SIGTERM)
 };
 
 struct JobOutcome {

@@ -77,6 +77,7 @@ int severity(const JobOutcome& o) {
     case Status::IoFailure: return 0;
     case Status::BadInput: return 1;
     case Status::Differs: return 2;
+    case Status::NotRun: return 3;
     case Status::Updated: return 3;
     case Status::Rendered: return 4;
     case Status::Passed: return 5;
@@ -98,7 +99,10 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
     size_t failures = 0, errors = 0;
     for (const auto& o : outcomes) {
         failures += o.status == Status::Differs;
-        errors += o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure;
+        // A scene an interrupted batch did not run is an error: it was not tested (Ant's JUnit
+        // schema has no <skipped>).
+        errors += o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure ||
+                  o.status == Status::NotRun;
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     x += "<testsuite name=\"" + escape(context.suiteName) + "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" +
@@ -127,12 +131,16 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
                                                                : "DeviceFailure";
             x += ">\n    <error type=\"" + std::string(type) + "\" message=\"" + escape(o.message) + "\">" +
                  escape(o.message + "\n" + details) + "</error>\n  </testcase>\n";
+        } else if (o.status == Status::NotRun) {
+            x += ">\n    <error type=\"NotRun\" message=\"" + escape(o.message) + "\">" + escape(o.message) +
+                 "</error>\n  </testcase>\n";
         } else {
             x += "/>\n";
         }
     }
     std::string out;
-    for (const auto& o : outcomes) out += o.line() + "\n";
+    for (const auto& o : outcomes)
+        if (o.status != Status::NotRun) out += o.line() + "\n";
     out += context.summary + "\n";
     x += "  <system-out>" + escape(out) + "</system-out>\n";
     x += "  <system-err></system-err>\n";
@@ -158,7 +166,7 @@ std::string htmlReport(const std::vector<JobOutcome>& outcomes, const ReportCont
                     ".path { font-size: 0.75em; color: #666; word-break: break-all; max-width: 256px; }\n"
                     ".status { font-weight: bold; padding: 2px 6px; border-radius: 3px; color: white; }\n"
                     ".FAIL { background: #c62828; } .ERROR { background: #6a1b9a; } .PASS { background: #2e7d32; }\n"
-                    ".UPDATED { background: #1565c0; } .OK { background: #555; }\n"
+                    ".UPDATED { background: #1565c0; } .OK { background: #555; } .NOT-RUN { background: #999; }\n"
                     "tr.failed td.scene { background: #fff3f3; } td.scene { max-width: 22em; }\n"
                     ".message { font-family: monospace; font-size: 0.85em; white-space: pre-wrap; margin-top: 0.5em; }\n"
                     "</style>\n</head>\n<body>\n";
