@@ -12,6 +12,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(OBSCURA_BUILD_TESTS "Build the test suite" ON)
 option(OBSCURA_BUILD_VIEWER "Build the GLFW viewer" ON)
 option(OBSCURA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The device-fault tests make the Nth allocation, submit or wait fail (engine/vk/fault_injection.h).
+option(OBSCURA_FAULT_INJECTION "Read OBSCURA_INJECT_FAULT (device faults for the tests)" ${OBSCURA_BUILD_TESTS})
 
 option(OBSCURA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tests/runners/fuzz.sh)" OFF)
 

@@ -24,8 +24,13 @@ add_library(obscura_vk STATIC
   vk/pipelines.cpp
   vk/shader_compiler.cpp
   vk/shader_cache.cpp
+  vk/fault_injection.cpp
   ${OBSCURA_EMBEDDED_SHADERS})
 add_dependencies(obscura_vk obscura_shader_check)
+# OBSCURA_INJECT_FAULT is read only in a build with fault injection (vk/fault_injection.h).
+if(OBSCURA_FAULT_INJECTION)
+  set_source_files_properties(vk/fault_injection.cpp PROPERTIES COMPILE_DEFINITIONS OBSCURA_FAULT_INJECTION)
+endif()
 target_link_libraries(obscura_vk
   PUBLIC obscura_util Vulkan::Vulkan glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)

@@ -6,6 +6,7 @@
 
 #include "util/error.h"
 #include "vk/check.h"
+#include "vk/fault_injection.h"
 
 namespace obscura {
 
@@ -67,8 +68,13 @@ void CommandRunner::run(const std::function<void(VkCommandBuffer)>& work) {
     submit.pCommandBuffers = &cmd_;
     VkFence fence = fence_;
     VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
-    VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submit, fence));
-    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    VkResult submitted = injectedFault(VulkanCall::Submit);
+    if (submitted == VK_SUCCESS) submitted = vkQueueSubmit(ctx_.queue(), 1, &submit, fence);
+    if (submitted != VK_SUCCESS) throwVulkanError("vkQueueSubmit", submitted, __FILE__, __LINE__);
+    VkResult waited = vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX);
+    // An injected loss comes after the wait, so nothing in flight is destroyed under the device.
+    if (waited == VK_SUCCESS) waited = injectedFault(VulkanCall::Wait);
+    if (waited != VK_SUCCESS) throwVulkanError("vkWaitForFences", waited, __FILE__, __LINE__);
 }
 
 namespace {

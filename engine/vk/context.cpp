@@ -131,7 +131,15 @@ VkInstance createInstance(const ContextOptions& options, bool validation) {
 
     VkInstance instance = VK_NULL_HANDLE;
     const LavapipeOnlyForInstanceCreation driverChoice(options);
-    VK_CHECK(vkCreateInstance(&info, nullptr, &instance));
+    const VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED) {
+        const char* icd = std::getenv("VK_ICD_FILENAMES") ? std::getenv("VK_ICD_FILENAMES") : std::getenv("VK_DRIVER_FILES");
+        throw DeviceError(
+            std::string("no Vulkan driver could be loaded: vkCreateInstance failed with ") + string_VkResult(result) +
+            (icd ? std::string(" (VK_ICD_FILENAMES/VK_DRIVER_FILES name '") + icd + "': is that an installed driver's manifest?)"
+                 : std::string(" (install a Vulkan driver: mesa-vulkan-drivers gives lavapipe)")));
+    }
+    if (result != VK_SUCCESS) throwVulkanError("vkCreateInstance", result, __FILE__, __LINE__);
     return instance;
 }
 

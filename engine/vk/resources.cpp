@@ -4,6 +4,7 @@
 #include <bit>
 
 #include "vk/check.h"
+#include "vk/fault_injection.h"
 
 namespace obscura {
 namespace {
@@ -20,7 +21,9 @@ Unique<VkDeviceMemory> allocate(VulkanContext& ctx, const VkMemoryRequirements& 
     info.memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, wanted);
     if (flags) *flags = ctx.memoryTypeFlags(info.memoryTypeIndex);
     VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+    VkResult result = injectedFault(VulkanCall::Allocation);
+    if (result == VK_SUCCESS) result = vkAllocateMemory(ctx.device(), &info, nullptr, &memory);
+    if (result != VK_SUCCESS) throwVulkanError("vkAllocateMemory", result, __FILE__, __LINE__);
     ctx.noteAllocation(int64_t(req.size));
     VkDevice device = ctx.device();
     VulkanContext* context = &ctx;

@@ -16,6 +16,7 @@
 #include "reports.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "vk/fault_injection.h"
 
 namespace obscura::render_tool {
 
@@ -238,6 +239,8 @@ int runBatch(const Arguments& args) {
             stats["timings_ms"] = {{"init", initSeconds * 1000.0}, {"total", secondsSince(totalStart) * 1000.0}};
         }
         stats["device"] = deviceName;
+        const VulkanCallCounts calls = vulkanCallCounts();
+        stats["vulkan_calls"] = {{"allocations", calls.allocations}, {"submits", calls.submits}, {"waits", calls.waits}};
         stats["validation"] = {{"enabled", validationEnabled}, {"messages", validationMessages}};
         stats["peak_rss_bytes"] = int64_t(usage.ru_maxrss) * 1024;
         writeReport(args.stats, stats.dump(2) + "\n");
