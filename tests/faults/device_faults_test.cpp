@@ -107,13 +107,15 @@ TEST(DeviceFaults, BatchRecreatesTheDeviceAfterALossAndGoesOn) {
         const fs::path first = dir / "first.png", second = dir / "second.png";
         fs::remove(first);
         fs::remove(second);
+        const fs::path stats = dir / "batch.json";
         auto r = runCommand("OBSCURA_INJECT_FAULT=" + fault + " " + renderCommand(first) + " " +
-                            sourcePath("scenes/showcase.gltf") + " -o " + second.string());
+                            sourcePath("scenes/showcase.gltf") + " -o " + second.string() + " --stats " + stats.string());
         EXPECT_EQ(r.exitCode, 3) << fault << ":\n" << r.output;
         EXPECT_TRUE(contains(r.output, "2 scenes: 1 device error, 1 rendered; exit code 3")) << fault << ":\n" << r.output;
         EXPECT_FALSE(fs::exists(first)) << fault;
         ASSERT_TRUE(fs::exists(second)) << fault << ":\n" << r.output;
         EXPECT_GT(nonBackgroundShare(readPng(second)), 0.2) << fault;
+        EXPECT_EQ(nlohmann::json::parse(std::ifstream(stats))["device_starts"], 2) << fault << ": the device was not made again";
         EXPECT_EQ(temporaryFilesIn(dir), 0) << fault;
     }
 }

@@ -118,6 +118,7 @@ int runBatch(const Arguments& args) {
     std::string deviceName;
     bool validationEnabled = contextOptions.validation;
     double initSeconds = 0;
+    uint32_t deviceStarts = 0;
     ShaderCompiler compiler;
     uint32_t validationMessages = 0;
 
@@ -152,6 +153,7 @@ int runBatch(const Arguments& args) {
             if (!ctx) {
                 const auto t = Clock::now();
                 ctx = std::make_unique<VulkanContext>(contextOptions);
+                deviceStarts++;
                 initSeconds += secondsSince(t);
                 deviceName = ctx->deviceName();
                 validationEnabled = ctx->validationEnabled();
@@ -239,6 +241,7 @@ int runBatch(const Arguments& args) {
             stats["timings_ms"] = {{"init", initSeconds * 1000.0}, {"total", secondsSince(totalStart) * 1000.0}};
         }
         stats["device"] = deviceName;
+        stats["device_starts"] = deviceStarts; // 1, plus one after each device error
         const VulkanCallCounts calls = vulkanCallCounts();
         stats["vulkan_calls"] = {{"allocations", calls.allocations}, {"submits", calls.submits}, {"waits", calls.waits}};
         stats["validation"] = {{"enabled", validationEnabled}, {"messages", validationMessages}};
