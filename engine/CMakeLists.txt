@@ -71,6 +71,7 @@ add_library(obscura_render STATIC
   render/maps/phong_map.cpp
   render/maps/contour_stripes.cpp
   render/maps/shading_table.cpp
+  render/maps/image_based_light.cpp
   render/background_pass.cpp
   render/maps/environment_source.cpp
   render/maps/map_passes.cpp

@@ -1,5 +1,6 @@
 // The environment in a world direction, for the map-building compute passes. ENV_SOURCE picks
-// the source at compile time: ENV_SKY, ENV_EQUIRECT or ENV_CUBE (shader_interface.h).
+// the source at compile time: ENV_SKY, ENV_EQUIRECT, ENV_CUBE or ENV_UNIFORM (shader_interface.h;
+// the uniform radiance is compiled in as ENV_UNIFORM_COLOR, engine/render/maps/environment_source.cpp).
 #ifndef OBSCURA_ENVIRONMENT_GLSL
 #define OBSCURA_ENVIRONMENT_GLSL
 #include "sky.glsl"
@@ -7,6 +8,9 @@
 #include "shader_interface.h" // ENV_* source values
 #ifndef ENV_SOURCE
 #define ENV_SOURCE ENV_SKY
+#endif
+#ifndef ENV_UNIFORM_COLOR
+#define ENV_UNIFORM_COLOR vec3(1.0)
 #endif
 
 #if ENV_SOURCE == ENV_EQUIRECT
@@ -28,6 +32,8 @@ vec3 environmentColor(vec3 d, vec3 sunDirection) {
     return textureLod(environmentImage, equirectCoordinates(d), 0.0).rgb;
 #elif ENV_SOURCE == ENV_CUBE
     return textureLod(environmentImage, d, 0.0).rgb;
+#elif ENV_SOURCE == ENV_UNIFORM
+    return ENV_UNIFORM_COLOR;
 #else
     return skyColor(d, sunDirection);
 #endif

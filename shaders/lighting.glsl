@@ -14,13 +14,17 @@
 #define LIGHT_KIND_POINT_RANGE 2
 #define LIGHT_KIND_SPOT 3
 #define LIGHT_KIND_SPOT_RANGE 4
-#ifdef LIGHT_COUNT
+// LIGHT_COUNT 0: the pbr mode of a scene without lights (no headlight there); the shaders keep
+// one unused slot, since GLSL has no arrays of size 0.
+#if defined(LIGHT_COUNT) && LIGHT_COUNT > 0
 const int kLightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
 #endif
 
 int lightKind(int i) {
-#ifdef LIGHT_COUNT
+#if defined(LIGHT_COUNT) && LIGHT_COUNT > 0
     return kLightKinds[i];
+#elif defined(LIGHT_COUNT)
+    return LIGHT_KIND_DIRECTIONAL;
 #else
     LightData light = frame.lights[i];
     if (light.position.w == 0.0) return LIGHT_KIND_DIRECTIONAL;
@@ -39,8 +43,10 @@ int lightCount() {
 
 // Light slots the per-fragment lighting receives from the vertex shader: the compiled-in lights, or
 // all MAX_LIGHTS when the count is read from the frame data.
-#ifdef LIGHT_COUNT
+#if defined(LIGHT_COUNT) && LIGHT_COUNT > 0
 #define LIGHT_SLOTS LIGHT_COUNT
+#elif defined(LIGHT_COUNT)
+#define LIGHT_SLOTS 1
 #else
 #define LIGHT_SLOTS MAX_LIGHTS
 #endif
@@ -66,7 +72,13 @@ vec3 lightDirection(int i, vec4 position, vec3 P, out float attenuation) {
         LightData light = frame.lights[i];
         float cosOuter = light.spotDirection.w, cosInner = light.params.x;
         float cd = dot(-L, light.spotDirection.xyz);
+#ifdef LIGHTING_PBR
+        // KHR_lights_punctual's own cone: linear in the cosine between the two angles, squared.
+        float t = clamp((cd - cosOuter) / max(cosInner - cosOuter, 1e-3), 0.0, 1.0);
+        attenuation *= t * t;
+#else
         attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cd);
+#endif
     }
     return L;
 }
@@ -77,27 +89,37 @@ vec3 lightDirection(int i, vec4 position, vec3 P, out float attenuation) {
 // for 8 pixels); a flat input is one broadcast per block of pixels. The vertex shader reads the blocks
 // once per vertex instead.
 struct LitConstants {
-    vec4 emissiveShininess; // rgb = ke, a = n
-    vec4 diffuse;           // rgb = kd factor (times the vertex colour and texel per pixel)
-    vec4 specular;          // rgb = ks
+    vec4 emissiveShininess; // rgb = ke (the emissive factor times its strength), a = n (fragment mode)
+    vec4 metallicRoughness; // x = metallic, y = roughness, z = occlusion strength (the factors)
     vec4 ambientLight;      // rgb = La
 };
 
 LitConstants litConstants() {
     LitConstants c;
     c.emissiveShininess = vec4(material.emissiveAlphaCutoff.rgb, material.specularShininess.a);
-    c.diffuse = vec4(material.diffuseMetallic.rgb, 0.0);
-    c.specular = vec4(material.specularShininess.rgb, 0.0);
+    c.metallicRoughness = material.metallicRoughness;
     c.ambientLight = vec4(frame.ambientLight.rgb, 0.0);
     return c;
 }
 
+// The exponent of the lighting equation from glTF's roughness (docs/scene-format.md):
+// n = clamp(2 / a^2 - 2, 1, 10^4), a = roughness^2 (a kept >= 1e-3 as on the CPU,
+// engine/render/material_bindings.cpp).
+float shininessOf(float roughness) {
+    float a = max(roughness * roughness, 1e-3);
+    return clamp(2.0 / (a * a) - 2.0, 1.0, 1e4);
+}
+
+// The OpenGL lighting equation per pixel, fragment mode: kd = base (1 - metallic),
+// ks = mix(0.04, base, metallic), ka = base, with base the base colour of this pixel (factor,
+// vertex colour and texel). ke and the ambient's occlusion factor come in already per pixel.
 // lights[2i] = light i's position (LightData.position), lights[2i + 1] = its colour.
-vec3 evaluateLighting(vec3 P, vec3 N, vec3 ka, vec3 kd, LitConstants c, vec4 lights[2 * LIGHT_SLOTS]) {
+vec3 evaluateLighting(vec3 P, vec3 N, vec3 base, float metallic, float shininess, vec3 ke, float ambientOcclusion,
+                      LitConstants c, vec4 lights[2 * LIGHT_SLOTS]) {
     vec3 V = normalizeModerate(-P, vec3(0.0, 0.0, 1.0), 1.0); // a point within 1e-15 of the eye sees it along +z
-    vec3 ks = c.specular.rgb;
-    float shininess = c.emissiveShininess.a;
-    vec3 color = c.emissiveShininess.rgb + ka * c.ambientLight.rgb;
+    vec3 kd = base * (1.0 - metallic);
+    vec3 ks = mix(vec3(0.04), base, metallic);
+    vec3 color = ke + base * c.ambientLight.rgb * ambientOcclusion;
     for (int i = 0; i < lightCount(); ++i) {
         float attenuation;
         vec3 L = lightDirection(i, lights[2 * i], P, attenuation);

@@ -6,6 +6,10 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "texgen.glsl"
+#include "tone_map.glsl"
+#ifdef LIGHTING_PBR
+#include "pbr.glsl"
+#endif
 #ifdef RAY_TRACED
 #define RT_SET SET_RAY_TRACE
 #include "raytrace.glsl"
@@ -34,8 +38,20 @@ layout(location = 9) in vec4 inBackColor;
 #endif
 #endif
 #ifdef LIGHTING_PER_FRAGMENT
-layout(location = 10) flat in LitConstants inLitConstants; // from mesh.vert
-layout(location = 14) flat in vec4 inLights[2 * LIGHT_SLOTS];
+layout(location = 10) flat in LitConstants inLitConstants; // from mesh.vert, locations 10-12
+layout(location = 16) flat in vec4 inLights[2 * LIGHT_SLOTS];
+#endif
+#ifdef LIGHTING_PBR
+layout(location = 13) flat in vec3 inEyeToWorld[3]; // the view's inverse rotation, for the maps' world lookups
+#endif
+#ifdef HAS_METALLIC_ROUGHNESS_TEXTURE
+layout(set = SET_MATERIAL, binding = BINDING_METALLIC_ROUGHNESS_TEXTURE) uniform sampler2D metallicRoughnessTexture;
+#endif
+#ifdef HAS_OCCLUSION_TEXTURE
+layout(set = SET_MATERIAL, binding = BINDING_OCCLUSION_TEXTURE) uniform sampler2D occlusionTexture;
+#endif
+#ifdef HAS_EMISSIVE_TEXTURE
+layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_TEXTURE) uniform sampler2D emissiveTexture;
 #endif
 #if defined(BUMP) || defined(NORMAL_TEXTURE)
 layout(set = SET_MATERIAL, binding = BINDING_DETAIL_TEXTURE) uniform sampler2D detailTexture; // height (bump) or tangent-space normals
@@ -118,11 +134,41 @@ void main() {
     vec3 N = shadingNormal(); // texgen, in the vertex shader, uses the normal as given (GL)
 #endif
 #ifdef LIGHTING_PER_FRAGMENT
-    vec3 kd = inLitConstants.diffuse.rgb * inColor.rgb;
-#ifdef HAS_BASE_COLOR_TEXTURE
-    kd *= baseTexel.rgb;
+    // The material inputs of this pixel (docs/scene-format.md, "Lighting of plain glTF materials"):
+    // the factors times the metallic-roughness texel (B metal, G rough), the emissive texel and
+    // the occlusion texel scaled by its strength. These textures use TEXCOORD_0 as given.
+    float metallic = inLitConstants.metallicRoughness.x, roughness = inLitConstants.metallicRoughness.y;
+#ifdef HAS_METALLIC_ROUGHNESS_TEXTURE
+    vec4 metallicRoughnessTexel = texture(metallicRoughnessTexture, inTexcoord.zw);
+    metallic *= metallicRoughnessTexel.b;
+    roughness *= metallicRoughnessTexel.g;
 #endif
-    color.rgb = evaluateLighting(inEyePosition, N, base.rgb, kd, inLitConstants, inLights);
+    float occlusion = 1.0;
+#ifdef HAS_OCCLUSION_TEXTURE
+    occlusion = 1.0 + inLitConstants.metallicRoughness.z * (texture(occlusionTexture, inTexcoord.zw).r - 1.0);
+#endif
+    vec3 ke = inLitConstants.emissiveShininess.rgb;
+#ifdef HAS_EMISSIVE_TEXTURE
+    ke *= texture(emissiveTexture, inTexcoord.zw).rgb;
+#endif
+#ifdef LIGHTING_PBR
+    PbrSurface surface = PbrSurface(base.rgb, metallic, roughness, occlusion);
+    vec3 V = normalizeModerate(-inEyePosition, vec3(0.0, 0.0, 1.0), 1.0);
+    vec3 lit = ke + pbrImageBasedLight(surface, N, V, mat3(inEyeToWorld[0], inEyeToWorld[1], inEyeToWorld[2]));
+    for (int i = 0; i < lightCount(); ++i) {
+        float attenuation;
+        vec3 L = lightDirection(i, inLights[2 * i], inEyePosition, attenuation);
+        lit += pbrReflected(surface, N, V, L) * (inLights[2 * i + 1].rgb * attenuation);
+    }
+    color.rgb = lit;
+#else
+#ifdef HAS_METALLIC_ROUGHNESS_TEXTURE
+    float shininess = shininessOf(roughness);
+#else
+    float shininess = inLitConstants.emissiveShininess.a;
+#endif
+    color.rgb = evaluateLighting(inEyePosition, N, base.rgb, metallic, shininess, ke, occlusion, inLitConstants, inLights);
+#endif
 #endif
 #ifdef LIGHTING_GL
     // Lit per vertex (gl_lighting.glsl); the side by the triangle's facing on screen, as GL's
@@ -171,6 +217,9 @@ void main() {
 #endif
 #ifdef DEBUG_CONSTANT_COLOR
     color = vec4(0.8, 0.8, 0.8, 1.0);
+#endif
+#ifdef TONE_MAP_PBR_NEUTRAL
+    color.rgb = khrPbrNeutral(color.rgb);
 #endif
     outColor = color;
 }

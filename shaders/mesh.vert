@@ -45,8 +45,11 @@ layout(location = 9) out vec4 outBackColor; // and with the flipped normal, for 
 #endif
 #ifdef LIGHTING_PER_FRAGMENT
 // The same for every vertex of a draw: flat, so the fragment shader reads them without interpolation.
-layout(location = 10) flat out LitConstants outLitConstants; // locations 10-13
-layout(location = 14) flat out vec4 outLights[2 * LIGHT_SLOTS]; // position, colour of each light
+layout(location = 10) flat out LitConstants outLitConstants; // locations 10-12
+layout(location = 16) flat out vec4 outLights[2 * LIGHT_SLOTS]; // position, colour of each light
+#endif
+#ifdef LIGHTING_PBR
+layout(location = 13) flat out vec3 outEyeToWorld[3]; // locations 13-15
 #endif
 
 void main() {
@@ -79,6 +82,9 @@ void main() {
         outLights[2 * i] = frame.lights[i].position;
         outLights[2 * i + 1] = frame.lights[i].color;
     }
+#endif
+#ifdef LIGHTING_PBR
+    for (int c = 0; c < 3; ++c) outEyeToWorld[c] = frame.viewInverse[c].xyz;
 #endif
 #ifdef TEXGEN_PER_FRAGMENT
     outObjectPosition = objectPosition;

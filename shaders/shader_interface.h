@@ -39,6 +39,7 @@
 #define ENV_SKY 0
 #define ENV_EQUIRECT 1
 #define ENV_CUBE 2
+#define ENV_UNIFORM 3 // one radiance in every direction, compiled in as ENV_UNIFORM_COLOR
 
 // ---- Descriptor sets and bindings of the mesh pipelines.
 #define SET_FRAME 0
@@ -50,6 +51,12 @@
 #define BINDING_EFFECT_TEXTURE 2     // sampler2D or samplerCube: the texgen texture
 #define BINDING_DETAIL_TEXTURE 3     // sampler2D: bump height or tangent-space normals
 #define BINDING_SHADING_TABLE 4      // sampler2D: the texture-shading table
+#define BINDING_METALLIC_ROUGHNESS_TEXTURE 5 // sampler2D: glTF metallicRoughnessTexture (B metal, G rough)
+#define BINDING_OCCLUSION_TEXTURE 6          // sampler2D: glTF occlusionTexture (R)
+#define BINDING_EMISSIVE_TEXTURE 7           // sampler2D: glTF emissiveTexture (sRGB)
+#define BINDING_SPECULAR_ENVIRONMENT 8       // samplerCube: pbr, the GGX-prefiltered environment
+#define BINDING_IRRADIANCE 9                 // samplerCube: pbr, the diffuse irradiance (E / pi)
+#define BINDING_BRDF_TABLE 10                // sampler2D: pbr, the split-sum table (scale, bias)
 
 // ---- Bindings of the map-building compute passes (one set).
 #define BINDING_MAP_OUTPUT 0      // the storage image written
@@ -87,6 +94,7 @@ struct MaterialData { // set SET_MATERIAL, binding BINDING_MATERIAL_UNIFORMS, st
     vec4 shadingDiffuse;
     vec4 shadingSpecular;
     vec4 bumpParams;           // x = height scale, y = normal scale
+    vec4 metallicRoughness;    // x = metallic, y = roughness, z = occlusion strength (factors)
 };
 
 struct DrawData { // push constants of the mesh pipelines, std430, at most 128 bytes
@@ -119,6 +127,14 @@ struct ShadingTableParams {
 
 struct ContourStripesParams {
     vec4 stripeWidth; // x = w: texel i is black where (i + 0.5) / N < w
+    ivec4 sizes;
+};
+
+// The image-based light of the pbr lighting mode (ibl_specular.comp, ibl_irradiance.comp,
+// brdf_table.comp). sizes: x = the map's size N (the level's, for the specular cube), y = the
+// importance samples per texel, z = the mip level built, w = the level count.
+struct ImageBasedLightParams {
+    vec4 roughnessSource; // x = the level's roughness, y = the source cube's face size (level 0)
     ivec4 sizes;
 };
 

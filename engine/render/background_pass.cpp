@@ -25,7 +25,7 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
     pipelineLayout_ = createPipelineLayout(ctx, sets, sizeof(BackgroundPushConstants),
                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    const ShaderDefines defines{{"ENV_SOURCE", std::to_string(source_.shaderSource)}};
+    const ShaderDefines defines = source_.defines();
     const auto vertex = compiler.compile(ShaderStage::Vertex, "background.vert", defines);
     const auto fragment = compiler.compile(ShaderStage::Fragment, "background.frag", defines);
     GraphicsPipelineDesc desc; // no vertex input: the triangle comes from gl_VertexIndex

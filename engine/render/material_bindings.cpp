@@ -9,6 +9,7 @@
 #include "vk/pipelines.h"
 
 namespace obscura {
+using scene::GeneratedMap;
 namespace {
 
 // glTF metallic-roughness onto the GL lighting equation (README, "Lighting"):
@@ -17,7 +18,8 @@ namespace {
 void convertMaterial(const scene::Material& m, GpuMaterialData& out) {
     const glm::vec3 base(m.baseColorFactor);
     out.baseColorFactor = m.baseColorFactor;
-    out.emissiveAlphaCutoff = glm::vec4(m.emissiveFactor, m.alphaCutoff);
+    out.emissiveAlphaCutoff = glm::vec4(m.emissive(), m.alphaCutoff); // KHR_materials_emissive_strength folded in
+    out.metallicRoughness = glm::vec4(m.metallic, m.roughness, m.occlusionStrength, 0.0f);
     out.diffuseMetallic = glm::vec4(base * (1.0f - m.metallic), m.metallic);
     const float alpha = std::max(m.roughness * m.roughness, 1e-3f);
     const float n = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 1e4f);
@@ -32,6 +34,13 @@ void convertMaterial(const scene::Material& m, GpuMaterialData& out) {
 
 constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+// Every sampled binding of set 1; lavapipe reads each, so a variant that samples none of them
+// still gets the placeholder.
+constexpr uint32_t kSampledBindings[] = {BINDING_BASE_COLOR_TEXTURE,   BINDING_EFFECT_TEXTURE,
+                                         BINDING_DETAIL_TEXTURE,       BINDING_SHADING_TABLE,
+                                         BINDING_METALLIC_ROUGHNESS_TEXTURE, BINDING_OCCLUSION_TEXTURE,
+                                         BINDING_EMISSIVE_TEXTURE,     BINDING_SPECULAR_ENVIRONMENT,
+                                         BINDING_IRRADIANCE,           BINDING_BRDF_TABLE};
 
 // Whether the material's pipeline samples its texgen texture (a ConstantColor plan, the
 // bench's floor, samples nothing).
@@ -48,10 +57,16 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
                                               {BINDING_BASE_COLOR_TEXTURE, kSampled, vf},
                                               {BINDING_EFFECT_TEXTURE, kSampled, vf},
                                               {BINDING_DETAIL_TEXTURE, kSampled, vf},
-                                              {BINDING_SHADING_TABLE, kSampled, vf}});
+                                              {BINDING_SHADING_TABLE, kSampled, vf},
+                                              {BINDING_METALLIC_ROUGHNESS_TEXTURE, kSampled, vf},
+                                              {BINDING_OCCLUSION_TEXTURE, kSampled, vf},
+                                              {BINDING_EMISSIVE_TEXTURE, kSampled, vf},
+                                              {BINDING_SPECULAR_ENVIRONMENT, kSampled, vf},
+                                              {BINDING_IRRADIANCE, kSampled, vf},
+                                              {BINDING_BRDF_TABLE, kSampled, vf}});
     const uint32_t materialSlots = uint32_t(scene.materials.size() + 1);
     pool_ = createDescriptorPool(ctx, materialSlots,
-                                 {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots}, {kSampled, materialSlots * 4}});
+                                 {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots}, {kSampled, materialSlots * uint32_t(std::size(kSampledBindings))}});
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
     stride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
     buffer_ = createBuffer(ctx, stride_ * materialSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
@@ -62,8 +77,7 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
         VkDescriptorSet set = allocateDescriptorSet(ctx, pool_, layout_);
         setsAllocated_++;
         sets_[size_t(material + 1)] = set;
-        for (uint32_t binding :
-             {BINDING_BASE_COLOR_TEXTURE, BINDING_EFFECT_TEXTURE, BINDING_DETAIL_TEXTURE, BINDING_SHADING_TABLE})
+        for (uint32_t binding : kSampledBindings)
             writeImageDescriptor(ctx, set, binding, kSampled, gpuScene.placeholder().view, gpuScene.placeholderSampler(),
                                  kReadOnly);
         writeBufferDescriptor(ctx, set, BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer_.buffer,
@@ -73,6 +87,16 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
             writeImageDescriptor(ctx, set, BINDING_BASE_COLOR_TEXTURE, kSampled, gpuScene.texture2D(t.image, true).view,
                                  gpuScene.sampler(t.sampler), kReadOnly);
         }
+        const PlannedPipeline& pipeline = plan.pipelines[size_t(plan.pipelineOf(material))];
+        auto bindTexture = [&](uint32_t binding, const scene::TextureRef& ref, bool srgb) {
+            const scene::Texture& t = scene.textures[size_t(ref.texture)];
+            writeImageDescriptor(ctx, set, binding, kSampled, gpuScene.texture2D(t.image, srgb).view, gpuScene.sampler(t.sampler),
+                                 kReadOnly);
+        };
+        if (pipeline.features.metallicRoughnessTexture)
+            bindTexture(BINDING_METALLIC_ROUGHNESS_TEXTURE, m.metallicRoughnessTexture, false);
+        if (pipeline.features.occlusionTexture) bindTexture(BINDING_OCCLUSION_TEXTURE, m.occlusionTexture, false);
+        if (pipeline.features.emissiveTexture) bindTexture(BINDING_EMISSIVE_TEXTURE, m.emissiveTexture, true);
         if (m.bump) {
             const scene::Texture& t = scene.textures[size_t(m.bump->heightTexture)];
             writeImageDescriptor(ctx, set, BINDING_DETAIL_TEXTURE, kSampled, gpuScene.texture2D(t.image, false).view,
@@ -103,6 +127,13 @@ void MaterialBindings::bindGeneratedMaps(const MapPasses& maps) {
         if (const int table = plan_.shadingTableOf(material); table >= 0)
             writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, kSampled, maps.shadingTableImage(table).view,
                                  maps.shadingTableSampler(table), kReadOnly);
+        if (plan_.pipelines[size_t(plan_.pipelineOf(material))].features.pbr) {
+            const std::pair<uint32_t, GeneratedMap> imageBasedLight[] = {{BINDING_SPECULAR_ENVIRONMENT, GeneratedMap::SpecularEnvironment},
+                                                                         {BINDING_IRRADIANCE, GeneratedMap::Irradiance},
+                                                                         {BINDING_BRDF_TABLE, GeneratedMap::BrdfTable}};
+            for (const auto& [binding, kind] : imageBasedLight)
+                writeImageDescriptor(ctx_, set, binding, kSampled, maps.image(kind).view, maps.sampler(kind), kReadOnly);
+        }
         const scene::Material& m = scene::materialOf(scene_, material);
         if (!samplesTexgenTexture(plan_, m, material)) continue;
         const auto& src = m.texgen->source;

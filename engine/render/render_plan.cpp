@@ -10,17 +10,37 @@
 #include "render/maps/map_kind.h"
 #include "util/error.h"
 #include "util/log.h"
+#include "vk/resources.h"
 
 namespace obscura {
 using scene::AlphaMode;
 using scene::GeneratedMap;
 using scene::TexgenMode;
 
-const char* toString(LightingMode mode) { return mode == LightingMode::Gl ? "gl" : "fragment"; }
+const char* toString(LightingMode mode) {
+    switch (mode) {
+    case LightingMode::Fragment: return "fragment";
+    case LightingMode::Gl: return "gl";
+    case LightingMode::Pbr: return "pbr";
+    }
+    return "?";
+}
 
 std::optional<LightingMode> lightingModeFromString(const std::string& name) {
-    if (name == "fragment") return LightingMode::Fragment;
-    if (name == "gl") return LightingMode::Gl;
+    for (LightingMode mode : {LightingMode::Fragment, LightingMode::Gl, LightingMode::Pbr})
+        if (name == toString(mode)) return mode;
+    return std::nullopt;
+}
+
+LightingMode defaultLightingMode(const scene::Scene& scene) {
+    return scene.usesObscuraExtensions ? LightingMode::Fragment : LightingMode::Pbr;
+}
+
+const char* toString(ToneMap toneMap) { return toneMap == ToneMap::KhrPbrNeutral ? "khr-pbr-neutral" : "none"; }
+
+std::optional<ToneMap> toneMapFromString(const std::string& name) {
+    if (name == "none") return ToneMap::None;
+    if (name == "khr-pbr-neutral") return ToneMap::KhrPbrNeutral;
     return std::nullopt;
 }
 
@@ -37,7 +57,13 @@ ShaderDefines MaterialFeatures::defines() const {
     if (lit && !glLighting) d.push_back({"LIT"});
     if (glLighting) d.push_back({"LIGHTING_GL"});
     if (glTwoSided) d.push_back({"LIGHTING_GL_TWO_SIDED"});
+    if (pbr) d.push_back({"LIGHTING_PBR"});
+    if (pbr) d.push_back({"SPECULAR_LEVELS", std::to_string(specularLevels)});
     if (baseColorTexture) d.push_back({"HAS_BASE_COLOR_TEXTURE"});
+    if (metallicRoughnessTexture) d.push_back({"HAS_METALLIC_ROUGHNESS_TEXTURE"});
+    if (occlusionTexture) d.push_back({"HAS_OCCLUSION_TEXTURE"});
+    if (emissiveTexture) d.push_back({"HAS_EMISSIVE_TEXTURE"});
+    if (toneMap == ToneMap::KhrPbrNeutral) d.push_back({"TONE_MAP_PBR_NEUTRAL"});
     if (alphaMode == AlphaMode::Mask) d.push_back({"ALPHA_MASK"});
     if (texgen) {
         d.push_back({"TEXGEN"});
@@ -62,8 +88,11 @@ ShaderDefines MaterialFeatures::defines() const {
 }
 
 std::string MaterialFeatures::name() const {
-    std::string n = !lit ? "unlit" : glLighting ? (glTwoSided ? "lit(gl,two-sided)" : "lit(gl)") : "lit";
+    std::string n = !lit ? "unlit" : glLighting ? (glTwoSided ? "lit(gl,two-sided)" : "lit(gl)") : pbr ? "lit(pbr)" : "lit";
     if (baseColorTexture) n += "+baseColorTexture";
+    if (metallicRoughnessTexture) n += "+metallicRoughnessTexture";
+    if (occlusionTexture) n += "+occlusionTexture";
+    if (emissiveTexture) n += "+emissiveTexture";
     if (alphaMode == AlphaMode::Mask) n += "+mask";
     if (alphaMode == AlphaMode::Blend) n += "+blend";
     if (texgen) {
@@ -86,6 +115,7 @@ std::string MaterialFeatures::name() const {
     if (rayTraced) n += "+rayTraced";
     if (debug == DebugOutput::EyeNormal) n += "+debugEyeNormal";
     if (debug == DebugOutput::ConstantColor) n += "+debugConstantColor";
+    if (toneMap == ToneMap::KhrPbrNeutral) n += "+toneMap(khr-pbr-neutral)";
     return n;
 }
 
@@ -109,7 +139,14 @@ void checkCombination(const scene::Scene& scene, const scene::Material& m, int m
                                  "(per-vertex s, t cannot see a per-pixel normal); use evaluate \"fragment\"");
 }
 
-MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options) {
+// The prefiltered specular cube's mip levels: one a roughness step, down to 1 x 1.
+int specularLevelsOf(const scene::Scene& scene) {
+    const auto settings = scene.environment ? scene.environment->imageBasedLight : scene::ImageBasedLightSettings{};
+    return int(mipLevelCount(uint32_t(settings.specularSize), uint32_t(settings.specularSize)));
+}
+
+MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options,
+                            LightingMode lighting) {
     MaterialFeatures f;
     f.debug = options.debug;
     if (options.debug == DebugOutput::ConstantColor) { // the floor: only what depth and blending need
@@ -128,11 +165,21 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
     f.lit = !m.unlit;
     // GL's lighting per vertex applies to plain lit materials: texture shading replaces
     // lighting, and Blinn's bump is a per-pixel normal, so those keep their own.
-    if (options.lighting == LightingMode::Gl && f.lit && !m.textureShading && !m.bump) {
+    f.toneMap = options.toneMap;
+    if (lighting == LightingMode::Gl && f.lit && !m.textureShading && !m.bump) {
         f.glLighting = true;
         f.glTwoSided = m.doubleSided;
         f.normalTexture = false; // not used in gl mode (the contract)
     }
+    // The other material textures apply where lighting is per pixel (fragment, pbr).
+    const bool perPixelLit = f.lit && !f.glLighting && !m.textureShading;
+    if (lighting == LightingMode::Pbr && perPixelLit) {
+        f.pbr = true;
+        f.specularLevels = specularLevelsOf(scene);
+    }
+    f.metallicRoughnessTexture = perPixelLit && bool(m.metallicRoughnessTexture);
+    f.occlusionTexture = perPixelLit && bool(m.occlusionTexture);
+    f.emissiveTexture = perPixelLit && bool(m.emissiveTexture);
     f.baseColorTexture = bool(m.baseColorTexture);
     f.alphaMode = m.alphaMode;
     if (m.texgen) {
@@ -144,7 +191,6 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
         f.effectCube = src.kind == scene::TextureSourceKind::Cube || (built && built->shape == MapKind::Shape::Cube);
         f.rayTraced = src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::RayTraced;
     }
-    (void)scene;
     return f;
 }
 
@@ -176,6 +222,40 @@ void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, 
     map.lightDependent = built.followsLight;
     map.materials.push_back(material);
     plan.maps.push_back(map);
+}
+
+// The pbr mode's image-based light (docs/scene-format.md, "pbr"): the environment as a
+// mipmapped cube, the GGX-prefiltered specular cube and the irradiance filtered from it, and the
+// split-sum table. From the scene's OBSCURA_environment.source, else the analytic sky.
+void requestImageBasedLight(RenderPlan& plan, const scene::Scene& scene, int material) {
+    const auto settings = scene.environment ? scene.environment->imageBasedLight : scene::ImageBasedLightSettings{};
+    const struct {
+        GeneratedMap kind;
+        int size, samples;
+        std::optional<GeneratedMap> input;
+    } maps[] = {
+        // The source cube is supersampled 4 x 4 a texel, so the sky's sun disc (2 degrees, a
+        // few texels wide) keeps its energy to a few percent.
+        {GeneratedMap::IblSource, settings.sourceSize, 4, std::nullopt},
+        {GeneratedMap::SpecularEnvironment, settings.specularSize, settings.samples, GeneratedMap::IblSource},
+        {GeneratedMap::Irradiance, settings.irradianceSize, settings.samples, GeneratedMap::IblSource},
+        {GeneratedMap::BrdfTable, settings.brdfTableSize, settings.brdfSamples, std::nullopt},
+    };
+    for (const auto& wanted : maps) {
+        auto it = std::find_if(plan.maps.begin(), plan.maps.end(), [&](const PlannedMap& m) { return m.kind == wanted.kind; });
+        if (it == plan.maps.end()) {
+            PlannedMap map;
+            map.kind = wanted.kind;
+            map.size = uint32_t(wanted.size);
+            map.samples = wanted.samples;
+            map.input = wanted.input;
+            const MapKind& kind = mapKindOf(wanted.kind);
+            map.format = kind.format ? *kind.format : scene::MapFormat::RGBA16F;
+            plan.maps.push_back(map);
+            it = plan.maps.end() - 1;
+        }
+        it->materials.push_back(material);
+    }
 }
 
 void requestShadingTable(RenderPlan& plan, const scene::Scene& scene, const scene::TextureShadingExtension& ts, int material) {
@@ -246,6 +326,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     plan.materialShadingTable.assign(scene.materials.size() + 1, -1);
     std::map<MaterialFeatures, int> byFeatures;
     plan.lights = lightKindsOf(scene.lights);
+    plan.lighting = options.lighting ? *options.lighting : defaultLightingMode(scene);
 
     // Only materials that some drawn primitive uses are planned.
     std::vector<char> used(scene.materials.size() + 1, 0);
@@ -256,15 +337,17 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         if (!used[size_t(material + 1)]) continue;
         const scene::Material& m = scene::materialOf(scene, material);
         checkCombination(scene, m, material);
-        const MaterialFeatures features = featuresOf(scene, m, options);
+        const MaterialFeatures features = featuresOf(scene, m, options, plan.lighting);
         auto [it, inserted] = byFeatures.emplace(features, int(plan.pipelines.size()));
         if (inserted) {
             ShaderDefines defines = features.defines();
             if (features.lit || features.shading != ShadingFeature::None) {
+                // pbr has no headlight: a scene without lights is lit by its environment alone.
+                const bool none = features.pbr && scene.lights.empty();
                 std::string kinds;
                 for (LightKind k : plan.lights) kinds += (kinds.empty() ? "" : ",") + std::to_string(int(k));
-                defines.push_back({"LIGHT_COUNT", std::to_string(plan.lights.size())});
-                defines.push_back({"LIGHT_KINDS", kinds});
+                defines.push_back({"LIGHT_COUNT", none ? "0" : std::to_string(plan.lights.size())});
+                if (!none) defines.push_back({"LIGHT_KINDS", kinds});
             }
             plan.pipelines.push_back({features.name(), features, std::move(defines), {}});
         }
@@ -278,6 +361,7 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
         else if (m.texgen && m.texgen->source.kind == scene::TextureSourceKind::Generated)
             requestMap(plan, scene, m.texgen->source.generated, material, where + ".extensions.OBSCURA_texgen");
         if (m.textureShading) requestShadingTable(plan, scene, *m.textureShading, material);
+        if (features.pbr) requestImageBasedLight(plan, scene, material);
     }
 
     const bool anyLit =
@@ -307,7 +391,8 @@ std::string RenderPlan::describe() const {
     std::ostringstream out;
     out << "render plan: " << pipelines.size() << " pipeline(s), " << maps.size() + shadingTables.size() << " generated map(s), "
         << passes.size() << " pass(es); colour " << (options.color == ColorMode::Srgb ? "sRGB" : "legacy") << ", lighting "
-        << toString(options.lighting) << ", " << options.samples << "x MSAA\n";
+        << toString(lighting) << (options.lighting ? "" : " (the scene's default)") << ", tone map " << toString(options.toneMap)
+        << ", " << options.samples << "x MSAA\n";
     out << "background: " << scene::describe(background)
         << (drawsEnvironmentBackground() ? " (" + environmentSource + ", the background pipeline drawn after the opaque meshes)"
                                          : std::string(" (the clear colour)"))
@@ -323,8 +408,13 @@ std::string RenderPlan::describe() const {
     if (!maps.empty() || !shadingTables.empty()) out << "maps:\n";
     for (const auto& m : maps) {
         out << "  " << m.name() << "  " << m.size << (mapKindOf(m.kind).shape == MapKind::Shape::Row ? "x1" : "") << " "
-            << scene::toString(m.format) << ", " << m.samples << "x" << m.samples << " samples"
-            << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "") << "\n";
+            << scene::toString(m.format) << ", "
+            << (mapKindOf(m.kind).samplesEnvironment || mapKindOf(m.kind).shape == MapKind::Shape::Row ||
+                        m.kind == GeneratedMap::SphereMap || m.kind == GeneratedMap::PhongMap
+                    ? std::to_string(m.samples) + "x" + std::to_string(m.samples) + " samples"
+                    : std::to_string(m.samples) + " importance samples a texel")
+            << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "")
+            << (m.input ? std::string(", filtered from ") + scene::toString(*m.input) : std::string()) << "\n";
     }
     for (const auto& l : shadingTables)
         out << "  " << l.name << "  " << l.size << "x" << l.size << " " << scene::toString(l.format) << ", "
@@ -335,7 +425,8 @@ std::string RenderPlan::describe() const {
 nlohmann::json RenderPlan::toJson() const {
     nlohmann::json j;
     j["color"] = options.color == ColorMode::Srgb ? "srgb" : "legacy";
-    j["lighting"] = toString(options.lighting);
+    j["lighting"] = toString(lighting);
+    j["toneMap"] = toString(options.toneMap);
     j["samples"] = options.samples;
     if (drawsEnvironmentBackground())
         j["background"] = "environment";

@@ -18,10 +18,18 @@ namespace obscura {
 enum class ColorMode { Srgb, Legacy };
 
 // How plain lit glTF materials are lit (docs/scene-format.md, "Lighting of plain glTF
-// materials"): per pixel (the default), or OpenGL 2.1's fixed function per vertex.
-enum class LightingMode { Fragment, Gl };
-const char* toString(LightingMode mode); // "fragment", "gl"
+// materials"): the OpenGL lighting equation per pixel, OpenGL 2.1's fixed function per vertex,
+// or glTF's own metallic-roughness BRDF with image-based light. Without a choice, a scene that
+// uses an OBSCURA_* extension is lit in Fragment mode, an ordinary glTF file in Pbr.
+enum class LightingMode { Fragment, Gl, Pbr };
+const char* toString(LightingMode mode); // "fragment", "gl", "pbr"
 std::optional<LightingMode> lightingModeFromString(const std::string& name);
+LightingMode defaultLightingMode(const scene::Scene& scene);
+
+// What the mesh pipelines do to the colour before the target stores it (--tone-map).
+enum class ToneMap { None, KhrPbrNeutral };
+const char* toString(ToneMap toneMap); // "none", "khr-pbr-neutral"
+std::optional<ToneMap> toneMapFromString(const std::string& name);
 
 // Debug outputs replace the fragment colour in every pipeline (tests and the bench use them).
 // ConstantColor: the floor of the bench: every material drawn by one trivial unlit
@@ -30,7 +38,8 @@ enum class DebugOutput { None, EyeNormal, ConstantColor };
 
 struct PlanOptions {
     ColorMode color = ColorMode::Srgb;
-    LightingMode lighting = LightingMode::Fragment;
+    std::optional<LightingMode> lighting; // unset: defaultLightingMode(scene)
+    ToneMap toneMap = ToneMap::None;
     uint32_t samples = 1; // MSAA
     DebugOutput debug = DebugOutput::None;
     int bumpDifferences = 0;                     // BUMP_DIFFERENCES: 0 the shader's default (central), 1 forward, 2 central
@@ -46,7 +55,14 @@ struct MaterialFeatures {
     // materials light both sides there and the fragment shader picks one by facing.
     bool glLighting = false;
     bool glTwoSided = false;
+    // Lighting mode pbr: glTF's BRDF with image-based light (shaders/pbr.glsl).
+    bool pbr = false;
+    int specularLevels = 0; // pbr: the prefiltered cube's mip levels (SPECULAR_LEVELS)
     bool baseColorTexture = false;
+    bool metallicRoughnessTexture = false; // per-pixel modes only (fragment, pbr)
+    bool occlusionTexture = false;
+    bool emissiveTexture = false;
+    ToneMap toneMap = ToneMap::None;
     scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
     bool texgen = false;
     std::array<scene::TexgenMode, 4> texgenModes{};
@@ -74,6 +90,8 @@ struct PlannedPipeline {
 
 struct PlannedMap {
     scene::GeneratedMap kind = scene::GeneratedMap::SphereMap;
+    // The map this one is filtered from (the image-based light's source cube); unset: none.
+    std::optional<scene::GeneratedMap> input;
     uint32_t size = 256;
     scene::MapFormat format = scene::MapFormat::RGBA16F;
     int samples = 1;
@@ -112,6 +130,7 @@ struct PlannedPass {
 
 struct RenderPlan {
     PlanOptions options;
+    LightingMode lighting = LightingMode::Fragment; // the mode used: the option, else the scene's default
     std::vector<PlannedPipeline> pipelines;
     std::vector<int> materialPipeline; // indexed by material + 1 (slot 0: the default material); -1 unused
     std::vector<PlannedMap> maps;

@@ -14,7 +14,8 @@ const std::vector<std::string>& implementedExtensions() {
         "KHR_lights_punctual",   "KHR_materials_unlit",        "KHR_texture_transform",
         "KHR_mesh_quantization", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
         "EXT_texture_webp",      "EXT_mesh_gpu_instancing",    "OBSCURA_texgen",
-        "OBSCURA_bump",          "OBSCURA_texture_shading",    "OBSCURA_environment"};
+        "OBSCURA_bump",          "OBSCURA_texture_shading",    "OBSCURA_environment",
+        "KHR_materials_emissive_strength"};
     return list;
 }
 
@@ -27,7 +28,6 @@ const std::map<std::string, std::string>& refusals() {
         {"EXT_texture_avif", "AVIF textures are not decoded by this renderer"},
         {"MSFT_texture_dds", "DDS textures are not decoded by this renderer"},
         {"KHR_materials_pbrSpecularGlossiness", "the specular-glossiness material model is not implemented"},
-        {"KHR_materials_emissive_strength", "emissive strength is not implemented"},
         {"KHR_materials_clearcoat", "clearcoat is not implemented by the lighting model"},
         {"KHR_materials_transmission", "transmission is not implemented by the lighting model"},
         {"KHR_materials_volume", "volume is not implemented by the lighting model"},

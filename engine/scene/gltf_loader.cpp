@@ -278,6 +278,13 @@ struct Loader {
         if (ext.contains("KHR_texture_transform")) ref.uvTransform = textureTransform(ext["KHR_texture_transform"], where);
         return ref;
     }
+    static tinygltf::TextureInfo occlusionInfo(const tinygltf::OcclusionTextureInfo& info) {
+        tinygltf::TextureInfo t;
+        t.index = info.index;
+        t.texCoord = info.texCoord;
+        t.extensions_json_string = info.extensions_json_string;
+        return t;
+    }
     TextureRef textureRef(const tinygltf::NormalTextureInfo& info, const std::string& where) const {
         tinygltf::TextureInfo t;
         t.index = info.index;
@@ -328,8 +335,13 @@ struct Loader {
             out.metallic = float(std::clamp(pbr.metallicFactor, 0.0, 1.0));
             out.roughness = float(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
             for (int c = 0; c < 3 && c < int(m.emissiveFactor.size()); ++c) out.emissiveFactor[c] = narrow(m.emissiveFactor[c]);
+            out.metallicRoughnessTexture =
+                textureRef(pbr.metallicRoughnessTexture, where + ".pbrMetallicRoughness.metallicRoughnessTexture");
             out.normalTexture = textureRef(m.normalTexture, where + ".normalTexture");
             out.normalScale = narrow(m.normalTexture.scale);
+            out.occlusionTexture = textureRef(occlusionInfo(m.occlusionTexture), where + ".occlusionTexture");
+            out.occlusionStrength = float(std::clamp(m.occlusionTexture.strength, 0.0, 1.0));
+            out.emissiveTexture = textureRef(m.emissiveTexture, where + ".emissiveTexture");
             if (m.alphaMode == "MASK")
                 out.alphaMode = AlphaMode::Mask;
             else if (m.alphaMode == "BLEND")
@@ -348,6 +360,19 @@ struct Loader {
             const std::string epath = where + ".extensions.";
             try {
                 out.unlit = ext.contains("KHR_materials_unlit");
+                if (ext.contains("KHR_materials_emissive_strength")) {
+                    const json& e = ext["KHR_materials_emissive_strength"];
+                    const std::string spath = epath + "KHR_materials_emissive_strength.emissiveStrength";
+                    if (e.is_object() && e.contains("emissiveStrength")) {
+                        const json& v = e["emissiveStrength"];
+                        if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0 ||
+                            v.get<double>() > double(std::numeric_limits<float>::max()))
+                            throw InputError(spath + ": expected a finite number >= 0");
+                        out.emissiveStrength = v.get<float>();
+                    }
+                }
+                for (const auto& [name, value] : ext.items())
+                    if (name.rfind("OBSCURA_", 0) == 0) scene.usesObscuraExtensions = true;
                 if (ext.contains("OBSCURA_texgen")) out.texgen = parseTexgen(ext["OBSCURA_texgen"], epath + "OBSCURA_texgen");
                 if (ext.contains("OBSCURA_bump")) out.bump = parseBump(ext["OBSCURA_bump"], epath + "OBSCURA_bump");
                 if (ext.contains("OBSCURA_texture_shading"))
@@ -813,7 +838,10 @@ struct Loader {
 
     void loadEnvironment() {
         json ext = extensionsOf(model.extensions_json_string, "");
+        for (const auto& used : model.extensionsUsed)
+            if (used.rfind("OBSCURA_", 0) == 0) scene.usesObscuraExtensions = true;
         if (!ext.contains("OBSCURA_environment")) return;
+        scene.usesObscuraExtensions = true;
         try {
             scene.environment = parseEnvironment(ext["OBSCURA_environment"], "extensions.OBSCURA_environment");
         } catch (const InputError& e) {

@@ -75,6 +75,10 @@ constexpr EnumName<GeneratedMap> kGeneratedMapNames[] = {{GeneratedMap::SphereMa
                                                          {GeneratedMap::PhongMap, "phongMap"},
                                                          {GeneratedMap::ContourStripes, "stripes"},
                                                          {GeneratedMap::RayTraced, "rayTraced"}};
+constexpr EnumName<GeneratedMap> kImageBasedLightMapNames[] = {{GeneratedMap::IblSource, "iblSource"},
+                                                               {GeneratedMap::SpecularEnvironment, "specularEnvironment"},
+                                                               {GeneratedMap::Irradiance, "irradiance"},
+                                                               {GeneratedMap::BrdfTable, "brdfTable"}};
 constexpr EnumName<MapFormat> kMapFormatNames[] = {
     {MapFormat::RGBA8, "rgba8"}, {MapFormat::RGBA16F, "rgba16f"}, {MapFormat::RGBA32F, "rgba32f"}};
 constexpr EnumName<EyePlaneSpace> kEyePlaneSpaceNames[] = {{EyePlaneSpace::Eye, "eye"}, {EyePlaneSpace::World, "world"}};
@@ -84,7 +88,8 @@ constexpr EnumName<CubeSpace> kCubeSpaceNames[] = {{CubeSpace::World, "world"}, 
 constexpr EnumName<EnvironmentSourceKind> kEnvironmentSourceNames[] = {{EnvironmentSourceKind::Equirect, "equirect"},
                                                                        {EnvironmentSourceKind::CubeFaces, "cubeFaces"},
                                                                        {EnvironmentSourceKind::ProceduralSky, "procedural sky"},
-                                                                       {EnvironmentSourceKind::SceneNode, "scene"}};
+                                                                       {EnvironmentSourceKind::SceneNode, "scene"},
+                                                                       {EnvironmentSourceKind::Uniform, "uniform"}};
 
 template <class E, size_t N> const char* nameOf(const EnumName<E> (&names)[N], E value) {
     for (const auto& n : names)
@@ -125,7 +130,9 @@ int mapSize(const json& parent, const std::string& path) {
 
 const char* toString(TexgenMode mode) { return nameOf(kTexgenModeNames, mode); }
 const char* toString(Combine combine) { return nameOf(kCombineNames, combine); }
-const char* toString(GeneratedMap map) { return nameOf(kGeneratedMapNames, map); }
+const char* toString(GeneratedMap map) {
+    return map >= GeneratedMap::IblSource ? nameOf(kImageBasedLightMapNames, map) : nameOf(kGeneratedMapNames, map);
+}
 const char* toString(MapFormat format) { return nameOf(kMapFormatNames, format); }
 const char* toString(EnvironmentSourceKind kind) { return nameOf(kEnvironmentSourceNames, kind); }
 
@@ -219,14 +226,15 @@ TextureShadingExtension parseTextureShading(const json& j, const std::string& pa
 }
 
 EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
-    rejectUnknownFields(j, path, {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format", "background"});
+    rejectUnknownFields(j, path,
+                        {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format", "background", "imageBasedLight"});
     EnvironmentExtension env;
     const std::string spath = path + ".source";
     env.hasSource = j.contains("source");
     if (env.hasSource) {
         const json& src = j["source"];
         if (!src.is_object() || src.size() != 1)
-            fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene");
+            fail(spath, "expected an object with exactly one of equirect, cubeFaces, procedural, scene, uniform");
         if (src.contains("equirect")) {
             const json& e = src["equirect"];
             if (!e.is_object() || !e.contains("image")) fail(spath + ".equirect", "expected { \"image\": N }");
@@ -247,8 +255,14 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
             if (!s.is_object() || !s.contains("node")) fail(spath + ".scene", "expected { \"node\": N }");
             env.sourceKind = EnvironmentSourceKind::SceneNode;
             env.sceneNode = integer(s["node"], spath + ".scene.node", 0, 1 << 30);
+        } else if (src.contains("uniform")) {
+            env.sourceKind = EnvironmentSourceKind::Uniform;
+            env.uniformRadiance = rgb(src["uniform"], spath + ".uniform");
+            for (int c = 0; c < 3; ++c)
+                if (env.uniformRadiance[c] < 0 || env.uniformRadiance[c] > 65504.0f)
+                    fail(spath + ".uniform", "expected [r, g, b] linear radiances in 0..65504");
         } else {
-            fail(spath, "expected one of equirect, cubeFaces, procedural, scene");
+            fail(spath, "expected one of equirect, cubeFaces, procedural, scene, uniform");
         }
     }
     // Maps sampled from the environment (and a background showing it) need a source; stripes
@@ -287,6 +301,21 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
         }
     }
     if (j.contains("samples")) env.samples = integer(j["samples"], path + ".samples", 1, 64);
+    if (j.contains("imageBasedLight")) {
+        const json& ibl = j["imageBasedLight"];
+        const std::string ipath = path + ".imageBasedLight";
+        rejectUnknownFields(ibl, ipath, {"sourceSize", "specularSize", "irradianceSize", "brdfTableSize", "samples", "brdfSamples"});
+        auto& s = env.imageBasedLight;
+        auto field = [&](const char* key, int& out, int lo, int hi) {
+            if (ibl.contains(key)) out = integer(ibl[key], ipath + "." + key, lo, hi);
+        };
+        field("sourceSize", s.sourceSize, 4, 4096);
+        field("specularSize", s.specularSize, 4, 4096);
+        field("irradianceSize", s.irradianceSize, 1, 1024);
+        field("brdfTableSize", s.brdfTableSize, 2, 1024);
+        field("samples", s.samples, 1, 4096);
+        field("brdfSamples", s.brdfSamples, 1, 65536);
+    }
     if (j.contains("format")) env.format = parseName(j["format"], path + ".format", kMapFormatNames, true);
     if (j.contains("background")) {
         const json& b = j["background"];

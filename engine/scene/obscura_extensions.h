@@ -29,7 +29,20 @@ enum class TextureSourceKind { Texture2D, Cube, Generated };
 
 // The names of the maps the compute passes build (OBSCURA_environment). RayTraced is no map:
 // the texel is the scene's colour along the reflected ray, traced per pixel.
-enum class GeneratedMap { SphereMap, CubeMap, PhongMap, ContourStripes, RayTraced };
+// The maps built by compute passes. The first five are what OBSCURA_texgen's "generated" names
+// (RayTraced is traced per pixel, no map); the image-based light's four serve the pbr lighting
+// mode and are not named in scenes.
+enum class GeneratedMap {
+    SphereMap,
+    CubeMap,
+    PhongMap,
+    ContourStripes,
+    RayTraced,
+    IblSource,           // the environment as a mipmapped cube, what the next two are filtered from
+    SpecularEnvironment, // GGX-prefiltered, one mip level per roughness step
+    Irradiance,          // the diffuse irradiance E / pi
+    BrdfTable,           // the split-sum scale and bias over (N.V, roughness)
+};
 const char* toString(GeneratedMap map);
 std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
 
@@ -67,7 +80,7 @@ struct TextureShadingExtension {
     Combine combine = Combine::Modulate;
 };
 
-enum class EnvironmentSourceKind { Equirect, CubeFaces, ProceduralSky, SceneNode };
+enum class EnvironmentSourceKind { Equirect, CubeFaces, ProceduralSky, SceneNode, Uniform };
 
 // Texel formats of generated maps (an accuracy knob).
 enum class MapFormat { RGBA8, RGBA16F, RGBA32F };
@@ -86,6 +99,17 @@ struct Background {
 Background parseBackgroundOption(const std::string& text, const std::string& what);
 std::string describe(const Background& background);
 
+// The maps of the `pbr` lighting mode's image-based light (docs/scene-format.md, "pbr"):
+// OBSCURA_environment.imageBasedLight, the defaults where a scene gives none.
+struct ImageBasedLightSettings {
+    int sourceSize = 128;     // the environment cube the others are filtered from (mipmapped)
+    int specularSize = 128;   // the GGX-prefiltered cube, one mip level per roughness step
+    int irradianceSize = 32;  // the diffuse irradiance cube
+    int brdfTableSize = 64;   // the split-sum table over (N.V, roughness)
+    int samples = 64;         // importance samples per texel of the specular and irradiance maps
+    int brdfSamples = 256;    // importance samples per texel of the BRDF table
+};
+
 struct EnvironmentExtension {
     // false where the scene gives no "source" (the parser sets it); needed only by sphereMap,
     // cubeMap and an "environment" background.
@@ -94,6 +118,7 @@ struct EnvironmentExtension {
     int equirectImage = -1;
     std::array<int, 6> cubeFaces{};
     int sceneNode = -1;
+    glm::vec3 uniformRadiance{1.0f}; // Uniform: the same linear radiance in every direction
     // Present only when the scene asks for the map; 0 otherwise.
     int sphereMapSize = 0;
     int cubeMapSize = 0;
@@ -105,6 +130,7 @@ struct EnvironmentExtension {
     int samples = 1; // k: k*k supersamples per texel
     MapFormat format = MapFormat::RGBA16F;
     std::optional<Background> background; // absent: the defaults of the colour mode (render_plan.h)
+    ImageBasedLightSettings imageBasedLight;
 };
 const char* toString(EnvironmentSourceKind kind);
 

@@ -67,8 +67,14 @@ struct Material {
     float metallic = 1.0f;
     float roughness = 1.0f;
     glm::vec3 emissiveFactor{0};
+    TextureRef metallicRoughnessTexture; // B metal, G rough (linear)
     TextureRef normalTexture;
     float normalScale = 1.0f;
+    TextureRef occlusionTexture; // R (linear)
+    float occlusionStrength = 1.0f;
+    TextureRef emissiveTexture;   // sRGB
+    float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
+    glm::vec3 emissive() const { return emissiveFactor * emissiveStrength; }
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
@@ -130,6 +136,9 @@ struct Scene {
     std::vector<Camera> cameras; // in node order: cameras[0] is "the camera"
     std::vector<Light> lights;   // in node order: lights[0] is "the first light"
     std::optional<EnvironmentExtension> environment;
+    // Some OBSCURA_* extension is used (extensionsUsed, or one on a material or the root): the
+    // scene is lit in `fragment` mode by default, an ordinary glTF file in `pbr` (render_plan.h).
+    bool usesObscuraExtensions = false;
     glm::vec3 boundsMin{0}, boundsMax{0}; // world-space bounds of every instance
     bool hasGeometry() const { return !instances.empty(); }
 };

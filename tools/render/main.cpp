@@ -2,7 +2,7 @@
 //   obscura-render SCENE -o OUT.png [--expect EXPECTED.png] [SCENE -o OUT.png ...] [--list FILE]
 //                  [--suite DIR --out-dir DIR] [--tolerance SPEC] [--update] [--junit FILE] [--html FILE]
 //                  [--width W] [--height H] [--background environment|R,G,B,A] [--camera N] [--samples N] [--frames N] [--stats OUT.json]
-//                  [--device NAME] [--color srgb|legacy] [--lighting fragment|gl] [--plan] [--dump-maps DIR] [--allow-outside DIR]
+//                  [--device NAME] [--color srgb|legacy] [--lighting pbr|fragment|gl] [--tone-map none|khr-pbr-neutral] [--plan] [--dump-maps DIR] [--allow-outside DIR]
 //                  [--memory-budget MB] [--float-output OUT.hdr]
 // Several scenes render in one process (batch mode), sharing the device and the compiled shaders.
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device or Vulkan failure, 4 an image differs
@@ -98,8 +98,13 @@ int main(int argc, char** argv) {
     app.add_option("--color", args.color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
     app.add_option("--lighting", args.lighting,
-                   "lighting of plain glTF materials: fragment (per pixel) or gl (OpenGL 2.1's fixed function, per vertex)")
-        ->check(CLI::IsMember({"fragment", "gl"}));
+                   "lighting of plain glTF materials: pbr (glTF's BRDF with image-based light), fragment (the OpenGL "
+                   "lighting equation per pixel) or gl (OpenGL 2.1's fixed function, per vertex); default: pbr for a "
+                   "scene that uses no OBSCURA_* extension, else fragment")
+        ->check(CLI::IsMember({"pbr", "fragment", "gl"}));
+    app.add_option("--tone-map", args.toneMap,
+                   "none (the linear result clamped) or khr-pbr-neutral (the Khronos PBR Neutral tone mapper first)")
+        ->check(CLI::IsMember({"none", "khr-pbr-neutral"}));
     app.add_flag("--plan", args.planOnly, "print the render plan and exit without rendering");
     app.add_option("--dump-maps", args.dumpMaps, "write every generated map into this folder");
     app.add_flag("--validation", args.validation, "enable VK_LAYER_KHRONOS_validation (also OBSCURA_VALIDATION=1)");

@@ -37,7 +37,8 @@ scene::LoadOptions loadOptionsFor(const Arguments& args) {
 PlanOptions planOptionsFor(const Arguments& args) {
     PlanOptions planOptions;
     planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
-    planOptions.lighting = *lightingModeFromString(args.lighting);
+    if (!args.lighting.empty()) planOptions.lighting = *lightingModeFromString(args.lighting);
+    planOptions.toneMap = *toneMapFromString(args.toneMap);
     planOptions.samples = args.samples;
     if (!args.background.empty()) planOptions.background = scene::parseBackgroundOption(args.background, "--background");
     return planOptions;

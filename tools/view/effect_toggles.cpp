@@ -52,16 +52,28 @@ EffectToggles::EffectToggles(const scene::Scene& s) {
     toggles_.push_back({Effect::Msaa, 'M', "MSAA 4x"});
     // Lit materials (or the glTF default material, which is lit) light per pixel or as GL does.
     const bool anyLit = s.materials.empty() || anyMaterial(s, [](const scene::Material& m) { return !m.unlit; });
-    if (anyLit) toggles_.push_back({Effect::Lighting, 'O', "lighting: per pixel <-> OpenGL per vertex"});
+    if (anyLit) toggles_.push_back({Effect::Lighting, 'O', "lighting: fragment -> gl -> pbr"});
+    sceneLighting_ = defaultLightingMode(s);
 }
 
 bool EffectToggles::flip(char key) {
     for (auto& t : toggles_)
         if (t.key == key) {
-            t.flipped = !t.flipped;
+            if (t.effect == Effect::Lighting) {
+                t.presses = (t.presses + 1) % 3;
+                t.flipped = t.presses != 0;
+            } else {
+                t.flipped = !t.flipped;
+            }
             return true;
         }
     return false;
+}
+
+int EffectToggles::pressesOf(Effect e) const {
+    for (const auto& t : toggles_)
+        if (t.effect == e) return t.presses;
+    return 0;
 }
 
 bool EffectToggles::isFlipped(Effect e) const {
@@ -87,8 +99,13 @@ scene::Scene EffectToggles::apply(const scene::Scene& original) const {
 
 PlanOptions EffectToggles::planOptions(PlanOptions base) const {
     if (isFlipped(Effect::Msaa)) base.samples = base.samples > 1 ? 1 : 4;
-    if (isFlipped(Effect::Lighting))
-        base.lighting = base.lighting == LightingMode::Gl ? LightingMode::Fragment : LightingMode::Gl;
+    // Each press of the key: fragment -> gl -> pbr -> fragment, from the mode given or the scene's.
+    if (const int presses = pressesOf(Effect::Lighting)) {
+        LightingMode mode = base.lighting.value_or(sceneLighting_);
+        for (int i = 0; i < presses; ++i)
+            mode = mode == LightingMode::Fragment ? LightingMode::Gl : mode == LightingMode::Gl ? LightingMode::Pbr : LightingMode::Fragment;
+        base.lighting = mode;
+    }
     return base;
 }
 
@@ -100,7 +117,7 @@ std::string EffectToggles::describe() const {
         case Effect::ShadingEvaluation: state = t.flipped ? "flipped" : "as in the scene"; break;
         case Effect::EnvironmentMap: state = t.flipped ? "swapped" : "as in the scene"; break;
         case Effect::Msaa:
-        case Effect::Lighting: state = t.flipped ? "toggled" : "as given"; break;
+        case Effect::Lighting: state = t.flipped ? (t.presses == 1 ? "next mode" : "mode after next") : "as given"; break;
         default: state = t.flipped ? "off" : "on"; break;
         }
         out << t.key << "  " << t.name << ": " << state << "\n";

@@ -18,7 +18,7 @@ enum class Effect {
     ShadingEvaluation, // flips OBSCURA_texture_shading evaluate vertex <-> fragment
     EnvironmentMap,    // flips generated sphereMap <-> cubeMap (when the environment defines both)
     Msaa,              // 1x <-> 4x (a plan option)
-    Lighting,          // lighting mode fragment <-> gl (a plan option)
+    Lighting,          // lighting mode fragment -> gl -> pbr -> fragment (a plan option)
 };
 
 struct EffectToggle {
@@ -26,6 +26,7 @@ struct EffectToggle {
     char key; // the letter that flips it
     std::string name;
     bool flipped = false; // false: as the scene file says
+    int presses = 0;      // Lighting: steps through the three modes, modulo 3
 };
 
 class EffectToggles {
@@ -43,7 +44,9 @@ public:
 
 private:
     bool isFlipped(Effect e) const;
+    int pressesOf(Effect e) const;
     std::vector<EffectToggle> toggles_;
+    LightingMode sceneLighting_ = LightingMode::Fragment; // the scene's default mode
 };
 
 } // namespace obscura::view

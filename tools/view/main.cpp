@@ -1,6 +1,6 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
 //   obscura-view SCENE [--width W --height H] [--background environment|R,G,B,A] [--device NAME] [--camera N] [--samples N]
-//                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting fragment|gl]
+//                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting pbr|fragment|gl]
 //                [--present-path auto|swapchain|shm] [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
 //                [--validation]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     configureHeapForFewPageFaults();
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
     view::ViewerOptions options;
-    std::string color = "srgb", present = "fifo", presentPath = "auto", lighting = "fragment", background;
+    std::string color = "srgb", present = "fifo", presentPath = "auto", lighting, toneMap = "none", background;
     uint32_t width = 0, height = 0;
     bool noOverlay = false;
     app.add_option("scene", options.scene, "glTF scene (.gltf or .glb)")->required();
@@ -52,8 +52,11 @@ int main(int argc, char** argv) {
     app.add_option("--color", color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
     app.add_option("--lighting", lighting,
-                   "lighting of plain glTF materials: fragment (per pixel) or gl (OpenGL 2.1, per vertex); O toggles it")
-        ->check(CLI::IsMember({"fragment", "gl"}));
+                   "lighting of plain glTF materials: pbr (glTF's BRDF), fragment (per pixel) or gl (OpenGL 2.1, per vertex); "
+                   "default: pbr for a scene without OBSCURA_* extensions, else fragment; O steps through them")
+        ->check(CLI::IsMember({"pbr", "fragment", "gl"}));
+    app.add_option("--tone-map", toneMap, "none or khr-pbr-neutral (the Khronos PBR Neutral tone mapper)")
+        ->check(CLI::IsMember({"none", "khr-pbr-neutral"}));
     app.add_option("--present-path", presentPath,
                    "how frames reach the window: auto (default: MIT-SHM for a software device on an X server with MIT-SHM, "
                    "else a swapchain), swapchain or shm")
@@ -77,7 +80,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     options.color = color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
-    options.lighting = *lightingModeFromString(lighting);
+    if (!lighting.empty()) options.lighting = *lightingModeFromString(lighting);
+    options.toneMap = *toneMapFromString(toneMap);
     options.overlay = !noOverlay;
     options.validation = options.validation || envFlag("OBSCURA_VALIDATION");
     options.synchronizationValidation = envFlag("OBSCURA_SYNC_VALIDATION");

@@ -49,6 +49,7 @@ PlanOptions ViewerOptions::planOptions() const {
     PlanOptions plan;
     plan.color = color;
     plan.lighting = lighting;
+    plan.toneMap = toneMap;
     plan.samples = samples;
     plan.background = background;
     return plan;
@@ -272,7 +273,9 @@ OverlayContent Viewer::overlayContent() const {
     std::snprintf(scale, sizeof(scale), "S  render scale %.2f (%ux%u)\n", renderScale_, renderer_->target().width,
                   renderer_->target().height);
     c.toggles = toggles_.describe() + scale + "samples: " + std::to_string(renderer_->target().samples) + "x\nlighting: " +
-                (plan_.options.lighting == LightingMode::Gl ? "gl (OpenGL 2.1, per vertex)" : "fragment (per pixel)");
+                (plan_.lighting == LightingMode::Gl    ? "gl (OpenGL 2.1, per vertex)"
+                 : plan_.lighting == LightingMode::Pbr ? "pbr (glTF's BRDF, image-based light)"
+                                                       : "fragment (per pixel)");
     c.help = kHelp;
     return c;
 }

@@ -31,7 +31,8 @@ struct ViewerOptions {
     uint32_t samples = 1;
     std::string device;
     ColorMode color = ColorMode::Srgb;
-    LightingMode lighting = LightingMode::Fragment;
+    std::optional<LightingMode> lighting; // unset: the scene's default
+    ToneMap toneMap = ToneMap::None;
     PresentModeChoice presentMode = PresentModeChoice::Fifo; // the swapchain path's
     PresentPath presentPath = PresentPath::Auto;
     bool validation = false;

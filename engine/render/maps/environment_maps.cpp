@@ -1,5 +1,6 @@
 // Sphere map and cube map from the environment (shaders/sphere_map.comp, shaders/cube_map.comp;
-// CPU references reference::sphereMapTexel and reference::cubeMapTexel).
+// CPU references reference::sphereMapTexel and reference::cubeMapTexel), and the same cube as the
+// source the pbr mode's image-based light is filtered from (image_based_light.cpp).
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 
@@ -35,6 +36,18 @@ const MapKind kCubeMapKind = {
     .shape = MapKind::Shape::Cube,
     .samplesEnvironment = true,
     .writeParams = writeEnvironmentParams, // world-fixed: eyeToWorld unused
+};
+
+// The image-based light's source: the environment as a cube with its mip chain (downsampled by
+// the mip pass), which ibl_specular.comp and ibl_irradiance.comp read at the level of each
+// sample's solid angle. Always RGBA16F: the sky's sun (10) does not fit an 8-bit texel.
+const MapKind kIblSourceKind = {
+    .name = "iblSource",
+    .shader = "cube_map.comp",
+    .format = scene::MapFormat::RGBA16F,
+    .shape = MapKind::Shape::Cube,
+    .samplesEnvironment = true,
+    .writeParams = writeEnvironmentParams,
 };
 
 } // namespace obscura

@@ -1,5 +1,7 @@
 #include "render/maps/environment_source.h"
 
+#include <cstdio>
+
 #include "render/gpu_scene.h"
 #include "render/gpu_types.h"
 #include "render/maps/map_passes.h"
@@ -10,12 +12,16 @@ namespace obscura {
 
 EnvironmentSource resolveEnvironmentSource(VulkanContext& ctx, GpuScene& gpuScene, const scene::Scene& scene,
                                            const SceneCubePass* sceneCube) {
-    if (!scene.environment || !scene.environment->hasSource)
-        throw DeviceError("resolveEnvironmentSource: the scene has no environment source (the plan should have refused it)");
-    const auto& env = *scene.environment;
     EnvironmentSource out;
     out.sunDirection = skySunDirection(scene);
+    out.shaderSource = ENV_SKY;
+    if (!scene.environment || !scene.environment->hasSource) return out;
+    const auto& env = *scene.environment;
     switch (env.sourceKind) {
+    case scene::EnvironmentSourceKind::Uniform:
+        out.shaderSource = ENV_UNIFORM;
+        out.uniformRadiance = env.uniformRadiance;
+        break;
     case scene::EnvironmentSourceKind::ProceduralSky: out.shaderSource = ENV_SKY; break;
     case scene::EnvironmentSourceKind::Equirect: {
         out.shaderSource = ENV_EQUIRECT;
@@ -39,6 +45,16 @@ EnvironmentSource resolveEnvironmentSource(VulkanContext& ctx, GpuScene& gpuScen
         break;
     }
     return out;
+}
+
+ShaderDefines EnvironmentSource::defines() const {
+    ShaderDefines d{{"ENV_SOURCE", std::to_string(shaderSource)}};
+    if (shaderSource == ENV_UNIFORM) {
+        char color[160];
+        std::snprintf(color, sizeof color, "vec3(%.9g, %.9g, %.9g)", uniformRadiance.r, uniformRadiance.g, uniformRadiance.b);
+        d.push_back({"ENV_UNIFORM_COLOR", color});
+    }
+    return d;
 }
 
 } // namespace obscura

@@ -25,6 +25,8 @@ struct MapBuildInputs {
     glm::mat3 eyeToWorld{1};                                  // the current view's rotation, inverted
     glm::vec3 sunDirection{0};                                // world, unit: the analytic sky's sun
     glm::vec3 lightDirection{0};                              // eye, unit: towards the first light
+    uint32_t level = 0, levels = 1;                           // the mip level built (kinds built a level at a time)
+    uint32_t inputSize = 0;                                   // the face size of the map it samples (samplesInput)
 };
 
 constexpr uint32_t kMaxMapParamsBytes = 128; // the guaranteed push-constant minimum
@@ -41,6 +43,12 @@ struct MapKind {
     bool samplesEnvironment = false; // binds the environment source, compiled with ENV_SOURCE
     bool mipmapped = true;           // tables are looked up at exact (s, t): no mips
     VkSamplerAddressMode wrapU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    // Samples the map PlannedMap::input names (bound at BINDING_MAP_ENVIRONMENT, all its mip
+    // levels) instead of the environment; rebuilt when that map is.
+    bool samplesInput = false;
+    // Each mip level is written by its own dispatch (writeParams sees MapBuildInputs::level), not
+    // downsampled from level 0.
+    bool buildsEachLevel = false;
     bool followsViewRotation = false;        // rebuilt when the camera turns
     bool followsLight = false;               // rebuilt when the first light moves
     uint32_t localSizeX = 8, localSizeY = 8; // the shader's workgroup size
@@ -66,5 +74,6 @@ const MapKind& shadingTableKind();
 
 // Each kind's entry, defined in its own file (environment_maps.cpp, phong_map.cpp, ...), listed in map_kinds.cpp.
 extern const MapKind kSphereMapKind, kCubeMapKind, kPhongMapKind, kContourStripesKind, kShadingTableKind;
+extern const MapKind kIblSourceKind, kSpecularEnvironmentKind, kIrradianceKind, kBrdfTableKind; // image_based_light.cpp
 
 } // namespace obscura

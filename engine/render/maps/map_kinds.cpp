@@ -11,6 +11,10 @@ const MapKind& mapKindOf(scene::GeneratedMap kind) {
     case scene::GeneratedMap::CubeMap: return kCubeMapKind;
     case scene::GeneratedMap::PhongMap: return kPhongMapKind;
     case scene::GeneratedMap::ContourStripes: return kContourStripesKind;
+    case scene::GeneratedMap::IblSource: return kIblSourceKind;
+    case scene::GeneratedMap::SpecularEnvironment: return kSpecularEnvironmentKind;
+    case scene::GeneratedMap::Irradiance: return kIrradianceKind;
+    case scene::GeneratedMap::BrdfTable: return kBrdfTableKind;
     case scene::GeneratedMap::RayTraced: break; // traced per pixel: no map
     }
     throw DeviceError(std::string("no map kind for \"") + scene::toString(kind) + "\"");

@@ -66,6 +66,11 @@ struct MapPasses::BuiltMap {
     std::string name;
     Image image;
     Unique<VkImageView> storageView;
+    // Kinds built a level at a time (MapKind::buildsEachLevel): one storage view and set a level.
+    std::vector<Unique<VkImageView>> levelViews;
+    std::vector<VkDescriptorSet> levelSets;
+    const BuiltMap* input = nullptr; // the map it is filtered from (MapKind::samplesInput)
+    int builtFromInput = 0;          // that map's build count this one was built from
     Unique<VkSampler> sampler;
     Unique<VkPipeline> pipeline;
     VkDescriptorSet set = VK_NULL_HANDLE;
@@ -87,13 +92,14 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
     bool needsEnvironment = false;
     for (const auto& m : plan.maps) needsEnvironment |= mapKindOf(m.kind).samplesEnvironment;
     if (needsEnvironment) environment_ = resolveEnvironmentSource(ctx, gpuScene, scene, sceneCube);
-    const int envSource = environment_.shaderSource;
 
     setLayout_ = createDescriptorSetLayout(
         ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
               {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
-    const uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
+    uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
+    for (const auto& m : plan.maps)
+        if (mapKindOf(m.kind).buildsEachLevel) count += mipLevelCount(m.size, m.size);
     pool_ = createDescriptorPool(ctx, count,
                                  {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
@@ -125,10 +131,18 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             kind.mipmapped && MipDownsampler::supports(ctx, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        if (kind.buildsEachLevel) desc.mipLevels = mipLevelCount(desc.width, desc.height);
         map->image = createImage(ctx, desc);
-        if (desc.mipLevels > 1) {
+        if (desc.mipLevels > 1 && !kind.buildsEachLevel) {
             if (!downsampler_) downsampler_ = std::make_unique<MipDownsampler>(ctx, compiler);
             map->mipChain = downsampler_->add(map->image);
+        }
+        if (kind.samplesInput) {
+            for (const auto& built : maps_)
+                if (built->tableIndex < 0 && planned.input && built->plan.kind == *planned.input) map->input = built.get();
+            if (!map->input)
+                throw DeviceError("map " + map->name + " is filtered from " + (planned.input ? scene::toString(*planned.input) : "?") +
+                                  ", which the plan does not build before it");
         }
         map->storageView = createImageView(ctx, map->image.image, cube ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
                                            desc.format, VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers);
@@ -140,17 +154,30 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         const MapBuildInputs inputs{map->plan, tableIndex >= 0 ? &map->table : nullptr,
                                     scene.environment ? &*scene.environment : nullptr};
         ShaderDefines defines{{"MAP_FORMAT", glslFormat(planned.format)}, {"MAP_SAMPLES", std::to_string(planned.samples)}};
-        if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
+        if (kind.samplesEnvironment)
+            for (const auto& d : environment_.defines()) defines.push_back(d);
         if (kind.addDefines) kind.addDefines(inputs, defines);
         spirv.push_back(compiler.compile(ShaderStage::Compute, kind.shader, defines));
         map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
         writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView,
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         const bool sampled = kind.samplesEnvironment && environment_.image;
-        writeImageDescriptor(ctx, map->set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                             sampled ? environment_.image->view : gpuScene.placeholder().view,
-                             sampled ? environment_.sampler : gpuScene.placeholderSampler(),
-                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        VkImageView sourceView = sampled ? environment_.image->view : gpuScene.placeholder().view;
+        VkSampler sourceSampler = sampled ? environment_.sampler : gpuScene.placeholderSampler();
+        if (map->input) sourceView = map->input->image.view, sourceSampler = map->input->sampler;
+        writeImageDescriptor(ctx, map->set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sourceView,
+                             sourceSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        if (kind.buildsEachLevel)
+            for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+                map->levelViews.push_back(createImageView(ctx, map->image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, desc.format,
+                                                          VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, desc.layers));
+                VkDescriptorSet set = allocateDescriptorSet(ctx, pool_, setLayout_);
+                writeImageDescriptor(ctx, set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->levelViews.back(),
+                                     VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+                writeImageDescriptor(ctx, set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sourceView,
+                                     sourceSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+                map->levelSets.push_back(set);
+            }
         maps_.push_back(std::move(map));
     }
     std::vector<Unique<VkPipeline>> pipelines = createComputePipelines(ctx, pipelineLayout_, spirv);
@@ -171,6 +198,7 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         if (kind.followsViewRotation && map->builtRotation != eyeToWorld) stale = true;
         if (kind.followsLight && map->builtLight != light) stale = true;
         if (kind.samplesEnvironment && map->builtFromSceneCube != cubeBuilds) stale = true;
+        if (map->input && map->builtFromInput != map->input->builds) stale = true;
         if (!stale) continue;
 
         MapBuildInputs inputs{map->plan, map->tableIndex >= 0 ? &map->table : nullptr,
@@ -178,10 +206,15 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         inputs.eyeToWorld = eyeToWorld;
         inputs.sunDirection = sunDirection_;
         inputs.lightDirection = light;
+        inputs.levels = map->image.desc.mipLevels;
+        if (map->input) inputs.inputSize = map->input->plan.size;
         alignas(16) unsigned char params[kMaxMapParamsBytes];
         const uint32_t paramBytes = kind.writeParams(inputs, params);
 
         timer.begin(cmd, interval);
+        if (kind.buildsEachLevel) {
+            recordEachLevel(cmd, *map, inputs);
+        } else {
         const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
         transitionImage(cmd, map->image,
                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
@@ -201,6 +234,7 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
                             {VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, compute,
                              VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                              VK_ACCESS_2_SHADER_READ_BIT});
+        }
         timer.end(cmd, interval);
         interval++;
         passes.push_back({"build " + map->name, "compute", 0});
@@ -208,9 +242,34 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         map->builtRotation = eyeToWorld;
         map->builtLight = light;
         map->builtFromSceneCube = sceneCube_ ? sceneCube_->builds() : 0;
+        map->builtFromInput = map->input ? map->input->builds : 0;
         map->pendingTiming = true;
         map->builds++;
     }
+}
+
+// A kind built a level at a time: every level GENERAL, one dispatch a level with its own
+// parameters (MapBuildInputs::level), then all of them read-only for the materials.
+void MapPasses::recordEachLevel(VkCommandBuffer cmd, BuiltMap& map, MapBuildInputs inputs) {
+    const MapKind& kind = *map.kind;
+    const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    transitionImage(cmd, map.image,
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
+                     VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map.pipeline);
+    for (uint32_t level = 0; level < map.image.desc.mipLevels; ++level) {
+        inputs.level = level;
+        alignas(16) unsigned char params[kMaxMapParamsBytes];
+        const uint32_t paramBytes = kind.writeParams(inputs, params);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map.levelSets[level], 0, nullptr);
+        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
+        const uint32_t n = std::max(map.plan.size >> level, 1u);
+        vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (n + kind.localSizeY - 1) / kind.localSizeY,
+                      kind.shape == MapKind::Shape::Cube ? 6 : 1);
+    }
+    transitionImage(cmd, map.image,
+                    {VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, compute,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_ACCESS_2_SHADER_READ_BIT});
 }
 
 void MapPasses::invalidate() {

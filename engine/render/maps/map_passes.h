@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "render/camera.h"
+#include "render/maps/map_kind.h"
 #include "render/maps/environment_source.h"
 #include "render/render_plan.h"
 #include "scene/scene.h"
@@ -52,6 +53,7 @@ public:
 
 private:
     struct BuiltMap;
+    void recordEachLevel(VkCommandBuffer cmd, BuiltMap& map, MapBuildInputs inputs);
     VulkanContext& ctx_;
     CommandRunner& runner_;
     const scene::Scene& scene_;
