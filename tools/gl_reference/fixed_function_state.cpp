@@ -100,7 +100,7 @@ GlMaterial glMaterialOf(const scene::Material& m, const glm::vec4& vertexColor) 
     g.ambient = glm::vec4(rgb, base.a);
     g.diffuse = glm::vec4(rgb * (1.0f - m.metallic), base.a); // GL's lit alpha is the diffuse alpha
     g.specular = glm::vec4(glm::mix(glm::vec3(0.04f), rgb, m.metallic), base.a);
-    g.emission = glm::vec4(m.emissiveFactor, base.a);
+    g.emission = glm::vec4(m.emissive(), base.a);
     g.shininess = std::min(n, kGlMaxShininess);
     return g;
 }

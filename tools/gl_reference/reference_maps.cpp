@@ -117,6 +117,12 @@ std::map<GeneratedMap, MapImages> referenceMaps(const scene::Scene& s, const Vie
         }
         case GeneratedMap::RayTraced:
             throw std::invalid_argument("gl_reference::referenceMaps: \"rayTraced\" is not a map GL can be given");
+        case GeneratedMap::IblSource:
+        case GeneratedMap::SpecularEnvironment:
+        case GeneratedMap::Irradiance:
+        case GeneratedMap::BrdfTable: // the pbr mode's maps: no texgen samples them, and GL has no pbr mode
+            throw std::invalid_argument(std::string("gl_reference::referenceMaps: \"") + scene::toString(map) +
+                                        "\" belongs to the pbr lighting mode, which GL does not draw");
         }
         out[map] = images;
     }
