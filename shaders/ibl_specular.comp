@@ -6,7 +6,7 @@
 // Each sample reads the source at the mip level whose texel matches the sample's solid angle
 // (filtered importance sampling, Colbert and Krivanek 2007), so few samples give little noise.
 // Level 0 holds roughness 0: the source itself. The CPU reference for the whole image-based
-// light is tests/lighting/pbr_reference.h (numerical integration, no split sum).
+// light is tools/cpu_reference/pbr_reference.h (numerical integration, no split sum).
 #extension GL_GOOGLE_include_directive : require
 #include "map_common.glsl"
 #include "cube_direction.glsl"

@@ -139,10 +139,14 @@ void checkCombination(const scene::Scene& scene, const scene::Material& m, int m
                                  "(per-vertex s, t cannot see a per-pixel normal); use evaluate \"fragment\"");
 }
 
-// The prefiltered specular cube's mip levels: one a roughness step, down to 1 x 1.
+// The prefiltered specular cube's mip levels, one a roughness step: down to 4 x 4 texels a face
+// (a 128 cube: 6 levels, roughness 0, 0.2, ... 1). Smaller levels cannot hold even the widest
+// lobe: on 1 x 1 faces the seamless filter blends six values, and roughness 1 came out 4 % off
+// there (tests/lighting/pbr_accuracy_test.cpp).
 int specularLevelsOf(const scene::Scene& scene) {
     const auto settings = scene.environment ? scene.environment->imageBasedLight : scene::ImageBasedLightSettings{};
-    return int(mipLevelCount(uint32_t(settings.specularSize), uint32_t(settings.specularSize)));
+    const int full = int(mipLevelCount(uint32_t(settings.specularSize), uint32_t(settings.specularSize)));
+    return std::max(full - 2, 1);
 }
 
 MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m, const PlanOptions& options,
@@ -249,6 +253,7 @@ void requestImageBasedLight(RenderPlan& plan, const scene::Scene& scene, int mat
             map.size = uint32_t(wanted.size);
             map.samples = wanted.samples;
             map.input = wanted.input;
+            if (wanted.kind == GeneratedMap::SpecularEnvironment) map.levels = uint32_t(specularLevelsOf(scene));
             const MapKind& kind = mapKindOf(wanted.kind);
             map.format = kind.format ? *kind.format : scene::MapFormat::RGBA16F;
             plan.maps.push_back(map);

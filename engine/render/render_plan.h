@@ -92,6 +92,7 @@ struct PlannedMap {
     scene::GeneratedMap kind = scene::GeneratedMap::SphereMap;
     // The map this one is filtered from (the image-based light's source cube); unset: none.
     std::optional<scene::GeneratedMap> input;
+    uint32_t levels = 0; // kinds built a level at a time: the levels built (0: the whole chain)
     uint32_t size = 256;
     scene::MapFormat format = scene::MapFormat::RGBA16F;
     int samples = 1;

@@ -7,7 +7,8 @@
 // The first term is the split-sum approximation's own error (its three integrals taken exactly,
 // so what remains is the approximation: the prefilter's N = V = R and the diffuse term without
 // its (1 - F) weight); delta = 0.01 + 0.03 |truth| is what the maps' discretisation may add
-// (128 texel faces with 64 importance samples a texel, a 64 x 64 BRDF table, half floats).
+// (128 texel faces with 64 importance samples a texel, six roughness levels interpolated
+// linearly, a 64 x 64 BRDF table, half floats).
 // Controls: renders of a known fault (a = roughness instead of roughness^2; metallic ignored)
 // must break the bound.
 #include <cmath>
@@ -16,7 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "lighting/pbr_reference.h"
+#include "pbr_reference.h"
 #include "render/camera.h"
 #include "render/maps/map_passes.h"
 #include "scene/procedural.h"
@@ -153,7 +154,7 @@ protected:
 std::vector<SphereCase> grid() {
     std::vector<SphereCase> cases;
     for (float metallic : {0.0f, 1.0f})
-        for (float roughness : {0.25f, 0.5f, 0.75f, 1.0f})
+        for (float roughness : {0.3f, 0.5f, 0.7f, 0.9f, 1.0f}) // the specular levels hold 0, 0.2, ... 1
             cases.push_back({metallic > 0 ? glm::vec3(0.95f, 0.64f, 0.54f) : glm::vec3(0.2f, 0.45f, 0.8f), metallic, roughness});
     return cases;
 }
@@ -169,7 +170,7 @@ std::string describe(const SphereCase& c, const Comparison& r) {
 TEST_F(PbrAccuracy, SpheresUnderTheSkyAndASunAgreeWithTheNumericalIntegral) {
     for (const SphereCase& c : grid()) {
         const Comparison r = compare(c, c, false);
-        SCOPED_TRACE(describe(c, r));
+        std::printf("sky + sun, %s\n", describe(c, r).c_str());
         EXPECT_GT(r.pixels, 40);
         EXPECT_EQ(r.outside, 0) << describe(c, r);
     }
@@ -182,6 +183,7 @@ TEST_F(PbrAccuracy, WhiteFurnaceGivesTheDirectionalAlbedo) {
         SphereCase white = c;
         white.base = glm::vec3(1.0f);
         const Comparison r = compare(white, white, true);
+        std::printf("furnace, %s\n", describe(white, r).c_str());
         EXPECT_GT(r.pixels, 40);
         EXPECT_EQ(r.outside, 0) << describe(white, r);
     }

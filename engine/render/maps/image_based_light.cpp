@@ -3,7 +3,7 @@
 // the diffuse irradiance (shaders/ibl_irradiance.comp), both filtered from kIblSourceKind's cube
 // (environment_maps.cpp), and the BRDF table (shaders/brdf_table.comp). The truth they are
 // measured against is the BRDF integrated over the environment numerically
-// (tests/lighting/pbr_reference.h).
+// (tools/cpu_reference/pbr_reference.h).
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
 

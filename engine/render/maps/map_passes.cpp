@@ -99,7 +99,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
     uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
     for (const auto& m : plan.maps)
-        if (mapKindOf(m.kind).buildsEachLevel) count += mipLevelCount(m.size, m.size);
+        if (mapKindOf(m.kind).buildsEachLevel) count += m.levels ? m.levels : mipLevelCount(m.size, m.size);
     pool_ = createDescriptorPool(ctx, count,
                                  {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
@@ -131,7 +131,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             kind.mipmapped && MipDownsampler::supports(ctx, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-        if (kind.buildsEachLevel) desc.mipLevels = mipLevelCount(desc.width, desc.height);
+        if (kind.buildsEachLevel)
+            desc.mipLevels = planned.levels ? planned.levels : mipLevelCount(desc.width, desc.height);
         map->image = createImage(ctx, desc);
         if (desc.mipLevels > 1 && !kind.buildsEachLevel) {
             if (!downsampler_) downsampler_ = std::make_unique<MipDownsampler>(ctx, compiler);

@@ -1,9 +1,10 @@
-#include "lighting/pbr_reference.h"
+#include "pbr_reference.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
-#include "render/maps/map_reference.h"
+#include "map_reference.h"
 
 namespace obscura::reference {
 namespace {
