@@ -7,5 +7,5 @@ obscura_add_gtest(gl_lighting_tests gl_lighting_hard_cases_test.cpp)
 
 # Lighting mode pbr against the double-precision truth of tools/cpu_reference/pbr_reference.h
 # (the BRDF integrated over the environment numerically, the punctual lights in closed form).
-obscura_add_gtest(pbr_tests pbr_accuracy_test.cpp)
+obscura_add_gtest(pbr_tests pbr_accuracy_test.cpp pbr_samples_test.cpp)
 target_link_libraries(pbr_tests PRIVATE obscura_cpu_reference)

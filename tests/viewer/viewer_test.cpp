@@ -275,14 +275,18 @@ TEST_F(Viewer, TextureToggleChangesThePictureAndTogglingBackRestoresIt) {
     EXPECT_TRUE(matches(back, reference, "toggle_back"));
 }
 
-TEST_F(Viewer, LightingKeySwitchesToGlLightingAsObscuraRenderDrawsIt) {
+TEST_F(Viewer, LightingKeyStepsThroughTheModesAsObscuraRenderDrawsThem) {
     const Rgba8Image gl = offscreen(320, 240, "--lighting gl");
+    const Rgba8Image pbr = offscreen(320, 240, "--lighting pbr");
     const Rgba8Image fragment = offscreen(320, 240);
     // The showcase's plain lit materials are few (most are effects): the modes differ there only.
     EXPECT_FALSE(compareImages(gl, fragment).passed) << "the showcase should look different lit per vertex";
+    EXPECT_FALSE(compareImages(pbr, fragment).passed) << "the showcase should look different in pbr";
     EXPECT_TRUE(matches(scripted("lighting_gl", "frame\nkey O\n"), gl, "lighting_gl")) << "key O: fragment -> gl";
-    EXPECT_TRUE(matches(scripted("lighting_back", "frame\nkey O\n", "--lighting gl"), fragment, "lighting_back"))
-        << "key O with --lighting gl: gl -> fragment";
+    EXPECT_TRUE(matches(scripted("lighting_pbr", "frame\nkey O\nframe\nkey O\n"), pbr, "lighting_pbr"))
+        << "key O twice: fragment -> gl -> pbr";
+    EXPECT_TRUE(matches(scripted("lighting_back", "frame\nkey O\n", "--lighting pbr"), fragment, "lighting_back"))
+        << "key O with --lighting pbr: pbr -> fragment";
 }
 
 TEST_F(Viewer, OrbitMovesTheCameraAndTheCameraKeyRestoresIt) {

@@ -9,10 +9,13 @@
 #include <map>
 #include <optional>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "bench.h"
 #include "render/maps/map_passes.h"
 #include "image/image_io.h"
 #include "map_reference.h"
+#include "pbr_reference.h"
 #include "reflection_methods.h"
 #include "scene/gltf_loader.h"
 
@@ -314,6 +317,72 @@ void dumpImages(const std::string& dir, std::string name, const RgbaFloatImage& 
 }
 
 // A reference computed on first use (a case filtered out by --only costs nothing).
+// ---- the pbr lighting mode's image-based light: spheres of metallic 0 and 1 x roughness under the sky ----
+// Four spheres in a row (dielectric and metal, roughness 0.3 and 0.8), lit by the analytic sky
+// alone, against the BRDF integrated over the sky in double precision (pbr_reference.h) at
+// every `stride`-th pixel; the other pixels are left out of the error.
+struct PbrSphere {
+    glm::vec3 centre, base;
+    float metallic, roughness;
+};
+const PbrSphere kPbrSpheres[] = {{{-2.25f, 0, 0}, {0.2f, 0.45f, 0.8f}, 0.0f, 0.3f},
+                                 {{-0.75f, 0, 0}, {0.2f, 0.45f, 0.8f}, 0.0f, 0.8f},
+                                 {{0.75f, 0, 0}, {0.95f, 0.64f, 0.54f}, 1.0f, 0.3f},
+                                 {{2.25f, 0, 0}, {0.95f, 0.64f, 0.54f}, 1.0f, 0.8f}};
+
+scene::Scene pbrSpheresScene(const scene::ImageBasedLightSettings& settings) {
+    scene::Scene s;
+    s.source = "bench pbr spheres";
+    for (const PbrSphere& sphere : kPbrSpheres) {
+        scene::Material m;
+        m.baseColorFactor = glm::vec4(sphere.base, 1);
+        m.metallic = sphere.metallic;
+        m.roughness = sphere.roughness;
+        scene::Primitive p = scene::uvSphere(0.7f, 128, 64);
+        p.material = int(s.materials.size());
+        s.materials.push_back(m);
+        s.meshes.push_back({"sphere", {p}});
+        s.instances.push_back({int(s.meshes.size()) - 1, int(s.instances.size()), glm::translate(glm::mat4(1), sphere.centre)});
+    }
+    s.cameras.push_back(scene::cameraLookingAt({0, 0.3f, 6.0f}, {0, 0, 0}, 0.6f, 0.5f, 30.0f));
+    s.boundsMin = glm::vec3(-3, -1, -1);
+    s.boundsMax = glm::vec3(3, 1, 1);
+    scene::EnvironmentExtension env;
+    env.sourceKind = scene::EnvironmentSourceKind::ProceduralSky;
+    env.imageBasedLight = settings;
+    s.environment = env;
+    return s;
+}
+
+// `splitSum`: the split-sum approximation with its integrals exact, the method's own floor.
+Reference pbrSpheresReference(const scene::Scene& s, uint32_t w, uint32_t h, int stride, bool splitSum) {
+    Reference ref{w, h, std::vector<double>(size_t(w) * h * 3, 0.0), std::vector<uint8_t>(size_t(w) * h, 0), {}};
+    const ViewSetup view = cameraView(s, 0, float(w) / float(h));
+    const glm::dmat4 eyeToWorld = glm::inverse(view.view);
+    const glm::dvec3 eye = glm::dvec3(eyeToWorld[3]);
+    const reference::Environment sky = reference::skyEnvironment(glm::dvec3(skySunDirection(s)));
+    reference::Quadrature q;
+    q.grid = 48;
+    for (uint32_t y = uint32_t(stride / 2); y < h; y += uint32_t(stride))
+        for (uint32_t x = uint32_t(stride / 2); x < w; x += uint32_t(stride)) {
+            const glm::dvec3 d = glm::normalize(glm::dmat3(eyeToWorld) * eyeRay(view, x + 0.5, y + 0.5, w, h));
+            for (const PbrSphere& sphere : kPbrSpheres) {
+                double t = 0;
+                if (!hitSphere(eye, d, glm::dvec3(sphere.centre), 0.7, t)) continue;
+                const glm::dvec3 n = glm::normalize(eye + d * t - glm::dvec3(sphere.centre));
+                if (glm::dot(n, -d) < 0.2) break; // the silhouette: a pixel mixes facets there
+                const reference::PbrSurface surface{glm::dvec3(sphere.base), sphere.metallic, sphere.roughness};
+                const glm::dvec3 c = splitSum ? reference::splitSumImageBasedLight(surface, n, -d, sky, q)
+                                              : reference::integrateImageBasedLight(surface, n, -d, sky, q);
+                const size_t p = size_t(y) * w + x;
+                for (int k = 0; k < 3; ++k) ref.rgb[p * 3 + size_t(k)] = c[k];
+                ref.mask[p] = 1;
+                break;
+            }
+        }
+    return ref;
+}
+
 struct LazyReference {
     std::function<Reference()> make;
     std::optional<Reference> value;
@@ -375,6 +444,79 @@ struct Runner {
 };
 
 } // namespace
+
+// What the pbr mode's image-based light costs and buys: each knob of
+// OBSCURA_environment.imageBasedLight varied from the defaults, against the numerical truth; the
+// split sum with exact integrals (no maps) is the method's floor; and the frame of pbr against
+// fragment and gl on the same scene.
+void imageBasedLightCases(Runner& run, const Config& config, uint32_t W) {
+    const uint32_t H = W / 2;
+    RenderOptions render;
+    render.width = W;
+    render.height = H;
+    render.background = glm::vec4(-1.0f);
+    PlanOptions pbr;
+    pbr.lighting = LightingMode::Pbr;
+    const int stride = config.quick ? 8 : 4;
+    LazyReference truth{[&] { return pbrSpheresReference(pbrSpheresScene({}), W, H, stride, false); }};
+    auto one = [&](const std::string& knob, const scene::ImageBasedLightSettings& settings, PlanOptions plan) {
+        CaseResult r;
+        r.technique = "image_based_light";
+        r.name = knob + ": spec " + std::to_string(settings.specularSize) + " irr " + std::to_string(settings.irradianceSize) +
+                 " brdf " + std::to_string(settings.brdfTableSize) + " samples " + std::to_string(settings.samples) + " " +
+                 toString(*plan.lighting);
+        r.settings = {{"knob", knob},
+                      {"lighting", toString(*plan.lighting)},
+                      {"source_size", settings.sourceSize},
+                      {"specular_size", settings.specularSize},
+                      {"irradiance_size", settings.irradianceSize},
+                      {"brdf_table_size", settings.brdfTableSize},
+                      {"samples", settings.samples},
+                      {"brdf_samples", settings.brdfSamples}};
+        run.run(r, [&] { return pbrSpheresScene(settings); }, plan, render, truth, ErrorSpace::Raw, true);
+    };
+    const scene::ImageBasedLightSettings defaults;
+    one("defaults", defaults, pbr);
+    for (int size : config.quick ? std::vector<int>{32, 512} : std::vector<int>{16, 32, 64, 256, 512}) {
+        scene::ImageBasedLightSettings s = defaults;
+        s.specularSize = s.sourceSize = size;
+        one("specular size", s, pbr);
+    }
+    for (int samples : config.quick ? std::vector<int>{8, 256} : std::vector<int>{4, 8, 16, 32, 128, 256}) {
+        scene::ImageBasedLightSettings s = defaults;
+        s.samples = samples;
+        one("samples", s, pbr);
+    }
+    for (int size : config.quick ? std::vector<int>{16} : std::vector<int>{8, 16, 128}) {
+        scene::ImageBasedLightSettings s = defaults;
+        s.brdfTableSize = size;
+        one("brdf table", s, pbr);
+    }
+    // The same spheres in the two OpenGL-equation modes: their frame time beside pbr's (their
+    // error against the pbr truth only says they are other models).
+    for (LightingMode mode : {LightingMode::Fragment, LightingMode::Gl}) {
+        PlanOptions other;
+        other.lighting = mode;
+        one("mode", defaults, other);
+    }
+    // The floor: the split sum with exact integrals, no maps, no renderer.
+    if (selected(config, "image_based_light", "split sum exact")) {
+        const Reference split = pbrSpheresReference(pbrSpheresScene({}), W, H, stride, true);
+        const Reference& t = truth.get();
+        std::vector<float> image(size_t(W) * H * 4, -1.0f);
+        for (size_t p = 0; p < t.mask.size(); ++p)
+            for (int k = 0; k < 3; ++k) image[p * 4 + size_t(k)] = float(split.rgb[p * 3 + size_t(k)]);
+        CaseResult r;
+        r.technique = "image_based_light";
+        r.name = "split sum exact (no maps)";
+        r.settings = {{"knob", "method"}, {"lighting", "pbr"}};
+        r.error = compareImages(image, t.rgb, t.mask, W, H, ErrorSpace::Raw);
+        r.hasError = true;
+        r.errorSpace = "raw";
+        progress("[accuracy] image_based_light  split sum exact (no maps): rmse " + std::to_string(r.error.rmse));
+        run.results.push_back(r);
+    }
+}
 
 void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& compiler, std::vector<CaseResult>& results) {
     Runner run{config, ctx, compiler, results};
@@ -509,6 +651,8 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                         r, [&] { return bumpScene(size, floatHeights); }, bumpPlan, render, ref, ErrorSpace::Raw, false);
                 }
     }
+
+    imageBasedLightCases(run, config, W);
 
     // ---- image resolution and MSAA: silhouette pixels of the mirror sphere (cube map 512) ----
     {

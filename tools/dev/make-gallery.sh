@@ -47,6 +47,19 @@ if grep -q -- "--lighting" <<<"$render_help" && [ -f "$root/scenes/$lighting_sce
   )
 fi
 
+# Plain glTF files (no OBSCURA_* extension; tests/data/pbr and scenes/gltf_plain.gltf) in their
+# default mode, pbr (glTF's BRDF with the image-based light), beside the OpenGL equation per pixel
+# (fragment) and per vertex (gl): one row a file.
+plain_files=("../tests/data/pbr/box_textured_lit.gltf" "../tests/data/pbr/metal_rough_spheres.gltf"
+             "../tests/data/pbr/all_textures.gltf" "../tests/data/pbr/alpha_modes.gltf"
+             "../tests/data/pbr/punctual_lights.gltf" "gltf_plain.gltf")
+if grep -q -- "pbr" <<<"$render_help"; then
+  for f in "${plain_files[@]}"; do
+    n="plain_$(basename "$f" .gltf)"
+    entries+=("$n|$f||-|-" "$n.fragment|$f|--lighting fragment|-|-" "$n.gl|$f|--lighting gl|-|-")
+  done
+fi
+
 field() { local IFS='|'; read -r -a f <<<"$1"; echo "${f[$2]}"; }
 
 gl_lighting=""
@@ -170,10 +183,25 @@ section="$work/section.md"
     echo "| ![per pixel](docs/gallery/lighting_per_pixel.png) | ![GL lighting](docs/gallery/lighting_gl.png) | ![Mesa GL](docs/gallery/lighting.gl.png) |"
     echo
   fi
+  if [ -f "$gallery/plain_box_textured_lit.png" ]; then
+    echo "**Plain glTF files**, equivalents of the Khronos sample assets (\`tests/data/pbr/\`, made by"
+    echo "\`tools/dev/scenegen/generate_pbr_samples.py\`) and \`scenes/gltf_plain.gltf\`: a file that uses no \`OBSCURA_*\`"
+    echo "extension is lit by glTF's own BRDF with image-based light from the analytic sky (\`pbr\`, the default for"
+    echo "such files), beside the OpenGL lighting equation per pixel (\`--lighting fragment\`) and per vertex"
+    echo "(\`--lighting gl\`). BoxTextured gives no metallic or roughness factor, so glTF's defaults (metal 1, rough 1) apply."
+    echo
+    echo "| file | \`pbr\` (default) | \`--lighting fragment\` | \`--lighting gl\` |"
+    echo "|---|---|---|---|"
+    for f in "${plain_files[@]}"; do
+      n="plain_$(basename "$f" .gltf)"
+      echo "| \`$(basename "$f")\` | ![$n](docs/gallery/$n.png) | ![$n fragment](docs/gallery/$n.fragment.png) | ![$n gl](docs/gallery/$n.gl.png) |"
+    done
+    echo
+  fi
   echo "The bench's accuracy plots (\`obscura-bench\`, [docs/bench/report.md](docs/bench/report.md)): error against"
   echo "time, one point per setting, the Pareto front in red."
   echo
-  for plot in environment texture_shading bump stripes msaa; do
+  for plot in environment texture_shading bump stripes msaa image_based_light; do
     [ -f "$root/docs/bench/$plot.svg" ] && echo "![$plot](docs/bench/$plot.svg)"
   done
   echo

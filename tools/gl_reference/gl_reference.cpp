@@ -13,24 +13,17 @@
 #include "fixed_function_state.h"
 #include "gl_textures.h"
 #include "osmesa_context.h"
+#include "render/maps/map_kind.h"
 #include "texture_shading.h"
 
 namespace obscura::gl_reference {
 namespace {
 
-// The size the scene asks for a generated map (the stand-in's size).
+// The size the scene asks for a generated map (the stand-in's size): the field its MapKind names.
 uint32_t generatedMapSize(const scene::Scene& s, scene::GeneratedMap map) {
-    const auto* env = s.environment ? &*s.environment : nullptr;
     int size = 0;
-    if (env) {
-        switch (map) {
-        case scene::GeneratedMap::SphereMap: size = env->sphereMapSize; break;
-        case scene::GeneratedMap::CubeMap: size = env->cubeMapSize; break;
-        case scene::GeneratedMap::PhongMap: size = env->phongMapSize; break;
-        case scene::GeneratedMap::ContourStripes: size = env->contourStripesSize; break;
-        case scene::GeneratedMap::RayTraced: break;
-        }
-    }
+    if (s.environment && map != scene::GeneratedMap::RayTraced)
+        if (const MapKind& kind = mapKindOf(map); kind.size) size = (*s.environment).*kind.size;
     return size > 0 ? uint32_t(size) : 256u;
 }
 

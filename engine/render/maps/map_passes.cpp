@@ -350,9 +350,13 @@ void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
     static const char* faceNames[6] = {"_px", "_nx", "_py", "_ny", "_pz", "_nz"};
     for (const auto& m : maps_) {
         const uint32_t layers = m->image.desc.layers;
+        // Maps built a level at a time (the prefiltered specular cube) write every level, a
+        // roughness each: <name>_l<level>_<face>.png; the others their level 0.
+        const uint32_t levels = m->kind->buildsEachLevel ? m->image.desc.mipLevels : 1;
+        for (uint32_t level = 0; level < levels; ++level)
         for (uint32_t layer = 0; layer < layers; ++layer) {
-            const uint32_t w = m->image.desc.width, h = m->image.desc.height;
-            RgbaFloatImage linear{w, h, readTexels(m->image, layer)};
+            const uint32_t w = std::max(m->image.desc.width >> level, 1u), h = std::max(m->image.desc.height >> level, 1u);
+            RgbaFloatImage linear{w, h, readTexels(m->image, layer, level)};
             // A colour texture is sRGB-decoded when sampled in sRGB mode, so encode it here.
             Rgba8Image png{w, h, std::vector<uint8_t>(linear.pixels.size())};
             for (size_t i = 0; i < linear.pixels.size(); ++i) {
@@ -360,7 +364,8 @@ void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
                                                                          : std::clamp(linear.pixels[i], 0.0f, 1.0f);
                 png.pixels[i] = uint8_t(std::lround(v * 255.0f));
             }
-            const std::string base = m->name + (layers == 6 ? faceNames[layer] : "");
+            const std::string base =
+                m->name + (levels > 1 ? "_l" + std::to_string(level) : std::string()) + (layers == 6 ? faceNames[layer] : "");
             writePng(dir / (base + ".png"), png);
             if (m->plan.format != MapFormat::RGBA8) writeHdr(dir / (base + ".hdr"), linear);
         }
