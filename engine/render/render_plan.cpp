@@ -33,7 +33,10 @@ std::optional<LightingMode> lightingModeFromString(const std::string& name) {
 }
 
 LightingMode defaultLightingMode(const scene::Scene& scene) {
-    return scene.usesObscuraExtensions ? LightingMode::Fragment : LightingMode::Pbr;
+    // A scene made in code says what it uses by its content, not by extensionsUsed.
+    bool obscura = scene.usesObscuraExtensions || scene.environment.has_value();
+    for (const auto& m : scene.materials) obscura |= m.texgen || m.bump || m.textureShading;
+    return obscura ? LightingMode::Fragment : LightingMode::Pbr;
 }
 
 const char* toString(ToneMap toneMap) { return toneMap == ToneMap::KhrPbrNeutral ? "khr-pbr-neutral" : "none"; }

@@ -127,6 +127,8 @@ std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan&
             const auto& tg = scene::materialOf(scene, d.material).texgen;
             const MapKind* built = tg ? builtMapKindOf(tg->source) : nullptr;
             if (built && built->samplesEnvironment) continue;
+            // The pbr mode's image-based light is filtered from the environment too.
+            if (plan.pipelines[size_t(plan.pipelineOf(d.material))].features.pbr) continue;
         }
         const int pipeline = plan.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene, d.material).alphaMode == scene::AlphaMode::Blend;

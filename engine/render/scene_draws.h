@@ -42,7 +42,7 @@ enum class DrawGroups { OpaqueAndBlended, Opaque, Blended };
 // Draws left out (the scene cube leaves out what would see itself).
 struct DrawFilter {
     int skipNode = -1;                // the glTF node whose meshes are not drawn
-    bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment
+    bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment (pbr's included)
     DrawGroups groups = DrawGroups::OpaqueAndBlended;
 };
 

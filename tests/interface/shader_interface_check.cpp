@@ -50,6 +50,7 @@ Expected meshExpectations() {
         MEMBER("material", GpuMaterialData, shadingDiffuse),
         MEMBER("material", GpuMaterialData, shadingSpecular),
         MEMBER("material", GpuMaterialData, bumpParams),
+        MEMBER("material", GpuMaterialData, metallicRoughness),
         MEMBER("draw", GpuDrawData, modelView),
         MEMBER("draw", GpuDrawData, normalMatrix),
     };
@@ -184,6 +185,16 @@ int main() {
         mapParams<gpu::ContourStripesParams>(e, {{"stripeWidth", offsetof(gpu::ContourStripesParams, stripeWidth)},
                                                  {"sizes", offsetof(gpu::ContourStripesParams, sizes)}});
         cases.push_back({"contour_stripes.comp", EShLangCompute, {}, e});
+    }
+    {
+        Expected e;
+        mapParams<gpu::ImageBasedLightParams>(e, {{"roughnessSource", offsetof(gpu::ImageBasedLightParams, roughnessSource)},
+                                                  {"sizes", offsetof(gpu::ImageBasedLightParams, sizes)}});
+        cases.push_back({"ibl_specular.comp", EShLangCompute, {}, e});
+        cases.push_back({"ibl_irradiance.comp", EShLangCompute, {}, e});
+        Expected table = e;
+        table.offsets.erase("params.roughnessSource"); // the table needs only its size
+        cases.push_back({"brdf_table.comp", EShLangCompute, {}, table});
     }
     for (const char* stage : {"background.vert", "background.frag"}) {
         Expected e;

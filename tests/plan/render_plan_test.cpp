@@ -23,7 +23,9 @@ bool hasDefine(const PlannedPipeline& p, const std::string& name) {
 }
 
 TEST(RenderPlan, PlainGltfSceneHasNoComputePassAndNoEffectCode) {
-    const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), {});
+    PlanOptions fragment;
+    fragment.lighting = LightingMode::Fragment;
+    const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), fragment);
     EXPECT_TRUE(plan.maps.empty());
     EXPECT_TRUE(plan.shadingTables.empty());
     ASSERT_EQ(plan.passes.size(), 1u);
@@ -95,8 +97,28 @@ TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
     s.environment = scene::EnvironmentExtension{};
     s.environment->sphereMapSize = 64;
     const RenderPlan plan = buildRenderPlan(s, {});
-    EXPECT_TRUE(plan.maps.empty());
+    EXPECT_EQ(plan.findMap(scene::GeneratedMap::SphereMap), nullptr) << plan.describe();
     EXPECT_EQ(plan.pipelineOf(int(s.materials.size()) - 1), -1);
+}
+
+// The pbr mode's image-based light: its four maps, the specular cube filtered from the source
+// cube, only where a drawn material is lit in pbr.
+TEST(RenderPlan, ImageBasedLightIsBuiltOnlyForMaterialsLitInPbr) {
+    const scene::Scene plain = load("gltf_plain.gltf");
+    const RenderPlan pbr = buildRenderPlan(plain, {});
+    ASSERT_EQ(pbr.lighting, LightingMode::Pbr) << "a file without OBSCURA_* extensions is lit in pbr by default";
+    const PlannedMap* specular = pbr.findMap(scene::GeneratedMap::SpecularEnvironment);
+    ASSERT_NE(specular, nullptr) << pbr.describe();
+    EXPECT_EQ(specular->input, scene::GeneratedMap::IblSource);
+    EXPECT_EQ(specular->levels, 6u) << "128 faces: levels down to 4 x 4, roughness 0, 0.2, ... 1";
+    EXPECT_NE(pbr.findMap(scene::GeneratedMap::Irradiance), nullptr);
+    EXPECT_NE(pbr.findMap(scene::GeneratedMap::BrdfTable), nullptr);
+    for (const auto& p : pbr.pipelines)
+        if (p.features.lit) EXPECT_TRUE(hasDefine(p, "LIGHTING_PBR")) << p.name;
+    EXPECT_NE(pbr.describe().find("build specularEnvironment"), std::string::npos) << pbr.describe();
+    scene::Scene unlit = plain;
+    for (auto& m : unlit.materials) m.unlit = true;
+    EXPECT_TRUE(buildRenderPlan(unlit, {}).maps.empty()) << "no material lit in pbr: no map";
 }
 
 TEST(RenderPlan, UnsupportedEffectCombinationsAreRefusedNamingTheMaterial) {
@@ -136,14 +158,15 @@ TEST(RenderPlan, StatsRecordThePlanThatRan) {
 
 // ---- lighting mode ----
 
-TEST(RenderPlan, FragmentLightingIsTheDefaultAndCompilesNoGlLighting) {
-    const RenderPlan plan = buildRenderPlan(load("gltf_plain.gltf"), {});
-    EXPECT_EQ(plan.options.lighting, LightingMode::Fragment);
+TEST(RenderPlan, FragmentLightingIsTheDefaultOfObscuraScenesAndCompilesNoGlLighting) {
+    const RenderPlan plan = buildRenderPlan(load("effect_gouraud_lighting.gltf"), {});
+    EXPECT_EQ(plan.lighting, LightingMode::Fragment);
     for (const auto& p : plan.pipelines) {
+        if (!p.features.lit) continue;
         EXPECT_TRUE(hasDefine(p, "LIT")) << p.name;
         EXPECT_FALSE(hasDefine(p, "LIGHTING_GL")) << p.name;
     }
-    EXPECT_NE(plan.describe().find("lighting fragment"), std::string::npos) << plan.describe();
+    EXPECT_NE(plan.describe().find("lighting fragment (the scene's default)"), std::string::npos) << plan.describe();
     EXPECT_EQ(plan.toJson()["lighting"], "fragment");
 }
 
