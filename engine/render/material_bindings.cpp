@@ -36,11 +36,16 @@ constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 // Every sampled binding of set 1; lavapipe reads each, so a variant that samples none of them
 // still gets the placeholder.
-constexpr uint32_t kSampledBindings[] = {BINDING_BASE_COLOR_TEXTURE,   BINDING_EFFECT_TEXTURE,
-                                         BINDING_DETAIL_TEXTURE,       BINDING_SHADING_TABLE,
-                                         BINDING_METALLIC_ROUGHNESS_TEXTURE, BINDING_OCCLUSION_TEXTURE,
-                                         BINDING_EMISSIVE_TEXTURE,     BINDING_SPECULAR_ENVIRONMENT,
-                                         BINDING_IRRADIANCE,           BINDING_BRDF_TABLE};
+constexpr uint32_t kSampledBindings[] = {BINDING_BASE_COLOR_TEXTURE,
+                                         BINDING_EFFECT_TEXTURE,
+                                         BINDING_DETAIL_TEXTURE,
+                                         BINDING_SHADING_TABLE,
+                                         BINDING_METALLIC_ROUGHNESS_TEXTURE,
+                                         BINDING_OCCLUSION_TEXTURE,
+                                         BINDING_EMISSIVE_TEXTURE,
+                                         BINDING_SPECULAR_ENVIRONMENT,
+                                         BINDING_IRRADIANCE,
+                                         BINDING_BRDF_TABLE};
 
 // Whether the material's pipeline samples its texgen texture (a ConstantColor plan, the
 // bench's floor, samples nothing).
@@ -65,8 +70,9 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
                                               {BINDING_IRRADIANCE, kSampled, vf},
                                               {BINDING_BRDF_TABLE, kSampled, vf}});
     const uint32_t materialSlots = uint32_t(scene.materials.size() + 1);
-    pool_ = createDescriptorPool(ctx, materialSlots,
-                                 {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots}, {kSampled, materialSlots * uint32_t(std::size(kSampledBindings))}});
+    pool_ = createDescriptorPool(
+        ctx, materialSlots,
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots}, {kSampled, materialSlots * uint32_t(std::size(kSampledBindings))}});
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
     stride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
     buffer_ = createBuffer(ctx, stride_ * materialSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
@@ -128,9 +134,10 @@ void MaterialBindings::bindGeneratedMaps(const MapPasses& maps) {
             writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, kSampled, maps.shadingTableImage(table).view,
                                  maps.shadingTableSampler(table), kReadOnly);
         if (plan_.pipelines[size_t(plan_.pipelineOf(material))].features.pbr) {
-            const std::pair<uint32_t, GeneratedMap> imageBasedLight[] = {{BINDING_SPECULAR_ENVIRONMENT, GeneratedMap::SpecularEnvironment},
-                                                                         {BINDING_IRRADIANCE, GeneratedMap::Irradiance},
-                                                                         {BINDING_BRDF_TABLE, GeneratedMap::BrdfTable}};
+            const std::pair<uint32_t, GeneratedMap> imageBasedLight[] = {
+                {BINDING_SPECULAR_ENVIRONMENT, GeneratedMap::SpecularEnvironment},
+                {BINDING_IRRADIANCE, GeneratedMap::Irradiance},
+                {BINDING_BRDF_TABLE, GeneratedMap::BrdfTable}};
             for (const auto& [binding, kind] : imageBasedLight)
                 writeImageDescriptor(ctx_, set, binding, kSampled, maps.image(kind).view, maps.sampler(kind), kReadOnly);
         }

@@ -10,12 +10,19 @@ namespace obscura::scene {
 using nlohmann::json;
 
 const std::vector<std::string>& implementedExtensions() {
-    static const std::vector<std::string> list = {
-        "KHR_lights_punctual",   "KHR_materials_unlit",        "KHR_texture_transform",
-        "KHR_mesh_quantization", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
-        "EXT_texture_webp",      "EXT_mesh_gpu_instancing",    "OBSCURA_texgen",
-        "OBSCURA_bump",          "OBSCURA_texture_shading",    "OBSCURA_environment",
-        "KHR_materials_emissive_strength"};
+    static const std::vector<std::string> list = {"KHR_lights_punctual",
+                                                  "KHR_materials_unlit",
+                                                  "KHR_texture_transform",
+                                                  "KHR_mesh_quantization",
+                                                  "KHR_draco_mesh_compression",
+                                                  "EXT_meshopt_compression",
+                                                  "EXT_texture_webp",
+                                                  "EXT_mesh_gpu_instancing",
+                                                  "OBSCURA_texgen",
+                                                  "OBSCURA_bump",
+                                                  "OBSCURA_texture_shading",
+                                                  "OBSCURA_environment",
+                                                  "KHR_materials_emissive_strength"};
     return list;
 }
 

@@ -226,8 +226,8 @@ TextureShadingExtension parseTextureShading(const json& j, const std::string& pa
 }
 
 EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
-    rejectUnknownFields(j, path,
-                        {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format", "background", "imageBasedLight"});
+    rejectUnknownFields(
+        j, path, {"source", "sphereMap", "cubeMap", "phongMap", "stripes", "samples", "format", "background", "imageBasedLight"});
     EnvironmentExtension env;
     const std::string spath = path + ".source";
     env.hasSource = j.contains("source");
@@ -304,7 +304,8 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
     if (j.contains("imageBasedLight")) {
         const json& ibl = j["imageBasedLight"];
         const std::string ipath = path + ".imageBasedLight";
-        rejectUnknownFields(ibl, ipath, {"sourceSize", "specularSize", "irradianceSize", "brdfTableSize", "samples", "brdfSamples"});
+        rejectUnknownFields(ibl, ipath,
+                            {"sourceSize", "specularSize", "irradianceSize", "brdfTableSize", "samples", "brdfSamples"});
         auto& s = env.imageBasedLight;
         auto field = [&](const char* key, int& out, int lo, int hi) {
             if (ibl.contains(key)) out = integer(ibl[key], ipath + "." + key, lo, hi);

@@ -102,12 +102,12 @@ std::string describe(const Background& background);
 // The maps of the `pbr` lighting mode's image-based light (docs/scene-format.md, "pbr"):
 // OBSCURA_environment.imageBasedLight, the defaults where a scene gives none.
 struct ImageBasedLightSettings {
-    int sourceSize = 128;     // the environment cube the others are filtered from (mipmapped)
-    int specularSize = 128;   // the GGX-prefiltered cube, one mip level per roughness step
-    int irradianceSize = 32;  // the diffuse irradiance cube
-    int brdfTableSize = 64;   // the split-sum table over (N.V, roughness)
-    int samples = 64;         // importance samples per texel of the specular and irradiance maps
-    int brdfSamples = 256;    // importance samples per texel of the BRDF table
+    int sourceSize = 128;    // the environment cube the others are filtered from (mipmapped)
+    int specularSize = 128;  // the GGX-prefiltered cube, one mip level per roughness step
+    int irradianceSize = 32; // the diffuse irradiance cube
+    int brdfTableSize = 64;  // the split-sum table over (N.V, roughness)
+    int samples = 64;        // importance samples per texel of the specular and irradiance maps
+    int brdfSamples = 256;   // importance samples per texel of the BRDF table
 };
 
 struct EnvironmentExtension {

@@ -72,7 +72,7 @@ struct Material {
     float normalScale = 1.0f;
     TextureRef occlusionTexture; // R (linear)
     float occlusionStrength = 1.0f;
-    TextureRef emissiveTexture;   // sRGB
+    TextureRef emissiveTexture;    // sRGB
     float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
     glm::vec3 emissive() const { return emissiveFactor * emissiveStrength; }
     AlphaMode alphaMode = AlphaMode::Opaque;

@@ -118,10 +118,9 @@ protected:
         settings.width = settings.height = kSize;
         settings.floatTarget = true;
         settings.lighting = LightingMode::Pbr;
-        const Rendered r = render(sphereScene(rendered, furnace ? std::optional(scene::EnvironmentSourceKind::Uniform)
-                                                                : std::nullopt,
-                                              !furnace),
-                                  settings);
+        const Rendered r =
+            render(sphereScene(rendered, furnace ? std::optional(scene::EnvironmentSourceKind::Uniform) : std::nullopt, !furnace),
+                   settings);
         const reference::Environment env = furnace ? reference::uniformEnvironment(glm::dvec3(1))
                                                    : reference::skyEnvironment(glm::dvec3(skySunDirection(truthScene)));
         const reference::PbrSurface surface{glm::dvec3(truthCase.base), truthCase.metallic, truthCase.roughness};
@@ -161,9 +160,10 @@ std::vector<SphereCase> grid() {
 
 std::string describe(const SphereCase& c, const Comparison& r) {
     char text[200];
-    std::snprintf(text, sizeof text, "metallic %.2f roughness %.2f: %d of %d pixels outside, worst excess %.4f, mean error %.4f "
-                  "(split sum alone %.4f)", c.metallic, c.roughness, r.outside, r.pixels, r.worstExcess, r.meanGpuError,
-                  r.meanSplitError);
+    std::snprintf(text, sizeof text,
+                  "metallic %.2f roughness %.2f: %d of %d pixels outside, worst excess %.4f, mean error %.4f "
+                  "(split sum alone %.4f)",
+                  c.metallic, c.roughness, r.outside, r.pixels, r.worstExcess, r.meanGpuError, r.meanSplitError);
     return text;
 }
 

@@ -13,8 +13,8 @@ namespace obscura::test {
 namespace {
 
 const char* kSamples[] = {"tests/data/pbr/box_textured_lit.gltf", "tests/data/pbr/metal_rough_spheres.gltf",
-                          "tests/data/pbr/all_textures.gltf", "tests/data/pbr/alpha_modes.gltf",
-                          "tests/data/pbr/punctual_lights.gltf", "scenes/gltf_plain.gltf"};
+                          "tests/data/pbr/all_textures.gltf",     "tests/data/pbr/alpha_modes.gltf",
+                          "tests/data/pbr/punctual_lights.gltf",  "scenes/gltf_plain.gltf"};
 
 scene::Scene load(const std::string& relative) { return scene::loadScene(std::string(OBSCURA_SOURCE_DIR) + "/" + relative); }
 

@@ -114,7 +114,9 @@ TEST(RenderPlan, ImageBasedLightIsBuiltOnlyForMaterialsLitInPbr) {
     EXPECT_NE(pbr.findMap(scene::GeneratedMap::Irradiance), nullptr);
     EXPECT_NE(pbr.findMap(scene::GeneratedMap::BrdfTable), nullptr);
     for (const auto& p : pbr.pipelines)
-        if (p.features.lit) EXPECT_TRUE(hasDefine(p, "LIGHTING_PBR")) << p.name;
+        if (p.features.lit) {
+            EXPECT_TRUE(hasDefine(p, "LIGHTING_PBR")) << p.name;
+        }
     EXPECT_NE(pbr.describe().find("build specularEnvironment"), std::string::npos) << pbr.describe();
     scene::Scene unlit = plain;
     for (auto& m : unlit.materials) m.unlit = true;

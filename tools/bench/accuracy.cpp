@@ -473,7 +473,8 @@ void imageBasedLightCases(Runner& run, const Config& config, uint32_t W) {
                       {"brdf_table_size", settings.brdfTableSize},
                       {"samples", settings.samples},
                       {"brdf_samples", settings.brdfSamples}};
-        run.run(r, [&] { return pbrSpheresScene(settings); }, plan, render, truth, ErrorSpace::Raw, true);
+        run.run(
+            r, [&] { return pbrSpheresScene(settings); }, plan, render, truth, ErrorSpace::Raw, true);
     };
     const scene::ImageBasedLightSettings defaults;
     one("defaults", defaults, pbr);

@@ -137,12 +137,13 @@ void writeReport(const Config& c, const fs::path& dir, const nlohmann::json& mac
                  "(DebugOutput::EyeNormal)."},
         {"msaa", "Image resolution and MSAA: silhouette pixels (partly covered) of the cube-mapped mirror sphere against an "
                  "8 x 8 box-filtered reference."},
-        {"image_based_light", "The pbr mode's image-based light: four spheres (dielectric and metal, roughness 0.3 and 0.8) lit by "
-                              "the analytic sky alone, against glTF's BRDF integrated over the sky in double precision "
-                              "(tools/cpu_reference/pbr_reference.h), linear values, every 4th (quick: 8th) pixel; each "
-                              "knob of OBSCURA_environment.imageBasedLight varied from the defaults (map build = the four "
-                              "maps); 'split sum exact' is the approximation with its integrals exact, the floor no map "
-                              "setting can pass; the fragment and gl rows time the same spheres in those modes."}};
+        {"image_based_light",
+         "The pbr mode's image-based light: four spheres (dielectric and metal, roughness 0.3 and 0.8) lit by "
+         "the analytic sky alone, against glTF's BRDF integrated over the sky in double precision "
+         "(tools/cpu_reference/pbr_reference.h), linear values, every 4th (quick: 8th) pixel; each "
+         "knob of OBSCURA_environment.imageBasedLight varied from the defaults (map build = the four "
+         "maps); 'split sum exact' is the approximation with its integrals exact, the floor no map "
+         "setting can pass; the fragment and gl rows time the same spheres in those modes."}};
     for (const char* t : kAccuracyTechniques) {
         bool any = false;
         for (const auto& r : results) any |= r.technique == t;

@@ -180,12 +180,12 @@ glm::dvec2 brdfScaleBias(double NdotV, double roughness, int grid) {
     return sum / (double(grid) * grid);
 }
 
-glm::dvec3 splitSumImageBasedLight(const PbrSurface& s, glm::dvec3 N, glm::dvec3 V, const Environment& env,
-                                   const Quadrature& q) {
+glm::dvec3 splitSumImageBasedLight(const PbrSurface& s, glm::dvec3 N, glm::dvec3 V, const Environment& env, const Quadrature& q) {
     const double NdotV = std::clamp(glm::dot(N, V), 0.0, 1.0);
     const glm::dvec3 R = 2 * glm::dot(N, V) * N - V;
     const glm::dvec2 ab = brdfScaleBias(NdotV, s.roughness, q.grid);
-    return prefilteredRadiance(R, s.roughness, env, q) * (f0Of(s) * ab.x + ab.y) + diffuseColourOf(s) * irradianceOverPi(N, env, q);
+    return prefilteredRadiance(R, s.roughness, env, q) * (f0Of(s) * ab.x + ab.y) +
+           diffuseColourOf(s) * irradianceOverPi(N, env, q);
 }
 
 glm::dvec3 directionalAlbedo(const PbrSurface& s, double NdotV, const Quadrature& q) {

@@ -25,7 +25,7 @@ struct Arguments {
     std::string stats;
     std::string device;
     std::string color = "srgb";
-    std::string lighting;          // --lighting; empty: the scene's default (render_plan.h defaultLightingMode)
+    std::string lighting;         // --lighting; empty: the scene's default (render_plan.h defaultLightingMode)
     std::string toneMap = "none"; // --tone-map
     bool planOnly = false;
     std::string dumpMaps;

@@ -103,7 +103,9 @@ PlanOptions EffectToggles::planOptions(PlanOptions base) const {
     if (const int presses = pressesOf(Effect::Lighting)) {
         LightingMode mode = base.lighting.value_or(sceneLighting_);
         for (int i = 0; i < presses; ++i)
-            mode = mode == LightingMode::Fragment ? LightingMode::Gl : mode == LightingMode::Gl ? LightingMode::Pbr : LightingMode::Fragment;
+            mode = mode == LightingMode::Fragment ? LightingMode::Gl
+                   : mode == LightingMode::Gl     ? LightingMode::Pbr
+                                                  : LightingMode::Fragment;
         base.lighting = mode;
     }
     return base;

@@ -131,8 +131,7 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             kind.mipmapped && MipDownsampler::supports(ctx, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
         desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-        if (kind.buildsEachLevel)
-            desc.mipLevels = planned.levels ? planned.levels : mipLevelCount(desc.width, desc.height);
+        if (kind.buildsEachLevel) desc.mipLevels = planned.levels ? planned.levels : mipLevelCount(desc.width, desc.height);
         map->image = createImage(ctx, desc);
         if (desc.mipLevels > 1 && !kind.buildsEachLevel) {
             if (!downsampler_) downsampler_ = std::make_unique<MipDownsampler>(ctx, compiler);
@@ -142,7 +141,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             for (const auto& built : maps_)
                 if (built->tableIndex < 0 && planned.input && built->plan.kind == *planned.input) map->input = built.get();
             if (!map->input)
-                throw DeviceError("map " + map->name + " is filtered from " + (planned.input ? scene::toString(*planned.input) : "?") +
+                throw DeviceError("map " + map->name + " is filtered from " +
+                                  (planned.input ? scene::toString(*planned.input) : "?") +
                                   ", which the plan does not build before it");
         }
         map->storageView = createImageView(ctx, map->image.image, cube ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
@@ -216,25 +216,25 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
         if (kind.buildsEachLevel) {
             recordEachLevel(cmd, *map, inputs);
         } else {
-        const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-        transitionImage(cmd, map->image,
-                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
-                         VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
-                        0, 1);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
-        vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
-        const uint32_t n = map->plan.size;
-        const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;
-        vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (rows + kind.localSizeY - 1) / kind.localSizeY,
-                      kind.shape == MapKind::Shape::Cube ? 6 : 1);
-        if (map->mipChain >= 0)
-            downsampler_->record(cmd, map->mipChain);
-        else
+            const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
             transitionImage(cmd, map->image,
-                            {VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, compute,
-                             VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                             VK_ACCESS_2_SHADER_READ_BIT});
+                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, compute,
+                             VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
+                            0, 1);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
+            vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
+            const uint32_t n = map->plan.size;
+            const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;
+            vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (rows + kind.localSizeY - 1) / kind.localSizeY,
+                          kind.shape == MapKind::Shape::Cube ? 6 : 1);
+            if (map->mipChain >= 0)
+                downsampler_->record(cmd, map->mipChain);
+            else
+                transitionImage(cmd, map->image,
+                                {VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, compute,
+                                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                 VK_ACCESS_2_SHADER_READ_BIT});
         }
         timer.end(cmd, interval);
         interval++;
@@ -354,21 +354,21 @@ void MapPasses::dump(const std::filesystem::path& dir, ColorMode color) {
         // roughness each: <name>_l<level>_<face>.png; the others their level 0.
         const uint32_t levels = m->kind->buildsEachLevel ? m->image.desc.mipLevels : 1;
         for (uint32_t level = 0; level < levels; ++level)
-        for (uint32_t layer = 0; layer < layers; ++layer) {
-            const uint32_t w = std::max(m->image.desc.width >> level, 1u), h = std::max(m->image.desc.height >> level, 1u);
-            RgbaFloatImage linear{w, h, readTexels(m->image, layer, level)};
-            // A colour texture is sRGB-decoded when sampled in sRGB mode, so encode it here.
-            Rgba8Image png{w, h, std::vector<uint8_t>(linear.pixels.size())};
-            for (size_t i = 0; i < linear.pixels.size(); ++i) {
-                const float v = (i % 4 != 3 && color == ColorMode::Srgb) ? toSrgb(linear.pixels[i])
-                                                                         : std::clamp(linear.pixels[i], 0.0f, 1.0f);
-                png.pixels[i] = uint8_t(std::lround(v * 255.0f));
+            for (uint32_t layer = 0; layer < layers; ++layer) {
+                const uint32_t w = std::max(m->image.desc.width >> level, 1u), h = std::max(m->image.desc.height >> level, 1u);
+                RgbaFloatImage linear{w, h, readTexels(m->image, layer, level)};
+                // A colour texture is sRGB-decoded when sampled in sRGB mode, so encode it here.
+                Rgba8Image png{w, h, std::vector<uint8_t>(linear.pixels.size())};
+                for (size_t i = 0; i < linear.pixels.size(); ++i) {
+                    const float v = (i % 4 != 3 && color == ColorMode::Srgb) ? toSrgb(linear.pixels[i])
+                                                                             : std::clamp(linear.pixels[i], 0.0f, 1.0f);
+                    png.pixels[i] = uint8_t(std::lround(v * 255.0f));
+                }
+                const std::string base =
+                    m->name + (levels > 1 ? "_l" + std::to_string(level) : std::string()) + (layers == 6 ? faceNames[layer] : "");
+                writePng(dir / (base + ".png"), png);
+                if (m->plan.format != MapFormat::RGBA8) writeHdr(dir / (base + ".hdr"), linear);
             }
-            const std::string base =
-                m->name + (levels > 1 ? "_l" + std::to_string(level) : std::string()) + (layers == 6 ? faceNames[layer] : "");
-            writePng(dir / (base + ".png"), png);
-            if (m->plan.format != MapFormat::RGBA8) writeHdr(dir / (base + ".hdr"), linear);
-        }
     }
 }
 
