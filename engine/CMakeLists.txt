@@ -19,6 +19,8 @@ set(OBSCURA_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
 obscura_embed_shaders(${OBSCURA_EMBEDDED_SHADERS})
 add_library(obscura_vk STATIC
   vk/context.cpp
+  vk/memory_allocator.cpp
+  vk/descriptor_allocator.cpp
   vk/resources.cpp
   vk/commands.cpp
   vk/pipelines.cpp

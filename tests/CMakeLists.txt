@@ -35,6 +35,7 @@ function(obscura_add_osmesa_gtest name what)
 endfunction()
 
 add_subdirectory(render)
+add_subdirectory(vk) # the Vulkan layer alone (memory blocks, descriptor pools), always built with the tests
 add_subdirectory(interface) # the C++/GLSL interface check, always built with the tests
 add_subdirectory(faults)    # faults outside the scene (failing writes, ...), always built with the tests
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.

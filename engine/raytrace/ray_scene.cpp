@@ -33,8 +33,7 @@ RayScene::RayScene(VulkanContext& ctx, const scene::Scene& scene, VkShaderStageF
     layout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages},
                                               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages},
                                               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages}});
-    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}});
-    set_ = allocateDescriptorSet(ctx, pool_, layout_);
+    set_ = allocateDescriptorSet(ctx, layout_, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}});
     writeBufferDescriptor(ctx, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nodes_.buffer, 0, nodeBytes);
     writeBufferDescriptor(ctx, set_, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, triangles_.buffer, 0, triangleBytes);
     writeBufferDescriptor(ctx, set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, header_.buffer, 0, headerBytes);

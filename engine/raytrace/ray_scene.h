@@ -46,8 +46,7 @@ private:
     double buildMs_ = 0;
     Buffer nodes_, triangles_, header_;
     Unique<VkDescriptorSetLayout> layout_;
-    Unique<VkDescriptorPool> pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    DescriptorSet set_;
 };
 
 } // namespace obscura::raytrace

@@ -18,8 +18,7 @@ RayTracedCube::RayTracedCube(VulkanContext& ctx, ShaderCompiler& compiler, RaySc
     outputLayout_ = createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
     layout_ = createPipelineLayout(ctx, {rayScene.layout(), outputLayout_}, 32, VK_SHADER_STAGE_COMPUTE_BIT);
     pipeline_ = createComputePipeline(ctx, layout_, compiler.compile(ShaderStage::Compute, "raytrace_cube.comp", {}));
-    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
-    set_ = allocateDescriptorSet(ctx, pool_, outputLayout_);
+    set_ = allocateDescriptorSet(ctx, outputLayout_, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     writeImageDescriptor(ctx, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
 }
 

@@ -30,8 +30,7 @@ private:
     Unique<VkDescriptorSetLayout> outputLayout_;
     Unique<VkPipelineLayout> layout_;
     Unique<VkPipeline> pipeline_;
-    Unique<VkDescriptorPool> pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    DescriptorSet set_;
     GpuTimer timer_;
 };
 

@@ -16,8 +16,7 @@ BackgroundPass::BackgroundPass(VulkanContext& ctx, ShaderCompiler& compiler, Gpu
     if (source_.image) { // environment.glsl reads its image at set 0, BINDING_MAP_ENVIRONMENT
         setLayout_ = createDescriptorSetLayout(
             ctx, {{BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
-        pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
-        set_ = allocateDescriptorSet(ctx, pool_, setLayout_);
+        set_ = allocateDescriptorSet(ctx, setLayout_, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
         writeImageDescriptor(ctx, set_, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source_.image->view,
                              source_.sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         sets.push_back(setLayout_);
@@ -53,7 +52,8 @@ void BackgroundPass::record(VkCommandBuffer cmd, const ViewSetup& view, VkExtent
     push.clipToWorldDirection = glm::mat4(eyeToWorldRotation * glm::inverse(glm::dmat4(view.projection)));
     push.sunDirection = glm::vec4(source_.sunDirection, 0.0f);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    if (set_) vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &set_, 0, nullptr);
+    if (const VkDescriptorSet set = set_)
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
     vkCmdDraw(cmd, 3, 1, 0, 0);
 }

@@ -29,8 +29,7 @@ private:
     EnvironmentSource source_;
     Unique<VkDescriptorSetLayout> setLayout_;
     Unique<VkPipelineLayout> pipelineLayout_;
-    Unique<VkDescriptorPool> pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    DescriptorSet set_;
     Unique<VkPipeline> pipeline_;
 };
 

@@ -50,18 +50,17 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
                                               {BINDING_DETAIL_TEXTURE, kSampled, vf},
                                               {BINDING_SHADING_TABLE, kSampled, vf}});
     const uint32_t materialSlots = uint32_t(scene.materials.size() + 1);
-    pool_ = createDescriptorPool(ctx, materialSlots,
-                                 {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialSlots}, {kSampled, materialSlots * 4}});
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
     stride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
     buffer_ = createBuffer(ctx, stride_ * materialSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
-    sets_.assign(materialSlots, VK_NULL_HANDLE);
+    sets_.resize(materialSlots);
     for (int material = -1; material < int(scene.materials.size()); ++material) {
         if (plan.pipelineOf(material) < 0) continue; // not drawn: no descriptor set
         const scene::Material& m = scene::materialOf(scene, material);
-        VkDescriptorSet set = allocateDescriptorSet(ctx, pool_, layout_);
+        sets_[size_t(material + 1)] =
+            allocateDescriptorSet(ctx, layout_, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {kSampled, 4}});
         setsAllocated_++;
-        sets_[size_t(material + 1)] = set;
+        const VkDescriptorSet set = sets_[size_t(material + 1)];
         for (uint32_t binding :
              {BINDING_BASE_COLOR_TEXTURE, BINDING_EFFECT_TEXTURE, BINDING_DETAIL_TEXTURE, BINDING_SHADING_TABLE})
             writeImageDescriptor(ctx, set, binding, kSampled, gpuScene.placeholder().view, gpuScene.placeholderSampler(),

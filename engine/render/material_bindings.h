@@ -38,8 +38,7 @@ private:
     const scene::Scene& scene_;
     const RenderPlan& plan_;
     Unique<VkDescriptorSetLayout> layout_;
-    Unique<VkDescriptorPool> pool_;
-    std::vector<VkDescriptorSet> sets_; // indexed by material + 1
+    std::vector<DescriptorSet> sets_; // indexed by material + 1
     Buffer buffer_;
     VkDeviceSize stride_ = 0;
     uint32_t setsAllocated_ = 0;

@@ -22,9 +22,8 @@ glm::vec3 unitOrZero(const glm::dvec3& v) {
 } // namespace
 
 FrameUniforms::FrameUniforms(VulkanContext& ctx, VkDescriptorSetLayout frameLayout) {
-    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}});
     buffer_ = createBuffer(ctx, sizeof(GpuFrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostVisible);
-    set_ = allocateDescriptorSet(ctx, pool_, frameLayout);
+    set_ = allocateDescriptorSet(ctx, frameLayout, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}});
     writeBufferDescriptor(ctx, set_, BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer_.buffer, 0,
                           sizeof(GpuFrameData));
 }

@@ -68,9 +68,8 @@ public:
     VkDescriptorSet set() const { return set_; }
 
 private:
-    Unique<VkDescriptorPool> pool_;
     Buffer buffer_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    DescriptorSet set_;
 };
 
 class SceneDraws {

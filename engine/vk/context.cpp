@@ -216,6 +216,8 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
         info.ppEnabledExtensionNames = deviceExtensions.data();
         VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
         vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+        memory_ = std::make_unique<MemoryAllocator>(device_, physicalDevice_, [this](int64_t bytes) { noteAllocation(bytes); });
+        descriptors_ = std::make_unique<DescriptorAllocator>(device_);
     } catch (...) {
         release();
         throw;
@@ -227,6 +229,8 @@ VulkanContext::~VulkanContext() { release(); }
 void VulkanContext::release() {
     if (device_) {
         vkDeviceWaitIdle(device_);
+        descriptors_.reset();
+        memory_.reset();
         vkDestroyDevice(device_, nullptr);
         device_ = VK_NULL_HANDLE;
     }
@@ -294,13 +298,6 @@ void VulkanContext::choosePhysicalDevice(const std::string& filter) {
             throw DeviceError("no Vulkan 1.3 device matches '" + filter + "'; devices: " + (names.empty() ? "none" : names));
         throw DeviceError("no Vulkan 1.3 device found; devices: " + (names.empty() ? "none" : names));
     }
-    vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
-}
-
-uint32_t VulkanContext::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags wanted) const {
-    for (uint32_t i = 0; i < memoryProperties_.memoryTypeCount; ++i)
-        if ((typeBits & (1u << i)) && (memoryProperties_.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
-    throw DeviceError("no memory type with the wanted properties (flags " + std::to_string(wanted) + ")");
 }
 
 VkSampleCountFlagBits VulkanContext::supportedSampleCount(uint32_t requested) const {

@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "vk/descriptor_allocator.h"
 #include "vk/handle.h"
+#include "vk/memory_allocator.h"
 
 namespace obscura {
 
@@ -40,7 +43,13 @@ public:
     bool timestampsSupported() const { return timestampsSupported_; }
     bool validationEnabled() const { return validation_; }
 
-    // Device memory bytes currently allocated through this context (for --stats).
+    // Where every buffer and image takes its memory, and every pass its descriptor sets; both
+    // live as long as the device.
+    MemoryAllocator& memory() { return *memory_; }
+    DescriptorAllocator& descriptors() { return *descriptors_; }
+
+    // Device memory bytes the live buffers and images take (for --stats): their sizes, not the
+    // blocks they are placed in.
     void noteAllocation(int64_t bytes) {
         allocatedBytes_ += bytes;
         peakBytes_ = std::max<int64_t>(peakBytes_, allocatedBytes_);
@@ -51,10 +60,6 @@ public:
     // Validation warnings and errors seen so far (info and verbose are not counted).
     uint32_t validationMessageCount() const { return validationMessages_.load(); }
 
-    uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags wanted) const;
-    VkMemoryPropertyFlags memoryTypeFlags(uint32_t typeIndex) const {
-        return memoryProperties_.memoryTypes[typeIndex].propertyFlags;
-    }
     VkSampleCountFlagBits supportedSampleCount(uint32_t requested) const;
 
     // Names of every physical device, for error messages and --list-devices.
@@ -72,7 +77,6 @@ private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
-    VkPhysicalDeviceMemoryProperties memoryProperties_{};
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
@@ -80,6 +84,8 @@ private:
     std::atomic<uint32_t> validationMessages_{0};
     int64_t allocatedBytes_ = 0;
     int64_t peakBytes_ = 0;
+    std::unique_ptr<MemoryAllocator> memory_;
+    std::unique_ptr<DescriptorAllocator> descriptors_;
 };
 
 } // namespace obscura

@@ -183,25 +183,9 @@ std::vector<Unique<VkPipeline>> createComputePipelines(VulkanContext& ctx, VkPip
     return pipelines;
 }
 
-Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes) {
-    VkDevice device = ctx.device();
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = std::max(sets, 1u);
-    info.poolSizeCount = uint32_t(sizes.size());
-    info.pPoolSizes = sizes.data();
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-    return Unique<VkDescriptorPool>(pool, [device](VkDescriptorPool p) { vkDestroyDescriptorPool(device, p, nullptr); });
-}
-
-VkDescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
-    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    info.descriptorPool = pool;
-    info.descriptorSetCount = 1;
-    info.pSetLayouts = &layout;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device(), &info, &set));
-    return set;
+DescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorSetLayout layout,
+                                    const std::vector<VkDescriptorPoolSize>& descriptors) {
+    return ctx.descriptors().allocate(layout, descriptors);
 }
 
 namespace {

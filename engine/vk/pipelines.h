@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/context.h"
+#include "vk/descriptor_allocator.h"
 #include "vk/handle.h"
 
 namespace obscura {
@@ -51,9 +52,10 @@ Unique<VkPipeline> createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipe
 // the first failure is rethrown after every thread has finished.
 std::vector<Unique<VkPipeline>> createGraphicsPipelines(VulkanContext& ctx, const std::vector<GraphicsPipelineDesc>& descs);
 
-// A descriptor pool sized for `sets` sets of the given bindings (each binding counted per set).
-Unique<VkDescriptorPool> createDescriptorPool(VulkanContext& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes);
-VkDescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
+// A set of `layout` from the context's DescriptorAllocator (descriptor_allocator.h); `descriptors`
+// counts what its bindings hold, per type. It returns to its pool when destroyed.
+DescriptorSet allocateDescriptorSet(VulkanContext& ctx, VkDescriptorSetLayout layout,
+                                    const std::vector<VkDescriptorPoolSize>& descriptors);
 
 // Writes one descriptor; imageView/sampler for image types, buffer for buffer types.
 void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkImageView view,

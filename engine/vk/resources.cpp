@@ -4,34 +4,13 @@
 #include <bit>
 
 #include "vk/check.h"
-#include "vk/fault_injection.h"
 
 namespace obscura {
 namespace {
 
-constexpr VkMemoryPropertyFlags kHostCoherent = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-
-// `flags`, if given, receives the property flags of the memory type chosen.
-Unique<VkDeviceMemory> allocate(VulkanContext& ctx, const VkMemoryRequirements& req, MemoryUse use,
-                                VkMemoryPropertyFlags* flags = nullptr) {
-    VkMemoryPropertyFlags wanted =
-        use == MemoryUse::HostVisible ? kHostCoherent : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    info.allocationSize = req.size;
-    info.memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, wanted);
-    if (flags) *flags = ctx.memoryTypeFlags(info.memoryTypeIndex);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkResult result = injectedFault(VulkanCall::Allocation);
-    if (result == VK_SUCCESS) result = vkAllocateMemory(ctx.device(), &info, nullptr, &memory);
-    if (result != VK_SUCCESS) throwVulkanError("vkAllocateMemory", result, __FILE__, __LINE__);
-    ctx.noteAllocation(int64_t(req.size));
-    VkDevice device = ctx.device();
-    VulkanContext* context = &ctx;
-    int64_t size = int64_t(req.size);
-    return Unique<VkDeviceMemory>(memory, [device, context, size](VkDeviceMemory m) {
-        vkFreeMemory(device, m, nullptr);
-        context->noteAllocation(-size);
-    });
+VkMemoryPropertyFlags wantedFlags(MemoryUse use) {
+    return use == MemoryUse::HostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                         : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 }
 
 } // namespace
@@ -49,14 +28,11 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
     buffer.size = size;
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device, raw, &req);
-    VkMemoryPropertyFlags flags = 0;
-    buffer.memory = allocate(ctx, req, use, &flags);
-    VK_CHECK(vkBindBufferMemory(device, raw, buffer.memory, 0));
-    // Mapped whenever the host sees the memory coherently: every HostVisible buffer, and device-local
-    // memory that is host-visible too (lavapipe's only memory type, integrated GPUs'), which
-    // uploadBuffer then writes directly, without a staging buffer, a copy command and a wait.
-    if ((flags & kHostCoherent) == kHostCoherent)
-        VK_CHECK(vkMapMemory(device, buffer.memory, 0, VK_WHOLE_SIZE, 0, &buffer.mapped));
+    buffer.memory = ctx.memory().allocate(req, wantedFlags(use), ResourceKind::Buffer);
+    VK_CHECK(vkBindBufferMemory(device, raw, buffer.memory.memory(), buffer.memory.offset()));
+    // Mapped whenever the host sees the memory coherently (memory_allocator.h): every HostVisible
+    // buffer, and device-local ones on lavapipe or an integrated GPU.
+    buffer.mapped = buffer.memory.mapped();
     return buffer;
 }
 
@@ -122,9 +98,9 @@ Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
     image.aspect = isDepthFormat(desc.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, raw, &req);
-    image.memory = allocate(ctx, req, MemoryUse::DeviceLocal);
+    image.memory = ctx.memory().allocate(req, wantedFlags(MemoryUse::DeviceLocal), ResourceKind::Image);
     image.bytes = req.size;
-    VK_CHECK(vkBindImageMemory(device, raw, image.memory, 0));
+    VK_CHECK(vkBindImageMemory(device, raw, image.memory.memory(), image.memory.offset()));
     VkImageViewType type =
         desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
     image.view = createImageView(ctx, raw, type, desc.format, image.aspect, 0, desc.mipLevels, 0, desc.layers);

@@ -1,5 +1,6 @@
 #pragma once
-// Buffers, images, views and samplers, each owning its memory.
+// Buffers, images, views and samplers. Each buffer and image owns its range of device memory,
+// placed in a shared block by the context's MemoryAllocator (memory_allocator.h).
 #include <cstdint>
 #include <vulkan/vulkan.h>
 
@@ -9,8 +10,8 @@
 namespace obscura {
 
 struct Buffer {
+    MemoryAllocation memory; // declared first, so the buffer is destroyed before its range is reused
     Unique<VkBuffer> buffer;
-    Unique<VkDeviceMemory> memory;
     void* mapped = nullptr; // host-visible buffers (and device-local ones the host sees) stay mapped for their lifetime
     VkDeviceSize size = 0;
 };
@@ -30,8 +31,8 @@ struct ImageDesc {
 };
 
 struct Image {
+    MemoryAllocation memory; // declared first, so the image is destroyed before its range is reused
     Unique<VkImage> image;
-    Unique<VkDeviceMemory> memory;
     Unique<VkImageView> view; // all mips and layers; a cube view for cube images
     ImageDesc desc;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;

@@ -37,8 +37,8 @@ protected:
                                                            {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}});
         auto layout = createPipelineLayout(ctx, {rayScene.layout(), probeLayout}, 16, VK_SHADER_STAGE_COMPUTE_BIT);
         auto pipeline = createComputePipeline(ctx, layout, compiler().compile(ShaderStage::Compute, "raytrace_probe.comp", {}));
-        auto pool = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
-        VkDescriptorSet set = allocateDescriptorSet(ctx, pool, probeLayout);
+        DescriptorSet ownedSet = allocateDescriptorSet(ctx, probeLayout, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
+        VkDescriptorSet set = ownedSet;
         Buffer rayBuffer =
             createBuffer(ctx, rays.size() * sizeof(ProbeRay), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible);
         Buffer hitBuffer =

@@ -35,8 +35,8 @@ std::vector<ProbeResult> runTexgenProbe(VulkanContext& ctx, ShaderCompiler& comp
         createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs}});
     Unique<VkPipelineLayout> layout = createPipelineLayout(ctx, {setLayout.get()}, 16, cs);
     Unique<VkPipeline> pipeline = createComputePipeline(ctx, layout, spirv);
-    Unique<VkDescriptorPool> pool = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
-    VkDescriptorSet set = allocateDescriptorSet(ctx, pool, setLayout);
+    DescriptorSet ownedSet = allocateDescriptorSet(ctx, setLayout, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
+    VkDescriptorSet set = ownedSet;
 
     const VkDeviceSize inBytes = VkDeviceSize(count) * sizeof(ProbeVertex);
     const VkDeviceSize outBytes = VkDeviceSize(count) * sizeof(ProbeResult);

@@ -68,7 +68,7 @@ struct MapPasses::BuiltMap {
     Unique<VkImageView> storageView;
     Unique<VkSampler> sampler;
     Unique<VkPipeline> pipeline;
-    VkDescriptorSet set = VK_NULL_HANDLE;
+    DescriptorSet set;
     int mipChain = -1; // the downsampler's handle of this map's levels; -1: one level
     bool built = false;
     glm::mat3 builtRotation{0};
@@ -93,9 +93,6 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
               {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
-    const uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
-    pool_ = createDescriptorPool(ctx, count,
-                                 {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
     std::vector<std::pair<PlannedMap, int>> builds;
     for (const auto& planned : plan.maps) builds.push_back({planned, -1});
@@ -143,7 +140,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         if (kind.samplesEnvironment) defines.push_back({"ENV_SOURCE", std::to_string(envSource)});
         if (kind.addDefines) kind.addDefines(inputs, defines);
         spirv.push_back(compiler.compile(ShaderStage::Compute, kind.shader, defines));
-        map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
+        map->set = allocateDescriptorSet(ctx, setLayout_,
+                                         {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
         writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView,
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         const bool sampled = kind.samplesEnvironment && environment_.image;
@@ -188,7 +186,8 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
                          VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                         0, 1);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
+        const VkDescriptorSet set = map->set;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
         const uint32_t n = map->plan.size;
         const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;

@@ -59,7 +59,6 @@ private:
     std::unique_ptr<MipDownsampler> downsampler_; // after maps_: its views go before the images
     Unique<VkDescriptorSetLayout> setLayout_;
     Unique<VkPipelineLayout> pipelineLayout_;
-    Unique<VkDescriptorPool> pool_;
     EnvironmentSource environment_; // what the sphere and cube maps are built from
     glm::vec3 sunDirection_{0};
     const SceneCubePass* sceneCube_ = nullptr; // the environment source "scene": maps follow its rebuilds

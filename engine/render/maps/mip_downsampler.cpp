@@ -11,9 +11,8 @@ namespace obscura {
 struct MipDownsampler::Chain {
     const Image* image = nullptr;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    Unique<VkDescriptorPool> pool;
     std::vector<Unique<VkImageView>> views; // one 2D-array view a level
-    std::vector<VkDescriptorSet> sets;      // sets[l - 1]: level l - 1 sampled, level l written
+    std::vector<DescriptorSet> sets;        // sets[l - 1]: level l - 1 sampled, level l written
 };
 
 namespace {
@@ -68,18 +67,14 @@ int MipDownsampler::add(const Image& image) {
     for (uint32_t l = 0; l < levels; ++l)
         chain->views.push_back(createImageView(ctx_, image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, image.desc.format,
                                                VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, layers));
-    if (levels > 1) {
-        const uint32_t sets = levels - 1;
-        chain->pool = createDescriptorPool(
-            ctx_, sets, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, sets}});
-        for (uint32_t l = 1; l < levels; ++l) {
-            VkDescriptorSet set = allocateDescriptorSet(ctx_, chain->pool, setLayout_);
-            writeImageDescriptor(ctx_, set, BINDING_MIP_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, chain->views[l - 1],
-                                 sampler_, VK_IMAGE_LAYOUT_GENERAL);
-            writeImageDescriptor(ctx_, set, BINDING_MIP_TARGET, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, chain->views[l], VK_NULL_HANDLE,
-                                 VK_IMAGE_LAYOUT_GENERAL);
-            chain->sets.push_back(set);
-        }
+    for (uint32_t l = 1; l < levels; ++l) {
+        DescriptorSet set = allocateDescriptorSet(
+            ctx_, setLayout_, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
+        writeImageDescriptor(ctx_, set, BINDING_MIP_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, chain->views[l - 1],
+                             sampler_, VK_IMAGE_LAYOUT_GENERAL);
+        writeImageDescriptor(ctx_, set, BINDING_MIP_TARGET, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, chain->views[l], VK_NULL_HANDLE,
+                             VK_IMAGE_LAYOUT_GENERAL);
+        chain->sets.push_back(std::move(set));
     }
     chains_.push_back(std::move(chain));
     return int(chains_.size()) - 1;
@@ -101,7 +96,8 @@ void MipDownsampler::record(VkCommandBuffer cmd, int handle) const {
     }
     for (uint32_t l = 1; l < levels; ++l) {
         const uint32_t w = std::max(1u, image.desc.width >> l), h = std::max(1u, image.desc.height >> l);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &chain.sets[l - 1], 0, nullptr);
+        const VkDescriptorSet set = chain.sets[l - 1];
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &set, 0, nullptr);
         vkCmdDispatch(cmd, (w + 7) / 8, (h + 7) / 8, image.desc.layers);
         memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     }

@@ -79,8 +79,7 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
         ctx, skyPipelineLayout_,
         compiler.compile(ShaderStage::Compute, "cube_map.comp",
                          {{"MAP_FORMAT", "rgba16f"}, {"MAP_SAMPLES", "1"}, {"ENV_SOURCE", std::to_string(ENV_SKY)}}));
-    pool_ = createDescriptorPool(ctx, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
-    skySet_ = allocateDescriptorSet(ctx, pool_, skyLayout_);
+    skySet_ = allocateDescriptorSet(ctx, skyLayout_, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
 
@@ -112,7 +111,8 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
     push.sunDirection = glm::vec4(sun_, 0);
     push.sizes = glm::ivec4(int(size_), 1, 0, 0);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, skyPipeline_);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, skyPipelineLayout_, 0, 1, &skySet_, 0, nullptr);
+    const VkDescriptorSet skySet = skySet_;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, skyPipelineLayout_, 0, 1, &skySet, 0, nullptr);
     vkCmdPushConstants(cmd, skyPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
     vkCmdDispatch(cmd, (size_ + 7) / 8, (size_ + 7) / 8, 6);
     transitionImage(cmd, cube_,

@@ -58,8 +58,7 @@ private:
     Unique<VkDescriptorSetLayout> skyLayout_;
     Unique<VkPipelineLayout> skyPipelineLayout_;
     Unique<VkPipeline> skyPipeline_;
-    Unique<VkDescriptorPool> pool_;
-    VkDescriptorSet skySet_ = VK_NULL_HANDLE;
+    DescriptorSet skySet_;
     MeshPipelines pipelines_; // the plan's mesh pipelines for RGBA16F + D32, mirrored views
     std::array<FrameUniforms, 6> faceFrames_;
     std::array<GpuFrameData, 6> builtFrames_{};
