@@ -30,51 +30,148 @@ constexpr int kBins = 16;
 constexpr int kMaxDepth = 48;
 constexpr uint32_t kSmallNode = 32;
 
-} // namespace
+// The build moves these compact records (sequential memory), not indices into the triangles.
+struct Prim {
+    Box box;
+    glm::vec3 centroid;
+    uint32_t index;
+};
 
-Bvh buildBvh(const std::vector<RtTriangle>& triangles, int maxLeafSize) {
-    Bvh bvh;
-    const size_t n = triangles.size();
-    // The build moves these compact records (sequential memory), not indices into the triangles.
-    struct Prim {
-        Box box;
-        glm::vec3 centroid;
-        uint32_t index;
-    };
-    std::vector<Prim> prims(n);
-    Box rootBounds, rootCentroids;
-    for (size_t i = 0; i < n; ++i) {
+// A node still to be made: its primitives prims[first, first + count), their bounds and the
+// bounds of their centroids.
+struct BuildTask {
+    int node;
+    uint32_t first, count;
+    int depth;
+    Box bounds, centroids;
+};
+
+// Where a node's primitives divide: [first, mid) go left, [mid, end) right.
+struct Split {
+    uint32_t mid = 0;
+    Box leftBounds, leftCentroids, rightBounds, rightCentroids;
+};
+
+struct Bin {
+    Box box, centroids;
+    uint32_t count = 0;
+};
+
+std::vector<Prim> primitivesOf(const std::vector<RtTriangle>& triangles, Box& bounds, Box& centroids) {
+    std::vector<Prim> prims(triangles.size());
+    for (size_t i = 0; i < triangles.size(); ++i) {
         Prim& p = prims[i];
         p.box.grow(triangles[i].v0);
         p.box.grow(triangles[i].v1);
         p.box.grow(triangles[i].v2);
         p.centroid = (p.box.lo + p.box.hi) * 0.5f;
         p.index = uint32_t(i);
-        rootBounds.grow(p.box);
-        rootCentroids.grow(p.centroid);
+        bounds.grow(p.box);
+        centroids.grow(p.centroid);
     }
+    return prims;
+}
+
+void boundsOf(const std::vector<Prim>& prims, uint32_t first, uint32_t last, Box& bounds, Box& centroids) {
+    for (uint32_t i = first; i < last; ++i) {
+        bounds.grow(prims[i].box);
+        centroids.grow(prims[i].centroid);
+    }
+}
+
+// The median along `axis` (placed by nth_element when `order`), and the two halves' bounds.
+Split medianSplit(std::vector<Prim>& prims, const BuildTask& task, int axis, bool order) {
+    Split split;
+    const uint32_t end = task.first + task.count;
+    split.mid = task.first + task.count / 2;
+    if (order)
+        std::nth_element(prims.begin() + task.first, prims.begin() + split.mid, prims.begin() + end,
+                         [axis](const Prim& p, const Prim& q) { return p.centroid[axis] < q.centroid[axis]; });
+    boundsOf(prims, task.first, split.mid, split.leftBounds, split.leftCentroids);
+    boundsOf(prims, split.mid, end, split.rightBounds, split.rightCentroids);
+    return split;
+}
+
+// The bin boundary of least surface-area cost: bins [0, k) go left. -1 when every split leaves
+// one side empty (one bin holds everything).
+int cheapestBinSplit(const Bin (&bins)[kBins]) {
+    float leftArea[kBins - 1];
+    uint32_t leftCount[kBins - 1];
+    Box acc;
+    uint32_t cnt = 0;
+    for (int k = 0; k < kBins - 1; ++k) {
+        acc.grow(bins[k].box);
+        cnt += bins[k].count;
+        leftArea[k] = acc.area();
+        leftCount[k] = cnt;
+    }
+    float bestCost = std::numeric_limits<float>::max();
+    int bestSplit = -1;
+    acc = Box();
+    cnt = 0;
+    for (int k = kBins - 1; k > 0; --k) {
+        acc.grow(bins[k].box);
+        cnt += bins[k].count;
+        const float cost = leftArea[k - 1] * float(leftCount[k - 1]) + acc.area() * float(cnt);
+        if (leftCount[k - 1] > 0 && cnt > 0 && cost < bestCost) {
+            bestCost = cost;
+            bestSplit = k;
+        }
+    }
+    return bestSplit;
+}
+
+// Binned SAH on `axis` (Wald, "On fast construction of SAH-based bounding volume hierarchies",
+// 2007): one pass bins the primitives; the children's bounds and centroid bounds are unions of
+// bins, so no further pass is needed. Falls back to the median when no bin split divides them.
+Split sahSplit(std::vector<Prim>& prims, const BuildTask& task, int axis) {
+    const uint32_t end = task.first + task.count;
+    const float lo = task.centroids.lo[axis];
+    const float scale = float(kBins) * 0.999f / (task.centroids.hi[axis] - task.centroids.lo[axis]);
+    auto binOf = [&](const Prim& p) { return std::min(kBins - 1, int((p.centroid[axis] - lo) * scale)); };
+    Bin bins[kBins];
+    for (uint32_t i = task.first; i < end; ++i) {
+        const Prim& p = prims[i];
+        Bin& bin = bins[binOf(p)];
+        bin.box.grow(p.box);
+        bin.centroids.grow(p.centroid);
+        bin.count++;
+    }
+    const int bestSplit = cheapestBinSplit(bins);
+    if (bestSplit < 0) return medianSplit(prims, task, axis, true);
+    Split split;
+    auto* begin = prims.data() + task.first;
+    split.mid =
+        uint32_t(std::partition(begin, begin + task.count, [&](const Prim& p) { return binOf(p) < bestSplit; }) - prims.data());
+    for (int k = 0; k < kBins; ++k) {
+        (k < bestSplit ? split.leftBounds : split.rightBounds).grow(bins[k].box);
+        (k < bestSplit ? split.leftCentroids : split.rightCentroids).grow(bins[k].centroids);
+    }
+    return split;
+}
+
+// How an interior node divides, along the axis its centroids spread most: the median for small
+// nodes and coincident centroids, binned SAH otherwise.
+Split splitNode(std::vector<Prim>& prims, const BuildTask& task) {
+    const glm::vec3 extent = task.centroids.hi - task.centroids.lo;
+    const int axis = extent.x >= extent.y ? (extent.x >= extent.z ? 0 : 2) : (extent.y >= extent.z ? 1 : 2);
+    if (task.count <= kSmallNode || !(extent[axis] > 0)) return medianSplit(prims, task, axis, extent[axis] > 0);
+    return sahSplit(prims, task, axis);
+}
+
+} // namespace
+
+Bvh buildBvh(const std::vector<RtTriangle>& triangles, int maxLeafSize) {
+    Bvh bvh;
+    const size_t n = triangles.size();
+    Box rootBounds, rootCentroids;
+    std::vector<Prim> prims = primitivesOf(triangles, rootBounds, rootCentroids);
     bvh.nodes.reserve(n > 0 ? 2 * ((n + size_t(maxLeafSize) - 1) / size_t(maxLeafSize)) + 1 : 1);
     bvh.nodes.push_back({});
 
-    struct Task {
-        int node;
-        uint32_t first, count;
-        int depth;
-        Box bounds, centroids;
-    };
-    std::vector<Task> stack{{0, 0, uint32_t(n), 1, rootBounds, rootCentroids}};
-    struct Bin {
-        Box box, centroids;
-        uint32_t count = 0;
-    };
-    auto boundsOf = [&](uint32_t first, uint32_t last, Box& bounds, Box& centroids) {
-        for (uint32_t i = first; i < last; ++i) {
-            bounds.grow(prims[i].box);
-            centroids.grow(prims[i].centroid);
-        }
-    };
+    std::vector<BuildTask> stack{{0, 0, uint32_t(n), 1, rootBounds, rootCentroids}};
     while (!stack.empty()) {
-        const Task task = stack.back();
+        const BuildTask task = stack.back();
         stack.pop_back();
         bvh.maxDepth = std::max(bvh.maxDepth, task.depth);
         BvhNode& node = bvh.nodes[size_t(task.node)];
@@ -84,78 +181,15 @@ Bvh buildBvh(const std::vector<RtTriangle>& triangles, int maxLeafSize) {
         node.count = int32_t(task.count);
         if (task.count <= uint32_t(maxLeafSize) || task.depth >= kMaxDepth) continue;
 
-        const glm::vec3 lo = task.centroids.lo, extent = task.centroids.hi - task.centroids.lo;
-        const uint32_t end = task.first + task.count;
-        // The axis along which the centroids spread most; zero spread: all centroids coincide.
-        const int axis = extent.x >= extent.y ? (extent.x >= extent.z ? 0 : 2) : (extent.y >= extent.z ? 1 : 2);
-        uint32_t mid = task.first + task.count / 2;
-        Box leftBounds, leftCentroids, rightBounds, rightCentroids;
-        if (task.count <= kSmallNode || !(extent[axis] > 0)) {
-            // Small nodes (and coincident centroids): the median along that axis.
-            if (extent[axis] > 0)
-                std::nth_element(prims.begin() + task.first, prims.begin() + mid, prims.begin() + end,
-                                 [axis](const Prim& p, const Prim& q) { return p.centroid[axis] < q.centroid[axis]; });
-            boundsOf(task.first, mid, leftBounds, leftCentroids);
-            boundsOf(mid, end, rightBounds, rightCentroids);
-        } else {
-            // Binned SAH on that axis (Wald, "On fast construction of SAH-based bounding volume
-            // hierarchies", 2007): one pass bins the primitives; the children's bounds and
-            // centroid bounds are unions of bins, so no further pass is needed.
-            const float scale = float(kBins) * 0.999f / extent[axis];
-            auto binOf = [&](const Prim& p) { return std::min(kBins - 1, int((p.centroid[axis] - lo[axis]) * scale)); };
-            Bin bins[kBins];
-            for (uint32_t i = task.first; i < end; ++i) {
-                const Prim& p = prims[i];
-                Bin& bin = bins[binOf(p)];
-                bin.box.grow(p.box);
-                bin.centroids.grow(p.centroid);
-                bin.count++;
-            }
-            float leftArea[kBins - 1];
-            uint32_t leftCount[kBins - 1];
-            Box acc;
-            uint32_t cnt = 0;
-            for (int k = 0; k < kBins - 1; ++k) {
-                acc.grow(bins[k].box);
-                cnt += bins[k].count;
-                leftArea[k] = acc.area();
-                leftCount[k] = cnt;
-            }
-            float bestCost = std::numeric_limits<float>::max();
-            int bestSplit = -1;
-            acc = Box();
-            cnt = 0;
-            for (int k = kBins - 1; k > 0; --k) {
-                acc.grow(bins[k].box);
-                cnt += bins[k].count;
-                const float cost = leftArea[k - 1] * float(leftCount[k - 1]) + acc.area() * float(cnt);
-                if (leftCount[k - 1] > 0 && cnt > 0 && cost < bestCost) {
-                    bestCost = cost;
-                    bestSplit = k;
-                }
-            }
-            if (bestSplit < 0) { // one bin holds everything (rounding): the median instead
-                std::nth_element(prims.begin() + task.first, prims.begin() + mid, prims.begin() + end,
-                                 [axis](const Prim& p, const Prim& q) { return p.centroid[axis] < q.centroid[axis]; });
-                boundsOf(task.first, mid, leftBounds, leftCentroids);
-                boundsOf(mid, end, rightBounds, rightCentroids);
-            } else {
-                auto* begin = prims.data() + task.first;
-                mid = uint32_t(std::partition(begin, begin + task.count, [&](const Prim& p) { return binOf(p) < bestSplit; }) -
-                               prims.data());
-                for (int k = 0; k < kBins; ++k) {
-                    (k < bestSplit ? leftBounds : rightBounds).grow(bins[k].box);
-                    (k < bestSplit ? leftCentroids : rightCentroids).grow(bins[k].centroids);
-                }
-            }
-        }
+        const Split split = splitNode(prims, task);
         const int left = int(bvh.nodes.size());
         bvh.nodes[size_t(task.node)].leftOrFirst = left;
         bvh.nodes[size_t(task.node)].count = 0;
         bvh.nodes.push_back({});
         bvh.nodes.push_back({});
-        stack.push_back({left + 1, mid, task.first + task.count - mid, task.depth + 1, rightBounds, rightCentroids});
-        stack.push_back({left, task.first, mid - task.first, task.depth + 1, leftBounds, leftCentroids});
+        stack.push_back(
+            {left + 1, split.mid, task.first + task.count - split.mid, task.depth + 1, split.rightBounds, split.rightCentroids});
+        stack.push_back({left, task.first, split.mid - task.first, task.depth + 1, split.leftBounds, split.leftCentroids});
     }
     bvh.triangles.reserve(n); // appended, not resized: default-constructing 96 bytes a triangle first costs as much
     for (size_t i = 0; i < n; ++i) bvh.triangles.push_back(triangles[prims[i].index]);

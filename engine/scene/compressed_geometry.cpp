@@ -218,27 +218,32 @@ void decodeMeshopt(tinygltf::Model& model, const MeshoptView& v, const std::stri
         meshopt_decodeFilterExp(out, v.count, v.byteStride);
 }
 
-void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budget, const std::string& name) {
-    const std::string primPath = "meshes[" + std::to_string(d.mesh) + "].primitives[" + std::to_string(d.primitive) + "]";
-    const std::string where = primPath + ".extensions.KHR_draco_mesh_compression";
-    auto& primitive = model.meshes.at(size_t(d.mesh)).primitives.at(size_t(d.primitive));
+// The accessor a Draco attribute fills, with its shape.
+struct DracoTarget {
+    std::string attribute;
+    int id;
+    int accessor;
+    int components;
+    int bytes;
+};
+
+// The compressed stream of `d`: bufferViews[d.bufferView]'s bytes, bounds-checked.
+const unsigned char* dracoStream(const tinygltf::Model& model, const DracoPrimitive& d, const std::string& name,
+                                 const std::string& where) {
     if (size_t(d.bufferView) >= model.bufferViews.size())
         fail(name, where + ".bufferView",
              "bufferView " + std::to_string(d.bufferView) + " does not exist (there are " +
                  std::to_string(model.bufferViews.size()) + ")");
     const auto& view = model.bufferViews[size_t(d.bufferView)];
-    const unsigned char* stream = storedRange(model, view.buffer, view.byteOffset, view.byteLength, name,
-                                              where + ".bufferView (bufferViews[" + std::to_string(d.bufferView) + "])");
+    return storedRange(model, view.buffer, view.byteOffset, view.byteLength, name,
+                       where + ".bufferView (bufferViews[" + std::to_string(d.bufferView) + "])");
+}
 
-    // The accessors the stream fills, and their sizes charged before anything is decoded.
-    struct Target {
-        std::string attribute;
-        int id;
-        int accessor;
-        int components;
-        int bytes;
-    };
-    std::vector<Target> targets;
+// The accessors the stream fills, and their sizes (and the indices') charged before anything is
+// decoded.
+std::vector<DracoTarget> dracoTargets(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const DracoPrimitive& d,
+                                      uint64_t& budget, const std::string& name, const std::string& primPath) {
+    std::vector<DracoTarget> targets;
     for (const auto& [attribute, id] : d.attributes) {
         const int accessor = primitive.attributes.at(attribute);
         if (accessor < 0 || size_t(accessor) >= model.accessors.size())
@@ -263,11 +268,15 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
             fail(name, primPath + ".indices", "count " + std::to_string(a.count) + " exceeds the supported 2^28");
         charge(budget, uint64_t(a.count) * 4, name, primPath + ".indices");
     }
+    return targets;
+}
 
+std::unique_ptr<draco::Mesh> decodeDracoMesh(const unsigned char* stream, size_t length, const std::string& name,
+                                             const std::string& where) {
     std::unique_ptr<draco::Mesh> mesh;
     try {
         draco::DecoderBuffer buffer;
-        buffer.Init(reinterpret_cast<const char*>(stream), view.byteLength);
+        buffer.Init(reinterpret_cast<const char*>(stream), length);
         draco::Decoder decoder;
         auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
         if (!decoded.ok()) fail(name, where, "the Draco stream does not decode (" + decoded.status().error_msg_string() + ")");
@@ -276,36 +285,41 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
         fail(name, where, "the Draco stream asks for more memory than is available");
     }
     if (!mesh) fail(name, where, "the Draco stream does not decode to a mesh");
-    const uint32_t points = mesh->num_points();
+    return mesh;
+}
 
-    for (const Target& t : targets) {
-        auto& accessor = model.accessors[size_t(t.accessor)];
-        const std::string at = where + ".attributes." + t.attribute;
-        const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(t.id));
-        if (!attribute) fail(name, at, "the Draco stream has no attribute with id " + std::to_string(t.id));
-        if (accessor.count != points)
-            fail(name, at,
-                 "the Draco stream decodes " + std::to_string(points) + " vertices; accessors[" + std::to_string(t.accessor) +
-                     "].count is " + std::to_string(accessor.count));
-        if (attribute->num_components() != t.components)
-            fail(name, at,
-                 "the Draco attribute has " + std::to_string(int(attribute->num_components())) + " components; accessors[" +
-                     std::to_string(t.accessor) + "] has " + std::to_string(t.components));
-        if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
-            (attribute->data_type() == draco::DT_FLOAT32 || attribute->data_type() == draco::DT_FLOAT64))
-            fail(name, at, "the Draco attribute holds floats; accessors[" + std::to_string(t.accessor) + "] declares integers");
-        std::vector<unsigned char> bytes(size_t(points) * t.components * t.bytes);
-        if (!convertAttribute(*attribute, accessor.componentType, points, t.components, bytes.data()))
-            fail(name, at, "the Draco attribute's values do not convert to accessors[" + std::to_string(t.accessor) + "]'s type");
-        accessor.bufferView = appendView(model, std::move(bytes));
-        accessor.byteOffset = 0;
-        accessor.sparse.isSparse = false;
-    }
+// Target `t`'s accessor pointed at a new view of the decoded attribute's values.
+void fillDracoAttribute(tinygltf::Model& model, const draco::Mesh& mesh, const DracoTarget& t, const std::string& name,
+                        const std::string& where) {
+    const uint32_t points = mesh.num_points();
+    auto& accessor = model.accessors[size_t(t.accessor)];
+    const std::string at = where + ".attributes." + t.attribute;
+    const draco::PointAttribute* attribute = mesh.GetAttributeByUniqueId(uint32_t(t.id));
+    if (!attribute) fail(name, at, "the Draco stream has no attribute with id " + std::to_string(t.id));
+    if (accessor.count != points)
+        fail(name, at,
+             "the Draco stream decodes " + std::to_string(points) + " vertices; accessors[" + std::to_string(t.accessor) +
+                 "].count is " + std::to_string(accessor.count));
+    if (attribute->num_components() != t.components)
+        fail(name, at,
+             "the Draco attribute has " + std::to_string(int(attribute->num_components())) + " components; accessors[" +
+                 std::to_string(t.accessor) + "] has " + std::to_string(t.components));
+    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+        (attribute->data_type() == draco::DT_FLOAT32 || attribute->data_type() == draco::DT_FLOAT64))
+        fail(name, at, "the Draco attribute holds floats; accessors[" + std::to_string(t.accessor) + "] declares integers");
+    std::vector<unsigned char> bytes(size_t(points) * t.components * t.bytes);
+    if (!convertAttribute(*attribute, accessor.componentType, points, t.components, bytes.data()))
+        fail(name, at, "the Draco attribute's values do not convert to accessors[" + std::to_string(t.accessor) + "]'s type");
+    accessor.bufferView = appendView(model, std::move(bytes));
+    accessor.byteOffset = 0;
+    accessor.sparse.isSparse = false;
+}
 
-    // The faces as a triangle list (each index is checked against the vertex count by the
-    // loader, as for stored indices).
-    const uint64_t indexCount = uint64_t(mesh->num_faces()) * 3;
-    int indices = d.indices;
+// The faces as a triangle list in the primitive's indices accessor (made when it has none); each
+// index is checked against the vertex count by the loader, as for stored indices.
+void fillDracoIndices(tinygltf::Model& model, tinygltf::Primitive& primitive, const draco::Mesh& mesh, int indices,
+                      uint64_t& budget, const std::string& name, const std::string& primPath, const std::string& where) {
+    const uint64_t indexCount = uint64_t(mesh.num_faces()) * 3;
     if (indices < 0) {
         charge(budget, indexCount * 4, name, primPath + ".indices");
         tinygltf::Accessor a;
@@ -317,11 +331,11 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
     auto& accessor = model.accessors[size_t(indices)];
     if (accessor.count != indexCount)
         fail(name, where,
-             "the Draco stream decodes " + std::to_string(mesh->num_faces()) + " triangles (" + std::to_string(indexCount) +
+             "the Draco stream decodes " + std::to_string(mesh.num_faces()) + " triangles (" + std::to_string(indexCount) +
                  " indices); accessors[" + std::to_string(indices) + "].count is " + std::to_string(accessor.count));
     std::vector<unsigned char> bytes(size_t(indexCount) * 4);
-    for (uint32_t f = 0; f < mesh->num_faces(); ++f) {
-        const auto& face = mesh->face(draco::FaceIndex(f));
+    for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
+        const auto& face = mesh.face(draco::FaceIndex(f));
         for (int k = 0; k < 3; ++k) {
             const uint32_t index = face[k].value();
             std::memcpy(bytes.data() + (size_t(f) * 3 + k) * 4, &index, 4);
@@ -332,6 +346,18 @@ void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budg
     accessor.byteOffset = 0;
     accessor.sparse.isSparse = false;
     primitive.indices = indices;
+}
+
+void decodeDraco(tinygltf::Model& model, const DracoPrimitive& d, uint64_t& budget, const std::string& name) {
+    const std::string primPath = "meshes[" + std::to_string(d.mesh) + "].primitives[" + std::to_string(d.primitive) + "]";
+    const std::string where = primPath + ".extensions.KHR_draco_mesh_compression";
+    auto& primitive = model.meshes.at(size_t(d.mesh)).primitives.at(size_t(d.primitive));
+    const unsigned char* stream = dracoStream(model, d, name, where);
+    const size_t streamBytes = model.bufferViews[size_t(d.bufferView)].byteLength;
+    const std::vector<DracoTarget> targets = dracoTargets(model, primitive, d, budget, name, primPath);
+    const std::unique_ptr<draco::Mesh> mesh = decodeDracoMesh(stream, streamBytes, name, where);
+    for (const DracoTarget& t : targets) fillDracoAttribute(model, *mesh, t, name, where);
+    fillDracoIndices(model, primitive, *mesh, d.indices, budget, name, primPath, where);
 }
 
 } // namespace
