@@ -68,12 +68,12 @@ struct MapPasses::BuiltMap {
     Unique<VkImageView> storageView;
     // Kinds built a level at a time (MapKind::buildsEachLevel): one storage view and set a level.
     std::vector<Unique<VkImageView>> levelViews;
-    std::vector<VkDescriptorSet> levelSets;
+    std::vector<DescriptorSet> levelSets;
     const BuiltMap* input = nullptr; // the map it is filtered from (MapKind::samplesInput)
     int builtFromInput = 0;          // that map's build count this one was built from
     Unique<VkSampler> sampler;
     Unique<VkPipeline> pipeline;
-    VkDescriptorSet set = VK_NULL_HANDLE;
+    DescriptorSet set;
     int mipChain = -1; // the downsampler's handle of this map's levels; -1: one level
     bool built = false;
     glm::mat3 builtRotation{0};
@@ -97,11 +97,6 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
         ctx, {{BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
               {BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT}});
     pipelineLayout_ = createPipelineLayout(ctx, {setLayout_}, kMaxMapParamsBytes, VK_SHADER_STAGE_COMPUTE_BIT);
-    uint32_t count = uint32_t(plan.maps.size() + plan.shadingTables.size());
-    for (const auto& m : plan.maps)
-        if (mapKindOf(m.kind).buildsEachLevel) count += m.levels ? m.levels : mipLevelCount(m.size, m.size);
-    pool_ = createDescriptorPool(ctx, count,
-                                 {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}});
 
     std::vector<std::pair<PlannedMap, int>> builds;
     for (const auto& planned : plan.maps) builds.push_back({planned, -1});
@@ -159,7 +154,8 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             for (const auto& d : environment_.defines()) defines.push_back(d);
         if (kind.addDefines) kind.addDefines(inputs, defines);
         spirv.push_back(compiler.compile(ShaderStage::Compute, kind.shader, defines));
-        map->set = allocateDescriptorSet(ctx, pool_, setLayout_);
+        map->set = allocateDescriptorSet(ctx, setLayout_,
+                                         {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
         writeImageDescriptor(ctx, map->set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->storageView,
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         const bool sampled = kind.samplesEnvironment && environment_.image;
@@ -172,12 +168,13 @@ MapPasses::MapPasses(VulkanContext& ctx, ShaderCompiler& compiler, CommandRunner
             for (uint32_t level = 0; level < desc.mipLevels; ++level) {
                 map->levelViews.push_back(createImageView(ctx, map->image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, desc.format,
                                                           VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, desc.layers));
-                VkDescriptorSet set = allocateDescriptorSet(ctx, pool_, setLayout_);
+                DescriptorSet set = allocateDescriptorSet(
+                    ctx, setLayout_, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
                 writeImageDescriptor(ctx, set, BINDING_MAP_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, map->levelViews.back(),
                                      VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
                 writeImageDescriptor(ctx, set, BINDING_MAP_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sourceView,
                                      sourceSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-                map->levelSets.push_back(set);
+                map->levelSets.push_back(std::move(set));
             }
         maps_.push_back(std::move(map));
     }
@@ -222,7 +219,8 @@ void MapPasses::record(VkCommandBuffer cmd, const ViewSetup& view, const std::ve
                              VK_ACCESS_2_MEMORY_READ_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT},
                             0, 1);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, map->pipeline);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map->set, 0, nullptr);
+            const VkDescriptorSet set = map->set;
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &set, 0, nullptr);
             vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
             const uint32_t n = map->plan.size;
             const uint32_t rows = kind.shape == MapKind::Shape::Row ? 1 : n;
@@ -262,7 +260,8 @@ void MapPasses::recordEachLevel(VkCommandBuffer cmd, BuiltMap& map, MapBuildInpu
         inputs.level = level;
         alignas(16) unsigned char params[kMaxMapParamsBytes];
         const uint32_t paramBytes = kind.writeParams(inputs, params);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &map.levelSets[level], 0, nullptr);
+        const VkDescriptorSet set = map.levelSets[level];
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, paramBytes, params);
         const uint32_t n = std::max(map.plan.size >> level, 1u);
         vkCmdDispatch(cmd, (n + kind.localSizeX - 1) / kind.localSizeX, (n + kind.localSizeY - 1) / kind.localSizeY,
