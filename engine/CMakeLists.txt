@@ -3,8 +3,20 @@
 # Third-party libraries are PRIVATE where no public header exposes them.
 
 # util/: errors, logging, printf into strings and files written whole, shared by every layer.
-add_library(obscura_util STATIC util/log.cpp util/error.cpp util/atomic_file.cpp util/formatted.cpp util/heap_reuse.cpp)
+add_library(obscura_util STATIC util/log.cpp util/error.cpp util/atomic_file.cpp util/formatted.cpp util/heap_reuse.cpp
+  util/version.cpp)
 target_include_directories(obscura_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# --version: the project's version and the git revision, written at every build (only a change
+# of revision rewrites the header).
+add_custom_target(obscura_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/git_revision.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_revision.h
+  COMMENT "git revision for --version")
+add_dependencies(obscura_util obscura_git_revision)
+set_source_files_properties(util/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS OBSCURA_VERSION="${PROJECT_VERSION}"
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated)
 
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
 # render-test metric); the stb implementation

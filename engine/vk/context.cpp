@@ -143,6 +143,11 @@ VkInstance createInstance(const ContextOptions& options, bool validation) {
     return instance;
 }
 
+std::string versionString(uint32_t version) {
+    return std::to_string(VK_API_VERSION_MAJOR(version)) + "." + std::to_string(VK_API_VERSION_MINOR(version)) + "." +
+           std::to_string(VK_API_VERSION_PATCH(version));
+}
+
 } // namespace
 
 VulkanContext::VulkanContext(const ContextOptions& options) {
@@ -246,6 +251,37 @@ void VulkanContext::release() {
     }
 }
 
+std::string VulkanContext::describeDevice(const ContextOptions& options) {
+    ContextOptions plain = options;
+    plain.validation = false;
+    VkInstance instance = VK_NULL_HANDLE;
+    try {
+        instance = createInstance(plain, false);
+        VkPhysicalDevice device = VK_NULL_HANDLE;
+        VkPhysicalDeviceProperties properties{};
+        pickPhysicalDevice(instance, options.deviceFilter, device, properties);
+        VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+        VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+        properties2.pNext = &driver;
+        vkGetPhysicalDeviceProperties2(device, &properties2);
+        vkDestroyInstance(instance, nullptr);
+        // Mesa encodes its drivers' versions as Vulkan versions; other vendors use bits of their
+        // own, so the raw number is given too.
+        return std::string("Vulkan device: ") + properties.deviceName + "\nVulkan driver: " + driver.driverName + " (" +
+               driver.driverInfo + "), driver version " + versionString(properties.driverVersion) + " (" +
+               std::to_string(properties.driverVersion) + "), Vulkan " + versionString(properties.apiVersion) + "\n";
+    } catch (const std::exception& e) {
+        if (instance) vkDestroyInstance(instance, nullptr);
+        return std::string("Vulkan device: none (") + e.what() + ")\n";
+    }
+}
+
+std::string VulkanContext::describeDefaultDevice() {
+    ContextOptions options;
+    if (const char* device = std::getenv("OBSCURA_DEVICE")) options.deviceFilter = device;
+    return describeDevice(options);
+}
+
 std::vector<std::string> VulkanContext::listDevices() {
     std::vector<std::string> names;
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -267,12 +303,14 @@ std::vector<std::string> VulkanContext::listDevices() {
     return names;
 }
 
-void VulkanContext::choosePhysicalDevice(const std::string& filter) {
+void VulkanContext::pickPhysicalDevice(VkInstance instance, const std::string& filter, VkPhysicalDevice& physicalDevice,
+                                       VkPhysicalDeviceProperties& properties) {
+    physicalDevice = VK_NULL_HANDLE;
     uint32_t count = 0;
-    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
     if (count == 0) throw DeviceError("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
     std::vector<VkPhysicalDevice> devices(count);
-    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
 
     std::string names;
     int bestRank = 1000;
@@ -285,19 +323,23 @@ void VulkanContext::choosePhysicalDevice(const std::string& filter) {
             if (lower(p.deviceName).find(lower(filter)) == std::string::npos) continue;
             if (bestRank < 1000) continue; // first match wins
             bestRank = 0;
-            physicalDevice_ = d;
-            properties_ = p;
+            physicalDevice = d;
+            properties = p;
         } else if (deviceTypeRank(p.deviceType) < bestRank) {
             bestRank = deviceTypeRank(p.deviceType);
-            physicalDevice_ = d;
-            properties_ = p;
+            physicalDevice = d;
+            properties = p;
         }
     }
-    if (!physicalDevice_) {
+    if (!physicalDevice) {
         if (!filter.empty())
             throw DeviceError("no Vulkan 1.3 device matches '" + filter + "'; devices: " + (names.empty() ? "none" : names));
         throw DeviceError("no Vulkan 1.3 device found; devices: " + (names.empty() ? "none" : names));
     }
+}
+
+void VulkanContext::choosePhysicalDevice(const std::string& filter) {
+    pickPhysicalDevice(instance_, filter, physicalDevice_, properties_);
 }
 
 VkSampleCountFlagBits VulkanContext::supportedSampleCount(uint32_t requested) const {

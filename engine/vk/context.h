@@ -64,12 +64,20 @@ public:
 
     // Names of every physical device, for error messages and --list-devices.
     static std::vector<std::string> listDevices();
+    // For --version: "Vulkan device: NAME\nVulkan driver: NAME (INFO), driver version X.Y.Z (RAW),
+    // Vulkan X.Y.Z\n" of the device these options would choose (an instance is made, no
+    // device), or "Vulkan device: none (why)\n".
+    static std::string describeDevice(const ContextOptions& options);
+    // The same for the device a program chooses without --device (OBSCURA_DEVICE if set).
+    static std::string describeDefaultDevice();
 
 private:
     static VkBool32 VKAPI_PTR onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT types,
                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
     void choosePhysicalDevice(const std::string& filter);
+    static void pickPhysicalDevice(VkInstance instance, const std::string& filter, VkPhysicalDevice& physicalDevice,
+                                   VkPhysicalDeviceProperties& properties);
     void release();
 
     bool validation_ = false;

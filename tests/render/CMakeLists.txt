@@ -20,3 +20,11 @@ add_test(NAME Gallery.CommittedPicturesMatchTheRenderer
   COMMAND bash ${CMAKE_SOURCE_DIR}/tools/dev/make-gallery.sh --check ${CMAKE_BINARY_DIR}/test-output/gallery)
 set_tests_properties(Gallery.CommittedPicturesMatchTheRenderer PROPERTIES ENVIRONMENT
   "OBSCURA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;OBSCURA_VALIDATION=1;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;OBSCURA_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/obscura;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/mesa")
+# The basics of a released tool: --version of every program, the licence, batch progress.
+obscura_add_gtest(release_tests release_basics_test.cpp)
+add_dependencies(release_tests obscura-render)
+foreach(program obscura-view obscura-bench obscura-bench-floor obscura-gl-picture)
+  if(TARGET ${program})
+    add_dependencies(release_tests ${program})
+  endif()
+endforeach()

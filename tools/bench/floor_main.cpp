@@ -4,12 +4,19 @@
 // timer starts, while lavapipe loads the same library inside vkCreateInstance, in the init phase.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 
 #include "bench.h"
 #include "util/heap_reuse.h"
+#include "util/version.h"
+#include "vk/context.h"
 
 int main(int argc, char** argv) {
+    if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
+        std::printf("%s\n", obscura::versionText("obscura-bench-floor", obscura::VulkanContext::describeDefaultDevice()).c_str());
+        return 0;
+    }
     if (argc != 3 && argc != 4) {
         std::fprintf(stderr, "usage: obscura-bench-floor PHASE BYTES [FRAME.png] (PHASE: init, upload, upload-mips, draw, "
                              "readback; FRAME.png: the 1024x1024 frame the readback floor copies out and encodes)\n");

@@ -20,6 +20,8 @@
 #include "util/error.h"
 #include "util/formatted.h"
 #include "util/heap_reuse.h"
+#include "util/version.h"
+#include "vk/context.h"
 
 namespace fs = std::filesystem;
 using namespace obscura;
@@ -250,6 +252,9 @@ void writePlots(const fs::path& dir, const std::vector<CaseResult>& results, boo
 
 int main(int argc, char** argv) {
     CLI::App app{"obscura-bench: accuracy against time for every technique; --perf: performance against the floor and GL"};
+    app.set_version_flag(
+        "--version", [] { return obscura::versionText("obscura-bench", obscura::VulkanContext::describeDefaultDevice()); },
+        "print the version, the git revision and the Vulkan device and driver it would use, and exit");
     Config c;
     c.outDir = "bench-out";
     bool perf = false;

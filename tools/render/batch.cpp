@@ -16,6 +16,7 @@
 #include "reports.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/formatted.h"
 #include "vk/fault_injection.h"
 
 namespace obscura::render_tool {
@@ -189,8 +190,10 @@ int runBatch(const Arguments& args) {
         readNext(); // after a failed job too
         o.seconds = secondsSince(start);
         if (o.stats.is_null()) o.stats = {{"scene", job.scene}, {"error", o.message}, {"exit_code", o.exitCode()}};
+        // "[3/40 2.1s]": the scene's place in the batch and the time since the batch started.
         if (reportEachJob)
-            std::cout << "obscura-render: " << o.line() << std::endl;
+            std::cout << "obscura-render: " << formatted("[%zu/%zu %.1fs] ", i + 1, jobs.size(), secondsSince(totalStart))
+                      << o.line() << std::endl;
         else if (o.status == Status::BadInput)
             std::fprintf(stderr, "obscura-render: error: %s\n", o.message.c_str());
         else if (o.status == Status::DeviceFailure)

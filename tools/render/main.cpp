@@ -20,6 +20,8 @@
 #include "render_job.h"
 #include "util/error.h"
 #include "util/heap_reuse.h"
+#include "util/version.h"
+#include "vk/context.h"
 
 namespace {
 
@@ -64,6 +66,9 @@ int main(int argc, char** argv) {
     obscura::configureHeapForFewPageFaults();
     CLI::App app{"obscura-render: render glTF 2.0 scenes (with the OBSCURA_* extensions) offscreen to PNG"};
     app.footer(kFooter);
+    app.set_version_flag(
+        "--version", [] { return obscura::versionText("obscura-render", obscura::VulkanContext::describeDefaultDevice()); },
+        "print the version, the git revision and the Vulkan device and driver it would use, and exit");
     Arguments args;
     app.add_option("scene", args.scenes, "glTF scenes (.gltf or .glb); each is followed by its -o OUT.png");
     app.add_option("-o,--output", args.outputs, "output PNG of the scene before it (repeat for batch mode)")

@@ -16,6 +16,8 @@
 #include "script.h"
 #include "util/error.h"
 #include "util/heap_reuse.h"
+#include "util/version.h"
+#include "vk/context.h"
 #include "viewer.h"
 
 namespace {
@@ -31,6 +33,9 @@ int main(int argc, char** argv) {
     using namespace obscura;
     configureHeapForFewPageFaults();
     CLI::App app{"obscura-view: view a glTF 2.0 scene (with the OBSCURA_* extensions) in a window"};
+    app.set_version_flag(
+        "--version", [] { return versionText("obscura-view", VulkanContext::describeDefaultDevice()); },
+        "print the version, the git revision and the Vulkan device and driver it would use, and exit");
     view::ViewerOptions options;
     std::string color = "srgb", present = "fifo", presentPath = "auto", lighting = "fragment", background;
     uint32_t width = 0, height = 0;

@@ -17,9 +17,13 @@
 #include "render/render_plan.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
+#include "util/version.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"obscura-gl-picture: draw a glTF scene with Mesa's OpenGL fixed function (OSMesa)"};
+    app.set_version_flag(
+        "--version", [] { return obscura::versionText("obscura-gl-picture", "OpenGL: Mesa's OSMesa (no Vulkan device)\n"); },
+        "print the version and the git revision, and exit");
     std::string scenePath, output, color = "legacy";
     uint32_t width = 384, height = 384;
     app.add_option("scene", scenePath, "glTF scene")->required();
