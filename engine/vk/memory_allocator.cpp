@@ -171,12 +171,7 @@ MemoryAllocation MemoryAllocator::allocate(const VkMemoryRequirements& req, VkMe
     block->ranges++;
     allocations_++;
     if (onChange_) onChange_(int64_t(size));
-    MemoryAllocation allocation;
-    allocation.owner_ = this;
-    allocation.block_ = block;
-    allocation.offset_ = offset;
-    allocation.size_ = size;
-    return allocation;
+    return MemoryAllocation(this, block, offset, size);
 }
 
 void MemoryAllocator::release(MemoryBlock* block, VkDeviceSize offset, VkDeviceSize size) {

@@ -46,6 +46,8 @@ public:
 
 private:
     friend class MemoryAllocator;
+    MemoryAllocation(MemoryAllocator* owner, MemoryBlock* block, VkDeviceSize offset, VkDeviceSize size)
+        : owner_(owner), block_(block), offset_(offset), size_(size) {}
     MemoryAllocator* owner_ = nullptr;
     MemoryBlock* block_ = nullptr;
     VkDeviceSize offset_ = 0;
