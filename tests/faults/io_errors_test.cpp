@@ -76,6 +76,19 @@ TEST(IoErrors, FileSizeLimitIsAnIoErrorWithTheReasonAndNoPartialFile) {
     EXPECT_EQ(temporaryFilesIn(dir), 0);
 }
 
+// The Radiance HDR of --float-output cut short by the size limit: stb's own file writer ignored
+// failed writes and the truncated file was renamed into place.
+TEST(IoErrors, FloatOutputCutShortIsAnIoErrorAndNoFile) {
+    const fs::path dir = freshFolder("float_output");
+    const fs::path out = dir / "out.hdr";
+    auto r = runCommand("trap '' XFSZ; ulimit -f 4; " + render() + " " + scene() + " --float-output " + out.string() +
+                        " --width 128 --height 128");
+    EXPECT_EQ(r.exitCode, 5) << r.output;
+    EXPECT_TRUE(contains(r.output, "I/O error: cannot write " + out.string() + ": File too large")) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(temporaryFilesIn(dir), 0);
+}
+
 TEST(IoErrors, FolderNoOneMayWriteIsAnIoError) {
     std::error_code ec;
     if (!fs::is_directory("/sys/kernel", ec)) GTEST_SKIP() << "no /sys on this machine";

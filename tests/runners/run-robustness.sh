@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The robustness runs of README "Bad input and robustness", after tools/run-tests.sh (which
 # builds build/ and installs the packages):
-#   asan  the loader and robustness tests, and the obscura-render they run, under
-#         AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ (any report fails)
+#   asan  the loader and robustness tests, the fault tests (tests/faults: failing writes, the
+#         shader cache, interrupted batches, device faults), and the obscura-render they run,
+#         under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ (any report fails)
 #   sync  the tests of build/ that render, again with synchronization validation
 #         (VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT; any message fails)
 #   fuzz  tests/runners/fuzz.sh for OBSCURA_FUZZ_SECONDS (default 60); fails when clang++ is missing
@@ -15,6 +16,8 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # The loader's tests, the bad-input corpus and the compressed corpus (tests/data/compressed,
 # decoded by Draco, meshoptimizer and libwebp).
 corpus='^(Loader|BadInputCorpus|Robustness|Confinement|DecodedGeometry|CompressedCorpusCoverage|CompressedCorpusStats)\.|^Corpus/BadInput(AtLoad)?\.|^Compressed/'
+# The faults outside the scene; they create devices, so they run without leak detection.
+faults='^(IoErrors|ShaderCache|Interrupted|Signals/Interrupted|DeviceFaults)\.'
 
 for stage in "${stages[@]}"; do
   case "$stage" in
@@ -23,11 +26,12 @@ for stage in "${stages[@]}"; do
     # loader keep allocations until exit that LeakSanitizer would report as leaks.
     asan="$root/build-asan"
     cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOBSCURA_SANITIZE=ON >/dev/null
-    cmake --build "$asan" -j"$(nproc)" --target obscura-render loader_tests robustness_tests
+    cmake --build "$asan" -j"$(nproc)" --target obscura-render loader_tests robustness_tests fault_tests
     gpu='^LoaderRender\.|^Confinement\.AllowOutsideRendersTheScene$|^Corpus/BadInput\..*/box_with_|^Compressed/|^CompressedCorpusStats\.'
     (cd "$asan" &&
       ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$corpus" -E "$gpu" &&
-      ASAN_OPTIONS="detect_leaks=0" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$gpu")
+      ASAN_OPTIONS="detect_leaks=0" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$gpu" &&
+      ASAN_OPTIONS="detect_leaks=0" ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$faults")
     ;;
   sync)
     build="${OBSCURA_BUILD_DIR:-$root/build}"
