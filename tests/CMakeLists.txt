@@ -58,7 +58,28 @@ if(NODE_EXECUTABLE)
   add_test(NAME GltfValidator.CompressedCorpusHasNoErrors
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
             ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/tests/data/compressed)
+  # The OBSCURA_* JSON Schemas (docs/extensions/*/schema/) through an outside validator, ajv
+  # (npm ajv@8, installed by tools/run-tests.sh): every scene, example and good test file
+  # validates, every bad-input case that is a schema matter fails at its expected path.
+  add_test(NAME ExtensionSchemas.AjvAcceptsTheScenesAndRefusesTheBadCases
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_extensions.js
+            ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR})
+  # Each extension's example (docs/extensions/*/example.gltf) is valid glTF.
+  foreach(extension OBSCURA_texgen OBSCURA_bump OBSCURA_texture_shading OBSCURA_environment)
+    add_test(NAME GltfValidator.ExampleHasNoErrors.${extension}
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/validate_scenes.js
+              ${CMAKE_BINARY_DIR}/node_modules ${CMAKE_SOURCE_DIR}/docs/extensions/${extension})
+  endforeach()
 endif()
+
+# Each extension's example renders (obscura-render exits 0 on lavapipe with validation on).
+foreach(extension OBSCURA_texgen OBSCURA_bump OBSCURA_texture_shading OBSCURA_environment)
+  add_test(NAME ExtensionExamples.Render.${extension}
+    COMMAND $<TARGET_FILE:obscura-render> ${CMAKE_SOURCE_DIR}/docs/extensions/${extension}/example.gltf
+            -o ${CMAKE_BINARY_DIR}/test-output/extension-examples/${extension}.png --width 256)
+  set_tests_properties(ExtensionExamples.Render.${extension} PROPERTIES ENVIRONMENT
+    "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;OBSCURA_VALIDATION=1;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;OBSCURA_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/obscura;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/mesa")
+endforeach()
 
 # The C++ tree follows .clang-format (tools/dev/format.sh formats it).
 find_program(CLANG_FORMAT_EXECUTABLE clang-format REQUIRED)

@@ -13,6 +13,10 @@ fi
 if [ ! -d "$root/build/node_modules/mocha-junit-reporter" ]; then
   npm install --silent --no-audit --no-fund --prefix "$root/build" mocha-junit-reporter@2.2.1
 fi
+# ajv checks the OBSCURA_* JSON Schemas (docs/extensions/*/schema/) as an outside validator.
+if [ ! -d "$root/build/node_modules/ajv" ]; then
+  npm install --silent --no-audit --no-fund --prefix "$root/build" ajv@8.20.0
+fi
 cd "$root/build"
 # Skips are never silent: tests/runners/check-test-run.py lists every test that did not run and why,
 # and fails the run when one is not in tests/expected-skips.txt or a group of
