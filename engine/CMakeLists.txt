@@ -49,8 +49,19 @@ target_link_libraries(obscura_vk
   PUBLIC obscura_util Vulkan::Vulkan glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
 
-# scene/: glTF only (tinygltf, the input guard, OBSCURA_* extensions).
+# scene/: glTF only (tinygltf, the input guard, OBSCURA_* extensions, validated against their JSON
+# Schemas, docs/extensions/*/schema/, embedded as text by cmake/EmbedSchemas.cmake).
+file(GLOB OBSCURA_EXTENSION_SCHEMAS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/extensions/*/schema/*.schema.json)
+set(OBSCURA_EMBEDDED_SCHEMAS ${CMAKE_BINARY_DIR}/generated/extension_schemas.cpp)
+add_custom_command(OUTPUT ${OBSCURA_EMBEDDED_SCHEMAS}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OBSCURA_EMBEDDED_SCHEMAS} -DEXTENSIONS_DIR=${CMAKE_SOURCE_DIR}/docs/extensions
+          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedSchemas.cmake
+  DEPENDS ${OBSCURA_EXTENSION_SCHEMAS} ${CMAKE_SOURCE_DIR}/cmake/EmbedSchemas.cmake
+  COMMENT "Embedding the extensions' JSON Schemas"
+  VERBATIM)
 add_library(obscura_scene STATIC
+  scene/extension_schema.cpp
+  ${OBSCURA_EMBEDDED_SCHEMAS}
   scene/accessor_reader.cpp
   scene/compressed_geometry.cpp
   scene/extension_support.cpp
@@ -64,7 +75,7 @@ add_library(obscura_scene STATIC
 target_link_libraries(obscura_scene
   PUBLIC obscura_util glm::glm
   PRIVATE obscura_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer
-          PkgConfig::WEBP)
+          PkgConfig::WEBP valijson)
 
 # render/ (with raytrace/): executes a scene's render plan on a device. The CPU twins the tests
 # compare it with are a library of their own, tools/cpu_reference, which it does not link.

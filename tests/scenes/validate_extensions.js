@@ -126,7 +126,7 @@ const bad = JSON.parse(fs.readFileSync(path.join(root, 'tests', 'data', 'bad', '
 let schemaCases = 0;
 let loaderCases = 0;
 for (const c of bad) {
-  const where = c.expect[1] || '';
+  const where = (c.expect[1] || '').split(': ')[0]; // a path, or a path and its message
   if (!/^(materials\[\d+\]\.extensions\.OBSCURA_|extensions\.OBSCURA_environment)/.test(where)) continue;
   const doc = gltfJson(path.join(root, 'tests', 'data', 'bad', c.file));
   check(doc !== null, `bad/${c.file}: not a glTF JSON document`);
