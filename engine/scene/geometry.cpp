@@ -99,7 +99,9 @@ void computeTangents(Primitive& p) {
             tangent = glm::cross(axis, n);
         }
         tangent = glm::normalize(tangent);
-        const float w = glm::dot(glm::cross(n, tangent), dSdv[i]) < 0.0f ? -1.0f : 1.0f;
+        // glTF's bitangent is cross(n, tangent) * w and is the normal texture's +Y, "up" in the
+        // image: towards decreasing v (glTF's v runs down the image), against dS/dv.
+        const float w = glm::dot(glm::cross(n, tangent), dSdv[i]) > 0.0f ? -1.0f : 1.0f;
         p.vertices[i].tangent = glm::vec4(tangent, w);
     }
     p.hasTangents = true;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scene/geometry.h"
 #include "scene/procedural.h"
 #include "support/test_gpu.h"
 
@@ -249,6 +250,51 @@ TEST_F(PbrSamples, MetallicRoughnessTextureReadsBlueAsMetalAndGreenAsRough) {
         swapped.materials[0].metallicRoughnessTexture.texture = addTexture(swapped, {10, 200, 64, 255});
         EXPECT_GT(glm::length(glm::vec3(centre(render(swapped, floatSettings(mode)))) - glm::vec3(expected)), 0.02f)
             << toString(mode);
+    }
+}
+
+// A normal texture's +Y is "up" in the image (glTF: towards decreasing v). A quad whose v runs
+// down the world's y, its texels tilted towards +Y, lit from +y: computed tangents must draw what
+// glTF's own TANGENT gives (w chosen so cross(N, T) w is +y), brighter than the flat normal; the
+// opposite tilt darker.
+TEST_F(PbrSamples, ComputedTangentsFollowGltfsNormalTextureConvention) {
+    // u along +x, v along -y: the front (edgeU x edgeV) faces -z, the camera looks from -z.
+    scene::Primitive quad = scene::gridQuad({-1, 1, 0}, {2, 0, 0}, {0, -2, 0}, 2);
+    auto sceneWith = [&](glm::u8vec4 texel, bool gltfTangents) {
+        scene::Scene s;
+        s.source = "in-memory normal texture quad";
+        scene::Material m;
+        m.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1);
+        m.metallic = 0;
+        m.roughness = 1;
+        s.images.push_back(scene::rgba8Image(8, 8, [texel](uint32_t, uint32_t) { return texel; }));
+        s.textures.push_back({0, -1});
+        m.normalTexture.texture = 0;
+        s.materials.push_back(m);
+        scene::Primitive p = quad;
+        p.material = 0;
+        p.hasTangents = gltfTangents;
+        for (auto& v : p.vertices) v.tangent = glm::vec4(1, 0, 0, -1); // glTF: cross((0,0,-1), x) (-1) = +y
+        if (!gltfTangents) scene::computeTangents(p);
+        s.meshes.push_back({"quad", {p}});
+        s.instances.push_back({0, 0, glm::mat4(1)});
+        s.cameras.push_back(scene::cameraLookingAt({0, 0, -2.5f}, {0, 0, 0}, 0.7f, 0.5f, 20.0f));
+        s.boundsMin = glm::vec3(-1);
+        s.boundsMax = glm::vec3(1);
+        scene::Light l;
+        l.direction = glm::normalize(glm::vec3(0, -1, 1)); // travels down and away: comes from +y, -z
+        s.lights.push_back(l);
+        return s;
+    };
+    const glm::u8vec4 flat{128, 128, 255, 255}, up{128, 210, 200, 255}, down{128, 46, 200, 255};
+    for (LightingMode mode : {LightingMode::Fragment, LightingMode::Pbr}) {
+        const float lit = centre(render(sceneWith(up, false), floatSettings(mode))).g;
+        const float given = centre(render(sceneWith(up, true), floatSettings(mode))).g;
+        const float level = centre(render(sceneWith(flat, false), floatSettings(mode))).g;
+        const float away = centre(render(sceneWith(down, false), floatSettings(mode))).g;
+        EXPECT_NEAR(lit, given, 1e-4f) << toString(mode) << ": computed tangents differ from glTF's TANGENT";
+        EXPECT_GT(lit, level * 1.1f) << toString(mode) << ": a normal tilted to +Y should face the light from +y";
+        EXPECT_LT(away, level * 0.9f) << toString(mode);
     }
 }
 

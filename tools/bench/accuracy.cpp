@@ -562,6 +562,28 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
             // which no map size can fix; a denser mesh can.
             for (int meshSlices : {64, 1024}) one(512, 1, MapFormat::RGBA16F, "mesh density", meshSlices);
         }
+        // The pbr mode's mirror, a white metal of roughness 0: per pixel, the specular cube's level 0
+        // (the image-based light's source cube, 128 a face, 4 x 4 supersamples a texel) times F0 A + B.
+        CaseResult r;
+        r.technique = "environment";
+        r.name = "pbr mirror (source cube 128, k=4)";
+        r.settings = {{"map", "pbr specular cube"}, {"size", 128}, {"samples_k", 4}, {"knob", "method"}};
+        PlanOptions pbr = plan;
+        pbr.lighting = LightingMode::Pbr;
+        run.run(
+            r,
+            [&] {
+                scene::Scene s = mirrorSphereScene(true, 128, 1, MapFormat::RGBA16F, slices);
+                scene::Material& m = s.materials[0];
+                m.texgen.reset();
+                m.unlit = false;
+                m.metallic = 1.0f;
+                m.roughness = 0.0f;
+                m.baseColorFactor = glm::vec4(1.0f);
+                s.environment->cubeMapSize = 0;
+                return s;
+            },
+            pbr, render, ref, ErrorSpace::Display, true);
     }
 
     // ---- texture shading: per vertex vs per pixel on several densities, table size and format ----
