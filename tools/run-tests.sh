@@ -22,5 +22,5 @@ ctest --output-on-failure -j"$(nproc)" --timeout 600 --output-junit "$root/build
 python3 "$root/tests/runners/check-test-run.py" "$root/build/ctest-junit.xml" || status=1
 [ "$status" -eq 0 ] || exit "$status"
 # Bad-input corpus under AddressSanitizer + UndefinedBehaviorSanitizer, the render tests again
-# with synchronization validation, and a bounded fuzzing run (README, "Bad input and robustness").
+# with synchronization validation, and a bounded fuzzing run (docs/robustness.md).
 bash "$root/tests/runners/run-robustness.sh"

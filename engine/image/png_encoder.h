@@ -2,7 +2,7 @@
 // PNG encoding (8-bit RGBA, lossless) with libspng, row by row: a caller that produces the
 // image in bands (a readback through a small staging buffer) never holds a whole copy of it.
 // Speed over size: zlib's fastest level and no row filter (the choice and its figures are in
-// README.md, Benchmarks).
+// docs/benchmarks.md, "PNG output").
 #include <cstdint>
 #include <cstdio>
 #include <memory>

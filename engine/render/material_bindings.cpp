@@ -12,7 +12,7 @@ namespace obscura {
 using scene::GeneratedMap;
 namespace {
 
-// glTF metallic-roughness onto the GL lighting equation (README, "Lighting"):
+// glTF metallic-roughness onto the GL lighting equation (docs/lighting.md):
 // kd = base (1 - metallic), ks = mix(0.04, base, metallic), n = 2 / alpha^2 - 2 with
 // alpha = roughness^2 (the Blinn-Phong exponent matching a Beckmann lobe), clamped to [1, 10^4].
 void convertMaterial(const scene::Material& m, GpuMaterialData& out) {

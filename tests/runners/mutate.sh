@@ -20,7 +20,7 @@
 # named tests, restores the file. A mutant is killed when a named test fails; survived when all
 # pass; "build error" when the change does not compile (a broken mutant, not a kill).
 # Prints a Markdown table and writes it to $OBSCURA_MUTATE_DIR/mutation-report.md.
-# Not part of CI: a full run takes tens of minutes (README, "Mutation testing").
+# Not part of CI: a full run takes tens of minutes (docs/testing.md, "Mutation testing").
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 scratch="${OBSCURA_MUTATE_DIR:-$root/build-mutate/tree}"

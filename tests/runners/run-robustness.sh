@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The robustness runs of README "Bad input and robustness", after tools/run-tests.sh (which
+# The robustness runs of docs/robustness.md, after tools/run-tests.sh (which
 # builds build/ and installs the packages):
 #   asan  the loader and robustness tests, the fault tests (tests/faults: failing writes, the
 #         shader cache, interrupted batches, device faults), and the obscura-render they run,

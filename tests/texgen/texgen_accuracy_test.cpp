@@ -2,7 +2,7 @@
 // device) against the double-precision CPU reference (tools/cpu_reference/texgen_reference.h).
 //
 // Error bounds, per output, with the reference evaluated on the exact float32 inputs the
-// shader received (README, "Texgen accuracy"):
+// shader received (docs/texgen-accuracy.md):
 //   OBJECT_LINEAR, EYE_LINEAR     |g - g_ref| <= 4e-7 * sum_i |p_i x_i|   (relative to the terms,
 //                                 about 3 float ulps; a dot product's rounding is relative to them)
 //   REFLECTION_MAP, NORMAL_MAP    |g - g_ref| <= 1e-6                     (unit-range outputs)

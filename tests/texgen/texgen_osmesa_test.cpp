@@ -8,7 +8,7 @@
 // Negative controls: every case and scene again with GL's textures shifted by a quarter (the
 // same colours at the wrong coordinates) must fail the same comparison.
 //
-// Bound (README, "Texgen accuracy"): per-channel |d| in 0..255; every case must reach
+// Bound (docs/texgen-accuracy.md): per-channel |d| in 0..255; every case must reach
 // mean(d) <= 0.1, at most 0.1 % of pixels with a channel d > 8, and PSNR >= 40 dB.
 // Both sides sample only level 0 (LINEAR filters, no mips), so no mip-generation difference
 // enters; what is left is float rounding of texture coordinates and edge pixels.

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     app.add_option("--samples", options.samples, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1u, 2u, 4u, 8u}));
     app.add_option("--frames", options.frames, "render N frames (after the script), then exit")->check(CLI::PositiveNumber);
     app.add_option("--screenshot", options.screenshot, "with --frames or --script: write the last frame as PNG");
-    app.add_option("--script", options.script, "commands to run (camera path, keys, resizes); see README");
+    app.add_option("--script", options.script, "commands to run (camera path, keys, resizes); see docs/viewer.md");
     app.add_option("--color", color, "colour handling: srgb (glTF) or legacy (no sRGB anywhere, as OpenGL 2.1)")
         ->check(CLI::IsMember({"srgb", "legacy"}));
     app.add_option("--lighting", lighting,

@@ -1,6 +1,6 @@
 #pragma once
 // Scripted input for tests and demos (--script FILE): one command per line, '#' starts a
-// comment. Commands (README, "Viewer"):
+// comment. Commands (docs/viewer.md):
 //   frame [N]          render and present N frames (default 1)
 //   orbit YAW PITCH    orbit the camera, degrees
 //   pan DX DY          pan, in window pixels (as a mouse drag)
