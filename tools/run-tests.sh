@@ -13,6 +13,10 @@ fi
 if [ ! -d "$root/build/node_modules/mocha-junit-reporter" ]; then
   npm install --silent --no-audit --no-fund --prefix "$root/build" mocha-junit-reporter@2.2.1
 fi
+# ajv checks the OBSCURA_* JSON Schemas (docs/extensions/*/schema/) as an outside validator.
+if [ ! -d "$root/build/node_modules/ajv" ]; then
+  npm install --silent --no-audit --no-fund --prefix "$root/build" ajv@8.20.0
+fi
 cd "$root/build"
 # Skips are never silent: tests/runners/check-test-run.py lists every test that did not run and why,
 # and fails the run when one is not in tests/expected-skips.txt or a group of
@@ -22,5 +26,5 @@ ctest --output-on-failure -j"$(nproc)" --timeout 600 --output-junit "$root/build
 python3 "$root/tests/runners/check-test-run.py" "$root/build/ctest-junit.xml" || status=1
 [ "$status" -eq 0 ] || exit "$status"
 # Bad-input corpus under AddressSanitizer + UndefinedBehaviorSanitizer, the render tests again
-# with synchronization validation, and a bounded fuzzing run (README, "Bad input and robustness").
+# with synchronization validation, and a bounded fuzzing run (docs/robustness.md).
 bash "$root/tests/runners/run-robustness.sh"
