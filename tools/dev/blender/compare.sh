@@ -3,7 +3,7 @@
 # Fidelity project compares real-time viewers with path tracers: the same glTF file, camera and
 # environment (Obscura's analytic sky), environment light only (the file's lights are removed:
 # the glTF importer converts KHR_lights_punctual's units by its own rule). Not part of CI (Blender
-# is 167 Debian packages); the README gives its results.
+# is 167 Debian packages); docs/lighting.md gives its results.
 #   bash tools/dev/blender/compare.sh [SCENE.gltf ...]     default: the pbr samples of tests/data/pbr
 # Needs: apt-get install --no-install-recommends blender python3-numpy (the importer and the sky use numpy);
 # the built obscura-render.

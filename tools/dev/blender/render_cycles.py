@@ -1,7 +1,7 @@
 """Blender (Debian 12's 3.4) side of tools/dev/blender/compare.sh: renders a glTF file with Cycles
 on the CPU under Obscura's analytic sky, as an outside answer to the pbr lighting mode.
     blender -b --factory-startup --python render_cycles.py -- SCENE.gltf OUT.hdr WIDTH HEIGHT SAMPLES
-What is set, and why (../../../README.md, "Checked against an outside renderer"):
+What is set, and why (docs/lighting.md, "Checked against an outside renderer: Blender's Cycles"):
 - the sky of docs/scene-format.md written into an equirectangular float image in Blender's own
   mapping (u = 0.5 - atan2(Y, X) / 2 pi, v = 0.5 + elevation / pi, Z up; the glTF importer maps
   glTF (x, y, z) to Blender (x, -z, y)), packed, not saved (a saved float image came back
