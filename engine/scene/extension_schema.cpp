@@ -182,7 +182,8 @@ void validateExtension(const json& value, const std::string& extension, const st
         if (startsWith(d, "Failed to validate against schema associated with property") ||
             startsWith(d, "Failed to validate item #") || startsWith(d, "Failed to validate against additional properties") ||
             startsWith(d, "Failed to validate against a conditional schema") ||
-            startsWith(d, "Failed to validate against dependent schema") || startsWith(d, "Failed to validate against child schema #"))
+            startsWith(d, "Failed to validate against dependent schema") ||
+            startsWith(d, "Failed to validate against child schema #"))
             continue;
         // The context: "<root>", then "[key]" or "[index]" per step.
         std::vector<std::string> steps;
@@ -246,8 +247,8 @@ void validateExtension(const json& value, const std::string& extension, const st
                 message = where + ": " + (node ? ruleOf(*node, false) : d) + (v ? ", got " + v->dump() : "");
             }
         } else {
-            const bool typeError = startsWith(d, "Value type not permitted") ||
-                                   (node && node->contains("enum") && v && !v->is_string());
+            const bool typeError =
+                startsWith(d, "Value type not permitted") || (node && node->contains("enum") && v && !v->is_string());
             std::string rule = node ? ruleOf(*node, typeError) : d;
             std::string got = v ? v->dump() : "";
             if (got.size() > 60) got = got.substr(0, 57) + "...";
