@@ -31,6 +31,12 @@ TEST(PbrDefaults, PlainFilesAreLitInPbrAndObscuraScenesInFragment) {
         gl.lighting = LightingMode::Gl;
         EXPECT_TRUE(buildRenderPlan(s, gl).maps.empty()) << path << ": gl mode builds no image-based light";
     }
+    // The loader reads every material input of the all-textures sample.
+    const scene::Scene all = load("tests/data/pbr/all_textures.gltf");
+    ASSERT_EQ(all.materials.size(), 1u);
+    EXPECT_FLOAT_EQ(all.materials[0].emissiveStrength, 2.0f); // KHR_materials_emissive_strength
+    EXPECT_TRUE(all.materials[0].metallicRoughnessTexture && all.materials[0].occlusionTexture &&
+                all.materials[0].emissiveTexture && all.materials[0].normalTexture);
     const scene::Scene showcase = load("scenes/showcase.gltf");
     const RenderPlan plan = buildRenderPlan(showcase, {});
     EXPECT_EQ(plan.lighting, LightingMode::Fragment);
