@@ -15,17 +15,25 @@
 #include "raytrace.glsl"
 #endif
 
+#ifdef VARYING_EYE_POSITION
 layout(location = 0) in vec3 inEyePosition;
+#endif
+#ifdef VARYING_EYE_NORMAL
 layout(location = 1) in vec3 inEyeNormal;
+#endif
+#ifdef VARYING_TEXCOORD
 layout(location = 2) in vec4 inTexcoord; // xy: base colour UV, zw: TEXCOORD_0
-layout(location = 3) in vec4 inColor;
+#endif
+#ifdef VARYING_COLOR
+layout(location = 3) in vec4 inColor; // baseColorFactor x vertex colour
+#endif
 #if defined(TEXGEN) && !defined(TEXGEN_PER_FRAGMENT)
 layout(location = 4) in vec4 inEffectCoord;
 #endif
 #ifdef TEXGEN_PER_FRAGMENT
 layout(location = 7) in vec4 inObjectPosition;
 #endif
-#ifdef NORMAL_TEXTURE
+#ifdef VARYING_EYE_TANGENT
 layout(location = 5) in vec4 inEyeTangent;
 #endif
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
@@ -90,9 +98,10 @@ vec4 combine(vec4 Cf, vec4 Ct) {
 
 // The normal lighting and texture shading use: the interpolated normal, flipped on back faces
 // (glTF double-sided), then perturbed by the normal texture or Blinn's bump mapping.
+#ifdef VARYING_EYE_NORMAL
 vec3 shadingNormal() {
     vec3 N = normalizeModerate(inEyeNormal, vec3(0.0, 0.0, 1.0), gl_FrontFacing ? 1.0 : -1.0);
-#ifdef NORMAL_TEXTURE
+#ifdef VARYING_EYE_TANGENT
     vec3 T = safeNormalize(inEyeTangent.xyz - N * dot(N, inEyeTangent.xyz), vec3(1.0, 0.0, 0.0));
     vec3 B = cross(N, T) * (inEyeTangent.w < 0.0 ? -1.0 : 1.0);
     vec3 tn = texture(detailTexture, inTexcoord.zw).xyz * 2.0 - 1.0;
@@ -104,6 +113,7 @@ vec3 shadingNormal() {
 #endif
     return N;
 }
+#endif
 
 #ifdef RAY_TRACED
 // OBSCURA_texgen "rayTraced": the exact mirror reflection. r = reflect(u, n) in eye space with
@@ -121,7 +131,11 @@ vec3 rayTracedReflection() {
 #endif
 
 void main() {
-    vec4 base = material.baseColorFactor * inColor;
+#ifdef VARYING_COLOR
+    vec4 base = inColor;
+#else
+    vec4 base = vec4(1.0); // lit per vertex (LIGHTING_GL): the colour comes with inFrontColor
+#endif
 #ifdef HAS_BASE_COLOR_TEXTURE
     vec4 baseTexel = texture(baseColorTexture, inTexcoord.xy);
     base *= baseTexel;
@@ -130,7 +144,7 @@ void main() {
     if (base.a < material.emissiveAlphaCutoff.a) discard;
 #endif
     vec4 color = base;
-#if defined(LIT) || defined(TEXTURE_SHADING) || defined(DEBUG_EYE_NORMAL) || defined(TEXGEN_PER_FRAGMENT)
+#ifdef VARYING_EYE_NORMAL
     vec3 N = shadingNormal(); // texgen, in the vertex shader, uses the normal as given (GL)
 #endif
 #ifdef LIGHTING_PER_FRAGMENT

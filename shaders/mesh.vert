@@ -16,22 +16,33 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
 layout(location = 3) in vec4 inColor;
 layout(location = 4) in vec4 inTangent;
-// Per instance (EXT_mesh_gpu_instancing; identity for ordinary nodes): the transform before
-// draw.modelView, and its inverse transpose for normals.
+#ifdef INSTANCED
+// Per instance (EXT_mesh_gpu_instancing; identity for ordinary nodes drawn by the same
+// pipeline): the transform before draw.modelView, and its inverse transpose for normals.
 layout(location = 5) in mat4 inInstanceLocal;
 layout(location = 9) in mat3 inInstanceNormal;
+#endif
 
+// Only the outputs the variant's fragment stage reads (variants.glsl, VARYING_*).
+#ifdef VARYING_EYE_POSITION
 layout(location = 0) out vec3 outEyePosition;
+#endif
+#ifdef VARYING_EYE_NORMAL
 layout(location = 1) out vec3 outEyeNormal;
+#endif
+#ifdef VARYING_TEXCOORD
 layout(location = 2) out vec4 outTexcoord; // xy: base colour UV (KHR_texture_transform), zw: TEXCOORD_0
-layout(location = 3) out vec4 outColor;
+#endif
+#ifdef VARYING_COLOR
+layout(location = 3) out vec4 outColor; // baseColorFactor x vertex colour
+#endif
 #if defined(TEXGEN) && !defined(TEXGEN_PER_FRAGMENT)
 layout(location = 4) out vec4 outEffectCoord; // (s, t, r, q) after the texture matrix
 #endif
 #ifdef TEXGEN_PER_FRAGMENT
 layout(location = 7) out vec4 outObjectPosition;
 #endif
-#ifdef NORMAL_TEXTURE
+#ifdef VARYING_EYE_TANGENT
 layout(location = 5) out vec4 outEyeTangent;
 #endif
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
@@ -54,20 +65,35 @@ layout(location = 13) flat out vec3 outEyeToWorld[3]; // locations 13-15
 
 void main() {
     vec4 objectPosition = vec4(inPosition, 1.0);
+#ifdef INSTANCED
     vec4 eyePosition = draw.modelView * (inInstanceLocal * objectPosition);
     vec3 eyeNormal = mat3(draw.normalMatrix) * (inInstanceNormal * inNormal);
+    vec3 objectTangent = mat3(inInstanceLocal) * inTangent.xyz;
+#else
+    vec4 eyePosition = draw.modelView * objectPosition;
+    vec3 eyeNormal = mat3(draw.normalMatrix) * inNormal;
+    vec3 objectTangent = inTangent.xyz;
+#endif
     gl_Position = frame.projection * eyePosition;
+#ifdef VARYING_EYE_POSITION
     outEyePosition = eyePosition.xyz;
+#endif
+#ifdef VARYING_EYE_NORMAL
     outEyeNormal = eyeNormal;
+#endif
+#ifdef VARYING_TEXCOORD
     outTexcoord = vec4((material.baseColorUvTransform * vec4(inTexcoord, 1.0, 0.0)).xy, inTexcoord);
-#ifdef NORMAL_TEXTURE
-    outEyeTangent = vec4(mat3(draw.modelView) * (mat3(inInstanceLocal) * inTangent.xyz), inTangent.w);
+#endif
+#ifdef VARYING_EYE_TANGENT
+    outEyeTangent = vec4(mat3(draw.modelView) * objectTangent, inTangent.w);
 #endif
 #if defined(TEXTURE_SHADING) && defined(SHADING_PER_VERTEX)
     outShadingCoord = textureShadingCoordinates(eyePosition.xyz, safeNormalize(eyeNormal, vec3(0.0, 0.0, 1.0)),
                                                 TEXTURE_SHADING);
 #endif
-    outColor = inColor;
+#ifdef VARYING_COLOR
+    outColor = material.baseColorFactor * inColor; // per vertex: the fragment stage reads no uniform for it
+#endif
 #ifdef LIGHTING_GL
     vec3 litNormal = safeNormalize(eyeNormal, vec3(0.0, 0.0, 1.0)); // GL_NORMALIZE
     vec4 base = material.baseColorFactor * inColor;

@@ -25,7 +25,7 @@ VkFormat targetFormat(const RenderPlan& plan, const RenderOptions& options) {
 
 FrameRenderer::FrameRenderer(SceneResources& resources, const RenderOptions& options)
     : ctx_(resources.context()), resources_(resources), floatTarget_(options.floatTarget),
-      bgraTarget_(options.bgraTarget && !options.floatTarget), timer_(ctx_, 16) {
+      bgraTarget_(options.bgraTarget && !options.floatTarget), drawOrdering_(options.drawOrdering), timer_(ctx_, 16) {
     const RenderPlan& plan = resources.plan();
     scene::Background background = plan.background;
     if (options.background) background = {scene::Background::Kind::Color, *options.background};
@@ -105,9 +105,9 @@ void FrameRenderer::recordScenePass(VkCommandBuffer cmd) {
     // meshes over both.
     const VkExtent2D extent{target_.width, target_.height};
     const SceneDraws& draws = resources_.draws();
-    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Opaque});
+    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Opaque, .ordering = drawOrdering_});
     if (background_) background_->record(cmd, view_, extent);
-    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Blended});
+    draws.record(cmd, view_, frame_.set(), pipelines_, extent, {.groups = DrawGroups::Blended, .ordering = drawOrdering_});
     vkCmdEndRendering(cmd);
     transitionImage(cmd, target_.color,
                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorOut,

@@ -31,6 +31,7 @@ struct RenderOptions {
     // A clear colour (linear) replacing the plan's background (the bench masks its clear
     // colour); unset: the plan's background (render_plan.h).
     std::optional<glm::vec4> background;
+    DrawOrdering drawOrdering; // the scene pass's order and culling (scene_draws.h)
 };
 
 // What rendering created and did, for --stats and the steady-state checks.
@@ -77,6 +78,7 @@ private:
     VulkanContext& ctx_;
     SceneResources& resources_;
     bool floatTarget_ = false, bgraTarget_ = false;
+    DrawOrdering drawOrdering_;
     glm::vec4 clearColor_{0};
     RenderTarget target_;
     ViewSetup view_;

@@ -1,6 +1,7 @@
 #include "render/gpu_scene.h"
 
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "image/mip_chain.h"
@@ -16,6 +17,21 @@ std::vector<size_t> levelOffsets(const std::vector<MipLevel>& levels) {
     std::vector<size_t> offsets;
     for (const MipLevel& l : levels) offsets.push_back(l.offset);
     return offsets;
+}
+
+// An instanced batch's bounds: the box around its primitive's box moved by each instance's
+// transform (elements first .. first + count of the instance data).
+void batchBounds(const std::vector<GpuInstance>& instances, uint32_t first, uint32_t count, DrawItem& d) {
+    const glm::vec3 lo = d.boundsMin, hi = d.boundsMax;
+    d.boundsMin = glm::vec3(std::numeric_limits<float>::max());
+    d.boundsMax = glm::vec3(-std::numeric_limits<float>::max());
+    for (uint32_t k = first; k < first + count; ++k)
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+            const glm::vec3 p(instances[k].local * glm::vec4(corner, 1.0f));
+            d.boundsMin = glm::min(d.boundsMin, p);
+            d.boundsMax = glm::max(d.boundsMax, p);
+        }
 }
 } // namespace
 
@@ -68,8 +84,12 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
         const auto& prims = scene.meshes[inst.mesh].primitives;
         for (size_t p = 0; p < prims.size(); ++p) {
             const Range& r = ranges[inst.mesh][p];
-            draws_.push_back({r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i), count, first,
-                              (prims[p].boundsMin + prims[p].boundsMax) * 0.5f});
+            DrawItem d{r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i), count, first,
+                       (prims[p].boundsMin + prims[p].boundsMax) * 0.5f};
+            d.boundsMin = prims[p].boundsMin;
+            d.boundsMax = prims[p].boundsMax;
+            if (inst.batch >= 0) batchBounds(instanceData, first, count, d);
+            draws_.push_back(d);
             if (count > 1) {
                 instancedDraws_++;
                 instancesInInstancedDraws_ += count;

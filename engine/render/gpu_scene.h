@@ -26,7 +26,10 @@ struct DrawItem {
     int material = -1;
     int instance = 0;                              // Scene::instances index (the first of an instanced batch)
     uint32_t instanceCount = 1, firstInstance = 0; // elements of instanceBuffer()
-    glm::vec3 localCenter{0};                      // for back-to-front sorting of blended draws
+    glm::vec3 localCenter{0};                      // for the front-to-back and back-to-front orders
+    // Bounds in drawWorld()'s space: the primitive's, or for an instanced batch the union of its
+    // instances' (for culling draws outside the view).
+    glm::vec3 boundsMin{0}, boundsMax{0};
 };
 
 // The matrix a draw's modelView starts from: the node's, for an instanced batch (each

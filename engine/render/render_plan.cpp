@@ -87,6 +87,7 @@ ShaderDefines MaterialFeatures::defines() const {
     if (rayTraced) d.push_back({"RAY_TRACED"});
     if (debug == DebugOutput::EyeNormal) d.push_back({"DEBUG_EYE_NORMAL"});
     if (debug == DebugOutput::ConstantColor) d.push_back({"DEBUG_CONSTANT_COLOR"});
+    if (instanced) d.push_back({"INSTANCED"});
     return d;
 }
 
@@ -118,6 +119,7 @@ std::string MaterialFeatures::name() const {
     if (rayTraced) n += "+rayTraced";
     if (debug == DebugOutput::EyeNormal) n += "+debugEyeNormal";
     if (debug == DebugOutput::ConstantColor) n += "+debugConstantColor";
+    if (instanced) n += "+instanced";
     if (toneMap == ToneMap::KhrPbrNeutral) n += "+toneMap(khr-pbr-neutral)";
     return n;
 }
@@ -337,15 +339,19 @@ RenderPlan buildRenderPlan(const scene::Scene& scene, const PlanOptions& options
     plan.lighting = options.lighting ? *options.lighting : defaultLightingMode(scene);
 
     // Only materials that some drawn primitive uses are planned.
-    std::vector<char> used(scene.materials.size() + 1, 0);
+    std::vector<char> used(scene.materials.size() + 1, 0), instanced(scene.materials.size() + 1, 0);
     for (const auto& inst : scene.instances)
-        for (const auto& prim : scene.meshes[inst.mesh].primitives) used[size_t(prim.material + 1)] = 1;
+        for (const auto& prim : scene.meshes[inst.mesh].primitives) {
+            used[size_t(prim.material + 1)] = 1;
+            if (inst.batch >= 0) instanced[size_t(prim.material + 1)] = 1;
+        }
 
     for (int material = -1; material < int(scene.materials.size()); ++material) {
         if (!used[size_t(material + 1)]) continue;
         const scene::Material& m = scene::materialOf(scene, material);
         checkCombination(scene, m, material);
-        const MaterialFeatures features = featuresOf(scene, m, options, plan.lighting);
+        MaterialFeatures features = featuresOf(scene, m, options, plan.lighting);
+        features.instanced = instanced[size_t(material + 1)] != 0;
         auto [it, inserted] = byFeatures.emplace(features, int(plan.pipelines.size()));
         if (inserted) {
             ShaderDefines defines = features.defines();

@@ -75,6 +75,9 @@ struct MaterialFeatures {
     bool rayTraced = false; // OBSCURA_texgen generated "rayTraced": the reflection traced per pixel
     DebugOutput debug = DebugOutput::None;
     int bumpDifferences = 0;
+    // Drawn with EXT_mesh_gpu_instancing somewhere: the vertex stage reads each instance's
+    // transform (otherwise the pipeline has no per-instance attributes to fetch).
+    bool instanced = false;
 
     auto operator<=>(const MaterialFeatures&) const = default;
     ShaderDefines defines() const;

@@ -58,8 +58,11 @@ MeshPipelines SceneDraws::createPipelines(const DrawTargetFormat& format) {
             {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color)},
             {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
         };
-        for (uint32_t c = 0; c < 7; ++c) // GpuInstance: local (4 columns), then the normal matrix's 3
-            desc.vertexAttributes.push_back({5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))});
+        if (planned.features.instanced) // GpuInstance: local (4 columns), then the normal matrix's 3
+            for (uint32_t c = 0; c < 7; ++c)
+                desc.vertexAttributes.push_back({5 + c, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(c * sizeof(glm::vec4))});
+        else // no per-instance attributes: nothing for the vertex stage to fetch per instance
+            desc.vertexBindings.pop_back();
         desc.layout = pipelineLayout_;
         desc.colorFormat = format.color;
         desc.depthFormat = format.depth;
@@ -116,6 +119,23 @@ GpuFrameData SceneDraws::frameData(const ViewSetup& view, const std::vector<scen
     return data;
 }
 
+bool boxOutsideFrustum(const glm::dmat4& toClip, const glm::vec3& boxMin, const glm::vec3& boxMax) {
+    // Clip space: -w <= x, y <= w and 0 <= z <= w. Linear in the homogeneous corner, so the test
+    // holds for corners behind the eye (w < 0) too.
+    glm::dvec4 corners[8];
+    for (int c = 0; c < 8; ++c)
+        corners[c] = toClip * glm::dvec4((c & 1) ? boxMax.x : boxMin.x, (c & 2) ? boxMax.y : boxMin.y,
+                                         (c & 4) ? boxMax.z : boxMin.z, 1.0);
+    auto allOutside = [&](auto outside) {
+        for (const auto& p : corners)
+            if (!outside(p)) return false;
+        return true;
+    };
+    return allOutside([](const glm::dvec4& p) { return p.x < -p.w; }) || allOutside([](const glm::dvec4& p) { return p.x > p.w; }) ||
+           allOutside([](const glm::dvec4& p) { return p.y < -p.w; }) || allOutside([](const glm::dvec4& p) { return p.y > p.w; }) ||
+           allOutside([](const glm::dvec4& p) { return p.z < 0.0; }) || allOutside([](const glm::dvec4& p) { return p.z > p.w; });
+}
+
 std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan& plan, const std::vector<DrawItem>& draws,
                                     const ViewSetup& view, const DrawFilter& filter) {
     std::vector<OrderedDraw> order;
@@ -132,16 +152,22 @@ std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan&
         const int pipeline = plan.pipelineOf(d.material);
         const bool blend = scene::materialOf(scene, d.material).alphaMode == scene::AlphaMode::Blend;
         if (blend ? filter.groups == DrawGroups::Opaque : filter.groups == DrawGroups::Blended) continue;
-        const glm::dvec4 eye =
-            view.view * glm::dmat4(drawWorld(scene.instances[size_t(d.instance)])) * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
+        const glm::dmat4 modelView = view.view * glm::dmat4(drawWorld(scene.instances[size_t(d.instance)]));
+        if (filter.ordering.cullOutsideView &&
+            boxOutsideFrustum(glm::dmat4(view.projection) * modelView, d.boundsMin, d.boundsMax))
+            continue;
+        const glm::dvec4 eye = modelView * glm::dvec4(glm::dvec3(d.localCenter), 1.0);
         order.push_back({&d, eye.z, blend, pipeline});
     }
     // Opaque and masked first, front to back (the depth test then rejects the fragments they
     // hide before those run their shader; equal depths grouped by pipeline); blended last, back
     // to front. Stable: equal keys keep the scene's order.
-    std::stable_sort(order.begin(), order.end(), [](const OrderedDraw& a, const OrderedDraw& b) {
+    const DrawOrdering ordering = filter.ordering;
+    std::stable_sort(order.begin(), order.end(), [ordering](const OrderedDraw& a, const OrderedDraw& b) {
         if (a.blend != b.blend) return !a.blend;
-        if (a.blend) return a.depth < b.depth;            // back to front
+        if (a.blend) return a.depth < b.depth; // back to front
+        if (ordering.byPipeline && a.pipeline != b.pipeline) return a.pipeline < b.pipeline;
+        if (!ordering.frontToBack) return false;          // the scene's order
         if (a.depth != b.depth) return a.depth > b.depth; // front to back
         return a.pipeline < b.pipeline;
     });

@@ -39,12 +39,25 @@ using MeshPipelines = std::vector<Unique<VkPipeline>>;
 // background between the two.
 enum class DrawGroups { OpaqueAndBlended, Opaque, Blended };
 
+// What the draws' order and culling do that a GL program drawing in the file's order does not
+// (each on by default; obscura-bench --perf turns each off to measure what it buys).
+struct DrawOrdering {
+    bool frontToBack = true;     // opaque and masked draws nearest first (else in the scene's order)
+    bool byPipeline = false;     // opaque ones grouped by pipeline first (fewer binds), front to back within
+    bool cullOutsideView = true; // draws whose bounds lie wholly outside the view's frustum are not recorded
+};
+
 // Draws left out (the scene cube leaves out what would see itself).
 struct DrawFilter {
     int skipNode = -1;                // the glTF node whose meshes are not drawn
     bool skipEnvironmentMaps = false; // nor materials sampling maps built from the environment (pbr's included)
     DrawGroups groups = DrawGroups::OpaqueAndBlended;
+    DrawOrdering ordering;
 };
+
+// Whether a box (in the space `toClip` takes to Vulkan clip space) lies wholly outside one
+// plane of the view frustum: then nothing of it can be drawn.
+bool boxOutsideFrustum(const glm::dmat4& toClip, const glm::vec3& boxMin, const glm::vec3& boxMax);
 
 // A draw in the order SceneDraws::record draws it.
 struct OrderedDraw {
@@ -54,8 +67,9 @@ struct OrderedDraw {
     int pipeline = -1; // RenderPlan::pipelines index
 };
 
-// The draws of `filter`, opaque and masked ones front to back (equal depths by pipeline), then
-// blended ones back to front; equal keys keep the order of `draws`.
+// The draws of `filter` (culled against the view's frustum), opaque and masked ones front to
+// back (equal depths by pipeline; by pipeline first with `ordering.byPipeline`), then blended
+// ones back to front; equal keys keep the order of `draws`.
 std::vector<OrderedDraw> orderDraws(const scene::Scene& scene, const RenderPlan& plan, const std::vector<DrawItem>& draws,
                                     const ViewSetup& view, const DrawFilter& filter);
 

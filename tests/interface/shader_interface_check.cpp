@@ -150,10 +150,12 @@ int main() {
         std::erase_if(frag.offsets, [](const auto& kv) { return kv.first.rfind("material.", 0) != 0; });
         frag.blockSizes = {{"MaterialBlock", int(sizeof(GpuMaterialData))}};
         cases.push_back({"mesh.frag", EShLangFragment, all, frag});
-        // the per-pixel lit variant reads the frame block in the fragment shader
+        // the per-pixel lit variant reads the frame block in the fragment shader (its material
+        // colour and constants come from the vertex stage: no material member is read per pixel)
         Expected lit = meshExpectations();
-        std::erase_if(lit.offsets, [](const auto& kv) { return kv.first.rfind("draw.", 0) == 0; });
+        std::erase_if(lit.offsets, [](const auto& kv) { return kv.first.rfind("frame.", 0) != 0; });
         lit.blockSizes.erase("DrawBlock");
+        lit.blockSizes.erase("MaterialBlock");
         cases.push_back({"mesh.frag", EShLangFragment, {"LIT 1", "HAS_BASE_COLOR_TEXTURE 1"}, lit});
     }
     {
