@@ -84,8 +84,8 @@ GpuScene::GpuScene(VulkanContext& ctx, CommandRunner& runner, const scene::Scene
         const auto& prims = scene.meshes[inst.mesh].primitives;
         for (size_t p = 0; p < prims.size(); ++p) {
             const Range& r = ranges[inst.mesh][p];
-            DrawItem d{r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material, int(i), count, first,
-                       (prims[p].boundsMin + prims[p].boundsMax) * 0.5f};
+            DrawItem d{r.firstIndex, r.indexCount, r.vertexOffset, prims[p].material,
+                       int(i),       count,        first,          (prims[p].boundsMin + prims[p].boundsMax) * 0.5f};
             d.boundsMin = prims[p].boundsMin;
             d.boundsMax = prims[p].boundsMax;
             if (inst.batch >= 0) batchBounds(instanceData, first, count, d);

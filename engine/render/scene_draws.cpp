@@ -124,15 +124,17 @@ bool boxOutsideFrustum(const glm::dmat4& toClip, const glm::vec3& boxMin, const 
     // holds for corners behind the eye (w < 0) too.
     glm::dvec4 corners[8];
     for (int c = 0; c < 8; ++c)
-        corners[c] = toClip * glm::dvec4((c & 1) ? boxMax.x : boxMin.x, (c & 2) ? boxMax.y : boxMin.y,
-                                         (c & 4) ? boxMax.z : boxMin.z, 1.0);
+        corners[c] =
+            toClip * glm::dvec4((c & 1) ? boxMax.x : boxMin.x, (c & 2) ? boxMax.y : boxMin.y, (c & 4) ? boxMax.z : boxMin.z, 1.0);
     auto allOutside = [&](auto outside) {
         for (const auto& p : corners)
             if (!outside(p)) return false;
         return true;
     };
-    return allOutside([](const glm::dvec4& p) { return p.x < -p.w; }) || allOutside([](const glm::dvec4& p) { return p.x > p.w; }) ||
-           allOutside([](const glm::dvec4& p) { return p.y < -p.w; }) || allOutside([](const glm::dvec4& p) { return p.y > p.w; }) ||
+    return allOutside([](const glm::dvec4& p) { return p.x < -p.w; }) ||
+           allOutside([](const glm::dvec4& p) { return p.x > p.w; }) ||
+           allOutside([](const glm::dvec4& p) { return p.y < -p.w; }) ||
+           allOutside([](const glm::dvec4& p) { return p.y > p.w; }) ||
            allOutside([](const glm::dvec4& p) { return p.z < 0.0; }) || allOutside([](const glm::dvec4& p) { return p.z > p.w; });
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <mutex>
 
 #include <glslang/build_info.h>
@@ -100,20 +102,34 @@ std::vector<uint32_t> ShaderCompiler::compile(ShaderStage stage, const std::stri
     return spirv;
 }
 
-std::vector<uint32_t> ShaderCompiler::compileWithGlslang(ShaderStage stage, const std::string& file,
-                                                         const ShaderDefines& defines) {
+namespace {
+
+EShLanguage languageOf(ShaderStage stage) {
+    return stage == ShaderStage::Vertex ? EShLangVertex : stage == ShaderStage::Fragment ? EShLangFragment : EShLangCompute;
+}
+
+int sumComponents(const std::vector<StageVarying>& varyings) {
+    int n = 0;
+    for (const auto& v : varyings) n += v.components;
+    return n;
+}
+
+// A variant parsed and linked by glslang (the program is destroyed before the shader it links).
+struct LinkedGlsl {
+    std::unique_ptr<glslang::TShader> shader;
+    std::unique_ptr<glslang::TProgram> program;
+};
+
+LinkedGlsl linkGlsl(EShLanguage language, const std::string& file, const ShaderDefines& defines) {
     std::call_once(glslangInit, [] {
         glslang::InitializeProcess();
         std::atexit([] { glslang::FinalizeProcess(); });
     });
-    const EShLanguage language = stage == ShaderStage::Vertex     ? EShLangVertex
-                                 : stage == ShaderStage::Fragment ? EShLangFragment
-                                                                  : EShLangCompute;
     const std::string& source = shaderSource(file);
     std::string preamble;
     for (const auto& d : defines) preamble += "#define " + d.name + " " + d.value + "\n";
-
-    glslang::TShader shader(language);
+    LinkedGlsl out{std::make_unique<glslang::TShader>(language), std::make_unique<glslang::TProgram>()};
+    glslang::TShader& shader = *out.shader;
     const char* text = source.c_str();
     const char* names = file.c_str();
     shader.setStringsWithLengthsAndNames(&text, nullptr, &names, 1);
@@ -125,14 +141,51 @@ std::vector<uint32_t> ShaderCompiler::compileWithGlslang(ShaderStage stage, cons
     const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 460, false, messages, includer))
         throw DeviceError("GLSL compile of " + file + " [" + describeDefines(defines) + "] failed:\n" + shader.getInfoLog());
-    glslang::TProgram program;
-    program.addShader(&shader);
-    if (!program.link(messages))
-        throw DeviceError("GLSL link of " + file + " [" + describeDefines(defines) + "] failed:\n" + program.getInfoLog());
+    out.program->addShader(&shader);
+    if (!out.program->link(messages))
+        throw DeviceError("GLSL link of " + file + " [" + describeDefines(defines) + "] failed:\n" + out.program->getInfoLog());
+    return out;
+}
+
+std::vector<StageVarying> activeVaryings(int count, const std::function<const glslang::TObjectReflection&(int)>& get) {
+    std::vector<StageVarying> out;
+    for (int i = 0; i < count; ++i) {
+        const glslang::TObjectReflection& r = get(i);
+        if (!r.getType() || r.name.rfind("gl_", 0) == 0 || r.getType()->isBuiltIn() ||
+            r.getType()->getBasicType() == glslang::EbtBlock)
+            continue; // gl_Position and its gl_PerVertex block (the mesh stages pass no other block)
+        const glslang::TQualifier& q = r.getType()->getQualifier();
+        out.push_back({r.name, q.hasLocation() ? int(q.layoutLocation) : -1, r.getType()->computeNumComponents(), bool(q.flat)});
+    }
+    return out;
+}
+
+} // namespace
+
+int StageInterface::outputComponents() const { return sumComponents(outputs); }
+int StageInterface::inputComponents() const { return sumComponents(inputs); }
+
+StageInterface ShaderCompiler::reflectInterface(ShaderStage stage, const std::string& file, const ShaderDefines& defines) {
+    const LinkedGlsl linked = linkGlsl(languageOf(stage), file, defines);
+    glslang::TProgram& program = *linked.program;
+    if (!program.buildReflection(EShReflectionIntermediateIO)) // the I/O between stages, not only the program's
+        throw DeviceError("GLSL reflection of " + file + " [" + describeDefines(defines) + "] failed");
+    StageInterface result;
+    result.inputs = activeVaryings(
+        program.getNumPipeInputs(), [&](int i) -> const auto& { return program.getPipeInput(i); });
+    result.outputs = activeVaryings(
+        program.getNumPipeOutputs(), [&](int i) -> const auto& { return program.getPipeOutput(i); });
+    return result;
+}
+
+std::vector<uint32_t> ShaderCompiler::compileWithGlslang(ShaderStage stage, const std::string& file,
+                                                         const ShaderDefines& defines) {
+    const EShLanguage language = languageOf(stage);
+    const LinkedGlsl linked = linkGlsl(language, file, defines);
     std::vector<uint32_t> spirv;
     glslang::SpvOptions options;
     options.disableOptimizer = true; // spirv-opt adds compile time; lavapipe's own compiler optimises
-    glslang::GlslangToSpv(*program.getIntermediate(language), spirv, &options);
+    glslang::GlslangToSpv(*linked.program->getIntermediate(language), spirv, &options);
     return spirv;
 }
 

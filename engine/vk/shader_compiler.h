@@ -21,6 +21,20 @@ struct ShaderDefine {
 };
 using ShaderDefines = std::vector<ShaderDefine>;
 
+// One input or output between shader stages that a variant's code actually reads (inputs) or
+// writes (outputs), from glslang's reflection; built-ins (gl_*) are left out.
+struct StageVarying {
+    std::string name;
+    int location = -1;
+    int components = 0; // floats (a mat3 is 9)
+    bool flat = false;
+};
+struct StageInterface {
+    std::vector<StageVarying> inputs, outputs;
+    int outputComponents() const;
+    int inputComponents() const;
+};
+
 struct ShaderCompilerStats {
     uint32_t compiled = 0; // glslang ran
     uint32_t cached = 0;   // SPIR-V came from the cache folder
@@ -38,6 +52,8 @@ public:
     ~ShaderCompiler();
 
     std::vector<uint32_t> compile(ShaderStage stage, const std::string& file, const ShaderDefines& defines);
+    // The stage's active inputs and outputs (reflection of the GLSL; compiles, never cached).
+    StageInterface reflectInterface(ShaderStage stage, const std::string& file, const ShaderDefines& defines);
     const ShaderCompilerStats& stats() const { return stats_; }
     const std::filesystem::path& cacheDir() const { return cacheDir_; }
     // The cache key of a variant: the compiler's version, the embedded sources' hash, the file,

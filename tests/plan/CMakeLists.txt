@@ -1,1 +1,1 @@
-obscura_add_gtest(plan_tests render_plan_test.cpp draw_order_test.cpp)
+obscura_add_gtest(plan_tests render_plan_test.cpp draw_order_test.cpp varyings_test.cpp)

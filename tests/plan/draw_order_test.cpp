@@ -67,7 +67,7 @@ TEST(DrawOrder, OpaqueFrontToBackThenBlendedBackToFront) {
     // world z:    -5    -2    -3     -8     -9    -2
     const DrawScene s({0, 1, 2, 3, 0, 1}, {-5, -2, -3, -8, -9, -2});
     ASSERT_NE(s.plan.pipelineOf(0), s.plan.pipelineOf(1)) << s.plan.describe(); // textured, untextured
-    const ViewSetup ahead = perspective(); // the eye at the origin, looking down -z
+    const ViewSetup ahead = perspective();                                      // the eye at the origin, looking down -z
     // Opaque nearest first: 1 and 5 (z -2, one pipeline, the scene's order), 0 (-5), 4 (-9);
     // blended farthest first: 3 (-8), 2 (-3).
     EXPECT_EQ(s.order(ahead), (std::vector<int>{1, 5, 0, 4, 3, 2}));
@@ -115,17 +115,18 @@ TEST(DrawOrder, DrawsOutsideTheViewAreCulled) {
 TEST(DrawOrder, BoxOutsideFrustumAgainstEachPlane) {
     const glm::dmat4 toClip = glm::dmat4(vulkanPerspective(1.0472f, 1.0f, 0.1f, 100.0f));
     const auto box = [&](glm::vec3 c, float r) { return boxOutsideFrustum(toClip, c - glm::vec3(r), c + glm::vec3(r)); };
-    EXPECT_FALSE(box({0, 0, -10}, 1));   // ahead
-    EXPECT_TRUE(box({0, 0, 10}, 1));     // behind the eye
+    EXPECT_FALSE(box({0, 0, -10}, 1));        // ahead
+    EXPECT_TRUE(box({0, 0, 10}, 1));          // behind the eye
     EXPECT_TRUE(box({0, 0, -0.01f}, 0.005f)); // before the near plane
-    EXPECT_TRUE(box({0, 0, -200}, 1));   // past the far plane
-    // The half-angle is 30 degrees: at z = -10 the view reaches x = +-5.77.
-    EXPECT_FALSE(box({6.5f, 0, -10}, 1)); // its left side at 5.5 is inside
-    EXPECT_TRUE(box({7.0f, 0, -10}, 1));  // its left side at 6.0 is outside
-    EXPECT_TRUE(box({-7.0f, 0, -10}, 1));
-    EXPECT_TRUE(box({0, 7.0f, -10}, 1));
-    EXPECT_TRUE(box({0, -7.0f, -10}, 1));
-    EXPECT_FALSE(box({0, 0, 0}, 50));    // round the eye: corners on both sides of every plane
+    EXPECT_TRUE(box({0, 0, -200}, 1));        // past the far plane
+    // The half-angle is 30 degrees: the boxes span z -9 .. -11, where the view reaches
+    // x = +-5.20 .. +-6.35.
+    EXPECT_FALSE(box({7.0f, 0, -10}, 1)); // its left side at 6.0 is inside at z = -11
+    EXPECT_TRUE(box({7.5f, 0, -10}, 1));  // at 6.5 it is outside everywhere
+    EXPECT_TRUE(box({-7.5f, 0, -10}, 1));
+    EXPECT_TRUE(box({0, 7.5f, -10}, 1));
+    EXPECT_TRUE(box({0, -7.5f, -10}, 1));
+    EXPECT_FALSE(box({0, 0, 0}, 50)); // round the eye: corners on both sides of every plane
 }
 
 } // namespace

@@ -3,7 +3,7 @@
 add_library(obscura_bench_metrics STATIC metrics.cpp)
 target_include_directories(obscura_bench_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp goals.cpp)
+add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp goals.cpp frame_goals.cpp)
 target_link_libraries(obscura-bench PRIVATE obscura_engine obscura_cpu_reference obscura_bench_metrics CLI11::CLI11)
 target_compile_definitions(obscura-bench PRIVATE OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(obscura-bench obscura-render) # the start-up measurements run it as a child

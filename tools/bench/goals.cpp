@@ -17,25 +17,14 @@
 #include <stb_image_write.h>
 
 #include "bench.h"
+#include "goals.h"
 #include "image/image_io.h"
 #include "scene/gltf_loader.h"
 
 namespace obscura::bench {
 namespace fs = std::filesystem;
-namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// The least-disturbed run: on cores shared with other work the minimum of a few runs estimates a
-// program's own cost better than the median (other processes only ever add time).
 double least(const std::vector<double>& v) { return v.empty() ? 0 : *std::min_element(v.begin(), v.end()); }
-
-struct Goal {
-    std::string id, what, peer;
-    double measured = 0, reference = 0, ratio = 0, target = 0;
-    bool measuredOk = false;
-    std::string note;
-};
 
 nlohmann::json toJson(const Goal& g) {
     nlohmann::json j{{"goal", g.id},
@@ -63,7 +52,7 @@ void report(const Goal& g) {
 }
 
 Goal ratioGoal(std::string id, std::string what, std::string peer, double measured, double reference, double target,
-               std::string note = {}) {
+               std::string note) {
     Goal g{std::move(id), std::move(what), std::move(peer)};
     g.measured = measured;
     g.reference = reference;
@@ -73,6 +62,10 @@ Goal ratioGoal(std::string id, std::string what, std::string peer, double measur
     g.note = std::move(note);
     return g;
 }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
 
 // A floor program's figures: the least wall and CPU ms of `runs` child processes.
 struct Floor {
@@ -97,17 +90,6 @@ Floor floorOf(const Config& c, const std::string& phase, uint64_t arg, int runs,
     return {least(wall), least(cpu), least(png)};
 }
 
-scene::Scene withAllUnlit(scene::Scene s) {
-    for (auto& m : s.materials) m.unlit = true;
-    return s;
-}
-
-bool hasLitMaterial(const scene::Scene& s) {
-    for (const auto& m : s.materials)
-        if (!m.unlit) return true;
-    return false;
-}
-
 // The scene whose phases are held against their floors: one lit pipeline and a 350 KB texture.
 const std::string kPhaseScene = "texgen_projective.gltf";
 
@@ -115,7 +97,9 @@ const std::string kPhaseScene = "texgen_projective.gltf";
 
 void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler, const std::vector<CaseResult>&,
                    nlohmann::json& perf) {
-    if (!selected(c, "goals", "goals")) return;
+    // --only frames: the steady-frame goals alone (frame_goals.cpp).
+    const bool framesOnly = !selected(c, "goals", "goals");
+    if (framesOnly && !selected(c, "goals", "frames")) return;
     std::vector<Goal> goals;
     nlohmann::json detail = nlohmann::json::object();
     const fs::path tmp = fs::temp_directory_path() / ("obscura-bench-goals-" + std::to_string(getpid()));
@@ -132,6 +116,18 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         if (e.path().extension() == ".gltf" && e.path().stem().string().rfind("texgen_", 0) == 0)
             texgenScenes.push_back(e.path().filename().string());
     std::sort(texgenScenes.begin(), texgenScenes.end());
+    const auto publish = [&] {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& g : goals) out.push_back(toJson(g));
+        perf["goals"] = out;
+        perf["goals_detail"] = detail;
+        fs::remove_all(tmp);
+    };
+    if (framesOnly) {
+        runFrameGoals(c, ctx, compiler, texgenScenes, detail, goals);
+        publish();
+        return;
+    }
     nlohmann::json process = nlohmann::json::array();
     nlohmann::json phaseStats;
     // Each scene's frame keeps its own file: the readback floor encodes the phase scene's.
@@ -337,92 +333,8 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         }
     }
 
-    // ---- steady frames at 1024x1024 against GL, like for like, and per-pixel lit against unlit ----
-    // Per texgen scene: Obscura with --lighting gl (per vertex, as GL's fixed function), with the
-    // default per-pixel lighting, with every material unlit, and GL drawing the same scene.
-    {
-        struct Worst {
-            double ratio = 0;
-            std::string scene;
-            void note(double r, const std::string& name) {
-                if (r > ratio) ratio = r, scene = name;
-            }
-        } likeForLike, perPixel, litUnlit;
-        nlohmann::json rows = nlohmann::json::array();
-        for (const auto& sceneName : texgenScenes) {
-            const std::string name = sceneName.substr(0, sceneName.size() - 5);
-            scene::Scene s;
-            try {
-                s = scene::loadScene(scenesDir + "/" + sceneName, {});
-            } catch (const std::exception& ex) {
-                progress("[goals] frames " + name + " FAILED to load: " + ex.what());
-                continue;
-            }
-            RenderOptions ro;
-            ro.width = ro.height = 1024;
-            const MeasureOptions mo{false, c.warmup, c.runs};
-            CaseResult fragment, glLit, unlit;
-            // Like for like with the GL peer (gl_peer.cpp: legacy colour, GL's black clear):
-            // legacy colour, so no sRGB conversion and no environment background, which the peer
-            // does not draw (the sky pass alone is about half of a sky scene's frame).
-            PlanOptions fragmentOptions;
-            fragmentOptions.color = ColorMode::Legacy;
-            PlanOptions glOptions = fragmentOptions;
-            glOptions.lighting = LightingMode::Gl;
-            Spread gl;
-            std::string glNote;
-            try {
-                measure(ctx, compiler, s, fragmentOptions, ro, mo, fragment);
-                measure(ctx, compiler, s, glOptions, ro, mo, glLit);
-                measure(ctx, compiler, withAllUnlit(s), fragmentOptions, ro, mo, unlit);
-                if (GlPeer::available())
-                    gl = GlPeer::frameTimes(s, cameraView(s, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote);
-            } catch (const std::exception& ex) {
-                progress("[goals] frames " + name + " FAILED: " + ex.what());
-                continue;
-            }
-            const double f = fragment.frame.wallMs.min, g = glLit.frame.wallMs.min, u = unlit.frame.wallMs.min;
-            const bool lit = hasLitMaterial(s);
-            rows.push_back({{"scene", name},
-                            {"lit", lit},
-                            {"fragment_lighting_ms", f},
-                            {"gl_lighting_ms", g},
-                            {"unlit_ms", u},
-                            {"gl_ms", gl.min},
-                            {"gl_note", glNote}});
-            char b[400];
-            std::snprintf(b, sizeof b, "[goals] frames %-32s per-pixel %.2f ms, --lighting gl %.2f ms, unlit %.2f ms, GL %.2f ms",
-                          name.c_str(), f, g, u, gl.min);
-            progress(b);
-            if (gl.min > 0) {
-                likeForLike.note(g / gl.min, name);
-                perPixel.note(f / gl.min, name);
-            }
-            if (lit && u > 0) litUnlit.note(f / u, name);
-        }
-        detail["frames"] = rows;
-        auto worstGoal = [&](const char* id, const std::string& what, const char* peer, const Worst& w, double target,
-                             std::string note) {
-            Goal g;
-            g.id = id;
-            g.what = what;
-            g.peer = peer;
-            g.measuredOk = w.ratio > 0;
-            g.ratio = g.measured = w.ratio;
-            g.reference = 1;
-            g.target = target;
-            g.note = "worst: " + w.scene + note;
-            goals.push_back(g);
-            report(g);
-        };
-        const std::string n = std::to_string(rows.size());
-        worstGoal("steady-frame", "worst of " + n + " texgen scenes, frame Obscura --lighting gl --color legacy / GL",
-                  "GL frame (glClear + draws + glFinish)", likeForLike, 0.8, "");
-        worstGoal("steady-frame-per-pixel", "the same with per-pixel lighting / GL", "GL frame (per-vertex lighting)", perPixel,
-                  0.8, " (not like for like: GL lights per vertex)");
-        worstGoal("lit-vs-unlit", "worst lit texgen scene, per-pixel lit / unlit frame", "same scene, every material unlit",
-                  litUnlit, 1.5, "");
-    }
+    // ---- steady frames: against GL, per pixel against gl mode, draw order, fixed cost (frame_goals.cpp) ----
+    runFrameGoals(c, ctx, compiler, texgenScenes, detail, goals);
 
     // ---- viewer under Xvfb, showcase at 1280x720, still and orbiting ----
     {
@@ -520,11 +432,7 @@ void runGoalsSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler
         report(g);
     }
 
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& g : goals) out.push_back(toJson(g));
-    perf["goals"] = out;
-    perf["goals_detail"] = detail;
-    fs::remove_all(tmp);
+    publish();
 }
 
 } // namespace obscura::bench

@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
     app.add_option("--frames", frames, "also draw this many frames and print their median time (for profiling GL's frames)")
         ->check(CLI::Range(1u, 100000u));
     bool standIns = false;
-    app.add_flag("--stand-in-maps", standIns,
-                 "generated maps as grey textures of the same size and format (obscura-bench's GL peer) instead of their CPU twins");
+    app.add_flag(
+        "--stand-in-maps", standIns,
+        "generated maps as grey textures of the same size and format (obscura-bench's GL peer) instead of their CPU twins");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
