@@ -54,11 +54,20 @@ std::string base64(const std::vector<uint8_t>& bytes) {
     return out;
 }
 
-std::string mimeTypeOf(const std::vector<uint8_t>& encoded, const std::string& name) {
+// By the file's magic: PNG, JPEG, WebP (KHR_texture_webp); empty for anything else.
+std::string imageMimeType(const std::vector<uint8_t>& encoded) {
     static const uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
     if (encoded.size() >= 8 && std::memcmp(encoded.data(), kPng, 8) == 0) return "image/png";
     if (encoded.size() >= 3 && encoded[0] == 0xFF && encoded[1] == 0xD8 && encoded[2] == 0xFF) return "image/jpeg";
-    throw InputError(name + ": not a PNG or JPEG image (glTF's image formats)");
+    if (encoded.size() >= 12 && std::memcmp(encoded.data(), "RIFF", 4) == 0 && std::memcmp(encoded.data() + 8, "WEBP", 4) == 0)
+        return "image/webp";
+    return "";
+}
+
+std::string mimeTypeOf(const std::vector<uint8_t>& encoded, const std::string& name) {
+    const std::string mime = imageMimeType(encoded);
+    if (mime != "image/png" && mime != "image/jpeg") throw InputError(name + ": not a PNG or JPEG image (glTF's image formats)");
+    return mime;
 }
 
 // URIs in glTF are percent-encoded (RFC 3986); a relative one names a file beside the scene.
@@ -163,8 +172,9 @@ void writeGltfDocument(const GltfDocument& document, const std::filesystem::path
     writeTextFile(file, std::string(bytes.begin(), bytes.end()));
 }
 
-void relocateGltfDocument(GltfDocument& document, const std::filesystem::path& folder) {
+std::vector<std::string> relocateGltfDocument(GltfDocument& document, const std::filesystem::path& folder) {
     const std::filesystem::path from = std::filesystem::absolute(document.folder), to = std::filesystem::absolute(folder);
+    std::vector<std::string> embedded;
     for (const char* array : {"buffers", "images"}) {
         if (!document.json.contains(array) || !document.json[array].is_array()) continue;
         for (Json& item : document.json[array]) {
@@ -173,10 +183,29 @@ void relocateGltfDocument(GltfDocument& document, const std::filesystem::path& f
             if (uri.rfind("data:", 0) == 0 || uri.find("://") != std::string::npos) continue;
             const std::filesystem::path decoded = percentDecoded(uri);
             if (decoded.is_absolute()) continue;
-            item["uri"] = percentEncoded((from / decoded).lexically_normal().lexically_relative(to).generic_string());
+            const std::filesystem::path file = (from / decoded).lexically_normal();
+            const std::string relative = file.lexically_relative(to).generic_string();
+            if (!relative.empty() && relative.rfind("..", 0) != 0) {
+                item["uri"] = percentEncoded(relative);
+                continue;
+            }
+            // Outside the new folder, where a renderer that confines URIs to the scene's folder
+            // would refuse it: the file's bytes go into the document instead.
+            std::ifstream in(file, std::ios::binary);
+            if (!in) throw InputError(document.name + ": cannot read " + file.string() + " (" + std::string(array) + " uri \"" + uri + "\")");
+            const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            std::string mime = "application/octet-stream";
+            if (std::string(array) == "images") {
+                mime = item.contains("mimeType") && item["mimeType"].is_string() ? item["mimeType"].get<std::string>()
+                                                                                   : imageMimeType(bytes);
+                if (mime.empty()) throw InputError(document.name + ": " + file.string() + ": an image of a format glTF has no MIME type for");
+            }
+            item["uri"] = "data:" + mime + ";base64," + base64(bytes);
+            embedded.push_back(file.string());
         }
     }
     document.folder = folder;
+    return embedded;
 }
 
 int addImage(GltfDocument& document, const std::vector<uint8_t>& encoded, const std::string& name) {

@@ -32,8 +32,9 @@ std::vector<uint8_t> serializeGltfDocument(const GltfDocument& document);
 void writeGltfDocument(const GltfDocument& document, const std::filesystem::path& file);
 
 // Rewrites the relative URIs of buffers and images so that they name the same files from `folder`
-// (where the document will be written).
-void relocateGltfDocument(GltfDocument& document, const std::filesystem::path& folder);
+// (where the document will be written); a file outside `folder` is embedded as a data URI, since
+// renderers confine URIs to the scene's folder. Returns the files embedded.
+std::vector<std::string> relocateGltfDocument(GltfDocument& document, const std::filesystem::path& folder);
 
 // Adds an image from encoded bytes (PNG or JPEG, by their magic): in a GLB with a binary chunk,
 // as a buffer view appended to it; otherwise as a data URI. Returns the image's index.

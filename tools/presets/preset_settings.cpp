@@ -24,7 +24,7 @@ std::optional<double> parseNumber(const std::string& token) {
 }
 
 std::string range(double min, double max, bool minExclusive) {
-    const bool noMax = max >= double(std::numeric_limits<float>::max());
+    const bool noMax = max >= kUnbounded;
     if (noMax) return formatted("%s %g", minExclusive ? ">" : ">=", min);
     return formatted("%s%g..%g", minExclusive ? "(exclusive) " : "", min, max);
 }

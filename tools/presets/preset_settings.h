@@ -9,6 +9,9 @@
 
 namespace obscura::presets {
 
+// A bound that is no bound (ranges print without it).
+constexpr double kUnbounded = 3.4e38;
+
 class SettingsReader {
 public:
     SettingsReader(const std::map<std::string, std::string>& settings, std::vector<std::string>& errors)

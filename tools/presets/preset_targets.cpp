@@ -27,7 +27,7 @@ std::vector<int> lookUp(const Json& array, const std::string& key, const char* w
             found.push_back(int(i));
         else
             errors.push_back(std::string("--") + what + " " + key + ": the file has " + std::to_string(array.size()) + " " + what +
-                             (array.size() == 1 ? "" : "es") + (array.empty() ? "" : " (0.." + std::to_string(array.size() - 1) + ")"));
+                             (array.size() == 1 ? "" : std::string(what) == "mesh" ? "es" : "s") + (array.empty() ? "" : " (0.." + std::to_string(array.size() - 1) + ")"));
         return found;
     }
     std::string names;

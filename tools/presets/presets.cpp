@@ -152,7 +152,7 @@ Plan planPreset(PresetKind kind, const scene::Scene& scene, const Json& existing
         const glm::dvec3 unit = length > 0 ? normal / length : glm::dvec3(0, 1, 0);
         const double extent = std::fabs(unit.x) * (boundsMax.x - boundsMin.x) + std::fabs(unit.y) * (boundsMax.y - boundsMin.y) +
                               std::fabs(unit.z) * (boundsMax.z - boundsMin.z);
-        const double spacing = settings.number("spacing", extent > 0 ? extent / 10 : 1.0, 0.0, 3.4e38, true);
+        const double spacing = settings.number("spacing", extent > 0 ? extent / 10 : 1.0, 0.0, kUnbounded, true);
         const double width = settings.number("line-width", 0.2, 0.0, 1.0);
         const int size = settings.integer("map-size", 256, 1, 16384);
         const double d = length > 0 ? plane[3] / length : 0.0;
@@ -199,17 +199,17 @@ Plan planPreset(PresetKind kind, const scene::Scene& scene, const Json& existing
         break;
     }
     case PresetKind::Bump: {
-        const double scale = settings.number("scale", 0.02 * radius, -3.4e38, 3.4e38);
+        const double scale = settings.number("scale", 0.02 * radius, -kUnbounded, kUnbounded);
         plan.image = settings.given("height") ? readImageFile(settings.text("height", ""), "height", settings) : defaultBumpHeightPng();
         plan.imageName = "bump height";
         plan.bump = Json{{"heightTexture", Json::object()}, {"scale", scale}};
         break;
     }
     case PresetKind::Projective: {
-        const glm::dvec3 target = toVec(settings.vec3("projector-target", {center.x, center.y, center.z}, -3.4e38, 3.4e38));
+        const glm::dvec3 target = toVec(settings.vec3("projector-target", {center.x, center.y, center.z}, -kUnbounded, kUnbounded));
         const glm::dvec3 fallbackEye = target + glm::dvec3(0.5, 0.7, 1.6) * (radius * 2.0);
-        const glm::dvec3 eye = toVec(settings.vec3("projector-position", {fallbackEye.x, fallbackEye.y, fallbackEye.z}, -3.4e38, 3.4e38));
-        const glm::dvec3 up = toVec(settings.vec3("projector-up", {0, 1, 0}, -3.4e38, 3.4e38));
+        const glm::dvec3 eye = toVec(settings.vec3("projector-position", {fallbackEye.x, fallbackEye.y, fallbackEye.z}, -kUnbounded, kUnbounded));
+        const glm::dvec3 up = toVec(settings.vec3("projector-up", {0, 1, 0}, -kUnbounded, kUnbounded));
         const double distance = glm::length(target - eye);
         const double fallbackFov = glm::degrees(2 * std::atan(radius / std::max(distance, 1e-9)));
         const double fov = settings.number("projector-fov", std::clamp(fallbackFov, 1.0, 120.0), 0.0, 180.0, true);
@@ -284,6 +284,8 @@ std::vector<int> applyPreset(GltfDocument& document, const scene::Scene& scene, 
     for (const auto& p : presetTable())
         if (p.kind == request.kind) info = &p;
     std::vector<std::string> errors;
+    for (const auto& argument : request.unknownArguments)
+        errors.push_back("'" + argument + "': not an argument of obscura-scene apply (--help lists them)");
     for (const auto& [name, value] : request.settings)
         if (std::find(info->options.begin(), info->options.end(), name) == info->options.end())
             errors.push_back("--" + name + ": not a setting of " + info->name + " (it takes " +

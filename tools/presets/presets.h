@@ -36,6 +36,7 @@ struct PresetRequest {
     PresetKind kind = PresetKind::ChromeSphere;
     PresetTargets targets;
     std::map<std::string, std::string> settings; // option name -> its text, as given; absent: the default
+    std::vector<std::string> unknownArguments;   // command-line words nothing took, listed with the other problems
 };
 
 // Applies the request to `document`; `scene` is the same file as loaded (its bounds give the

@@ -63,7 +63,7 @@ std::string lowerExtension(const std::filesystem::path& p) {
 }
 
 int apply(const std::string& input, const std::string& output, const std::string& presetName, const presets::PresetTargets& targets,
-          const std::map<std::string, std::string>& settings) {
+          const std::map<std::string, std::string>& settings, const std::vector<std::string>& unknownArguments) {
     const presets::PresetInfo& info = presets::presetNamed(presetName);
     const std::string inExtension = lowerExtension(input), outExtension = lowerExtension(output);
     if (outExtension != ".gltf" && outExtension != ".glb")
@@ -77,9 +77,13 @@ int apply(const std::string& input, const std::string& output, const std::string
     request.kind = info.kind;
     request.targets = targets;
     request.settings = settings;
+    request.unknownArguments = unknownArguments;
     const std::vector<int> written = presets::applyPreset(document, scene, request);
     const std::filesystem::path out(output);
-    presets::relocateGltfDocument(document, out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
+    const std::vector<std::string> embedded =
+        presets::relocateGltfDocument(document, out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
+    for (const auto& file : embedded)
+        std::printf("obscura-scene: %s is outside %s's folder: embedded as a data URI\n", file.c_str(), output.c_str());
     // The result must load as the renderer reads it (the OBSCURA_* schemas included) before it is written.
     const std::vector<uint8_t> bytes = presets::serializeGltfDocument(document);
     try {
@@ -106,6 +110,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", [] { return versionText("obscura-scene", ""); }, "print the version and exit");
     app.require_subcommand(1);
     CLI::App* applyCommand = app.add_subcommand("apply", "apply a preset to the materials or meshes named (all by default)");
+    applyCommand->allow_extras(); // unknown words are listed with the other problems
     CLI::App* listCommand = app.add_subcommand("presets", "list the presets and their settings");
     std::string input, output, preset;
     presets::PresetTargets targets;
@@ -139,7 +144,7 @@ int main(int argc, char** argv) {
         std::map<std::string, std::string> settings;
         for (const auto& [name, option] : settingOptions)
             if (option->count() > 0) settings[name] = values[name];
-        return apply(input, output, preset, targets, settings);
+        return apply(input, output, preset, targets, settings, applyCommand->remaining());
     } catch (const InputError& e) {
         std::fprintf(stderr, "obscura-scene: error: %s\n", e.what());
         return 1;
