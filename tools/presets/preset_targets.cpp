@@ -92,7 +92,12 @@ ResolvedTargets resolveTargets(const Json& gltf, const PresetTargets& targets, s
 
 std::vector<int> commitTargets(Json& gltf, const ResolvedTargets& resolved) {
     std::vector<int> written = resolved.materials;
-    for (const auto& [original, primitives] : resolved.copies) {
+    // Copies in material order, the primitives without a material last.
+    std::vector<std::pair<int, std::vector<PrimitiveRef>>> order;
+    for (const auto& entry : resolved.copies)
+        if (entry.first >= 0) order.push_back(entry);
+    if (resolved.copies.count(-1)) order.emplace_back(-1, resolved.copies.at(-1));
+    for (const auto& [original, primitives] : order) {
         Json material = Json::object();
         if (original >= 0) {
             material = gltf["materials"][size_t(original)];
