@@ -70,12 +70,12 @@ const std::vector<Case>& cases() {
         // The projector at (0, 0.5, 5) looking at (0, 0.5, 0), tan(fov / 2) = 0.2, square image: by
         // hand, s q = 2.5 x - 0.5 z + 2.5, t q = -2.5 y - 0.5 z + 3.75, q = 5 - z (world planes).
         {"projective", "projective",
-         "--image " + sourcePath("scenes/textures/projector.png") +
+         "--image " + sourcePath("tests/data/textures/quadrants.png") +
              " --projector-position 0,0.5,5 --projector-target 0,0.5,0 --projector-fov 22.619864948040426",
          {R"({"OBSCURA_texgen": {"eyePlaneSpace": "world", "texture": {"index": IMAGE},
               "s": {"mode": "EYE_LINEAR", "plane": [2.5, 0, -0.5, 2.5]}, "t": {"mode": "EYE_LINEAR", "plane": [0, -2.5, -0.5, 3.75]},
               "q": {"mode": "EYE_LINEAR", "plane": [0, 0, -1, 5]}}})",
-          "", "scenes/textures/projector.png", true}},
+          "", "tests/data/textures/quadrants.png", true}},
     };
     return list;
 }
