@@ -26,7 +26,8 @@ void expectKept(const Json& before, const Json& after, const std::string& path, 
     if (before.is_object()) {
         ASSERT_TRUE(after.is_object()) << path;
         for (const auto& [key, value] : before.items()) {
-            const bool isObscura = key.rfind("OBSCURA_", 0) == 0 && path.size() >= 10 && path.substr(path.size() - 10) == "extensions";
+            const bool isObscura =
+                key.rfind("OBSCURA_", 0) == 0 && path.size() >= 10 && path.substr(path.size() - 10) == "extensions";
             if (isObscura) continue;
             ASSERT_TRUE(after.contains(key)) << path << "." << key << " was dropped";
             expectKept(value, after[key], path + "." + key, mayChange);
@@ -34,7 +35,8 @@ void expectKept(const Json& before, const Json& after, const std::string& path, 
     } else if (before.is_array()) {
         ASSERT_TRUE(after.is_array()) << path;
         ASSERT_GE(after.size(), before.size()) << path << " lost items";
-        for (size_t i = 0; i < before.size(); ++i) expectKept(before[i], after[i], path + "[" + std::to_string(i) + "]", mayChange);
+        for (size_t i = 0; i < before.size(); ++i)
+            expectKept(before[i], after[i], path + "[" + std::to_string(i) + "]", mayChange);
     } else {
         EXPECT_EQ(before, after) << path << " changed";
     }
@@ -127,16 +129,12 @@ TEST(PresetArguments, EveryBadArgumentIsListedInOneErrorWithExitStatus1) {
                          " --preset contours --spacing -1 --plane 0,0,0,1 --line-width wide --map-size 2.5 --shininess 3"
                          " --material nope --mesh 9 --combine BLEND --frobnicate");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    for (const char* expected : {"9 problems with preset contours",
-                                 "--spacing: expected a number > 0, got -1",
-                                 "--plane: the normal (A, B, C) is zero",
-                                 "--line-width: expected a number, got 'wide'",
-                                 "--map-size: expected an integer 1..16384, got 2.5",
-                                 "--shininess: not a setting of contours",
-                                 "--material 'nope': no material of that name (named: 'floor', 'ball'",
-                                 "--mesh 9: the file has 2 meshes (0..1)",
-                                 "--combine: expected MODULATE, REPLACE, DECAL or ADD, got 'BLEND'",
-                                 "'--frobnicate': not an argument"})
+    for (const char* expected :
+         {"9 problems with preset contours", "--spacing: expected a number > 0, got -1", "--plane: the normal (A, B, C) is zero",
+          "--line-width: expected a number, got 'wide'", "--map-size: expected an integer 1..16384, got 2.5",
+          "--shininess: not a setting of contours", "--material 'nope': no material of that name (named: 'floor', 'ball'",
+          "--mesh 9: the file has 2 meshes (0..1)", "--combine: expected MODULATE, REPLACE, DECAL or ADD, got 'BLEND'",
+          "'--frobnicate': not an argument"})
         EXPECT_NE(r.output.find(expected), std::string::npos) << "missing \"" << expected << "\" in:\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << "a refused preset wrote its output";
 }
@@ -152,10 +150,12 @@ TEST(PresetArguments, RefusesWhatCannotWork) {
              {"apply " + gltf + " -o " + out + ".png --preset skin", "expected a .gltf or .glb file name"},
              {"apply " + sourcePath("tests/data/compressed/pack_cc.glb") + " -o " + out + ".glb --preset bump",
               "meshes[0].primitives[1]: bump needs TEXCOORD_0"},
-             {"apply " + gltf + " -o " + out + ".gltf --preset bump --height " + sourcePath("README.md"), "is not a PNG or JPEG image"},
+             {"apply " + gltf + " -o " + out + ".gltf --preset bump --height " + sourcePath("README.md"),
+              "is not a PNG or JPEG image"},
              {"apply " + gltf + " -o " + out + ".gltf --preset projective --projector-position 0,1,0 --projector-target 0,0,0",
               "--projector-up: parallel to the direction the projector looks in"},
-             {"apply " + gltf + " -o " + out + ".gltf --preset chrome-sphere --environment /no/such.png", "cannot open the image"},
+             {"apply " + gltf + " -o " + out + ".gltf --preset chrome-sphere --environment /no/such.png",
+              "cannot open the image"},
              {"apply " + gltf + " --preset skin", "-o"},
          }) {
         const auto r = scene(arguments);

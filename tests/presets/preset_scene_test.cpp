@@ -44,32 +44,47 @@ const char* kSky = R"({"source": {"procedural": "sky"}, "sphereMap": {"size": 25
 
 const std::vector<Case>& cases() {
     static const std::vector<Case> list = {
-        {"chrome_sphere", "chrome-sphere", "",
+        {"chrome_sphere",
+         "chrome-sphere",
+         "",
          {R"({"OBSCURA_texgen": {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}, "generated": "sphereMap", "combine": "REPLACE"}})",
           kSky, ""}},
-        {"chrome_cube", "chrome-cube", "--map-size 128",
+        {"chrome_cube",
+         "chrome-cube",
+         "--map-size 128",
          {R"({"OBSCURA_texgen": {"s": {"mode": "REFLECTION_MAP"}, "t": {"mode": "REFLECTION_MAP"}, "r": {"mode": "REFLECTION_MAP"},
               "generated": "cubeMap", "combine": "REPLACE"}})",
           R"({"source": {"procedural": "sky"}, "cubeMap": {"size": 128}})", ""}},
-        {"contours", "contours", "--plane 0,2,0,0 --spacing 0.1 --line-width 0.3",
+        {"contours",
+         "contours",
+         "--plane 0,2,0,0 --spacing 0.1 --line-width 0.3",
          {R"({"OBSCURA_texgen": {"s": {"mode": "EYE_LINEAR", "plane": [0, 10, 0, 0]}, "t": {"mode": "EYE_LINEAR", "plane": [0, 0, 0, 0.5]},
               "eyePlaneSpace": "world", "generated": "stripes"}})",
           R"({"stripes": {"size": 256, "width": 0.3}})", ""}},
-        {"texture_shading", "texture-shading", "--diffuse 0.75,0.3,0.25 --specular 0.9,0.9,0.9 --shininess 40 --evaluate vertex",
+        {"texture_shading",
+         "texture-shading",
+         "--diffuse 0.75,0.3,0.25 --specular 0.9,0.9,0.9 --shininess 40 --evaluate vertex",
          {R"({"OBSCURA_texture_shading": {"model": "phong", "evaluate": "vertex", "ambient": [0.1, 0.1, 0.1], "diffuse": [0.75, 0.3, 0.25],
               "specular": [0.9, 0.9, 0.9], "shininess": 40}})",
           "", ""}},
-        {"skin", "skin", "",
+        {"skin",
+         "skin",
+         "",
          {R"({"OBSCURA_texture_shading": {"model": "seeliger", "evaluate": "fragment", "ambient": [0.05, 0.03, 0.03], "diffuse": [0.9, 0.6, 0.5]}})",
           "", ""}},
-        {"phong_map", "phong-map", "--shininess 40",
+        {"phong_map",
+         "phong-map",
+         "--shininess 40",
          {R"({"OBSCURA_texgen": {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}, "generated": "phongMap", "combine": "ADD"}})",
           R"({"phongMap": {"size": 256, "shininess": 40, "specular": [1, 1, 1]}})", ""}},
-        {"bump", "bump", "--height " + sourcePath("scenes/textures/height_studs.png") + " --scale 0.04",
+        {"bump",
+         "bump",
+         "--height " + sourcePath("scenes/textures/height_studs.png") + " --scale 0.04",
          {R"({"OBSCURA_bump": {"heightTexture": {"index": IMAGE}, "scale": 0.04}})", "", "scenes/textures/height_studs.png"}},
         // The projector at (0, 0.5, 5) looking at (0, 0.5, 0), tan(fov / 2) = 0.2, square image: by
         // hand, s q = 2.5 x - 0.5 z + 2.5, t q = -2.5 y - 0.5 z + 3.75, q = 5 - z (world planes).
-        {"projective", "projective",
+        {"projective",
+         "projective",
          "--image " + sourcePath("tests/data/textures/quadrants.png") +
              " --projector-position 0,0.5,5 --projector-target 0,0.5,0 --projector-fov 22.619864948040426",
          {R"({"OBSCURA_texgen": {"eyePlaneSpace": "world", "texture": {"index": IMAGE},
@@ -82,8 +97,8 @@ const std::vector<Case>& cases() {
 
 struct Sample {
     std::string name;
-    std::string file;    // under tests/data
-    std::string targets; // obscura-scene's --material / --mesh arguments ("" : every material)
+    std::string file;           // under tests/data
+    std::string targets;        // obscura-scene's --material / --mesh arguments ("" : every material)
     std::vector<int> materials; // the materials those name, for the hand-written copy
     std::string skip;           // a preset the sample cannot take (refused, tested apart)
 };
@@ -114,7 +129,8 @@ void writeHandWritten(const std::string& sampleFile, const Sample& sample, const
             samplers.push_back(Json::parse(R"({"wrapS": 33071, "wrapT": 33071})"));
             textures.back()["sampler"] = samplers.size() - 1;
         }
-        std::filesystem::copy_file(sourcePath(hand.image), std::filesystem::path(out).parent_path() / std::filesystem::path(hand.image).filename(),
+        std::filesystem::copy_file(sourcePath(hand.image),
+                                   std::filesystem::path(out).parent_path() / std::filesystem::path(hand.image).filename(),
                                    std::filesystem::copy_options::overwrite_existing);
         material.replace(material.find("IMAGE"), 5, std::to_string(textures.size() - 1));
     }
@@ -163,10 +179,11 @@ TEST_P(PresetOnSample, ValidatesRendersAndMatchesTheHandWrittenScene) {
     std::filesystem::remove_all(base);
     std::filesystem::create_directories(appliedDir);
     std::filesystem::create_directories(handDir);
-    const std::string input = sourcePath("tests/data/" + s.file), applied = appliedDir + "/scene" + ext, hand = handDir + "/scene" + ext;
+    const std::string input = sourcePath("tests/data/" + s.file), applied = appliedDir + "/scene" + ext,
+                      hand = handDir + "/scene" + ext;
 
-    const auto apply = runCommand(binary("obscura-scene") + " apply " + shellQuote(input) + " -o " + shellQuote(applied) + " --preset " +
-                                  c.preset + " " + s.targets + " " + c.settings);
+    const auto apply = runCommand(binary("obscura-scene") + " apply " + shellQuote(input) + " -o " + shellQuote(applied) +
+                                  " --preset " + c.preset + " " + s.targets + " " + c.settings);
     ASSERT_EQ(apply.exitCode, 0) << apply.output;
     // GLB in, GLB out.
     EXPECT_EQ(presets::readGltfDocument(applied).glb, ext == ".glb");
@@ -196,9 +213,8 @@ TEST_P(PresetOnSample, ValidatesRendersAndMatchesTheHandWrittenScene) {
     EXPECT_FALSE(compareImages(after, before).passed) << c.preset << " on " << s.file << " changed nothing in the picture";
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, PresetOnSample, ::testing::ValuesIn(params()), [](const auto& info) {
-    return info.param.preset.name + "_" + info.param.sample.name;
-});
+INSTANTIATE_TEST_SUITE_P(Presets, PresetOnSample, ::testing::ValuesIn(params()),
+                         [](const auto& info) { return info.param.preset.name + "_" + info.param.sample.name; });
 
 } // namespace
 } // namespace obscura::test

@@ -1,7 +1,7 @@
 # obscura-view in a real X window: each test starts its own Xvfb (support in xvfb_display.*).
 if(TARGET obscura-view)
   obscura_add_gtest(viewer_tests viewer_test.cpp xvfb_display.cpp)
-  add_dependencies(viewer_tests obscura-view obscura-render)
+  add_dependencies(viewer_tests obscura-view obscura-render obscura-scene)
   # Sends a mouse drag to the viewer's window as X events (the mouse-input test; skipped
   # without libx11-dev).
   find_package(X11)

@@ -38,7 +38,7 @@ protected:
 
     // Runs obscura-view with `arguments` on the showcase; a script given as text is written to a file.
     CommandResult view(const std::string& name, const std::string& arguments, const std::string& script = "") {
-        std::string command = xvfb_->environment() + binary("obscura-view") + " " + sourcePath(kScene) + " " + arguments;
+        std::string command = xvfb_->environment() + binary("obscura-view") + " " + sourcePath(scene_) + " " + arguments;
         if (!presentPath_.empty()) command += " --present-path " + presentPath_;
         if (!script.empty()) {
             const std::string file = outputDir() + "/viewer_" + name + ".script";
@@ -150,7 +150,8 @@ protected:
     }
 
     std::unique_ptr<XvfbDisplay> xvfb_;
-    std::string presentPath_; // --present-path; empty: the viewer's choice
+    std::string presentPath_;    // --present-path; empty: the viewer's choice
+    std::string scene_ = kScene; // what view() opens
 };
 
 // "present path: NAME" as the viewer prints it at start.
@@ -381,6 +382,50 @@ TEST_P(ViewerOnBothPaths, OverlayIsDrawnOverThePicture) {
         for (uint32_t x = x0; x <= x1; ++x)
             std::copy_n(&reference.pixels[(size_t(y) * 320 + x) * 4], 4, &outside.pixels[(size_t(y) * 320 + x) * 4]);
     EXPECT_TRUE(matches(outside, reference, name + "_outside")) << "the overlay changed the picture outside its window";
+}
+
+// F1-F8 apply obscura-scene's presets (tools/presets/) to the material under the cursor, picked
+// by a ray through the scene; F9 saves. On the Khronos-equivalent sample with a floor and a
+// ball: the cursor on the background changes nothing, on the ball F1 makes the ball (only)
+// chrome, as obscura-scene apply --material ball draws it.
+TEST_F(Viewer, PresetKeyAppliesToTheMaterialUnderTheCursorAndF9SavesTheScene) {
+    scene_ = "tests/data/pbr/punctual_lights.gltf";
+    const std::string dir = outputDir() + "/viewer_presets";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string saved = dir + "/saved.gltf", name = "preset_chrome";
+    // The ball is at the middle of the picture, the background above the floor's far edge.
+    const auto r = view(name, "--width 320 --height 240 --camera 0 --no-overlay --screenshot " + shot(name) + " --save " + saved,
+                        "frame\ncursor 160 8\nkey F1\nframe\ncursor 160 110\nkey F1\nframe\nkey F9\n");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("no surface under the cursor"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("chrome-sphere on material 1 'ball'"), std::string::npos) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(saved)) << r.output;
+
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(saved));
+    EXPECT_EQ(j["materials"][1]["extensions"]["OBSCURA_texgen"]["generated"], "sphereMap") << j["materials"].dump();
+    EXPECT_FALSE(j["materials"][0].contains("extensions")) << "the floor was changed too: " << j["materials"][0].dump();
+    const std::string modules = std::string(OBSCURA_BUILD_DIR) + "/node_modules";
+    ASSERT_TRUE(std::filesystem::exists(modules + "/gltf-validator")) << "tools/run-tests.sh installs npm gltf-validator";
+    const auto validated = runCommand("node " + sourcePath("tests/scenes/validate_scenes.js") + " " + modules + " " + dir);
+    EXPECT_EQ(validated.exitCode, 0) << validated.output;
+
+    // The same preset by the command line, drawn offscreen, is what the viewer showed.
+    const std::string applied = dir + "/applied/scene.gltf", picture = dir + "/applied.png";
+    std::filesystem::create_directories(dir + "/applied");
+    const auto a = runCommand(binary("obscura-scene") + " apply " + sourcePath(scene_) + " -o " + applied +
+                              " --preset chrome-sphere --material ball");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    const auto o = runCommand(binary("obscura-render") + " " + applied + " --camera 0 --width 320 --height 240 -o " + picture);
+    ASSERT_EQ(o.exitCode, 0) << o.output;
+    const Rgba8Image screenshot = readPng(shot(name));
+    EXPECT_TRUE(matches(screenshot, readPng(picture), name));
+    const std::string before = dir + "/before.png";
+    ASSERT_EQ(
+        runCommand(binary("obscura-render") + " " + sourcePath(scene_) + " --camera 0 --width 320 --height 240 -o " + before)
+            .exitCode,
+        0);
+    EXPECT_TRUE(differs(screenshot, readPng(before)));
 }
 
 TEST_F(Viewer, EscapeClosesTheWindowAndExitsCleanly) {

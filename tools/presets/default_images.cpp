@@ -41,8 +41,18 @@ std::vector<uint8_t> defaultProjectorImagePng() {
         const bool border = x < 8 || y < 8 || x >= kSize - 8 || y >= kSize - 8;
         const bool dark = ((x / 32) + (y / 32)) % 2 == 1;
         const bool marker = x >= 24 && x < 72 && y >= 24 && y < 72; // the image's top-left, to see its orientation
-        const uint8_t r = border ? 255 : marker ? 230 : dark ? 40 : 250, g = border ? 255 : marker ? 40 : dark ? 70 : 220,
-                      b = border ? 255 : marker ? 40 : dark ? 160 : 120;
+        const uint8_t r = border   ? 255
+                          : marker ? 230
+                          : dark   ? 40
+                                   : 250,
+                      g = border   ? 255
+                          : marker ? 40
+                          : dark   ? 70
+                                   : 220,
+                      b = border   ? 255
+                          : marker ? 40
+                          : dark   ? 160
+                                   : 120;
         t[0] = r;
         t[1] = g;
         t[2] = b;

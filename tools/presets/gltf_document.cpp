@@ -13,7 +13,7 @@ namespace obscura::presets {
 namespace {
 
 using uchar = unsigned char;
-constexpr uint32_t kGlbMagic = 0x46546C67; // "glTF"
+constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kJsonChunk = 0x4E4F534A; // "JSON"
 constexpr uint32_t kBinChunk = 0x004E4942;  // "BIN\0"
 
@@ -107,7 +107,8 @@ GltfDocument parseGltfDocument(const std::vector<uint8_t>& bytes, const std::str
     if (bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic) {
         doc.glb = true;
         if (bytes.size() < 20) throw InputError(name + ": GLB shorter than its header and first chunk header");
-        if (readU32(bytes, 4) != 2) throw InputError(name + ": GLB version " + std::to_string(readU32(bytes, 4)) + ", expected 2");
+        if (readU32(bytes, 4) != 2)
+            throw InputError(name + ": GLB version " + std::to_string(readU32(bytes, 4)) + ", expected 2");
         const size_t total = std::min<size_t>(readU32(bytes, 8), bytes.size());
         size_t at = 12;
         bool sawJson = false;
@@ -192,13 +193,16 @@ std::vector<std::string> relocateGltfDocument(GltfDocument& document, const std:
             // Outside the new folder, where a renderer that confines URIs to the scene's folder
             // would refuse it: the file's bytes go into the document instead.
             std::ifstream in(file, std::ios::binary);
-            if (!in) throw InputError(document.name + ": cannot read " + file.string() + " (" + std::string(array) + " uri \"" + uri + "\")");
+            if (!in)
+                throw InputError(document.name + ": cannot read " + file.string() + " (" + std::string(array) + " uri \"" + uri +
+                                 "\")");
             const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
             std::string mime = "application/octet-stream";
             if (std::string(array) == "images") {
                 mime = item.contains("mimeType") && item["mimeType"].is_string() ? item["mimeType"].get<std::string>()
-                                                                                   : imageMimeType(bytes);
-                if (mime.empty()) throw InputError(document.name + ": " + file.string() + ": an image of a format glTF has no MIME type for");
+                                                                                 : imageMimeType(bytes);
+                if (mime.empty())
+                    throw InputError(document.name + ": " + file.string() + ": an image of a format glTF has no MIME type for");
             }
             item["uri"] = "data:" + mime + ";base64," + base64(bytes);
             embedded.push_back(file.string());

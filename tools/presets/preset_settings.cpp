@@ -31,7 +31,9 @@ std::string range(double min, double max, bool minExclusive) {
 
 } // namespace
 
-void SettingsReader::error(const std::string& name, const std::string& message) { errors_.push_back("--" + name + ": " + message); }
+void SettingsReader::error(const std::string& name, const std::string& message) {
+    errors_.push_back("--" + name + ": " + message);
+}
 
 std::optional<std::vector<double>> SettingsReader::numbers(const std::string& name, size_t count) {
     const std::string& value = settings_.at(name);
@@ -41,7 +43,8 @@ std::optional<std::vector<double>> SettingsReader::numbers(const std::string& na
     while (std::getline(in, token, ',')) {
         const auto v = parseNumber(token);
         if (!v) {
-            error(name, "expected " + (count == 1 ? std::string("a number") : std::to_string(count) + " numbers separated by commas") +
+            error(name, "expected " +
+                            (count == 1 ? std::string("a number") : std::to_string(count) + " numbers separated by commas") +
                             ", got '" + value + "'");
             return std::nullopt;
         }
@@ -98,7 +101,8 @@ std::array<double, 4> SettingsReader::vec4(const std::string& name, std::array<d
     return {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
 }
 
-std::string SettingsReader::choice(const std::string& name, const std::string& fallback, const std::vector<std::string>& allowed) {
+std::string SettingsReader::choice(const std::string& name, const std::string& fallback,
+                                   const std::vector<std::string>& allowed) {
     if (!given(name)) return fallback;
     const std::string& value = settings_.at(name);
     for (const auto& a : allowed)

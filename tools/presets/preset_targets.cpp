@@ -16,7 +16,9 @@ int materialOf(const Json& primitive) {
     return primitive.contains("material") && primitive["material"].is_number_integer() ? primitive["material"].get<int>() : -1;
 }
 
-bool isIndex(const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }); }
+bool isIndex(const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
 
 // The indices of `array` that `key` names: an index, or every item of that name.
 std::vector<int> lookUp(const Json& array, const std::string& key, const char* what, std::vector<std::string>& errors) {
@@ -26,13 +28,18 @@ std::vector<int> lookUp(const Json& array, const std::string& key, const char* w
         if (i < array.size())
             found.push_back(int(i));
         else
-            errors.push_back(std::string("--") + what + " " + key + ": the file has " + std::to_string(array.size()) + " " + what +
-                             (array.size() == 1 ? "" : std::string(what) == "mesh" ? "es" : "s") + (array.empty() ? "" : " (0.." + std::to_string(array.size() - 1) + ")"));
+            errors.push_back(std::string("--") + what + " " + key + ": the file has " + std::to_string(array.size()) + " " +
+                             what +
+                             (array.size() == 1             ? ""
+                              : std::string(what) == "mesh" ? "es"
+                                                            : "s") +
+                             (array.empty() ? "" : " (0.." + std::to_string(array.size() - 1) + ")"));
         return found;
     }
     std::string names;
     for (size_t i = 0; i < array.size(); ++i) {
-        const std::string name = array[i].contains("name") && array[i]["name"].is_string() ? array[i]["name"].get<std::string>() : "";
+        const std::string name =
+            array[i].contains("name") && array[i]["name"].is_string() ? array[i]["name"].get<std::string>() : "";
         if (name == key) found.push_back(int(i));
         if (!name.empty()) names += (names.empty() ? "" : ", ") + ("'" + name + "'");
     }
@@ -111,7 +118,8 @@ std::vector<int> commitTargets(Json& gltf, const ResolvedTargets& resolved) {
         Json& materials = arrayMember(gltf, "materials");
         materials.push_back(material);
         const int index = int(materials.size() - 1);
-        for (const auto& ref : primitives) gltf["meshes"][size_t(ref.mesh)]["primitives"][size_t(ref.primitive)]["material"] = index;
+        for (const auto& ref : primitives)
+            gltf["meshes"][size_t(ref.mesh)]["primitives"][size_t(ref.primitive)]["material"] = index;
         written.push_back(index);
     }
     return written;

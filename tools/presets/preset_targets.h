@@ -17,9 +17,9 @@ struct PrimitiveRef {
 };
 
 struct ResolvedTargets {
-    std::vector<int> materials;                        // existing materials written as they are
-    std::map<int, std::vector<PrimitiveRef>> copies;   // material (-1: none) -> the primitives that get a copy of it
-    std::vector<PrimitiveRef> primitives;              // every primitive that will show the preset
+    std::vector<int> materials;                      // existing materials written as they are
+    std::map<int, std::vector<PrimitiveRef>> copies; // material (-1: none) -> the primitives that get a copy of it
+    std::vector<PrimitiveRef> primitives;            // every primitive that will show the preset
 };
 
 ResolvedTargets resolveTargets(const Json& gltf, const PresetTargets& targets, std::vector<std::string>& errors);

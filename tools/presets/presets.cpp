@@ -50,7 +50,9 @@ std::vector<uint8_t> readImageFile(const std::string& path, const std::string& o
 // Width / height of a PNG from its IHDR chunk; 1 for anything else.
 double pngAspect(const std::vector<uint8_t>& png) {
     if (png.size() < 24 || png[0] != 0x89) return 1.0;
-    auto be32 = [&](size_t at) { return double((uint32_t(png[at]) << 24) | (uint32_t(png[at + 1]) << 16) | (uint32_t(png[at + 2]) << 8) | png[at + 3]); };
+    auto be32 = [&](size_t at) {
+        return double((uint32_t(png[at]) << 24) | (uint32_t(png[at + 1]) << 16) | (uint32_t(png[at + 2]) << 8) | png[at + 3]);
+    };
     const double w = be32(16), h = be32(20);
     return w > 0 && h > 0 ? w / h : 1.0;
 }
@@ -88,11 +90,11 @@ Json projectorMatrix(glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up, double fo
 
 // What one preset writes, decided (and checked) before the document is touched.
 struct Plan {
-    Json texgen;          // OBSCURA_texgen, or null
-    Json textureShading;  // OBSCURA_texture_shading, or null
-    Json bump;            // OBSCURA_bump, or null
-    Json environment;     // fields merged into OBSCURA_environment (null: none)
-    std::vector<uint8_t> image;  // an image to add (bump's height, the projector's)
+    Json texgen;                // OBSCURA_texgen, or null
+    Json textureShading;        // OBSCURA_texture_shading, or null
+    Json bump;                  // OBSCURA_bump, or null
+    Json environment;           // fields merged into OBSCURA_environment (null: none)
+    std::vector<uint8_t> image; // an image to add (bump's height, the projector's)
     std::string imageName;
     int imageWrap = kRepeat;
     bool imageIsEnvironment = false; // the image is the equirect environment source
@@ -113,10 +115,12 @@ void environmentSource(Plan& plan, const Json& existing, SettingsReader& setting
 }
 
 // A map entry of OBSCURA_environment: the fields given, else the scene's, else the defaults.
-void mapEntry(Plan& plan, const Json& existing, const char* map, const Json& fields, const std::vector<std::string>& givenFields) {
+void mapEntry(Plan& plan, const Json& existing, const char* map, const Json& fields,
+              const std::vector<std::string>& givenFields) {
     Json entry = existing.is_object() && existing.contains(map) && existing[map].is_object() ? existing[map] : Json::object();
     for (const auto& [key, value] : fields.items())
-        if (!entry.contains(key) || std::find(givenFields.begin(), givenFields.end(), key) != givenFields.end()) entry[key] = value;
+        if (!entry.contains(key) || std::find(givenFields.begin(), givenFields.end(), key) != givenFields.end())
+            entry[key] = value;
     plan.environment[map] = entry;
 }
 
@@ -171,15 +175,16 @@ Plan planPreset(PresetKind kind, const scene::Scene& scene, const Json& existing
     case PresetKind::TextureShading:
     case PresetKind::Skin: {
         const bool phong = kind == PresetKind::TextureShading;
-        plan.textureShading = Json{{"model", phong ? "phong" : "seeliger"},
-                                   {"evaluate", settings.choice("evaluate", "fragment", {"vertex", "fragment"})},
-                                   {"lutSize", settings.integer("lut-size", 256, 2, 16384)},
-                                   {"ambient", numbers(settings.vec3("ambient", phong ? std::array<double, 3>{0.1, 0.1, 0.1}
-                                                                                      : std::array<double, 3>{0.05, 0.03, 0.03},
-                                                                     0, 65504))},
-                                   {"diffuse", numbers(settings.vec3("diffuse", phong ? std::array<double, 3>{0.7, 0.7, 0.7}
-                                                                                      : std::array<double, 3>{0.9, 0.6, 0.5},
-                                                                     0, 65504))}};
+        plan.textureShading = Json{
+            {"model", phong ? "phong" : "seeliger"},
+            {"evaluate", settings.choice("evaluate", "fragment", {"vertex", "fragment"})},
+            {"lutSize", settings.integer("lut-size", 256, 2, 16384)},
+            {"ambient",
+             numbers(settings.vec3(
+                 "ambient", phong ? std::array<double, 3>{0.1, 0.1, 0.1} : std::array<double, 3>{0.05, 0.03, 0.03}, 0, 65504))},
+            {"diffuse",
+             numbers(settings.vec3("diffuse", phong ? std::array<double, 3>{0.7, 0.7, 0.7} : std::array<double, 3>{0.9, 0.6, 0.5},
+                                   0, 65504))}};
         if (phong) {
             plan.textureShading["specular"] = numbers(settings.vec3("specular", {0.5, 0.5, 0.5}, 0, 65504));
             plan.textureShading["shininess"] = settings.number("shininess", 32, 0, 10000);
@@ -195,20 +200,26 @@ Plan planPreset(PresetKind kind, const scene::Scene& scene, const Json& existing
         if (settings.given("shininess")) fields.push_back("shininess");
         if (settings.given("specular")) fields.push_back("specular");
         mapEntry(plan, existingEnvironment, "phongMap", phongMap, fields);
-        plan.texgen = Json{{"s", coordinate("SPHERE_MAP")}, {"t", coordinate("SPHERE_MAP")}, {"generated", "phongMap"}, {"combine", combine("ADD")}};
+        plan.texgen = Json{{"s", coordinate("SPHERE_MAP")},
+                           {"t", coordinate("SPHERE_MAP")},
+                           {"generated", "phongMap"},
+                           {"combine", combine("ADD")}};
         break;
     }
     case PresetKind::Bump: {
         const double scale = settings.number("scale", 0.02 * radius, -kUnbounded, kUnbounded);
-        plan.image = settings.given("height") ? readImageFile(settings.text("height", ""), "height", settings) : defaultBumpHeightPng();
+        plan.image =
+            settings.given("height") ? readImageFile(settings.text("height", ""), "height", settings) : defaultBumpHeightPng();
         plan.imageName = "bump height";
         plan.bump = Json{{"heightTexture", Json::object()}, {"scale", scale}};
         break;
     }
     case PresetKind::Projective: {
-        const glm::dvec3 target = toVec(settings.vec3("projector-target", {center.x, center.y, center.z}, -kUnbounded, kUnbounded));
+        const glm::dvec3 target =
+            toVec(settings.vec3("projector-target", {center.x, center.y, center.z}, -kUnbounded, kUnbounded));
         const glm::dvec3 fallbackEye = target + glm::dvec3(0.5, 0.7, 1.6) * (radius * 2.0);
-        const glm::dvec3 eye = toVec(settings.vec3("projector-position", {fallbackEye.x, fallbackEye.y, fallbackEye.z}, -kUnbounded, kUnbounded));
+        const glm::dvec3 eye =
+            toVec(settings.vec3("projector-position", {fallbackEye.x, fallbackEye.y, fallbackEye.z}, -kUnbounded, kUnbounded));
         const glm::dvec3 up = toVec(settings.vec3("projector-up", {0, 1, 0}, -kUnbounded, kUnbounded));
         const double distance = glm::length(target - eye);
         const double fallbackFov = glm::degrees(2 * std::atan(radius / std::max(distance, 1e-9)));
@@ -222,7 +233,8 @@ Plan planPreset(PresetKind kind, const scene::Scene& scene, const Json& existing
             settings.error("projector-up", "parallel to the direction the projector looks in");
             ok = false;
         }
-        plan.image = settings.given("image") ? readImageFile(settings.text("image", ""), "image", settings) : defaultProjectorImagePng();
+        plan.image =
+            settings.given("image") ? readImageFile(settings.text("image", ""), "image", settings) : defaultProjectorImagePng();
         plan.imageName = "projected image";
         plan.imageWrap = kClampToEdge;
         const double aspect = pngAspect(plan.image);
@@ -251,20 +263,34 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
 
 const std::vector<PresetInfo>& presetTable() {
     static const std::vector<PresetInfo> table = {
-        {PresetKind::ChromeSphere, "chrome-sphere", "chrome by a sphere map of the environment (OBSCURA_texgen SPHERE_MAP)",
+        {PresetKind::ChromeSphere,
+         "chrome-sphere",
+         "chrome by a sphere map of the environment (OBSCURA_texgen SPHERE_MAP)",
          {"environment", "map-size", "combine"}},
-        {PresetKind::ChromeCube, "chrome-cube", "chrome by a cube map of the environment (OBSCURA_texgen REFLECTION_MAP)",
+        {PresetKind::ChromeCube,
+         "chrome-cube",
+         "chrome by a cube map of the environment (OBSCURA_texgen REFLECTION_MAP)",
          {"environment", "map-size", "combine"}},
-        {PresetKind::Contours, "contours", "contour lines: black stripes every spacing along a plane's normal (texgen EYE_LINEAR)",
+        {PresetKind::Contours,
+         "contours",
+         "contour lines: black stripes every spacing along a plane's normal (texgen EYE_LINEAR)",
          {"plane", "spacing", "line-width", "map-size", "combine"}},
-        {PresetKind::TextureShading, "texture-shading", "Phong lighting from a 2D table (OBSCURA_texture_shading phong)",
+        {PresetKind::TextureShading,
+         "texture-shading",
+         "Phong lighting from a 2D table (OBSCURA_texture_shading phong)",
          {"ambient", "diffuse", "specular", "shininess", "lut-size", "evaluate", "combine"}},
-        {PresetKind::Skin, "skin", "Seeliger skin from a 2D table (OBSCURA_texture_shading seeliger)",
+        {PresetKind::Skin,
+         "skin",
+         "Seeliger skin from a 2D table (OBSCURA_texture_shading seeliger)",
          {"ambient", "diffuse", "lut-size", "evaluate", "combine"}},
-        {PresetKind::PhongMap, "phong-map", "the first light's highlight from a sphere map added to the colour (phongMap)",
+        {PresetKind::PhongMap,
+         "phong-map",
+         "the first light's highlight from a sphere map added to the colour (phongMap)",
          {"shininess", "specular", "map-size", "combine"}},
         {PresetKind::Bump, "bump", "Blinn bump mapping from a height image (OBSCURA_bump)", {"height", "scale"}},
-        {PresetKind::Projective, "projective", "an image projected from a projector (texgen EYE_LINEAR in the world, q divide)",
+        {PresetKind::Projective,
+         "projective",
+         "an image projected from a projector (texgen EYE_LINEAR in the world, q divide)",
          {"image", "projector-position", "projector-target", "projector-up", "projector-fov", "combine"}},
     };
     return table;

@@ -62,8 +62,9 @@ std::string lowerExtension(const std::filesystem::path& p) {
     return e;
 }
 
-int apply(const std::string& input, const std::string& output, const std::string& presetName, const presets::PresetTargets& targets,
-          const std::map<std::string, std::string>& settings, const std::vector<std::string>& unknownArguments) {
+int apply(const std::string& input, const std::string& output, const std::string& presetName,
+          const presets::PresetTargets& targets, const std::map<std::string, std::string>& settings,
+          const std::vector<std::string>& unknownArguments) {
     const presets::PresetInfo& info = presets::presetNamed(presetName);
     const std::string inExtension = lowerExtension(input), outExtension = lowerExtension(output);
     if (outExtension != ".gltf" && outExtension != ".glb")
@@ -98,8 +99,8 @@ int apply(const std::string& input, const std::string& output, const std::string
         materials += (materials.empty() ? "" : ", ") + std::to_string(m) +
                      (material.contains("name") ? " '" + material["name"].get<std::string>() + "'" : std::string());
     }
-    std::printf("obscura-scene: wrote %s: %s on material%s %s\n", output.c_str(), info.name.c_str(), written.size() == 1 ? "" : "s",
-                materials.c_str());
+    std::printf("obscura-scene: wrote %s: %s on material%s %s\n", output.c_str(), info.name.c_str(),
+                written.size() == 1 ? "" : "s", materials.c_str());
     return 0;
 }
 
@@ -107,7 +108,8 @@ int apply(const std::string& input, const std::string& output, const std::string
 
 int main(int argc, char** argv) {
     CLI::App app{"obscura-scene: write the classic techniques (OBSCURA_* extensions) into any glTF 2.0 file"};
-    app.set_version_flag("--version", [] { return versionText("obscura-scene", ""); }, "print the version and exit");
+    app.set_version_flag(
+        "--version", [] { return versionText("obscura-scene", ""); }, "print the version and exit");
     app.require_subcommand(1);
     CLI::App* applyCommand = app.add_subcommand("apply", "apply a preset to the materials or meshes named (all by default)");
     applyCommand->allow_extras(); // unknown words are listed with the other problems
@@ -120,10 +122,12 @@ int main(int argc, char** argv) {
     for (const auto& p : presets::presetTable()) presetNames += (presetNames.empty() ? "" : ", ") + p.name;
     applyCommand->add_option("--preset", preset, "the technique: " + presetNames)->required();
     applyCommand->add_option("--material", targets.materials, "a material's name or index (repeatable)");
-    applyCommand->add_option("--mesh", targets.meshes, "a mesh's name or index (repeatable): its primitives' materials, copied where shared");
+    applyCommand->add_option("--mesh", targets.meshes,
+                             "a mesh's name or index (repeatable): its primitives' materials, copied where shared");
     std::map<std::string, std::string> values;
     std::vector<std::pair<std::string, CLI::Option*>> settingOptions;
-    for (const auto& s : kSettings) settingOptions.emplace_back(s.name, applyCommand->add_option("--" + std::string(s.name), values[s.name], s.help));
+    for (const auto& s : kSettings)
+        settingOptions.emplace_back(s.name, applyCommand->add_option("--" + std::string(s.name), values[s.name], s.help));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -24,6 +24,7 @@ add_executable(obscura-view
   orbit_camera.cpp
   effect_toggles.cpp
   overlay.cpp
+  preset_editor.cpp
   script.cpp)
-target_link_libraries(obscura-view PRIVATE obscura_engine CLI11::CLI11 glfw PkgConfig::IMGUI X11::X11 X11::Xext)
+target_link_libraries(obscura-view PRIVATE obscura_engine obscura_presets CLI11::CLI11 glfw PkgConfig::IMGUI X11::X11 X11::Xext)
 install(TARGETS obscura-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

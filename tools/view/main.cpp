@@ -1,7 +1,7 @@
 // obscura-view: an interactive window on the same engine and render plan as obscura-render.
 //   obscura-view SCENE [--width W --height H] [--background environment|R,G,B,A] [--device NAME] [--camera N] [--samples N]
 //                [--frames N --screenshot OUT.png] [--script FILE] [--color srgb|legacy] [--lighting pbr|fragment|gl]
-//                [--present-path auto|swapchain|shm] [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
+//                [--save FILE.gltf|FILE.glb] [--present-path auto|swapchain|shm] [--present fifo|mailbox|immediate] [--no-overlay] [--print-fps] [--spin DEG] [--render-scale S]
 //                [--validation]
 // Exit codes: 0 success, 1 bad input, 2 usage, 3 device, window or Vulkan failure (any
 // validation message included).
@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"auto", "swapchain", "shm"}));
     app.add_option("--present", present, "swapchain present mode: fifo (default), mailbox or immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
+    app.add_option("--save", options.savePresetsTo,
+                   "where F9 writes the scene with the presets applied (F1-F8); default obscura-view-STEM.gltf or .glb here");
     app.add_flag("--no-overlay", noOverlay, "start with the overlay hidden (H shows it)");
     app.add_flag("--print-fps", options.printFps, "print the measured frame rate at exit");
     app.add_option("--spin", options.spinDegrees, "orbit the camera this many degrees per frame (benchmarks)");
@@ -97,6 +99,17 @@ int main(int argc, char** argv) {
         options.presentPath = view::presentPathFromString(presentPath);
         // Everything about the input is checked before a window opens.
         scene::Scene scene = scene::loadScene(options.scene);
+        if (!options.savePresetsTo.empty()) {
+            auto lower = [](std::string e) {
+                for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+                return e;
+            };
+            const std::string from = lower(std::filesystem::path(options.scene).extension().string()),
+                              to = lower(std::filesystem::path(options.savePresetsTo).extension().string());
+            if ((from == ".glb") != (to == ".glb") || (to != ".gltf" && to != ".glb"))
+                throw InputError("--save " + options.savePresetsTo + ": expected a " + (from == ".glb" ? ".glb" : ".gltf") +
+                                 " file name, the container of " + options.scene);
+        }
         if (!background.empty()) options.background = scene::parseBackgroundOption(background, "--background");
         const auto [windowWidth, windowHeight] = view::initialWindowSize(scene, options.camera, width, height);
         options.width = windowWidth;

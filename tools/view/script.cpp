@@ -25,9 +25,9 @@ struct Arity {
 
 const std::map<std::string, Arity>& commands() {
     static const std::map<std::string, Arity> table = {
-        {"frame", {0, 1, true}},       {"orbit", {2, 2, true}},  {"pan", {2, 2, true}},   {"zoom", {1, 1, true}},
-        {"key", {1, 1, false}},        {"camera", {1, 1, true}}, {"light", {1, 1, true}}, {"resize", {2, 2, true}},
-        {"screenshot", {1, 1, false}}, {"sleep", {1, 1, true}},
+        {"frame", {0, 1, true}},       {"orbit", {2, 2, true}},  {"pan", {2, 2, true}},    {"zoom", {1, 1, true}},
+        {"key", {1, 1, false}},        {"camera", {1, 1, true}}, {"light", {1, 1, true}},  {"resize", {2, 2, true}},
+        {"screenshot", {1, 1, false}}, {"sleep", {1, 1, true}},  {"cursor", {2, 2, true}},
     };
     return table;
 }
@@ -49,15 +49,18 @@ void parseKeyName(const std::string& name, int& key, int& mods) {
         key = GLFW_KEY_0 + (k[0] - '0');
         return;
     }
-    if (k == "F12") {
-        key = GLFW_KEY_F12;
-        return;
+    if (k.size() >= 2 && k.size() <= 3 && k[0] == 'F' && std::all_of(k.begin() + 1, k.end(), ::isdigit)) {
+        const int n = std::stoi(k.substr(1));
+        if (n >= 1 && n <= 12) {
+            key = GLFW_KEY_F1 + (n - 1);
+            return;
+        }
     }
     if (k == "ESCAPE" || k == "ESC") {
         key = GLFW_KEY_ESCAPE;
         return;
     }
-    throw InputError("unknown key '" + name + "' (expected a letter, a digit, F12 or ESCAPE, optionally shift+)");
+    throw InputError("unknown key '" + name + "' (expected a letter, a digit, F1-F12 or ESCAPE, optionally shift+)");
 }
 
 std::vector<ScriptCommand> loadScript(const std::filesystem::path& file) {
@@ -78,7 +81,7 @@ std::vector<ScriptCommand> loadScript(const std::filesystem::path& file) {
         const auto it = commands().find(c.name);
         if (it == commands().end())
             throw InputError(where + "unknown command '" + c.name +
-                             "' (expected frame, orbit, pan, zoom, key, camera, light, resize, screenshot or sleep)");
+                             "' (expected frame, orbit, pan, zoom, key, camera, light, resize, screenshot, sleep or cursor)");
         if (c.args.size() < it->second.min || c.args.size() > it->second.max)
             throw InputError(where + "'" + c.name + "' takes " + std::to_string(it->second.min) +
                              (it->second.max != it->second.min ? "-" + std::to_string(it->second.max) : "") +

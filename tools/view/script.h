@@ -5,7 +5,8 @@
 //   orbit YAW PITCH    orbit the camera, degrees
 //   pan DX DY          pan, in window pixels (as a mouse drag)
 //   zoom FACTOR        multiply the distance to the pivot (< 1: closer)
-//   key NAME           press a key: a letter, a digit, F12, ESCAPE; "shift+L" adds shift
+//   key NAME           press a key: a letter, a digit, F1-F12, ESCAPE; "shift+L" adds shift
+//   cursor X Y         move the mouse to window pixel (X, Y) (no button held; the presets pick there)
 //   camera N           select the scene's camera N (as key N+1)
 //   light DEGREES      turn the first light about the vertical axis
 //   resize W H         resize the window (the swapchain and the renderer follow)

@@ -41,7 +41,9 @@ Viewer* viewerOf(GLFWwindow* window) { return static_cast<Viewer*>(glfwGetWindow
 const char* kHelp = "left drag: orbit    right or shift+left drag: pan    wheel: zoom\n"
                     "1-9: the scene's cameras    0 or R: back to the start camera\n"
                     "L / shift+L: turn the first light    S: render scale    H: overlay    P or F12: screenshot\n"
-                    "letters listed under effects: toggle them    Esc: quit";
+                    "letters listed under effects: toggle them    Esc: quit\n"
+                    "F1-F8: apply a preset to the material under the cursor (chrome-sphere, chrome-cube, contours,\n"
+                    "texture-shading, skin, phong-map, bump, projective from the camera)    F9: save the scene with them";
 
 } // namespace
 
@@ -71,7 +73,7 @@ Viewer::Viewer(const ViewerOptions& options, scene::Scene scene, std::vector<Scr
       window_(int(options.width), int(options.height), "obscura-view: " + options.scene), ctx_(contextOptions(options_, glfw_)),
       presenting_(choosePresenter(ctx_, window_, options.presentPath, options.color == ColorMode::Srgb, options.presentMode,
                                   VkExtent2D{options.width, options.height})),
-      presenter_(presenting_.presenter.get()), toggles_(original_) {
+      presenter_(presenting_.presenter.get()), toggles_(original_), presetEditor_(options.scene, options.savePresetsTo) {
     std::printf("obscura-view: present path: %s; %s\n", presenter_->describe().c_str(), presenting_.reason.c_str());
     lights_ = original_.lights;
     renderScale_ = options.renderScale;
@@ -190,6 +192,10 @@ void Viewer::onKey(int key, int mods) {
         overlay_->setVisible(!overlay_->visible());
     } else if (key == GLFW_KEY_P || key == GLFW_KEY_F12) {
         pendingScreenshot_ = "obscura-view-" + std::to_string(frames_) + ".png";
+    } else if (const auto preset = PresetEditor::presetForKey(key)) {
+        applyPresetUnderCursor(*preset);
+    } else if (PresetEditor::isSaveKey(key)) {
+        savePresets();
     } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
         const char letter = char('A' + (key - GLFW_KEY_A));
         if (!toggles_.flip(letter)) return;
@@ -200,6 +206,45 @@ void Viewer::onKey(int key, int mods) {
             toggles_.flip(letter);
             rebuildRenderer();
         }
+    }
+}
+
+void Viewer::applyPresetUnderCursor(presets::PresetKind kind) {
+    const VkExtent2D extent = presenter_->extent();
+    const ViewSetup view = camera_.view(aspect());
+    const auto picked = presetEditor_.pick(working_, view, lastX_, lastY_, extent.width, extent.height);
+    if (!picked) {
+        logMessage(LogLevel::Warn, "no surface under the cursor to apply the preset to");
+        return;
+    }
+    scene::Scene before = original_;
+    try {
+        original_ = presetEditor_.apply(kind, *picked, original_, view, camera_.pivot());
+    } catch (const InputError& e) {
+        logMessage(LogLevel::Warn, std::string("the preset was not applied: ") + e.what());
+        return;
+    }
+    toggles_ = EffectToggles(original_);
+    presetEditor_.sceneChanged();
+    try {
+        rebuildRenderer();
+        std::printf("obscura-view: %s\n", presetEditor_.lastChange().c_str());
+    } catch (const InputError& e) {
+        logMessage(LogLevel::Warn, std::string("the preset left the scene unrenderable, undone: ") + e.what());
+        presetEditor_.undo();
+        original_ = std::move(before);
+        toggles_ = EffectToggles(original_);
+        presetEditor_.sceneChanged();
+        rebuildRenderer();
+    }
+}
+
+void Viewer::savePresets() {
+    try {
+        const std::filesystem::path file = presetEditor_.save();
+        std::printf("obscura-view: wrote %s\n", file.string().c_str());
+    } catch (const std::exception& e) {
+        logMessage(LogLevel::Warn, std::string("the scene was not saved: ") + e.what());
     }
 }
 
@@ -275,7 +320,8 @@ OverlayContent Viewer::overlayContent() const {
     c.toggles = toggles_.describe() + scale + "samples: " + std::to_string(renderer_->target().samples) + "x\nlighting: " +
                 (plan_.lighting == LightingMode::Gl    ? "gl (OpenGL 2.1, per vertex)"
                  : plan_.lighting == LightingMode::Pbr ? "pbr (glTF's BRDF, image-based light)"
-                                                       : "fragment (per pixel)");
+                                                       : "fragment (per pixel)") +
+                (presetEditor_.edited() ? "\npreset: " + presetEditor_.lastChange() + " (F9 saves)" : std::string());
     c.help = kHelp;
     return c;
 }
@@ -370,6 +416,8 @@ bool Viewer::runScriptUntilFrame() {
             rotateFirstLight(c.numbers[0]);
         else if (c.name == "resize")
             window_.resize(int(c.numbers[0]), int(c.numbers[1]));
+        else if (c.name == "cursor")
+            onCursor(c.numbers[0], c.numbers[1]);
         else if (c.name == "screenshot")
             pendingScreenshot_ = c.args[0];
         else if (c.name == "sleep") {

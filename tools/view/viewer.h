@@ -13,6 +13,7 @@
 #include "orbit_camera.h"
 #include "overlay.h"
 #include "present_path.h"
+#include "preset_editor.h"
 #include "script.h"
 #include "window.h"
 
@@ -41,6 +42,7 @@ struct ViewerOptions {
     int frames = 0;         // > 0: render this many frames (after the script), then exit
     std::string screenshot; // with frames or a script: the last frame's PNG
     std::string script;
+    std::string savePresetsTo; // F9 writes the scene with its presets here (empty: obscura-view-STEM.gltf/.glb)
     bool printFps = false;
     double spinDegrees = 0;                      // orbit this much per frame (benchmarks)
     double renderScale = 1;                      // render at this fraction of the window's size; the blit scales up
@@ -77,13 +79,15 @@ private:
     bool runScriptUntilFrame(); // false once the script is done
     void renderAndPresent(const std::string& captureFile);
     void rotateFirstLight(double degrees);
+    void applyPresetUnderCursor(presets::PresetKind kind);
+    void savePresets();
     OverlayContent overlayContent() const;
     void noteFrameTime(double ms);
     float aspect() const;
     VkExtent2D renderSize() const; // the window's size times the render scale
 
     ViewerOptions options_;
-    const scene::Scene original_;
+    scene::Scene original_; // the file's scene, replaced when a preset edits it
     scene::Scene working_;
     std::vector<ScriptCommand> script_;
     size_t scriptCursor_ = 0;
@@ -95,6 +99,7 @@ private:
     PresenterChoice presenting_; // its surface (swapchain path) outlives its presenter
     Presenter* presenter_ = nullptr;
     EffectToggles toggles_;
+    PresetEditor presetEditor_;
     OrbitCamera camera_;
     std::vector<scene::Light> lights_;
     double renderScale_ = 1;
