@@ -58,8 +58,9 @@ TEST(PresetDocument, KeepsEverythingElseOfAGltfFile) {
     const scene::Scene scene = scene::loadScene(file);
     for (const auto kind : {presets::PresetKind::Bump, presets::PresetKind::ChromeSphere}) {
         presets::applyPreset(doc, scene, request(kind));
-        expectKept(before, doc.json, "");
+        expectKept(before, doc.json, "", {".materials[0].normalTexture"}); // bump replaces it
     }
+    EXPECT_FALSE(doc.json["materials"][0].contains("normalTexture"));
     EXPECT_TRUE(doc.json["materials"][0]["extensions"].contains("OBSCURA_bump"));
     EXPECT_TRUE(doc.json["materials"][0]["extensions"].contains("OBSCURA_texgen"));
     EXPECT_EQ(doc.json["materials"][0]["extensions"]["VENDOR_other"], before["materials"][0]["extensions"]["VENDOR_other"]);
@@ -98,7 +99,7 @@ TEST(PresetTargets, AMeshNamedAloneGetsACopyOfItsSharedMaterial) {
     doc.json = twoMeshes();
     presets::PresetRequest r = request(presets::PresetKind::Skin);
     r.targets.meshes = {"b"};
-    const std::vector<int> written = presets::applyPreset(doc, scene::Scene{}, r);
+    const std::vector<int> written = presets::applyPreset(doc, scene::Scene{}, r).materials;
     const Json& materials = doc.json["materials"];
     ASSERT_EQ(materials.size(), 4u); // shared, own, the copy of shared, the default material
     EXPECT_FALSE(materials[0]["extensions"].contains("OBSCURA_texture_shading")) << "mesh a's material was changed";
@@ -114,7 +115,8 @@ TEST(PresetTargets, AMeshNamedAloneGetsACopyOfItsSharedMaterial) {
 TEST(PresetTargets, ByDefaultEveryMaterialAndTheMaterialLessPrimitives) {
     presets::GltfDocument doc;
     doc.json = twoMeshes();
-    const std::vector<int> written = presets::applyPreset(doc, scene::Scene{}, request(presets::PresetKind::ChromeCube));
+    const std::vector<int> written =
+        presets::applyPreset(doc, scene::Scene{}, request(presets::PresetKind::ChromeCube)).materials;
     EXPECT_EQ(written, (std::vector<int>{0, 1, 2}));
     EXPECT_EQ(doc.json["meshes"][1]["primitives"][2]["material"], 2);
     EXPECT_EQ(doc.json["extensions"]["OBSCURA_environment"]["source"], Json::parse(R"({"procedural": "sky"})"));

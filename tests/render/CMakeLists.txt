@@ -23,7 +23,7 @@ set_tests_properties(Gallery.CommittedPicturesMatchTheRenderer PROPERTIES ENVIRO
 # The basics of a released tool: --version of every program, the licence, batch progress.
 obscura_add_gtest(release_tests release_basics_test.cpp)
 add_dependencies(release_tests obscura-render)
-foreach(program obscura-view obscura-bench obscura-bench-floor obscura-gl-picture)
+foreach(program obscura-view obscura-bench obscura-bench-floor obscura-gl-picture obscura-scene)
   if(TARGET ${program})
     add_dependencies(release_tests ${program})
   endif()

@@ -59,6 +59,7 @@ TEST(ReleaseBasics, ViewPrintsItsVersionRevisionAndDevice) { expectVersion("obsc
 TEST(ReleaseBasics, BenchPrintsItsVersionRevisionAndDevice) { expectVersion("obscura-bench"); }
 TEST(ReleaseBasics, BenchFloorPrintsItsVersionRevisionAndDevice) { expectVersion("obscura-bench-floor"); }
 TEST(ReleaseBasics, GlPicturePrintsItsVersionAndRevision) { expectVersion("obscura-gl-picture", false); }
+TEST(ReleaseBasics, ScenePrintsItsVersionAndRevision) { expectVersion("obscura-scene", false); }
 
 TEST(ReleaseBasics, VersionWithoutADriverSaysSoAndStillExitsZero) {
     auto r = runCommand("VK_ICD_FILENAMES=/nonexistent/icd.json " + binary("obscura-render") + " --version");

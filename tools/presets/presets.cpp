@@ -305,7 +305,7 @@ const PresetInfo& presetNamed(const std::string& name) {
     throw InputError("unknown preset '" + name + "' (expected " + joined(names, ", ") + ")");
 }
 
-std::vector<int> applyPreset(GltfDocument& document, const scene::Scene& scene, const PresetRequest& request) {
+PresetResult applyPreset(GltfDocument& document, const scene::Scene& scene, const PresetRequest& request) {
     const PresetInfo* info = nullptr;
     for (const auto& p : presetTable())
         if (p.kind == request.kind) info = &p;
@@ -357,8 +357,9 @@ std::vector<int> applyPreset(GltfDocument& document, const scene::Scene& scene, 
         for (const auto& [key, value] : plan.environment.items()) environment[key] = value;
         useExtension(document, "OBSCURA_environment");
     }
-    const std::vector<int> written = commitTargets(root, targets);
-    for (const int index : written) {
+    PresetResult result;
+    result.materials = commitTargets(root, targets);
+    for (const int index : result.materials) {
         Json& material = root["materials"][size_t(index)];
         if (!material.contains("extensions")) material["extensions"] = Json::object();
         Json& extensions = material["extensions"];
@@ -371,12 +372,20 @@ std::vector<int> applyPreset(GltfDocument& document, const scene::Scene& scene, 
             extensions.erase("OBSCURA_texgen");
             extensions["OBSCURA_texture_shading"] = plan.textureShading;
         }
-        if (!plan.bump.is_null()) extensions["OBSCURA_bump"] = plan.bump;
+        if (!plan.bump.is_null()) {
+            extensions["OBSCURA_bump"] = plan.bump;
+            // Both perturb the normal; the render plan refuses the two together.
+            if (material.contains("normalTexture")) {
+                material.erase("normalTexture");
+                result.notes.push_back("materials[" + std::to_string(index) +
+                                       "]: its normalTexture was removed (bump replaces it)");
+            }
+        }
     }
     if (!plan.texgen.is_null()) useExtension(document, "OBSCURA_texgen");
     if (!plan.textureShading.is_null()) useExtension(document, "OBSCURA_texture_shading");
     if (!plan.bump.is_null()) useExtension(document, "OBSCURA_bump");
-    return written;
+    return result;
 }
 
 } // namespace obscura::presets

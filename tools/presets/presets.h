@@ -44,7 +44,11 @@ struct PresetRequest {
 // Every problem (an unknown setting or one the preset does not take, a value out of range, a
 // material or mesh that does not exist, a mesh without the TEXCOORD_0 bump needs, an image that
 // cannot be read) is found first and all are thrown in one InputError; the document is then
-// unchanged. Returns the indices of the materials it wrote.
-std::vector<int> applyPreset(GltfDocument& document, const scene::Scene& scene, const PresetRequest& request);
+// unchanged. bump removes the material's normalTexture (the renderer refuses the two together).
+struct PresetResult {
+    std::vector<int> materials;     // the materials written
+    std::vector<std::string> notes; // what else changed, for the user (a normalTexture removed)
+};
+PresetResult applyPreset(GltfDocument& document, const scene::Scene& scene, const PresetRequest& request);
 
 } // namespace obscura::presets

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "presets.h"
+#include "render/render_plan.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 #include "util/version.h"
@@ -79,20 +80,23 @@ int apply(const std::string& input, const std::string& output, const std::string
     request.targets = targets;
     request.settings = settings;
     request.unknownArguments = unknownArguments;
-    const std::vector<int> written = presets::applyPreset(document, scene, request);
+    const presets::PresetResult result = presets::applyPreset(document, scene, request);
+    const std::vector<int>& written = result.materials;
     const std::filesystem::path out(output);
     const std::vector<std::string> embedded =
         presets::relocateGltfDocument(document, out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
     for (const auto& file : embedded)
         std::printf("obscura-scene: %s is outside %s's folder: embedded as a data URI\n", file.c_str(), output.c_str());
-    // The result must load as the renderer reads it (the OBSCURA_* schemas included) before it is written.
+    // The result must load as the renderer reads it (the OBSCURA_* schemas included) and make a
+    // render plan before it is written.
     const std::vector<uint8_t> bytes = presets::serializeGltfDocument(document);
     try {
-        (void)scene::loadSceneFromMemory(bytes, out.filename().string(), document.folder);
+        (void)buildRenderPlan(scene::loadSceneFromMemory(bytes, out.filename().string(), document.folder), PlanOptions{});
     } catch (const InputError& e) {
         throw std::runtime_error(std::string("the preset wrote a file that does not load (a bug in obscura-scene): ") + e.what());
     }
     presets::writeGltfDocument(document, out);
+    for (const auto& note : result.notes) std::printf("obscura-scene: %s\n", note.c_str());
     std::string materials;
     for (const int m : written) {
         const auto& material = document.json["materials"][size_t(m)];

@@ -66,7 +66,8 @@ scene::Scene PresetEditor::apply(presets::PresetKind kind, const Pick& pick, con
     if (pick.material >= 0) {
         request.targets.materials = {std::to_string(pick.material)};
         const auto& m = edited.json["materials"][size_t(pick.material)];
-        what = "material " + std::to_string(pick.material) + (m.contains("name") ? " '" + m["name"].get<std::string>() + "'" : "");
+        what =
+            "material " + std::to_string(pick.material) + (m.contains("name") ? " '" + m["name"].get<std::string>() + "'" : "");
     } else {
         const auto& node = edited.json["nodes"][size_t(pick.node)];
         if (!node.contains("mesh")) throw InputError("the picked node " + std::to_string(pick.node) + " has no mesh");
@@ -79,7 +80,7 @@ scene::Scene PresetEditor::apply(presets::PresetKind kind, const Pick& pick, con
         request.settings["projector-position"] = triple(eye);
         request.settings["projector-target"] = triple(pivot);
     }
-    presets::applyPreset(edited, current, request);
+    const presets::PresetResult result = presets::applyPreset(edited, current, request);
     const std::vector<uint8_t> bytes = presets::serializeGltfDocument(edited);
     scene::Scene loaded = scene::loadSceneFromMemory(bytes, sceneFile_.filename().string(), edited.folder);
     previous_ = std::move(document_);
@@ -87,6 +88,7 @@ scene::Scene PresetEditor::apply(presets::PresetKind kind, const Pick& pick, con
     ++applied_;
     for (const auto& p : presets::presetTable())
         if (p.kind == kind) lastChange_ = p.name + " on " + what;
+    for (const auto& note : result.notes) lastChange_ += "; " + note;
     return loaded;
 }
 

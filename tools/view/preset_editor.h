@@ -31,7 +31,8 @@ public:
     static bool isSaveKey(int glfwKey);
 
     // The first surface along the ray through window pixel (x, y) of a width x height window.
-    std::optional<Pick> pick(const scene::Scene& scene, const ViewSetup& view, double x, double y, uint32_t width, uint32_t height);
+    std::optional<Pick> pick(const scene::Scene& scene, const ViewSetup& view, double x, double y, uint32_t width,
+                             uint32_t height);
     void sceneChanged() { bvh_.reset(); } // the next pick builds the hierarchy again
 
     // Applies `kind` to the picked material (or, for the default material, the node's mesh) and
