@@ -17,6 +17,8 @@ set -x
 build/bin/obscura-render tests/data/pbr/all_textures.gltf -o tutorial/sample.png --width 400
 build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/chrome.gltf --preset chrome-sphere
 build/bin/obscura-render tutorial/chrome.gltf -o tutorial/chrome.png --width 400 --background 0.05,0.05,0.05,1
+build/bin/obscura-scene apply tests/data/compressed/gt_draco_edgebreaker.glb -o tutorial/chrome_cube.glb --preset chrome-cube --mesh sphere --mesh torus
+build/bin/obscura-render tutorial/chrome_cube.glb -o tutorial/chrome_cube.png --width 400
 build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/contours.gltf --preset contours --plane 0,1,0,0 --spacing 0.1 --line-width 0.25
 build/bin/obscura-render tutorial/contours.gltf -o tutorial/contours.png --width 400
 build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/shading.gltf --preset texture-shading --diffuse 0.8,0.8,0.8 --specular 0.9,0.9,0.9 --shininess 40
@@ -29,8 +31,6 @@ build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/bump.
 build/bin/obscura-render tutorial/bump.gltf -o tutorial/bump.png --width 400
 build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/projective.gltf --preset projective --projector-position 1,2,3 --projector-fov 35
 build/bin/obscura-render tutorial/projective.gltf -o tutorial/projective.png --width 400
-build/bin/obscura-scene apply tests/data/compressed/gt_draco_edgebreaker.glb -o tutorial/chrome_cube.glb --preset chrome-cube --mesh sphere --mesh torus
-build/bin/obscura-render tutorial/chrome_cube.glb -o tutorial/chrome_cube.png --width 400
 set +x
 rm -f "$root"/docs/tutorial/*.png
 cp tutorial/*.png "$root/docs/tutorial/"
