@@ -22,13 +22,12 @@ using presets::Json;
 // Every member of `before` is in `after` unchanged, arrays as prefixes (a preset appends), except
 // the OBSCURA_* members of an "extensions" object, and the members named in `mayChange`.
 void expectKept(const Json& before, const Json& after, const std::string& path, const std::vector<std::string>& mayChange = {}) {
-    if (std::find(mayChange.begin(), mayChange.end(), path) != mayChange.end()) return;
     if (before.is_object()) {
         ASSERT_TRUE(after.is_object()) << path;
         for (const auto& [key, value] : before.items()) {
             const bool isObscura =
                 key.rfind("OBSCURA_", 0) == 0 && path.size() >= 10 && path.substr(path.size() - 10) == "extensions";
-            if (isObscura) continue;
+            if (isObscura || std::find(mayChange.begin(), mayChange.end(), path + "." + key) != mayChange.end()) continue;
             ASSERT_TRUE(after.contains(key)) << path << "." << key << " was dropped";
             expectKept(value, after[key], path + "." + key, mayChange);
         }
@@ -73,7 +72,7 @@ TEST(PresetDocument, KeepsTheBinaryChunkOfAGlbAndAppendsTheImageToIt) {
     const Json before = doc.json;
     const std::vector<uint8_t> chunk = doc.binaryChunk;
     presets::applyPreset(doc, scene::loadScene(file), request(presets::PresetKind::Projective));
-    expectKept(before, doc.json, "", {".buffers[0].byteLength"});
+    expectKept(before, doc.json, "", {".buffers[0].byteLength"}); // the chunk grew by the image
     ASSERT_GT(doc.binaryChunk.size(), chunk.size());
     EXPECT_TRUE(std::equal(chunk.begin(), chunk.end(), doc.binaryChunk.begin())) << "the binary chunk's bytes changed";
     const Json& image = doc.json["images"].back();
