@@ -57,6 +57,7 @@ include(GNUInstallDirs)
 include(cmake/Shaders.cmake)
 add_subdirectory(engine)
 add_subdirectory(tools)
+include(cmake/ObscuraPackage.cmake) # find_package(Obscura) for other projects
 if(OBSCURA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -38,6 +38,7 @@ add_subdirectory(render)
 add_subdirectory(vk) # the Vulkan layer alone (memory blocks, descriptor pools), always built with the tests
 add_subdirectory(interface) # the C++/GLSL interface check, always built with the tests
 add_subdirectory(faults)    # faults outside the scene (failing writes, ...), always built with the tests
+add_subdirectory(package)   # the installed CMake package and the container's package list, always built with the tests
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.
 # OBSCURA_TEST_AREAS narrows a developer's build to some of them.
 set(OBSCURA_TEST_AREAS "loader;plan;texgen;lighting;maps;effects;robustness;viewer;bench;scene_environment;contract" CACHE STRING "test areas to build")

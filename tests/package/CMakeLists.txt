@@ -1,0 +1,35 @@
+# The installed package (cmake/ObscuraPackage.cmake) as another project and a container see it:
+# `cmake --install` into a prefix of the build tree once (the fixture), then each test uses it.
+set(package_work ${CMAKE_BINARY_DIR}/test-output/package)
+set(installed ${package_work}/prefix)
+set(lavapipe_environment
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;OBSCURA_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/obscura;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/mesa")
+
+add_test(NAME Package.InstallsIntoAPrefix
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${installed}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_into_prefix.cmake)
+set_tests_properties(Package.InstallsIntoAPrefix PROPERTIES FIXTURES_SETUP obscura_installed)
+
+# find_package(Obscura 0.1) from a project outside the tree: the version, an imported target for
+# every installed program, the render-test function; a version of another minor is refused.
+string(REPLACE ";" "," programs "${OBSCURA_PACKAGE_PROGRAMS}") # a list through the command line
+set(find_package_args -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -DCMAKE_PREFIX_PATH=${installed}
+    -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${installed}/${CMAKE_INSTALL_BINDIR})
+add_test(NAME Package.FindPackageGivesTheProgramsAndTheFunction
+  COMMAND ${CMAKE_COMMAND} ${find_package_args} -B ${package_work}/find-package -DWANTED_VERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+math(EXPR next_minor "${PROJECT_VERSION_MINOR} + 1")
+add_test(NAME Package.FindPackageRefusesAnotherMinorVersion
+  COMMAND ${CMAKE_COMMAND} ${find_package_args} -B ${package_work}/find-package-other -DWANTED_VERSION=${PROJECT_VERSION_MAJOR}.${next_minor})
+set_tests_properties(Package.FindPackageRefusesAnotherMinorVersion PROPERTIES
+  PASS_REGULAR_EXPRESSION "compatible with requested version \"${PROJECT_VERSION_MAJOR}\\.${next_minor}\"")
+set_tests_properties(Package.FindPackageGivesTheProgramsAndTheFunction Package.FindPackageRefusesAnotherMinorVersion
+  PROPERTIES FIXTURES_REQUIRED obscura_installed)
+
+# tools/runtime-packages.txt (the Dockerfile's packages) against what the installed obscura-render
+# loads while it renders with validation on: nothing missing, nothing needless.
+add_test(NAME Package.RuntimePackagesAreWhatObscuraRenderLoads
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_runtime_packages.py ${CMAKE_SOURCE_DIR}/tools/runtime-packages.txt
+          ${installed}/${CMAKE_INSTALL_BINDIR}/obscura-render ${CMAKE_SOURCE_DIR}/scenes/gltf_plain.gltf
+          -o ${package_work}/runtime-packages.png --width 64 --validation)
+set_tests_properties(Package.RuntimePackagesAreWhatObscuraRenderLoads PROPERTIES
+  FIXTURES_REQUIRED obscura_installed ENVIRONMENT "${lavapipe_environment}")

@@ -1,0 +1,23 @@
+# Configured by tests/package/CMakeLists.txt against an installed Obscura (CMAKE_PREFIX_PATH):
+# find_package(Obscura) finds it, with the version asked for, an imported executable for each
+# program the install put in bin/ (EXPECTED_PROGRAMS, separated by commas) and obscura_add_render_tests().
+cmake_minimum_required(VERSION 3.25)
+project(ObscuraFindPackageCheck LANGUAGES NONE)
+find_package(Obscura ${WANTED_VERSION} REQUIRED)
+if(NOT Obscura_VERSION STREQUAL EXPECTED_VERSION)
+  message(FATAL_ERROR "find_package(Obscura) found version '${Obscura_VERSION}', the build is ${EXPECTED_VERSION}")
+endif()
+string(REPLACE "," ";" EXPECTED_PROGRAMS "${EXPECTED_PROGRAMS}")
+foreach(program IN LISTS EXPECTED_PROGRAMS)
+  if(NOT TARGET Obscura::${program})
+    message(FATAL_ERROR "no imported target Obscura::${program} for the installed ${program}")
+  endif()
+  get_target_property(location Obscura::${program} IMPORTED_LOCATION)
+  if(NOT location STREQUAL "${EXPECTED_BIN_DIR}/${program}")
+    message(FATAL_ERROR "Obscura::${program} is '${location}', the install has ${EXPECTED_BIN_DIR}/${program}")
+  endif()
+endforeach()
+if(NOT COMMAND obscura_add_render_tests)
+  message(FATAL_ERROR "find_package(Obscura) defines no obscura_add_render_tests()")
+endif()
+message(STATUS "Obscura ${Obscura_VERSION}: ${EXPECTED_PROGRAMS} at ${EXPECTED_BIN_DIR}")
