@@ -22,8 +22,15 @@ add_test(NAME Package.FindPackageRefusesAnotherMinorVersion
   COMMAND ${CMAKE_COMMAND} ${find_package_args} -B ${package_work}/find-package-other -DWANTED_VERSION=${PROJECT_VERSION_MAJOR}.${next_minor})
 set_tests_properties(Package.FindPackageRefusesAnotherMinorVersion PROPERTIES
   PASS_REGULAR_EXPRESSION "compatible with requested version \"${PROJECT_VERSION_MAJOR}\\.${next_minor}\"")
+# The package is relocatable: a copy of the prefix elsewhere finds its own programs.
+set(moved ${package_work}/moved-prefix)
+add_test(NAME Package.FindPackageFollowsAMovedPrefix
+  COMMAND bash -c "rm -rf '${moved}' && cp -a '${installed}' '${moved}' && \"$0\" \"$@\"" ${CMAKE_COMMAND}
+          -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -B ${package_work}/find-package-moved -DCMAKE_PREFIX_PATH=${moved}
+          -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${moved}/${CMAKE_INSTALL_BINDIR}
+          -DWANTED_VERSION=${PROJECT_VERSION})
 set_tests_properties(Package.FindPackageGivesTheProgramsAndTheFunction Package.FindPackageRefusesAnotherMinorVersion
-  PROPERTIES FIXTURES_REQUIRED obscura_installed)
+  Package.FindPackageFollowsAMovedPrefix PROPERTIES FIXTURES_REQUIRED obscura_installed)
 
 # tools/runtime-packages.txt (the Dockerfile's packages) against what the installed obscura-render
 # loads while it renders with validation on: nothing missing, nothing needless.
