@@ -24,7 +24,7 @@ case "${1:-}" in
     results=("$out"/shard-*/results.json)
     [ ${#results[@]} -gt 0 ] || { echo "ci.sh merge: no $out/shard-*/results.json" >&2; exit 1; }
     mkdir -p "$out/report"
-    exec "$render" merge-reports --junit "$out/report/junit.xml" --html "$out/report" "${results[@]}"
+    exec "$render" merge-reports --junit "$out/report/junit.xml" --html "$out/report/index.html" "${results[@]}"
     ;;
   *)
     echo "$usage" >&2

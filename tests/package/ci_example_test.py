@@ -26,7 +26,7 @@ import xml.etree.ElementTree as ET
 import yaml
 
 SHARDS = 2
-CHANGED, SOURCE = "texgen/sphere-map.gltf", "bump/tiles.gltf"  # CHANGED gets SOURCE's expected image
+CHANGED, SOURCE = "texgen/sphere.gltf", "bump/tiles.gltf"  # CHANGED gets SOURCE's expected image
 
 failures = []
 

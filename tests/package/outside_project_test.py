@@ -7,13 +7,14 @@ Copies EXAMPLE_DIR (examples/render-tests: a CMakeLists.txt calling obscura_add_
 its suite/) into WORK_DIR, configures it against the Obscura installed in PREFIX, and runs its
 ctest as a user would:
   - the whole suite with -j2: every scene passes except the one the manifest skips, which ctest
-    reports as skipped; each rendered image has the manifest's size;
+    reports as skipped; each rendered image has the manifest's size (its defaults, a scene's own);
   - -L texgen runs only the scenes labelled texgen; -I 2,2 only the second test of -N's list;
   - with one expected image replaced by another scene's, that scene is a failing ctest test
     and the others still pass.
 Exit status: 0 when every step behaves so, 1 otherwise (each difference is printed).
 """
 import os
+import re
 import shutil
 import struct
 import subprocess
@@ -21,10 +22,10 @@ import sys
 import xml.etree.ElementTree as ET
 
 SUITE = "render-tests-example"  # the manifest's name
-PASSING = ["texgen/sphere-map.gltf", "bump/tiles.gltf"]
+PASSING = ["texgen/sphere.gltf", "bump/tiles.gltf"]
 SKIPPED = "shading.gltf"
-LABELLED_TEXGEN = ["texgen/sphere-map.gltf"]
-SIZE = 64  # the manifest's width and height
+LABELLED_TEXGEN = ["texgen/sphere.gltf"]
+SIZES = {"texgen/sphere.gltf": (64, 64), "bump/tiles.gltf": (64, 48)}  # the manifest's defaults, tiles' own height
 
 failures = []
 
@@ -84,14 +85,14 @@ def main():
     for test in PASSING:
         image = os.path.join(out_dir, os.path.splitext(test)[0] + ".png")
         size = png_size(image) if os.path.exists(image) else None
-        check(size == (SIZE, SIZE), f"{image} has the manifest's size {SIZE}x{SIZE} (it is {size})")
+        check(size == SIZES[test], f"{image} has the manifest's size {SIZES[test]} (it is {size})")
 
     status, outcomes = ctest(build, os.path.join(work, "label.xml"), "-L", "texgen")
     check(status == 0 and outcomes == {name(t): "passed" for t in LABELLED_TEXGEN},
           f"ctest -L texgen runs only {LABELLED_TEXGEN}: exit {status}, {outcomes}")
 
     listed = run(["ctest", "--test-dir", build, "-N"]).stdout
-    names = [line.split(": ", 1)[1].strip() for line in listed.splitlines() if line.strip().startswith("Test")]
+    names = re.findall(r"^\s*Test\s+#\d+: (.+?)\s*$", listed, re.MULTILINE)
     status, outcomes = ctest(build, os.path.join(work, "index.xml"), "-I", "2,2")
     check(len(names) == 3 and list(outcomes) == names[1:2],
           f"ctest -I 2,2 runs the second of {names}: {outcomes}")
