@@ -8,7 +8,8 @@ include(GoogleTest)
 add_library(obscura_test_support STATIC
   support/image_compare.cpp
   support/test_gpu.cpp
-  support/run_command.cpp)
+  support/run_command.cpp
+  support/test_folder.cpp)
 target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(obscura_test_support PUBLIC
   OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")

@@ -11,6 +11,7 @@
 #include "image/image_io.h"
 #include "support/image_compare.h"
 #include "support/run_command.h"
+#include "support/test_folder.h"
 
 namespace obscura::test {
 namespace {
@@ -19,21 +20,6 @@ namespace fs = std::filesystem;
 
 std::string render() { return binary("obscura-render"); }
 const std::string kSmall = " --width 96 --height 96";
-
-// A fresh folder under the test output for one test.
-std::string freshFolder(const std::string& name) {
-    const fs::path folder = fs::path(outputDir()) / name;
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder.string();
-}
-
-std::string readText(const std::string& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Renders one scene to DIR/NAME.png (the expected image the other runs compare with).
 std::string renderReference(const std::string& dir, const std::string& scene, const std::string& name) {

@@ -1,10 +1,11 @@
 #include "jobs.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "shard.h"
+#include "suite.h"
 #include "util/error.h"
 
 namespace obscura::render_tool {
@@ -41,30 +42,10 @@ void addListJobs(const Arguments& args, std::vector<Job>& jobs) {
             continue;
         }
         job.name = job.scene;
+        job.settings = args.settings;
         job.scene = under(folder, job.scene);
         job.output = under(outFolder, job.output);
         job.expected = under(folder, job.expected);
-        jobs.push_back(job);
-    }
-}
-
-void addSuiteJobs(const Arguments& args, std::vector<Job>& jobs) {
-    std::error_code error;
-    if (!fs::is_directory(args.suite, error)) throw InputError(args.suite + ": not a folder (--suite)");
-    std::vector<fs::path> scenes;
-    for (const auto& entry : fs::directory_iterator(args.suite, error)) {
-        const std::string ext = entry.path().extension().string();
-        if (entry.is_regular_file() && (ext == ".gltf" || ext == ".glb")) scenes.push_back(entry.path());
-    }
-    if (error) throw InputError(args.suite + ": cannot list the folder (" + error.message() + ")");
-    if (scenes.empty()) throw InputError(args.suite + ": no .gltf or .glb scene in the folder (--suite)");
-    std::sort(scenes.begin(), scenes.end());
-    for (const auto& scene : scenes) {
-        Job job;
-        job.scene = scene.string();
-        job.name = scene.filename().string();
-        job.expected = (scene.parent_path() / (scene.stem().string() + ".expected.png")).string();
-        job.output = (fs::path(args.outDir) / (scene.stem().string() + ".png")).string();
         jobs.push_back(job);
     }
 }
@@ -77,12 +58,15 @@ std::vector<Job> collectJobs(const Arguments& args) {
         Job job;
         job.scene = args.scenes[i];
         job.name = args.scenes[i];
+        job.settings = args.settings;
         if (i < args.outputs.size()) job.output = under(args.outDir, args.outputs[i]);
         if (i < args.expects.size()) job.expected = args.expects[i];
         jobs.push_back(job);
     }
     if (!args.list.empty()) addListJobs(args, jobs);
-    if (!args.suite.empty()) addSuiteJobs(args, jobs);
+    jobs = selectShard(std::move(jobs), args.shard);
+    if (!args.suite.empty())
+        for (Job& job : collectSuite(args).jobs) jobs.push_back(std::move(job));
     return jobs;
 }
 

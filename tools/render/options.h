@@ -6,27 +6,38 @@
 
 namespace obscura::render_tool {
 
+// How one scene is rendered and compared: the command line's values, which a suite manifest's
+// defaults and then the scene's own entry override (suite_manifest.h).
+struct SceneSettings {
+    uint32_t width = 0, height = 0; // 0: not given (the camera's aspectRatio decides, width 1024)
+    std::string background;         // --background; empty: the scene's (or the colour mode's default)
+    int camera = -1;
+    uint32_t samples = 1;
+    std::string color = "srgb";
+    std::string lighting;         // --lighting; empty: the scene's default (render_plan.h defaultLightingMode)
+    std::string toneMap = "none"; // --tone-map
+    std::string tolerance;        // --tolerance's spec; empty: the defaults
+};
+
 struct Arguments {
     std::vector<std::string> scenes;
     std::vector<std::string> outputs;
     std::vector<std::string> expects;
     std::string list;
     std::string suite;
+    std::string suiteName;         // --suite-name; empty: the manifest's name, else the suite folder's
+    std::vector<std::string> only; // --only: these suite tests alone
+    bool listTests = false;        // --list-tests: print the suite's tests as JSON and exit
+    std::string shard;             // --shard K/N
+    std::string results;           // --results FILE.json
     std::string outDir;
-    std::string tolerance;
-    bool update = false;
+    std::string update; // --update[=missing|changed|all]; empty: compare
     std::string junit;
     std::string html;
-    uint32_t width = 0, height = 0; // 0: not given (the camera's aspectRatio decides, width 1024)
-    std::string background;         // --background; empty: the scene's (or the colour mode's default)
-    int camera = -1;
-    uint32_t samples = 1;
+    SceneSettings settings;
     uint32_t frames = 1;
     std::string stats;
     std::string device;
-    std::string color = "srgb";
-    std::string lighting;         // --lighting; empty: the scene's default (render_plan.h defaultLightingMode)
-    std::string toneMap = "none"; // --tone-map
     bool planOnly = false;
     std::string dumpMaps;
     bool validation = false;

@@ -21,7 +21,9 @@ int JobOutcome::exitCode() const {
     case Status::Rendered:
     case Status::Passed:
     case Status::Updated:
-    case Status::NotRun: return kSuccess;
+    case Status::NotRun:
+    case Status::Skipped:
+    case Status::KnownFailure: return kSuccess;
     case Status::Differs: return kImagesDiffer;
     case Status::BadInput: return kBadInput;
     case Status::DeviceFailure: return kDeviceFailure;
@@ -36,6 +38,8 @@ const char* JobOutcome::word() const {
     case Status::Passed: return "PASS";
     case Status::Updated: return "UPDATED";
     case Status::NotRun: return "NOT-RUN";
+    case Status::Skipped: return "SKIP";
+    case Status::KnownFailure: return "XFAIL";
     case Status::Differs: return "FAIL";
     case Status::BadInput:
     case Status::DeviceFailure:
@@ -50,7 +54,8 @@ std::string JobOutcome::line() const {
     if (status == Status::BadInput) s += " (bad input, exit 1)";
     if (status == Status::DeviceFailure) s += " (device, exit 3)";
     if (status == Status::IoFailure) s += " (I/O, exit 5)";
-    if (status == Status::Differs && !diff.empty()) s += "; difference image " + diff;
+    if ((status == Status::Differs || status == Status::KnownFailure) && !diff.empty()) s += "; difference image " + diff;
+    if (!warning.empty()) s += "; warning: " + warning;
     return s;
 }
 

@@ -19,6 +19,8 @@ enum class Status {
     DeviceFailure, // exit code 3 (Vulkan error, validation message, NaN/Inf in the float target)
     IoFailure,     // exit code 5 (an output could not be written)
     NotRun,        // the batch was interrupted before it (SIGINT, SIGTERM)
+    Skipped,       // a suite test marked skip (not rendered)
+    KnownFailure,  // differs, and the suite marks it as a known failure (exit code 0)
 };
 
 struct JobOutcome {
@@ -26,7 +28,9 @@ struct JobOutcome {
     Status status = Status::Rendered;
     std::string message; // the figures, or what went wrong
     std::optional<CompareResult> comparison;
-    std::string diff; // the difference image written beside the output
+    std::string diff;    // the difference image written beside the output
+    std::string written; // --update: "new", "changed" or "same" (the expected image written); empty: none
+    std::string warning; // the expected image was made with other settings or on another device: which
     double seconds = 0;
     nlohmann::json stats;
 
@@ -35,7 +39,7 @@ struct JobOutcome {
         return status == Status::Differs || status == Status::BadInput || status == Status::DeviceFailure ||
                status == Status::IoFailure;
     }
-    // "PASS", "FAIL", "ERROR", "UPDATED", "OK"
+    // "PASS", "FAIL", "ERROR", "UPDATED", "OK", "SKIP", "XFAIL", "NOT-RUN"
     const char* word() const;
     // One line for the terminal: "PASS scenes/a.gltf: mean 0.010/255, ..."
     std::string line() const;

@@ -34,19 +34,19 @@ scene::LoadOptions loadOptionsFor(const Arguments& args) {
     return loadOptions;
 }
 
-PlanOptions planOptionsFor(const Arguments& args) {
+PlanOptions planOptionsFor(const SceneSettings& settings) {
     PlanOptions planOptions;
-    planOptions.color = args.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
-    if (!args.lighting.empty()) planOptions.lighting = *lightingModeFromString(args.lighting);
-    planOptions.toneMap = *toneMapFromString(args.toneMap);
-    planOptions.samples = args.samples;
-    if (!args.background.empty()) planOptions.background = scene::parseBackgroundOption(args.background, "--background");
+    planOptions.color = settings.color == "legacy" ? ColorMode::Legacy : ColorMode::Srgb;
+    if (!settings.lighting.empty()) planOptions.lighting = *lightingModeFromString(settings.lighting);
+    planOptions.toneMap = *toneMapFromString(settings.toneMap);
+    planOptions.samples = settings.samples;
+    if (!settings.background.empty()) planOptions.background = scene::parseBackgroundOption(settings.background, "--background");
     return planOptions;
 }
 
-OutputSize outputSizeFor(const Arguments& args, const scene::Scene& scene) {
+OutputSize outputSizeFor(const SceneSettings& settings, const scene::Scene& scene) {
     auto given = [](uint32_t v) { return v ? std::optional<uint32_t>(v) : std::nullopt; };
-    return outputSize(scene, args.camera, given(args.width), given(args.height));
+    return outputSize(scene, settings.camera, given(settings.width), given(settings.height));
 }
 
 RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job,
@@ -58,19 +58,19 @@ RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Argume
 
     auto t = Clock::now();
     const scene::Scene& scene = loaded.scene;
-    const PlanOptions planOptions = planOptionsFor(args);
+    const PlanOptions planOptions = planOptionsFor(job.settings);
     const RenderPlan plan = buildRenderPlan(scene, planOptions);
-    const OutputSize size = outputSizeFor(args, scene);
+    const OutputSize size = outputSizeFor(job.settings, scene);
     const double loadMs = loaded.loadMs + msSince(t); // the read ran on its own thread, beside init or the job before
     // Refused before anything is allocated on the device.
-    checkMemoryBudget(estimateResources(scene, plan, size.width, size.height, args.samples, !args.floatOutput.empty()),
+    checkMemoryBudget(estimateResources(scene, plan, size.width, size.height, job.settings.samples, !args.floatOutput.empty()),
                       args.memoryBudgetMb << 20, job.scene);
     checkDeviceLimits(ctx.limits(), scene, plan, size.width, size.height);
 
     RenderOptions renderOptions;
     renderOptions.width = size.width;
     renderOptions.height = size.height;
-    renderOptions.camera = args.camera;
+    renderOptions.camera = job.settings.camera;
     renderOptions.floatTarget = !args.floatOutput.empty();
     t = Clock::now();
     SceneResources resources(ctx, compiler, scene, plan);

@@ -20,14 +20,14 @@ struct RenderedJob {
     size_t nonFiniteValues = 0; // NaN/Inf in the float target
 };
 
-// Plans and renders `loaded` (job.scene, read by a ScenePrefetch). Throws InputError (bad scene)
+// Plans and renders `loaded` (job.scene, read by a ScenePrefetch) with job.settings. Throws InputError (bad scene)
 // or DeviceError.
 RenderedJob renderJob(VulkanContext& ctx, ShaderCompiler& compiler, const Arguments& args, const Job& job,
                       const LoadedScene& loaded);
 
 scene::LoadOptions loadOptionsFor(const Arguments& args);
-PlanOptions planOptionsFor(const Arguments& args);
+PlanOptions planOptionsFor(const SceneSettings& settings);
 // --width/--height as given; a missing side follows the camera's aspectRatio (width 1024 by default).
-OutputSize outputSizeFor(const Arguments& args, const scene::Scene& scene);
+OutputSize outputSizeFor(const SceneSettings& settings, const scene::Scene& scene);
 
 } // namespace obscura::render_tool

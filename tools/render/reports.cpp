@@ -77,10 +77,12 @@ int severity(const JobOutcome& o) {
     case Status::IoFailure: return 0;
     case Status::BadInput: return 1;
     case Status::Differs: return 2;
-    case Status::NotRun: return 3;
-    case Status::Updated: return 3;
-    case Status::Rendered: return 4;
-    case Status::Passed: return 5;
+    case Status::KnownFailure: return 3;
+    case Status::NotRun: return 4;
+    case Status::Updated: return 4;
+    case Status::Skipped: return 4;
+    case Status::Rendered: return 5;
+    case Status::Passed: return 6;
     }
     return 0;
 }
@@ -95,18 +97,58 @@ std::string imageCell(const std::string& file, const std::string& htmlFolder, co
 
 } // namespace
 
+namespace {
+
+// "suite" for a top-level test, "suite.sub.folder" for sub/folder/box.gltf.
+std::string classNameOf(const JobOutcome& o, const ReportContext& context) {
+    std::string folder = fs::path(o.job.name).parent_path().generic_string();
+    if (o.job.name.empty() || fs::path(o.job.name).is_absolute() || folder.empty()) return context.suiteName;
+    for (char& c : folder)
+        if (c == '/') c = '.';
+    return context.suiteName + "." + folder;
+}
+
+std::string junitCase(const JobOutcome& o, const ReportContext& context) {
+    std::string x = "  <testcase name=\"" + escape(o.job.name) + "\" classname=\"" + escape(classNameOf(o, context)) +
+                    "\" time=\"" + seconds(o.seconds) + "\"";
+    std::string details;
+    if (!o.job.expected.empty()) details += "expected: " + o.job.expected + "\n";
+    if (!o.job.output.empty()) details += "actual: " + o.job.output + "\n";
+    if (!o.diff.empty()) details += "difference: " + o.diff + "\n";
+    auto child = [&](const std::string& element, const std::string& type, const std::string& body) {
+        return ">\n    <" + element + " type=\"" + type + "\" message=\"" + escape(o.message) + "\">" + escape(body) + "</" +
+               element + ">\n  </testcase>\n";
+    };
+    switch (o.status) {
+    case Status::Differs:
+        return x + child("failure", "ImagesDiffer",
+                         o.message + "\ntolerance: " + parseTolerance(o.job.settings.tolerance).describe() + "\n" + details);
+    case Status::BadInput: return x + child("error", "BadInput", o.message + "\n" + details);
+    case Status::IoFailure: return x + child("error", "IoError", o.message + "\n" + details);
+    case Status::DeviceFailure: return x + child("error", "DeviceFailure", o.message + "\n" + details);
+    // A scene an interrupted batch did not run is an error: it was not tested.
+    case Status::NotRun: return x + child("error", "NotRun", o.message);
+    // Jenkins' junit-4.xsd's <skipped> (text only); Ant's JUnit schema has none, so a suite
+    // without skipped tests stays valid against both.
+    case Status::Skipped: return x + ">\n    <skipped>" + escape(o.message) + "</skipped>\n  </testcase>\n";
+    default: return x + "/>\n";
+    }
+}
+
+} // namespace
+
 std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContext& context) {
-    size_t failures = 0, errors = 0;
+    size_t failures = 0, errors = 0, skipped = 0;
     for (const auto& o : outcomes) {
         failures += o.status == Status::Differs;
-        // A scene an interrupted batch did not run is an error: it was not tested (Ant's JUnit
-        // schema has no <skipped>).
         errors += o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure ||
                   o.status == Status::NotRun;
+        skipped += o.status == Status::Skipped;
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     x += "<testsuite name=\"" + escape(context.suiteName) + "\" tests=\"" + std::to_string(outcomes.size()) + "\" failures=\"" +
-         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" + seconds(context.seconds) +
+         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\"" +
+         (skipped ? " skipped=\"" + std::to_string(skipped) + "\"" : std::string()) + " time=\"" + seconds(context.seconds) +
          "\" timestamp=\"" + timestampNow() + "\" hostname=\"" + escape(hostname()) + "\">\n";
     x += "  <properties>\n";
     x += "    <property name=\"tolerance\" value=\"" + escape(context.tolerance.describe()) + "\"/>\n";
@@ -114,30 +156,7 @@ std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContex
          "whose largest channel difference is above the threshold, PSNR\"/>\n";
     if (!context.device.empty()) x += "    <property name=\"device\" value=\"" + escape(context.device) + "\"/>\n";
     x += "  </properties>\n";
-    for (const auto& o : outcomes) {
-        x += "  <testcase name=\"" + escape(o.job.name) + "\" classname=\"" + escape(context.suiteName) + "\" time=\"" +
-             seconds(o.seconds) + "\"";
-        std::string details;
-        if (!o.job.expected.empty()) details += "expected: " + o.job.expected + "\n";
-        if (!o.job.output.empty()) details += "actual: " + o.job.output + "\n";
-        if (!o.diff.empty()) details += "difference: " + o.diff + "\n";
-        if (o.status == Status::Differs) {
-            x += ">\n    <failure type=\"ImagesDiffer\" message=\"" + escape(o.message) + "\">" +
-                 escape(o.message + "\ntolerance: " + context.tolerance.describe() + "\n" + details) +
-                 "</failure>\n  </testcase>\n";
-        } else if (o.status == Status::BadInput || o.status == Status::DeviceFailure || o.status == Status::IoFailure) {
-            const char* type = o.status == Status::BadInput    ? "BadInput"
-                               : o.status == Status::IoFailure ? "IoError"
-                                                               : "DeviceFailure";
-            x += ">\n    <error type=\"" + std::string(type) + "\" message=\"" + escape(o.message) + "\">" +
-                 escape(o.message + "\n" + details) + "</error>\n  </testcase>\n";
-        } else if (o.status == Status::NotRun) {
-            x += ">\n    <error type=\"NotRun\" message=\"" + escape(o.message) + "\">" + escape(o.message) +
-                 "</error>\n  </testcase>\n";
-        } else {
-            x += "/>\n";
-        }
-    }
+    for (const auto& o : outcomes) x += junitCase(o, context);
     std::string out;
     for (const auto& o : outcomes)
         if (o.status != Status::NotRun) out += o.line() + "\n";

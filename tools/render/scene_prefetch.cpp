@@ -7,7 +7,7 @@
 namespace obscura::render_tool {
 
 ScenePrefetch::ScenePrefetch(const Arguments& args, const Job& job) {
-    if (!job.refused.empty()) return;
+    if (!job.refused.empty() || !job.skip.empty()) return;
     pending_ = std::async(std::launch::async, [path = job.scene, options = loadOptionsFor(args)] {
         const auto start = std::chrono::steady_clock::now();
         LoadedScene loaded{scene::loadScene(path, options)};

@@ -19,7 +19,7 @@ struct LoadedScene {
 class ScenePrefetch {
 public:
     ScenePrefetch() = default;
-    // Starts reading job.scene unless the job is refused (then take() is never asked for).
+    // Starts reading job.scene unless the job is refused or skipped (then take() is never asked for).
     ScenePrefetch(const Arguments& args, const Job& job);
     bool started() const { return pending_.valid(); }
     // Waits for the read; rethrows what the loader threw.
