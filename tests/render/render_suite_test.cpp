@@ -125,8 +125,7 @@ TEST(RenderSuite, ASceneToleranceSkipAndKnownFailureChangeItsVerdict) {
     const auto marked = runCommand(suiteRun(dir));
     EXPECT_EQ(marked.exitCode, 0) << marked.output;
     EXPECT_NE(marked.output.find("PASS b/box.gltf: mean 2.250/255"), std::string::npos) << marked.output;
-    EXPECT_NE(marked.output.find("XFAIL a/box.gltf: known failure (the contours golden)"), std::string::npos)
-        << marked.output;
+    EXPECT_NE(marked.output.find("XFAIL a/box.gltf: known failure (the contours golden)"), std::string::npos) << marked.output;
     EXPECT_NE(marked.output.find("3 scenes: 2 passed, 1 known failure; exit code 0"), std::string::npos) << marked.output;
 
     fs::remove(dir + "/suite/a/box.expected.png");

@@ -23,11 +23,13 @@ void addSuiteOptions(CLI::App& app, Arguments& args) {
     app.add_option("--suite", args.suite,
                    "a folder of scenes (subfolders too) NAME.gltf with expected images NAME.expected.png and an optional "
                    "manifest obscura-suite.json (needs --out-dir)");
-    app.add_option("--suite-name", args.suiteName, "the suite's name in the reports (default: the manifest's, else the folder's)");
+    app.add_option("--suite-name", args.suiteName,
+                   "the suite's name in the reports (default: the manifest's, else the folder's)");
     app.add_flag("--list-tests", args.listTests, "print the suite's tests (names, labels, skip and known-failure marks) as JSON");
     app.add_option("--only", args.only, "run only this suite test (its name as --list-tests gives it; repeat for several)")
         ->allow_extra_args(false);
-    app.add_option("--shard", args.shard, "run the K-th of N shards of the tests (1-based), chosen by a stable hash of each name");
+    app.add_option("--shard", args.shard,
+                   "run the K-th of N shards of the tests (1-based), chosen by a stable hash of each name");
     app.add_option("--results", args.results, "write the run's results as JSON (obscura-render merge-reports reads them)");
     app.add_option("--tolerance", args.settings.tolerance,
                    "comparison bounds, e.g. \"mean=0.5,threshold=8,outliers=0.2%,psnr=40\"; defaults mean 0.5, "

@@ -42,8 +42,7 @@ bool inShard(const std::string& name, const Shard& shard) { return shardHash(nam
 std::vector<Job> selectShard(std::vector<Job> jobs, const std::string& spec) {
     if (spec.empty()) return jobs;
     const Shard shard = parseShard(spec);
-    jobs.erase(std::remove_if(jobs.begin(), jobs.end(), [&](const Job& job) { return !inShard(job.name, shard); }),
-               jobs.end());
+    jobs.erase(std::remove_if(jobs.begin(), jobs.end(), [&](const Job& job) { return !inShard(job.name, shard); }), jobs.end());
     return jobs;
 }
 

@@ -91,8 +91,8 @@ std::vector<std::string> selectOnly(const Arguments& args, const std::vector<std
     if (args.only.empty()) return names;
     for (const auto& wanted : args.only)
         if (!std::binary_search(names.begin(), names.end(), wanted))
-            throw InputError("--only " + wanted + ": no such test in the suite " + args.suite +
-                             " (obscura-render --suite " + args.suite + " --list-tests lists them)");
+            throw InputError("--only " + wanted + ": no such test in the suite " + args.suite + " (obscura-render --suite " +
+                             args.suite + " --list-tests lists them)");
     const std::set<std::string> wanted(args.only.begin(), args.only.end());
     std::vector<std::string> selected;
     for (const auto& name : names)
