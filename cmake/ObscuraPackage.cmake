@@ -8,7 +8,7 @@ include(CMakePackageConfigHelpers)
 set(OBSCURA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Obscura CACHE STRING
     "where cmake --install puts ObscuraConfig.cmake, relative to the prefix")
 
-set(OBSCURA_PACKAGE_PROGRAMS obscura-render obscura-bench obscura-bench-floor)
+set(OBSCURA_PACKAGE_PROGRAMS obscura-render obscura-bench obscura-bench-floor obscura-scene)
 if(TARGET obscura-view)
   list(APPEND OBSCURA_PACKAGE_PROGRAMS obscura-view)
 endif()
