@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The pictures of docs/tutorial.md, made by the commands the tutorial shows (run from the
 # repository root after a build): each preset of obscura-scene applied to a sample, rendered
-# by obscura-render. The scenes go to a scratch folder, the pictures to docs/tutorial/.
+# by obscura-render. The scenes go to a scratch folder, the pictures to docs/tutorial/ (or to the
+# folder given, where tests/presets compares them with the committed ones).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+pictures="$(realpath -m "${1:-$root/docs/tutorial}")"
 cd "$root"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/tutorial" docs/tutorial
+mkdir -p "$work/tutorial" "$pictures"
 cd "$work"
-ln -s "$root/build" build
+ln -s "${OBSCURA_BUILD_DIR:-$root/build}" build
 ln -s "$root/tests" tests
 ln -s "$root/scenes" scenes
 set -x
@@ -32,6 +34,6 @@ build/bin/obscura-render tutorial/bump.gltf -o tutorial/bump.png --width 400
 build/bin/obscura-scene apply tests/data/pbr/all_textures.gltf -o tutorial/projective.gltf --preset projective --projector-position 1,2,3 --projector-fov 35
 build/bin/obscura-render tutorial/projective.gltf -o tutorial/projective.png --width 400
 set +x
-rm -f "$root"/docs/tutorial/*.png
-cp tutorial/*.png "$root/docs/tutorial/"
-echo "pictures in docs/tutorial/"
+rm -f "$pictures"/*.png
+cp tutorial/*.png "$pictures/"
+echo "pictures in $pictures"
