@@ -25,7 +25,7 @@ using presets::Json;
 
 // The technique as a scene's author writes it by hand (docs/extensions/*/README.md, the scenes of
 // scenes/): what goes on each chosen material and into OBSCURA_environment. "IMAGE" is replaced
-// by the texture of the image the test gives.
+// by the texture of the image the test gives, "PICTURE" by the image itself.
 struct HandWritten {
     const char* material;    // the material's extensions
     const char* environment; // OBSCURA_environment, or ""
@@ -49,6 +49,11 @@ const std::vector<Case>& cases() {
          "",
          {R"({"OBSCURA_texgen": {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}, "generated": "sphereMap", "combine": "REPLACE"}})",
           kSky, ""}},
+        {"chrome_sphere_of_an_image",
+         "chrome-sphere",
+         "--environment " + sourcePath("scenes/textures/uvgrid.png"),
+         {R"({"OBSCURA_texgen": {"s": {"mode": "SPHERE_MAP"}, "t": {"mode": "SPHERE_MAP"}, "generated": "sphereMap", "combine": "REPLACE"}})",
+          R"({"source": {"equirect": {"image": PICTURE}}, "sphereMap": {"size": 256}})", "scenes/textures/uvgrid.png"}},
         {"chrome_cube",
          "chrome-cube",
          "--map-size 128",
@@ -118,7 +123,7 @@ std::string shellQuote(const std::string& s) { return "'" + s + "'"; }
 void writeHandWritten(const std::string& sampleFile, const Sample& sample, const HandWritten& hand, const std::string& out) {
     presets::GltfDocument doc = presets::readGltfDocument(sampleFile);
     presets::relocateGltfDocument(doc, std::filesystem::path(out).parent_path());
-    std::string material = hand.material;
+    std::string material = hand.material, environment = hand.environment;
     if (*hand.image) {
         Json& images = presets::arrayMember(doc.json, "images");
         images.push_back(Json{{"uri", std::filesystem::path(hand.image).filename().string()}});
@@ -132,7 +137,10 @@ void writeHandWritten(const std::string& sampleFile, const Sample& sample, const
         std::filesystem::copy_file(sourcePath(hand.image),
                                    std::filesystem::path(out).parent_path() / std::filesystem::path(hand.image).filename(),
                                    std::filesystem::copy_options::overwrite_existing);
-        material.replace(material.find("IMAGE"), 5, std::to_string(textures.size() - 1));
+        if (material.find("IMAGE") != std::string::npos)
+            material.replace(material.find("IMAGE"), 5, std::to_string(textures.size() - 1));
+        if (environment.find("PICTURE") != std::string::npos)
+            environment.replace(environment.find("PICTURE"), 7, std::to_string(images.size() - 1));
     }
     const Json extensions = Json::parse(material);
     for (const int m : sample.materials)
@@ -140,8 +148,8 @@ void writeHandWritten(const std::string& sampleFile, const Sample& sample, const
             doc.json["materials"][size_t(m)]["extensions"][name] = value;
             presets::useExtension(doc, name);
         }
-    if (*hand.environment) {
-        doc.json["extensions"]["OBSCURA_environment"] = Json::parse(hand.environment);
+    if (!environment.empty()) {
+        doc.json["extensions"]["OBSCURA_environment"] = Json::parse(environment);
         presets::useExtension(doc, "OBSCURA_environment");
     }
     presets::writeGltfDocument(doc, out);

@@ -16,7 +16,8 @@ namespace {
 TEST(PresetDocs, TutorialPicturesAreWhatItsCommandsRender) {
     const std::filesystem::path out = outputDir() + "/tutorial";
     std::filesystem::remove_all(out);
-    const auto r = runCommand("OBSCURA_BUILD_DIR=" + std::string(OBSCURA_BUILD_DIR) + " bash " + sourcePath("tools/dev/make-tutorial.sh") + " " + out.string());
+    const auto r = runCommand("OBSCURA_BUILD_DIR=" + std::string(OBSCURA_BUILD_DIR) + " bash " +
+                              sourcePath("tools/dev/make-tutorial.sh") + " " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     int compared = 0;
     for (const auto& committed : std::filesystem::directory_iterator(sourcePath("docs/tutorial"))) {
