@@ -8,7 +8,8 @@ include(GoogleTest)
 add_library(obscura_test_support STATIC
   support/image_compare.cpp
   support/test_gpu.cpp
-  support/run_command.cpp)
+  support/run_command.cpp
+  support/test_folder.cpp)
 target_include_directories(obscura_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(obscura_test_support PUBLIC
   OBSCURA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OBSCURA_BUILD_DIR="${CMAKE_BINARY_DIR}")
@@ -38,6 +39,8 @@ add_subdirectory(render)
 add_subdirectory(vk) # the Vulkan layer alone (memory blocks, descriptor pools), always built with the tests
 add_subdirectory(interface) # the C++/GLSL interface check, always built with the tests
 add_subdirectory(faults)    # faults outside the scene (failing writes, ...), always built with the tests
+add_subdirectory(presets)   # obscura-scene apply (tools/presets/), always built with the tests
+add_subdirectory(package)   # the installed CMake package and the container's package list, always built with the tests
 # Each area of the suite keeps its own CMakeLists.txt; those present are included.
 # OBSCURA_TEST_AREAS narrows a developer's build to some of them.
 set(OBSCURA_TEST_AREAS "loader;plan;texgen;lighting;maps;effects;robustness;viewer;bench;scene_environment;contract" CACHE STRING "test areas to build")
