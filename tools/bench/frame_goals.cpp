@@ -32,7 +32,8 @@ struct Worst {
     }
 };
 
-Goal worstGoal(const char* id, const std::string& what, const char* peer, const Worst& w, double target, const std::string& note) {
+Goal worstGoal(const char* id, const std::string& what, const char* peer, const Worst& w, double target,
+               const std::string& note) {
     Goal g;
     g.id = id;
     g.what = what;
@@ -153,7 +154,8 @@ scene::Scene overdrawScene() {
     s.lights.push_back(light);
     s.instances.clear();
     for (int i = 0; i < 12; ++i) // far to near: z = -30 ... -3.5
-        s.instances.push_back({0, i, glm::translate(glm::mat4(1.0f), glm::vec3(0.15f * float(i % 3), 0.0f, -30.0f + 2.4f * float(i)))});
+        s.instances.push_back(
+            {0, i, glm::translate(glm::mat4(1.0f), glm::vec3(0.15f * float(i % 3), 0.0f, -30.0f + 2.4f * float(i)))});
     for (int i = 0; i < 12; ++i) // behind the eye
         s.instances.push_back({0, 12 + i, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 4.0f + 2.5f * float(i)))});
     s.boundsMin = glm::vec3(-1.5f, -1.0f, -31.0f);
@@ -199,11 +201,14 @@ void drawOrderGoals(const Config& c, VulkanContext& ctx, ShaderCompiler& compile
         }
     }
     std::string glNote;
-    const Spread gl = GlPeer::available() ? GlPeer::frameTimes(made, cameraView(made, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote)
-                                          : Spread{};
-    rows.push_back({{"scene", "overdraw (made)"}, {"ordering", "GL (the file's order)"}, {"frame_ms", gl.min}, {"gl_note", glNote}});
+    const Spread gl = GlPeer::available()
+                          ? GlPeer::frameTimes(made, cameraView(made, -1, 1.0f), 1024, 1024, c.warmup, c.runs, glNote)
+                          : Spread{};
+    rows.push_back(
+        {{"scene", "overdraw (made)"}, {"ordering", "GL (the file's order)"}, {"frame_ms", gl.min}, {"gl_note", glNote}});
     char b[200];
-    std::snprintf(b, sizeof b, "[goals] draw order %-18s %-46s frame %.2f ms", "overdraw (made)", "GL (the file's order)", gl.min);
+    std::snprintf(b, sizeof b, "[goals] draw order %-18s %-46s frame %.2f ms", "overdraw (made)", "GL (the file's order)",
+                  gl.min);
     progress(b);
     detail["draw_order"] = rows;
     const Goal g = ratioGoal("steady-frame-overdraw", "made scene (12 overlapping spheres far to near, 12 behind the eye) / GL",
@@ -229,8 +234,10 @@ double emptyFrameFloorMs(const Config& c, VulkanContext& ctx) {
         runner.run([&](VkCommandBuffer cmd) {
             const VkPipelineStageFlags2 all = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
             const VkAccessFlags2 any = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-            transitionImage(cmd, color, {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, all, all, any, any});
-            transitionImage(cmd, depth, {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, all, all, any, any});
+            transitionImage(cmd, color,
+                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, all, all, any, any});
+            transitionImage(cmd, depth,
+                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, all, all, any, any});
             VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
             ca.imageView = color.view;
             ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
