@@ -47,5 +47,10 @@ set_tests_properties(Package.RuntimePackagesAreWhatObscuraRenderLoads PROPERTIES
 add_test(NAME Package.OutsideProjectsCtestRunsOneTestPerScene
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/outside_project_test.py ${installed}
           ${CMAKE_SOURCE_DIR}/examples/render-tests ${package_work}/outside-project)
-set_tests_properties(Package.OutsideProjectsCtestRunsOneTestPerScene
+# The example CI workflow's own commands (examples/render-tests/github-actions.yml): two shards
+# on two "runners", the merge on a third.
+add_test(NAME Package.CiExampleRunsTheWorkflowsCommands
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_example_test.py ${CMAKE_SOURCE_DIR}/examples/render-tests
+          ${installed}/${CMAKE_INSTALL_BINDIR} ${package_work}/ci-example)
+set_tests_properties(Package.OutsideProjectsCtestRunsOneTestPerScene Package.CiExampleRunsTheWorkflowsCommands
   PROPERTIES FIXTURES_REQUIRED obscura_installed ENVIRONMENT "${lavapipe_environment}")

@@ -6,8 +6,8 @@ usage: ci_example_test.py EXAMPLE_DIR BIN_DIR WORK_DIR
 Reads EXAMPLE_DIR/github-actions.yml (examples/render-tests), checks that every step either uses an
 action or calls the example's ci.sh, and runs the `run:` steps with the installed programs of
 BIN_DIR first on PATH, as GitHub would with a matrix of two shards:
-  - each render job in a checkout of its own (a copy of EXAMPLE_DIR, in which one expected image
-    is replaced by another scene's, so one scene fails), its out/ "uploaded" to an artifacts folder;
+  - each render job in a checkout of its own (a copy of EXAMPLE_DIR in which one scene renders
+    another picture, so it fails), its out/ "uploaded" to an artifacts folder;
   - the report job in a third checkout, the artifacts "downloaded" into its out/, then merged.
 Checks: the shard holding the changed scene exits 4 and the other 0; the two shards' results
 together name every test of the suite once; the merged JUnit report has the outcomes of an
@@ -26,7 +26,7 @@ import xml.etree.ElementTree as ET
 import yaml
 
 SHARDS = 2
-CHANGED, SOURCE = "texgen/sphere.gltf", "bump/tiles.gltf"  # CHANGED gets SOURCE's expected image
+CHANGED, SOURCE = "texgen/sphere.gltf", "shading.gltf"  # CHANGED's scene replaced by SOURCE's: same size, other picture
 
 failures = []
 
@@ -61,6 +61,9 @@ def run_steps(job, values, cwd, env):
 
 
 def junit_outcomes(path):
+    """{test name: passed|failure|error|skipped}; None when the report was not written."""
+    if not os.path.exists(path):
+        return None
     outcomes = {}
     for case in ET.parse(path).getroot().iter("testcase"):
         outcome = "passed"
@@ -83,12 +86,11 @@ class ImageSources(html.parser.HTMLParser):
 
 
 def checkout(example, work, name):
-    """A runner's checkout: examples/render-tests copied, with the changed expected image."""
+    """A runner's checkout: examples/render-tests copied, with the changed scene."""
     root = os.path.join(work, name)
     suite = os.path.join(root, "examples", "render-tests")
     shutil.copytree(example, suite)
-    stem = lambda test: os.path.join(suite, "suite", os.path.splitext(test)[0])
-    shutil.copyfile(stem(SOURCE) + ".expected.png", stem(CHANGED) + ".expected.png")
+    shutil.copyfile(os.path.join(suite, "suite", SOURCE), os.path.join(suite, "suite", CHANGED))
     return root
 
 
@@ -140,13 +142,16 @@ def main():
     subprocess.run([os.path.join(bin_dir, "obscura-render"), "--suite", suite, "--out-dir", unsharded,
                     "--junit", os.path.join(unsharded, "junit.xml")], capture_output=True, text=True, env=env)
     merged, single = junit_outcomes(os.path.join(report, "junit.xml")), junit_outcomes(os.path.join(unsharded, "junit.xml"))
-    check(merged == single and merged.get(CHANGED) == "failure",
+    check(merged is not None and merged == single and merged.get(CHANGED) == "failure",
           f"the merged JUnit report has the unsharded run's outcomes, {CHANGED} failing "
           f"(merge exit {merge_status}): {merged} against {single}")
 
     parser = ImageSources()
-    with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
-        parser.feed(f.read())
+    page = os.path.join(report, "index.html")
+    check(os.path.exists(page), f"the merge wrote the HTML report {page}")
+    if os.path.exists(page):
+        with open(page, encoding="utf-8") as f:
+            parser.feed(f.read())
     outside = [s for s in parser.sources
                if not os.path.realpath(os.path.join(report, s)).startswith(os.path.realpath(report) + os.sep)
                or not os.path.exists(os.path.join(report, s))]

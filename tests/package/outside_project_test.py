@@ -9,8 +9,8 @@ ctest as a user would:
   - the whole suite with -j2: every scene passes except the one the manifest skips, which ctest
     reports as skipped; each rendered image has the manifest's size (its defaults, a scene's own);
   - -L texgen runs only the scenes labelled texgen; -I 2,2 only the second test of -N's list;
-  - with one expected image replaced by another scene's, that scene is a failing ctest test
-    and the others still pass.
+  - with one scene changed to draw another picture, it is a failing ctest test and the others
+    still pass.
 Exit status: 0 when every step behaves so, 1 otherwise (each difference is printed).
 """
 import os
@@ -97,12 +97,12 @@ def main():
     check(len(names) == 3 and list(outcomes) == names[1:2],
           f"ctest -I 2,2 runs the second of {names}: {outcomes}")
 
-    # A rendering that changed: the texgen scene's expected image is now the bump scene's.
-    broken, source = PASSING[0], PASSING[1]
-    shutil.copyfile(os.path.join(project, "suite", os.path.splitext(source)[0] + ".expected.png"),
-                    os.path.join(project, "suite", os.path.splitext(broken)[0] + ".expected.png"))
+    # A rendering that changed: the texgen scene now draws the skipped scene's sphere (the same
+    # size as its expected image, another picture).
+    broken = PASSING[0]
+    shutil.copyfile(os.path.join(project, "suite", SKIPPED), os.path.join(project, "suite", broken))
     status, outcomes = ctest(build, os.path.join(work, "changed.xml"), "-j2")
-    expected = {name(broken): "failed", name(source): "passed", name(SKIPPED): "skipped"}
+    expected = {name(broken): "failed", name(PASSING[1]): "passed", name(SKIPPED): "skipped"}
     check(status != 0 and outcomes == expected,
           f"a changed image fails its test alone: exit {status}, {outcomes}")
 
