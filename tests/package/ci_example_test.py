@@ -25,16 +25,11 @@ import xml.etree.ElementTree as ET
 
 import yaml
 
+from checks import check, finish, paths_and_fresh_work_dir
+
 SHARDS = 2
 CHANGED, SOURCE = "texgen/sphere.gltf", "shading.gltf"  # CHANGED's scene replaced by SOURCE's: same size, other picture
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
 
 
 def expand(command, values):
@@ -95,12 +90,7 @@ def checkout(example, work, name):
 
 
 def main():
-    if len(sys.argv) != 4:
-        print(__doc__, file=sys.stderr)
-        return 2
-    example, bin_dir, work = (os.path.abspath(a) for a in sys.argv[1:])
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    example, bin_dir, work = paths_and_fresh_work_dir(__doc__, 3)
     env = dict(os.environ, PATH=bin_dir + os.pathsep + os.environ["PATH"])
     with open(os.path.join(example, "github-actions.yml"), encoding="utf-8") as f:
         workflow = yaml.safe_load(f)
@@ -158,8 +148,7 @@ def main():
     check(parser.sources and not outside,
           f"the merged HTML report's {len(parser.sources)} images and links lie inside its folder: missing or outside {outside}")
 
-    print(f"ci_example_test: {len(failures)} problems")
-    return 1 if failures else 0
+    return finish("ci_example_test")
 
 
 if __name__ == "__main__":

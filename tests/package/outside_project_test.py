@@ -21,19 +21,14 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+from checks import check, finish, paths_and_fresh_work_dir
+
 SUITE = "render-tests-example"  # the manifest's name
 PASSING = ["texgen/sphere.gltf", "bump/tiles.gltf"]
 SKIPPED = "shading.gltf"
 LABELLED_TEXGEN = ["texgen/sphere.gltf"]
 SIZES = {"texgen/sphere.gltf": (64, 64), "bump/tiles.gltf": (64, 48)}  # the manifest's defaults, tiles' own height
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
 
 
 def run(command, **kwargs):
@@ -60,11 +55,7 @@ def png_size(path):
 
 
 def main():
-    if len(sys.argv) != 4:
-        print(__doc__, file=sys.stderr)
-        return 2
-    prefix, example, work = (os.path.abspath(a) for a in sys.argv[1:])
-    shutil.rmtree(work, ignore_errors=True)
+    prefix, example, work = paths_and_fresh_work_dir(__doc__, 3)
     project = os.path.join(work, "project")
     build = os.path.join(work, "build")
     shutil.copytree(example, project)
@@ -106,8 +97,7 @@ def main():
     check(status != 0 and outcomes == expected,
           f"a changed image fails its test alone: exit {status}, {outcomes}")
 
-    print(f"outside_project_test: {len(failures)} problems")
-    return 1 if failures else 0
+    return finish("outside_project_test")
 
 
 if __name__ == "__main__":
