@@ -7,7 +7,7 @@ Reads EXAMPLE_DIR/github-actions.yml (examples/render-tests), checks that every 
 action or calls the example's ci.sh, and runs the `run:` steps with the installed programs of
 BIN_DIR first on PATH, as GitHub would with a matrix of two shards:
   - each render job in a checkout of its own (a copy of EXAMPLE_DIR in which one scene renders
-    another picture, so it fails), its out/ "uploaded" to an artifacts folder;
+    another picture, so it fails), its out/ "uploaded" to an artifacts folder, then deleted;
   - the report job in a third checkout, the artifacts "downloaded" into its out/, then merged.
 Checks: the shard holding the changed scene exits 4 and the other 0; the two shards' results
 together name every test of the suite once; the merged JUnit report has the outcomes of an
@@ -107,6 +107,7 @@ def main():
         root = checkout(example, work, f"render-{shard}")
         statuses[shard] = run_steps(jobs["render"], {"matrix.shard": shard, "strategy.job-total": SHARDS}, root, env)
         shutil.copytree(os.path.join(root, "out"), artifacts, dirs_exist_ok=True)  # upload-artifact
+        shutil.rmtree(root)  # the runner is gone: the merge has only the artifacts
     report_root = checkout(example, work, "report")
     shutil.copytree(artifacts, os.path.join(report_root, "out"))  # download-artifact, merge-multiple
     merge_status = run_steps(jobs["report"], {}, report_root, env)
