@@ -12,9 +12,8 @@ set_tests_properties(Package.InstallsIntoAPrefix PROPERTIES FIXTURES_SETUP obscu
 
 # find_package(Obscura 0.1) from a project outside the tree: the version, an imported target for
 # every installed program, the render-test function; a version of another minor is refused.
-string(REPLACE ";" "," programs "${OBSCURA_PACKAGE_PROGRAMS}") # a list through the command line
 set(find_package_args -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -DCMAKE_PREFIX_PATH=${installed}
-    -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${installed}/${CMAKE_INSTALL_BINDIR})
+    -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_BIN_DIR=${installed}/${CMAKE_INSTALL_BINDIR})
 add_test(NAME Package.FindPackageGivesTheProgramsAndTheFunction
   COMMAND ${CMAKE_COMMAND} ${find_package_args} -B ${package_work}/find-package -DWANTED_VERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 math(EXPR next_minor "${PROJECT_VERSION_MINOR} + 1")
@@ -27,7 +26,7 @@ set(moved ${package_work}/moved-prefix)
 add_test(NAME Package.FindPackageFollowsAMovedPrefix
   COMMAND bash -c "rm -rf '${moved}' && cp -a '${installed}' '${moved}' && \"$0\" \"$@\"" ${CMAKE_COMMAND}
           -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -B ${package_work}/find-package-moved -DCMAKE_PREFIX_PATH=${moved}
-          -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${moved}/${CMAKE_INSTALL_BINDIR}
+          -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_BIN_DIR=${moved}/${CMAKE_INSTALL_BINDIR}
           -DWANTED_VERSION=${PROJECT_VERSION})
 set_tests_properties(Package.FindPackageGivesTheProgramsAndTheFunction Package.FindPackageRefusesAnotherMinorVersion
   Package.FindPackageFollowsAMovedPrefix PROPERTIES FIXTURES_REQUIRED obscura_installed)

@@ -1,14 +1,18 @@
 # Configured by tests/package/CMakeLists.txt against an installed Obscura (CMAKE_PREFIX_PATH):
 # find_package(Obscura) finds it, with the version asked for, an imported executable for each
-# program the install put in bin/ (EXPECTED_PROGRAMS, separated by commas) and obscura_add_render_tests().
+# program the install put in EXPECTED_BIN_DIR, and obscura_add_render_tests().
 cmake_minimum_required(VERSION 3.25)
 project(ObscuraFindPackageCheck LANGUAGES NONE)
 find_package(Obscura ${WANTED_VERSION} REQUIRED)
 if(NOT Obscura_VERSION STREQUAL EXPECTED_VERSION)
   message(FATAL_ERROR "find_package(Obscura) found version '${Obscura_VERSION}', the build is ${EXPECTED_VERSION}")
 endif()
-string(REPLACE "," ";" EXPECTED_PROGRAMS "${EXPECTED_PROGRAMS}")
-foreach(program IN LISTS EXPECTED_PROGRAMS)
+# Every program the install put in bin/, so a new program without a target fails here.
+file(GLOB installed_programs RELATIVE "${EXPECTED_BIN_DIR}" "${EXPECTED_BIN_DIR}/*")
+if(NOT "obscura-render" IN_LIST installed_programs)
+  message(FATAL_ERROR "no obscura-render in ${EXPECTED_BIN_DIR}")
+endif()
+foreach(program IN LISTS installed_programs)
   if(NOT TARGET Obscura::${program})
     message(FATAL_ERROR "no imported target Obscura::${program} for the installed ${program}")
   endif()
@@ -20,4 +24,4 @@ endforeach()
 if(NOT COMMAND obscura_add_render_tests)
   message(FATAL_ERROR "find_package(Obscura) defines no obscura_add_render_tests()")
 endif()
-message(STATUS "Obscura ${Obscura_VERSION}: ${EXPECTED_PROGRAMS} at ${EXPECTED_BIN_DIR}")
+message(STATUS "Obscura ${Obscura_VERSION}: ${installed_programs} at ${EXPECTED_BIN_DIR}")
