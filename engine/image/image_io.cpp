@@ -7,6 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <spng.h>
+
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image.h>
@@ -34,17 +36,18 @@ std::vector<uint8_t> encodePng(const Rgba8Image& image, const std::string& what)
     return encoder.takeBytes();
 }
 
-void writePng(const std::filesystem::path& file, const Rgba8Image& image) {
+void writePng(const std::filesystem::path& file, const Rgba8Image& image, const PngText& text) {
     checkPixelCount(image, file.string());
-    writePngRows(file, image.width, image.height, [&](const Rgba8RowSink& sink) { sink(image.pixels.data(), image.height); });
+    writePngRows(
+        file, image.width, image.height, [&](const Rgba8RowSink& sink) { sink(image.pixels.data(), image.height); }, text);
 }
 
 void writePngRows(const std::filesystem::path& file, uint32_t width, uint32_t height,
-                  const std::function<void(const Rgba8RowSink&)>& produceRows) {
+                  const std::function<void(const Rgba8RowSink&)>& produceRows, const PngText& text) {
     writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
         std::unique_ptr<FILE, decltype(&std::fclose)> out(std::fopen(tmp.string().c_str(), "wb"), std::fclose);
         if (!out) throw ioError("write", file, errno);
-        PngRowEncoder encoder(width, height, file.string(), out.get());
+        PngRowEncoder encoder(width, height, file.string(), out.get(), text);
         produceRows([&](const uint8_t* rows, uint32_t count) { encoder.writeRows(rows, count); });
         if (!encoder.complete())
             throw std::runtime_error("cannot write PNG " + file.string() + ": the image's rows stopped short of its height " +
@@ -88,6 +91,24 @@ Rgba8Image readPng(const std::filesystem::path& file) {
     image.pixels.assign(data, data + size_t(w) * h * 4);
     stbi_image_free(data);
     return image;
+}
+
+PngText readPngText(const std::filesystem::path& file) {
+    std::unique_ptr<FILE, decltype(&std::fclose)> in(std::fopen(file.string().c_str(), "rb"), std::fclose);
+    if (!in) throw InputError(file.string() + ": cannot read image (" + std::strerror(errno) + ")");
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(0), spng_ctx_free);
+    if (!ctx) throw std::runtime_error("readPngText: out of memory");
+    uint32_t count = 0;
+    int error = spng_set_png_file(ctx.get(), in.get());
+    if (!error) error = spng_get_text(ctx.get(), nullptr, &count);
+    if (error == SPNG_ECHUNKAVAIL) return {}; // no text chunk
+    if (error) throw InputError(file.string() + ": cannot read its text chunks (" + spng_strerror(error) + ")");
+    std::vector<spng_text> chunks(count);
+    error = spng_get_text(ctx.get(), chunks.data(), &count);
+    if (error) throw InputError(file.string() + ": cannot read its text chunks (" + spng_strerror(error) + ")");
+    PngText text;
+    for (const spng_text& chunk : chunks) text.emplace_back(chunk.keyword, std::string(chunk.text, chunk.length));
+    return text;
 }
 
 } // namespace obscura

@@ -1,6 +1,7 @@
 #include "image/png_encoder.h"
 
 #include <cerrno>
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -11,7 +12,26 @@
 
 namespace obscura {
 
-PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file)
+namespace {
+
+// libspng takes tEXt as C structs pointing at the caller's strings (it copies them).
+std::vector<spng_text> textChunks(const PngText& text) {
+    std::vector<spng_text> chunks(text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        const std::string& keyword = text[i].first;
+        if (keyword.empty() || keyword.size() >= sizeof chunks[i].keyword)
+            throw std::runtime_error("PNG text keyword \"" + keyword + "\": 1 to 79 characters");
+        std::copy(keyword.begin(), keyword.end(), chunks[i].keyword);
+        chunks[i].type = SPNG_TEXT;
+        chunks[i].length = text[i].second.size();
+        chunks[i].text = const_cast<char*>(text[i].second.c_str());
+    }
+    return chunks;
+}
+
+} // namespace
+
+PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file, const PngText& text)
     : ctx_(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free), width_(width), height_(height), what_(std::move(what)),
       toMemory_(file == nullptr), file_(file) {
     if (!ctx_) throw std::runtime_error("cannot write PNG " + what_ + ": out of memory");
@@ -33,6 +53,10 @@ PngRowEncoder::PngRowEncoder(uint32_t width, uint32_t height, std::string what, 
     ihdr.bit_depth = 8;
     ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
     check(spng_set_ihdr(ctx_.get(), &ihdr), "header");
+    if (!text.empty()) {
+        std::vector<spng_text> chunks = textChunks(text);
+        check(spng_set_text(ctx_.get(), chunks.data(), uint32_t(chunks.size())), "text chunks");
+    }
     check(spng_encode_image(ctx_.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE), "start");
 }
 

@@ -7,11 +7,16 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct spng_ctx;
 
 namespace obscura {
+
+// PNG tEXt chunks: (keyword, text) pairs, both Latin-1 (a keyword is 1 to 79 printable
+// characters); written before the image data, so a reader finds them without decoding it.
+using PngText = std::vector<std::pair<std::string, std::string>>;
 
 class PngRowEncoder {
 public:
@@ -19,7 +24,8 @@ public:
     // (open for binary writing; the caller closes it). `what` names the image in errors.
     // Throws std::runtime_error naming `what` (a zero width or height, out of memory), or an
     // IoError with the OS reason when writing `file` fails (a full disk, a file size limit).
-    PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file = nullptr);
+    // `text` becomes tEXt chunks (a keyword libspng refuses is a std::runtime_error).
+    PngRowEncoder(uint32_t width, uint32_t height, std::string what, std::FILE* file = nullptr, const PngText& text = {});
     ~PngRowEncoder();
     PngRowEncoder(const PngRowEncoder&) = delete;
     PngRowEncoder& operator=(const PngRowEncoder&) = delete;

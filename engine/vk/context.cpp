@@ -251,6 +251,24 @@ void VulkanContext::release() {
     }
 }
 
+namespace {
+
+VkPhysicalDeviceDriverProperties driverProperties(VkPhysicalDevice device) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties2.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(device, &properties2);
+    return driver;
+}
+
+} // namespace
+
+std::string VulkanContext::driverDescription() const {
+    const VkPhysicalDeviceDriverProperties driver = driverProperties(physicalDevice_);
+    return std::string(driver.driverName) + ": " + driver.driverInfo + ", driver version " +
+           versionString(properties_.driverVersion);
+}
+
 std::string VulkanContext::describeDevice(const ContextOptions& options) {
     ContextOptions plain = options;
     plain.validation = false;
@@ -260,10 +278,7 @@ std::string VulkanContext::describeDevice(const ContextOptions& options) {
         VkPhysicalDevice device = VK_NULL_HANDLE;
         VkPhysicalDeviceProperties properties{};
         pickPhysicalDevice(instance, options.deviceFilter, device, properties);
-        VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-        VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-        properties2.pNext = &driver;
-        vkGetPhysicalDeviceProperties2(device, &properties2);
+        const VkPhysicalDeviceDriverProperties driver = driverProperties(device);
         vkDestroyInstance(instance, nullptr);
         // Mesa encodes its drivers' versions as Vulkan versions; other vendors use bits of their
         // own, so the raw number is given too.

@@ -40,6 +40,9 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
     std::string deviceName() const { return properties_.deviceName; }
+    // "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6), driver version 22.3.6": the driver's name and
+    // information (VkPhysicalDeviceDriverProperties) and its version, as --version gives them.
+    std::string driverDescription() const;
     bool timestampsSupported() const { return timestampsSupported_; }
     bool validationEnabled() const { return validation_; }
 

@@ -21,6 +21,7 @@ add_executable(obscura-render
   shard.cpp
   command_line.cpp
   expectation.cpp
+  provenance.cpp
   suite.cpp
   suite_manifest.cpp
   ${OBSCURA_EMBEDDED_SUITE_SCHEMA}

@@ -101,7 +101,7 @@ struct DeviceSession {
     ContextOptions options;
     std::unique_ptr<VulkanContext> ctx;
     ShaderCompiler compiler;
-    std::string deviceName;
+    RunDevice run;
     bool validationEnabled = false;
     double initSeconds = 0;
     uint32_t starts = 0;
@@ -113,7 +113,7 @@ struct DeviceSession {
             ctx = std::make_unique<VulkanContext>(options);
             starts++;
             initSeconds += secondsSince(t);
-            deviceName = ctx->deviceName();
+            run = {ctx->deviceName(), ctx->driverDescription()};
             validationEnabled = ctx->validationEnabled();
         }
         return *ctx;
@@ -249,7 +249,7 @@ void Batch::renderAndCheck(const Job& job, ScenePrefetch& current, const std::fu
     if (messages) throw DeviceError(std::to_string(messages) + " validation message(s) while rendering " + job.scene);
     if (rendered.nonFiniteValues)
         throw DeviceError(job.scene + ": " + std::to_string(rendered.nonFiniteValues) + " NaN or Inf values in the float target");
-    if (args_.floatOutput.empty()) checkExpectation(args_, rendered.image, o);
+    if (args_.floatOutput.empty()) checkExpectation(args_, session_.run, rendered.image, o);
 }
 
 void Batch::printLine(size_t i, const JobOutcome& o) const {
@@ -291,7 +291,7 @@ void Batch::writeFile(const std::string& file, const std::string& text, int& exi
 void Batch::writeReports(int& exitCode) {
     ReportContext report;
     report.suiteName = reportSuiteName(args_);
-    report.device = session_.deviceName;
+    report.device = session_.run.name;
     report.tolerance = parseTolerance(args_.settings.tolerance);
     report.seconds = secondsSince(start_);
     report.summary = summaryLine(outcomes_, exitCode);
@@ -315,7 +315,7 @@ nlohmann::json Batch::statsJson() const {
         for (const auto& o : outcomes_) stats["jobs"].push_back(o.stats);
         stats["timings_ms"] = {{"init", initMs}, {"total", totalMs}};
     }
-    stats["device"] = session_.deviceName;
+    stats["device"] = session_.run.name;
     stats["device_starts"] = session_.starts; // 1, plus one after each device error
     const VulkanCallCounts calls = vulkanCallCounts();
     stats["vulkan_calls"] = {{"allocations", calls.allocations}, {"submits", calls.submits}, {"waits", calls.waits}};

@@ -12,8 +12,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeExpected(const Rgba8Image& image, const std::optional<CompareResult>& before, bool existed, JobOutcome& o) {
-    writePng(o.job.expected, image);
+void writeExpected(const Rgba8Image& image, const PngText& provenance, const std::optional<CompareResult>& before,
+                   bool existed, JobOutcome& o) {
+    writePng(o.job.expected, image, provenance);
     o.status = Status::Updated;
     o.written = !existed ? "new" : before && before->passed ? "same" : "changed";
     o.message = "wrote " + o.job.expected + " (" + o.written + ")";
@@ -38,15 +39,16 @@ void reportComparison(const CompareResult& r, const CompareTolerance& tolerance,
 
 } // namespace
 
-void checkExpectation(const Arguments& args, const Rgba8Image& image, JobOutcome& o) {
+void checkExpectation(const Arguments& args, const RunDevice& device, const Rgba8Image& image, JobOutcome& o) {
     const Job& job = o.job;
     if (job.expected.empty()) return;
+    const PngText provenance = provenanceOf(job, image.width, image.height, device);
     std::error_code ec;
     const bool exists = fs::exists(job.expected, ec);
     if (args.update == "all" || (args.update == "missing" && !exists)) {
         std::optional<CompareResult> before;
         if (exists) before = compareImages(image, readPng(job.expected), parseTolerance(job.settings.tolerance));
-        writeExpected(image, before, exists, o);
+        writeExpected(image, provenance, before, exists, o);
         return;
     }
     if (!exists)
@@ -56,12 +58,13 @@ void checkExpectation(const Arguments& args, const Rgba8Image& image, JobOutcome
     const Rgba8Image expected = readPng(job.expected);
     const CompareResult r = compareImages(image, expected, tolerance);
     o.comparison = r;
+    o.warning = provenanceDifferences(readPngText(job.expected), provenance);
     if (!job.output.empty()) {
         o.diff = diffPathFor(job.output);
         writePng(o.diff, diffImage(image, expected));
     }
     if (args.update == "changed" && !r.passed && job.knownFailure.empty()) {
-        writeExpected(image, r, true, o);
+        writeExpected(image, provenance, r, true, o);
         return;
     }
     reportComparison(r, tolerance, o);
