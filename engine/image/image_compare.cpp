@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <unordered_map>
@@ -155,6 +156,33 @@ double nonBackgroundShare(const Rgba8Image& image) {
         most = std::max(most, ++counts[key]);
     }
     return pixels ? 1.0 - double(most) / double(pixels) : 0.0;
+}
+
+Rgba8Image contextDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, int pixelThreshold) {
+    Rgba8Image out;
+    out.width = actual.width;
+    out.height = actual.height;
+    out.pixels.assign(size_t(actual.width) * actual.height * 4, 255);
+    for (uint32_t y = 0; y < actual.height; ++y) {
+        for (uint32_t x = 0; x < actual.width; ++x) {
+            uint8_t* o = &out.pixels[(size_t(y) * actual.width + x) * 4];
+            if (x >= expected.width || y >= expected.height) {
+                o[0] = 255, o[1] = 0, o[2] = 255;
+                continue;
+            }
+            const uint8_t* a = &actual.pixels[(size_t(y) * actual.width + x) * 4];
+            const uint8_t* e = &expected.pixels[(size_t(y) * expected.width + x) * 4];
+            int d = 0;
+            for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a[c]) - int(e[c])));
+            // Rec. 709 luma of the expected pixel, faded into the middle greys.
+            const double luma = 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
+            const double grey = 96.0 + luma * (89.0 / 255.0);
+            const double mark[3] = {255, d > pixelThreshold ? 32.0 : 176.0, 32};
+            const double t = d == 0 ? 0.0 : d > pixelThreshold ? 0.55 + 0.45 * std::min(1.0, d / 64.0) : 0.45;
+            for (int c = 0; c < 3; ++c) o[c] = uint8_t(std::lround(grey * (1 - t) + mark[c] * t));
+        }
+    }
+    return out;
 }
 
 } // namespace obscura

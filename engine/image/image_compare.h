@@ -49,6 +49,12 @@ CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected
 // outside the expected image, when the sizes differ, are magenta).
 Rgba8Image diffImage(const Rgba8Image& actual, const Rgba8Image& expected);
 
+// The difference in its context, for a reader: the expected image faded to greys (luminance
+// 0..255 mapped to 96..185) under the pixels that differ, drawn in red (largest channel
+// difference above `pixelThreshold`, stronger as it grows to 64) or amber (1..threshold).
+// Of the actual image's size; pixels outside the expected image (sizes differ) are magenta.
+Rgba8Image contextDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, int pixelThreshold);
+
 // Fraction of pixels that differ from the most common colour (a blank image gives 0).
 double nonBackgroundShare(const Rgba8Image& image);
 

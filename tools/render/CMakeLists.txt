@@ -25,7 +25,11 @@ add_executable(obscura-render
   suite.cpp
   suite_manifest.cpp
   ${OBSCURA_EMBEDDED_SUITE_SCHEMA}
-  reports.cpp)
+  reports.cpp
+  html_report.cpp
+  report_files.cpp
+  results.cpp
+  merge_reports.cpp)
 target_include_directories(obscura-render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(obscura-render PRIVATE obscura_engine CLI11::CLI11 nlohmann_json::nlohmann_json valijson)
 install(TARGETS obscura-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,7 +15,7 @@
 #include "outcome.h"
 #include "render_job.h"
 #include "scene_prefetch.h"
-#include "reports.h"
+#include "report_files.h"
 #include "suite.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -58,29 +58,6 @@ ContextOptions contextOptionsFor(const Arguments& args, const std::vector<Job>& 
     return options;
 }
 
-std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode) {
-    size_t counts[10] = {};
-    for (const auto& o : outcomes) counts[size_t(o.status)]++;
-    std::string s = std::to_string(outcomes.size()) + (outcomes.size() == 1 ? " scene: " : " scenes: ");
-    std::vector<std::string> parts;
-    auto add = [&](Status st, const char* what) {
-        if (counts[size_t(st)]) parts.push_back(std::to_string(counts[size_t(st)]) + " " + what);
-    };
-    add(Status::Passed, "passed");
-    add(Status::Differs, "differ");
-    add(Status::KnownFailure, "known failure");
-    add(Status::BadInput, "bad input");
-    add(Status::DeviceFailure, "device error");
-    add(Status::IoFailure, "I/O error");
-    add(Status::Updated, "updated");
-    add(Status::Rendered, "rendered");
-    add(Status::Skipped, "skipped");
-    add(Status::NotRun, "not run");
-    for (size_t i = 0; i < parts.size(); ++i) s += (i ? ", " : "") + parts[i];
-    if (interruptSignal()) s += std::string(" (interrupted by ") + signalName(interruptSignal()) + ")";
-    return s + "; exit code " + std::to_string(exitCode);
-}
-
 // --update: what was written, "--update=missing wrote 2 expected images (2 new); 3 left as they were".
 std::string updateSummary(const Arguments& args, const std::vector<JobOutcome>& outcomes) {
     size_t fresh = 0, changed = 0, same = 0, kept = 0;
@@ -88,13 +65,16 @@ std::string updateSummary(const Arguments& args, const std::vector<JobOutcome>& 
         fresh += o.written == "new";
         changed += o.written == "changed";
         same += o.written == "same";
-        kept += o.written.empty() && !o.job.expected.empty();
+        kept +=
+            o.written.empty() && (o.status == Status::Passed || o.status == Status::Differs || o.status == Status::KnownFailure);
     }
     const size_t written = fresh + changed + same;
     return "--update=" + args.update + " wrote " + std::to_string(written) + " expected image" + (written == 1 ? "" : "s") +
            " (" + std::to_string(fresh) + " new, " + std::to_string(changed) + " changed, " + std::to_string(same) +
-           " the same); " + std::to_string(kept) + " left as they were";
+           " the same); " + std::to_string(kept) + " compared and left as they were";
 }
+
+std::string interruptedBy() { return interruptSignal() ? signalName(interruptSignal()) : ""; }
 
 // The device, created at the first job that renders, and again after a device error.
 struct DeviceSession {
@@ -134,7 +114,6 @@ private:
     void notRunFrom(size_t i);
     int exitCode() const;
     void writeReports(int& exitCode);
-    void writeFile(const std::string& file, const std::string& text, int& exitCode) const;
     nlohmann::json statsJson() const;
 
     const Arguments& args_;
@@ -169,7 +148,8 @@ int Batch::run() {
     runJobs();
     int code = exitCode();
     writeReports(code);
-    if (reportEachJob_ || interruptSignal()) std::cout << "obscura-render: " << summaryLine(outcomes_, exitCode()) << std::endl;
+    if (reportEachJob_ || interruptSignal())
+        std::cout << "obscura-render: " << summaryLine(outcomes_, exitCode(), interruptedBy()) << std::endl;
     if (!args_.update.empty()) std::cout << "obscura-render: " << updateSummary(args_, outcomes_) << std::endl;
     return interruptSignal() ? 128 + interruptSignal() : code;
 }
@@ -268,37 +248,35 @@ void Batch::printLine(size_t i, const JobOutcome& o) const {
 }
 
 int Batch::exitCode() const {
-    int code = kSuccess;
-    for (const auto& o : outcomes_) code = worseExitCode(code, o.exitCode());
+    const int code = worstExitCode(outcomes_);
     // An interrupted batch exits as the signal asks (130 for SIGINT, 143 for SIGTERM), whatever
     // its scenes gave.
     return interruptSignal() ? 128 + interruptSignal() : code;
 }
 
-void Batch::writeFile(const std::string& file, const std::string& text, int& exitCode) const {
-    try {
-        createParentFolder(file);
-        writeTextFile(file, text);
-    } catch (const IoError& e) {
-        std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
-        exitCode = worseExitCode(exitCode, kIoFailure);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
-        exitCode = worseExitCode(exitCode, kDeviceFailure);
-    }
-}
-
 void Batch::writeReports(int& exitCode) {
-    ReportContext report;
-    report.suiteName = reportSuiteName(args_);
-    report.device = session_.run.name;
-    report.tolerance = parseTolerance(args_.settings.tolerance);
-    report.seconds = secondsSince(start_);
-    report.summary = summaryLine(outcomes_, exitCode);
-    if (!args_.junit.empty()) writeFile(args_.junit, junitXml(outcomes_, report), exitCode);
-    if (!args_.html.empty())
-        writeFile(args_.html, htmlReport(outcomes_, report, fs::path(args_.html).parent_path().string()), exitCode);
-    if (!args_.stats.empty()) writeFile(args_.stats, statsJson().dump(2) + "\n", exitCode);
+    RunResults results;
+    results.context.suiteName = reportSuiteName(args_);
+    results.context.device = session_.run.name;
+    results.context.tolerance = parseTolerance(args_.settings.tolerance);
+    results.context.seconds = secondsSince(start_);
+    results.context.summary = summaryLine(outcomes_, exitCode, interruptedBy());
+    results.toleranceSpec = args_.settings.tolerance;
+    results.shard = args_.shard;
+    results.interruptedBy = interruptedBy();
+    results.outcomes = outcomes_;
+    writeReportFiles(results, {args_.junit, args_.html, args_.results}, exitCode);
+    if (!args_.stats.empty()) {
+        try {
+            writeReportText(args_.stats, statsJson().dump(2) + "\n");
+        } catch (const IoError& e) {
+            std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
+            exitCode = worseExitCode(exitCode, kIoFailure);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
+            exitCode = worseExitCode(exitCode, kDeviceFailure);
+        }
+    }
 }
 
 nlohmann::json Batch::statsJson() const {

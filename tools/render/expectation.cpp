@@ -12,8 +12,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeExpected(const Rgba8Image& image, const PngText& provenance, const std::optional<CompareResult>& before,
-                   bool existed, JobOutcome& o) {
+void writeExpected(const Rgba8Image& image, const PngText& provenance, const std::optional<CompareResult>& before, bool existed,
+                   JobOutcome& o) {
     writePng(o.job.expected, image, provenance);
     o.status = Status::Updated;
     o.written = !existed ? "new" : before && before->passed ? "same" : "changed";

@@ -21,6 +21,7 @@
 #include "command_line.h"
 #include "jobs.h"
 #include "list_tests.h"
+#include "merge_reports.h"
 #include "options.h"
 #include "render_job.h"
 #include "util/error.h"
@@ -75,6 +76,7 @@ int run(const Arguments& args) {
 
 int main(int argc, char** argv) {
     obscura::configureHeapForFewPageFaults();
+    if (argc > 1 && std::strcmp(argv[1], "merge-reports") == 0) return mergeReports(argc - 1, argv + 1);
     CLI::App app{"obscura-render: render glTF 2.0 scenes (with the OBSCURA_* extensions) offscreen to PNG"};
     app.footer(kHelpFooter);
     app.set_version_flag(

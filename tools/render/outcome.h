@@ -2,6 +2,7 @@
 // What became of one job: rendered, compared with its expected image, or refused.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -44,5 +45,17 @@ struct JobOutcome {
     // One line for the terminal: "PASS scenes/a.gltf: mean 0.010/255, ..."
     std::string line() const;
 };
+
+// "passed", "differs", "known-failure", "bad-input", "device-failure", "io-failure", "updated",
+// "rendered", "skipped", "not-run": the names of the results file (results.h).
+const char* statusName(Status status);
+// The status of a name statusName gives; throws InputError for any other.
+Status statusFromName(const std::string& name);
+
+// "3 scenes: 2 passed, 1 differ; exit code 4" (and "(interrupted by SIGINT)" when
+// `interruptedBy` names a signal).
+std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode, const std::string& interruptedBy = "");
+// The most severe exit code of the outcomes (options.h worseExitCode).
+int worstExitCode(const std::vector<JobOutcome>& outcomes);
 
 } // namespace obscura::render_tool

@@ -1,8 +1,6 @@
 #pragma once
-// Reports a CI system reads: JUnit XML (one test case per scene, the figures in the failure
-// message, every scene's line in the suite's system-out) and an HTML page (expected, actual
-// and difference side by side, one row per scene, failures first). Both are written whole or
-// not at all.
+// The JUnit XML report a CI system reads: one test case per scene, the figures in the failure
+// message, every scene's line in the suite's system-out (the HTML page: html_report.h).
 #include <string>
 #include <vector>
 
@@ -22,7 +20,7 @@ struct ReportContext {
 // Valid against the Apache Ant JUnit schema and Jenkins' junit-4.xsd: a <testsuite> root with
 // the attributes both require.
 std::string junitXml(const std::vector<JobOutcome>& outcomes, const ReportContext& context);
-// Image links are relative to the page's own folder (htmlFolder).
-std::string htmlReport(const std::vector<JobOutcome>& outcomes, const ReportContext& context, const std::string& htmlFolder);
+// XML and HTML text: & < > " ' escaped, control characters other than tab and newline dropped.
+std::string escapeMarkup(const std::string& text);
 
 } // namespace obscura::render_tool

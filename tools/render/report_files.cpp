@@ -1,0 +1,47 @@
+#include "report_files.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include "html_report.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace obscura::render_tool {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void guarded(const std::function<void()>& write, int& exitCode) {
+    try {
+        write();
+    } catch (const IoError& e) {
+        std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
+        exitCode = worseExitCode(exitCode, kIoFailure);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
+        exitCode = worseExitCode(exitCode, kDeviceFailure);
+    }
+}
+
+} // namespace
+
+void writeReportText(const std::string& file, const std::string& text) {
+    const fs::path parent = fs::path(file).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    writeTextFile(file, text);
+}
+
+void writeReportFiles(const RunResults& results, const ReportFiles& files, int& exitCode) {
+    if (!files.junit.empty())
+        guarded([&] { writeReportText(files.junit, junitXml(results.outcomes, results.context)); }, exitCode);
+    if (!files.html.empty())
+        guarded([&] { writeHtmlReport(results.outcomes, results.context, htmlPagePath(files.html)); }, exitCode);
+    if (!files.results.empty())
+        guarded([&] { writeReportText(files.results, resultsJson(results, files.results).dump(2) + "\n"); }, exitCode);
+}
+
+} // namespace obscura::render_tool
