@@ -6,6 +6,7 @@ obscura_add_gtest(render_tests
   readback_bands_test.cpp
   render_test_command_test.cpp
   render_suite_test.cpp
+  render_shards_test.cpp
   image_compare_test.cpp
   light_kinds_test.cpp
   mip_chain_test.cpp

@@ -126,7 +126,8 @@ private:
 
 std::vector<Job> Batch::collectRunnableJobs() const {
     std::vector<Job> jobs = collectJobs(args_);
-    if (jobs.empty()) throw InputError("no scene given");
+    // A shard may hold no test of a small suite: it passes, and its results say so.
+    if (jobs.empty() && args_.shard.empty()) throw InputError("no scene given");
     for (const auto& job : jobs)
         if (job.refused.empty() && job.output.empty() && args_.floatOutput.empty() && job.expected.empty())
             throw InputError(job.scene + ": no output file for this scene (give -o OUT.png after it)");
@@ -155,6 +156,7 @@ int Batch::run() {
 }
 
 void Batch::runJobs() {
+    if (jobs_.empty()) return;
     // Job i's scene is read while the device starts (i = 0) or while job i - 1 renders.
     ScenePrefetch next(args_, jobs_[0]);
     for (size_t i = 0; i < jobs_.size(); ++i) {

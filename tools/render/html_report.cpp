@@ -42,7 +42,7 @@ std::string percentEncoded(const std::string& path) {
     std::string out;
     for (unsigned char c : path)
         out += (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') ? std::string(1, char(c))
-                                                                                            : formatted("%%%02X", c);
+                                                                                             : formatted("%%%02X", c);
     return out;
 }
 

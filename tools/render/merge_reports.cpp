@@ -52,8 +52,12 @@ RunResults merge(const MergeArguments& args) {
         if (args.suiteName.empty() && runs[i].context.suiteName != merged.context.suiteName)
             throw InputError(args.inputs[i] + " holds the suite \"" + runs[i].context.suiteName + "\", " + args.inputs[0] +
                              " the suite \"" + merged.context.suiteName + "\" (--suite-name merges them as one)");
-        if (runs[i].context.device != merged.context.device)
-            merged.context.device += ", " + runs[i].context.device + " (" + args.inputs[i] + ")";
+        // A shard that ran no test started no device.
+        const std::string& device = runs[i].context.device;
+        if (merged.context.device.empty())
+            merged.context.device = device;
+        else if (!device.empty() && merged.context.device.find(device) == std::string::npos)
+            merged.context.device += ", " + device;
         if (merged.interruptedBy.empty()) merged.interruptedBy = runs[i].interruptedBy;
         merged.context.seconds += runs[i].context.seconds;
     }

@@ -110,6 +110,7 @@ std::string summaryLine(const std::vector<JobOutcome>& outcomes, int exitCode, c
         s += (first ? "" : ", ") + std::to_string(count) + " " + what;
         first = false;
     }
+    if (first) s += "none in this run";
     if (!interruptedBy.empty()) s += " (interrupted by " + interruptedBy + ")";
     return s + "; exit code " + std::to_string(exitCode);
 }
