@@ -70,7 +70,8 @@ bool gpuDeviceNodePresent() {
 // The loader opens every installed driver at vkCreateInstance, each GPU driver with the
 // libraries it links (on the 2-core VM: Intel, Intel hasvk and radeon besides lavapipe, about
 // 20 ms of CPU and 6 MB of resident memory in a process that uses none of them). On a machine
-// without a GPU device node, with no device asked for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
+// without a GPU device node (or with one, when ContextOptions::lavapipeOnly asks for lavapipe), with no device asked
+// for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
 // with Mesa's device-select layer off: one driver leaves nothing to select), for the creation
 // of the instance alone; the variables are restored after it. A device asked for by name
 // (ContextOptions::deviceFilter: obscura-render --device, OBSCURA_DEVICE) or a driver choice
@@ -78,7 +79,7 @@ bool gpuDeviceNodePresent() {
 class LavapipeOnlyForInstanceCreation {
 public:
     explicit LavapipeOnlyForInstanceCreation(const ContextOptions& options) {
-        if (!options.deviceFilter.empty() || gpuDeviceNodePresent()) return;
+        if (!options.deviceFilter.empty() || (gpuDeviceNodePresent() && !options.lavapipeOnly)) return;
         for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES"})
             if (std::getenv(v)) return;
         const std::optional<std::string> manifest = lavapipeManifest();
@@ -172,7 +173,9 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             VK_CHECK(create(instance_, &info, nullptr, &messenger_));
         }
 
-        choosePhysicalDevice(options.deviceFilter);
+        // Where the loader saw every driver (the user's own driver choice, or no lavapipe
+        // manifest found), lavapipe is still asked for by name.
+        choosePhysicalDevice(options.lavapipeOnly && options.deviceFilter.empty() ? "llvmpipe" : options.deviceFilter);
 
         uint32_t familyCount = 0;
         vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, nullptr);

@@ -147,5 +147,35 @@ TEST(AtomicFile, PngsAreRenamedIntoPlace) {
     EXPECT_THROW(writePng(folder / "no-such-folder" / "b.png", image), std::runtime_error);
 }
 
+// The difference in context: where the images agree, the expected image in greys (brighter
+// where it is brighter); where a pixel differs by more than the threshold, red; by less, amber.
+TEST(ImageCompare, ContextDiffFadesTheExpectedImageUnderTheDifference) {
+    const Rgba8Image expected = gradient(16, 8);
+    Rgba8Image actual = expected;
+    actual.pixels[(3 * 16 + 5) * 4 + 1] += 40; // (5, 3): 40 above the threshold 8
+    actual.pixels[(6 * 16 + 2) * 4 + 0] -= 3;  // (2, 6): 3, below it
+    const Rgba8Image context = contextDiffImage(actual, expected, 8);
+    ASSERT_EQ(context.width, 16u);
+    ASSERT_EQ(context.height, 8u);
+    auto at = [&](uint32_t x, uint32_t y) { return &context.pixels[(size_t(y) * 16 + x) * 4]; };
+    for (uint32_t x = 0; x < 16; ++x) {
+        const uint8_t* p = at(x, 1);
+        EXPECT_EQ(p[0], p[1]) << x;
+        EXPECT_EQ(p[1], p[2]) << x;
+        EXPECT_GE(p[0], 96) << "faded: no black";
+        EXPECT_LE(p[0], 185) << "faded: no white";
+        if (x > 0) {
+            EXPECT_GE(p[0], at(x - 1, 1)[0]) << "the expected image's brightness, in order";
+        }
+    }
+    const uint8_t* red = at(5, 3);
+    EXPECT_GT(red[0], red[1] + 100);
+    EXPECT_GT(red[0], red[2] + 100);
+    const uint8_t* amber = at(2, 6);
+    EXPECT_GT(amber[0], amber[2] + 40);
+    EXPECT_GT(amber[1], amber[2] + 20) << "amber, not red";
+    EXPECT_EQ(context.pixels[3], 255);
+}
+
 } // namespace
 } // namespace obscura::test

@@ -147,5 +147,28 @@ TEST(PngWriting, RefusesAMismatchedPixelCountAndAnUnwritablePath) {
     EXPECT_THROW(writePng("/nonexistent-folder/x.png", noiseImage(2, 2, 4)), std::runtime_error);
 }
 
+// tEXt chunks (an expected image's provenance) are written before the image data with valid
+// CRCs, read back by readPngText, and leave the pixels as they were.
+TEST(PngWriting, TextChunksAreWrittenBeforeTheImageAndReadBack) {
+    const std::string file = outputDir() + "/png_text.png";
+    const Rgba8Image image = noiseImage(23, 9, 7);
+    const PngText text = {{"Software", "obscura-render test"}, {"Obscura device", "llvmpipe (LLVM 15.0.6, 256 bits)"}};
+    writePng(file, image, text);
+    const std::vector<uint8_t> bytes = fileBytes(file);
+    const auto chunks = chunksWithValidCrc(bytes);
+    ASSERT_FALSE(chunks.empty()) << "a chunk length or CRC is wrong";
+    const auto firstText = std::find(chunks.begin(), chunks.end(), "tEXt");
+    ASSERT_NE(firstText, chunks.end());
+    EXPECT_EQ(std::count(chunks.begin(), chunks.end(), "tEXt"), 2);
+    EXPECT_LT(firstText - chunks.begin(), std::find(chunks.begin(), chunks.end(), "IDAT") - chunks.begin());
+    // The chunk's data as the PNG specification lays it out: keyword, NUL, text.
+    const std::string raw(bytes.begin(), bytes.end());
+    EXPECT_NE(raw.find(std::string("Obscura device") + '\0' + "llvmpipe (LLVM 15.0.6, 256 bits)"), std::string::npos);
+    EXPECT_EQ(readPngText(file), text);
+    EXPECT_EQ(readPng(file).pixels, image.pixels);
+    writePng(file, image);
+    EXPECT_TRUE(readPngText(file).empty());
+}
+
 } // namespace
 } // namespace obscura::test

@@ -23,8 +23,8 @@ std::string render() { return binary("obscura-render"); }
 
 // The tests --list-tests gives for the suite (and shard).
 std::vector<std::string> listed(const std::string& suite, const std::string& shard = "") {
-    const auto r = runCommand(render() + " --suite " + suite + " --list-tests" + (shard.empty() ? "" : " --shard " + shard) +
-                              " 2>&1");
+    const auto r =
+        runCommand(render() + " --suite " + suite + " --list-tests" + (shard.empty() ? "" : " --shard " + shard) + " 2>&1");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     std::vector<std::string> names;
     const nlohmann::json list = nlohmann::json::parse(r.output);
@@ -152,8 +152,8 @@ std::vector<std::string> linksOf(const std::string& html) {
 
 TEST(RenderShards, AnHtmlReportCopiedElsewhereStillHasEveryImageAndShowsFailuresFirst) {
     const std::string dir = makeReportSuite("shards_html");
-    const auto r = runCommand(render() + " --suite " + dir + "/suite --out-dir " + dir + "/out --html " + dir +
-                              "/out/report/index.html");
+    const auto r =
+        runCommand(render() + " --suite " + dir + "/suite --out-dir " + dir + "/out --html " + dir + "/out/report/index.html");
     EXPECT_EQ(r.exitCode, 4) << r.output;
     // The artifact: the page and its images folder, copied away; the suite and outputs removed.
     fs::create_directories(dir + "/artifact");

@@ -166,5 +166,83 @@ TEST(RenderSuite, ABadManifestIsBadInputNamingTheField) {
     EXPECT_NE(tolerance.output.find("/scenes/top.gltf"), std::string::npos) << tolerance.output;
 }
 
+std::string textOf(const PngText& text, const std::string& keyword) {
+    for (const auto& [key, value] : text)
+        if (key == keyword) return value;
+    return "(none)";
+}
+
+TEST(RenderSuite, ExpectedImagesRecordHowTheyWereMadeAndAnotherSettingWarnsNamingIt) {
+    const std::string dir = makeSuite("suite_provenance", kSmallSuite);
+    ASSERT_EQ(runCommand(suiteRun(dir) + " --update --only top.gltf").exitCode, 0);
+    const PngText text = readPngText(dir + "/suite/top.expected.png");
+    EXPECT_EQ(textOf(text, "Obscura width"), "40");
+    EXPECT_EQ(textOf(text, "Obscura height"), "30");
+    EXPECT_EQ(textOf(text, "Obscura color"), "srgb");
+    EXPECT_EQ(textOf(text, "Obscura tone map"), "none");
+    EXPECT_NE(textOf(text, "Obscura device").find("llvmpipe"), std::string::npos)
+        << "render tests use lavapipe unless a device is named: " << textOf(text, "Obscura device");
+    EXPECT_NE(textOf(text, "Obscura driver").find("Mesa"), std::string::npos) << textOf(text, "Obscura driver");
+    const auto version = runCommand(render() + " --version");
+    EXPECT_NE(version.output.find("obscura-render " + textOf(text, "Obscura version")), std::string::npos) << version.output;
+    EXPECT_NE(version.output.find("git revision: " + textOf(text, "Obscura git revision")), std::string::npos) << version.output;
+
+    const auto same = runCommand(suiteRun(dir) + " --only top.gltf");
+    EXPECT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_EQ(same.output.find("warning"), std::string::npos) << same.output;
+    // Another tone map: the comparison fails or passes by the metric alone, and the line says
+    // which setting differs from the one that made the expected image.
+    std::ofstream(dir + "/suite/obscura-suite.json") << R"({"defaults": {"width": 40, "height": 30,
+        "toneMap": "khr-pbr-neutral", "tolerance": "mean=255,outliers=100%"}})";
+    const auto other = runCommand(suiteRun(dir) + " --only top.gltf --results " + dir + "/results.json");
+    EXPECT_EQ(other.exitCode, 0) << other.output;
+    EXPECT_NE(other.output.find("warning: the expected image was made with other settings or on another device: tone map "
+                                "khr-pbr-neutral here, none in the expected image"),
+              std::string::npos)
+        << other.output;
+    EXPECT_EQ(other.output.find("width"), std::string::npos) << "only what differs is named:\n" << other.output;
+    const nlohmann::json results = nlohmann::json::parse(readText(dir + "/results.json"));
+    EXPECT_NE(results["tests"][0]["warning"].get<std::string>().find("tone map"), std::string::npos) << results.dump(2);
+}
+
+std::string bytesOf(const std::string& file) { return readText(file); }
+
+TEST(RenderSuite, UpdateMissingWritesOnlyMissingImagesAndChangedOnlyThoseThatDiffer) {
+    const std::string dir = makeSuite("suite_update_modes", kSmallSuite);
+    ASSERT_EQ(runCommand(suiteRun(dir) + " --update").exitCode, 0);
+    const std::string aFile = dir + "/suite/a/box.expected.png", bFile = dir + "/suite/b/box.expected.png",
+                      topFile = dir + "/suite/top.expected.png";
+    // a/box.gltf: missing; b/box.gltf: differs (top's image); top.gltf: passes.
+    fs::remove(aFile);
+    fs::copy_file(topFile, bFile, fs::copy_options::overwrite_existing);
+    const std::string topBefore = bytesOf(topFile);
+
+    const auto missing = runCommand(suiteRun(dir) + " --update=missing");
+    EXPECT_EQ(missing.exitCode, 4) << "b/box.gltf still differs:\n" << missing.output;
+    EXPECT_TRUE(fs::exists(aFile));
+    EXPECT_EQ(bytesOf(bFile), bytesOf(topFile)) << "--update=missing rewrote an existing expected image";
+    EXPECT_NE(missing.output.find("UPDATED a/box.gltf: wrote " + aFile + " (new)"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("FAIL b/box.gltf"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("--update=missing wrote 1 expected image (1 new, 0 changed, 0 the same); 2 compared and "
+                                  "left as they were"),
+              std::string::npos)
+        << missing.output;
+
+    const std::string aBefore = bytesOf(aFile);
+    const auto changed = runCommand(suiteRun(dir) + " --update=changed");
+    EXPECT_EQ(changed.exitCode, 0) << changed.output;
+    EXPECT_NE(bytesOf(bFile), bytesOf(topFile)) << "--update=changed left the differing image";
+    EXPECT_EQ(bytesOf(topFile), topBefore);
+    EXPECT_EQ(bytesOf(aFile), aBefore);
+    EXPECT_NE(changed.output.find("--update=changed wrote 1 expected image (0 new, 1 changed, 0 the same); 2 compared and "
+                                  "left as they were"),
+              std::string::npos)
+        << changed.output;
+    const auto again = runCommand(suiteRun(dir));
+    EXPECT_EQ(again.exitCode, 0) << again.output;
+    const auto badMode = runCommand(suiteRun(dir) + " --update=some");
+    EXPECT_EQ(badMode.exitCode, 2) << badMode.output;
+}
+
 } // namespace
 } // namespace obscura::test

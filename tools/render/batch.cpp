@@ -54,7 +54,7 @@ ContextOptions contextOptionsFor(const Arguments& args, const std::vector<Job>& 
         !args.device.empty() ? args.device : (std::getenv("OBSCURA_DEVICE") ? std::getenv("OBSCURA_DEVICE") : "");
     bool renderTests = false;
     for (const Job& job : jobs) renderTests = renderTests || !job.expected.empty();
-    if (options.deviceFilter.empty() && renderTests) options.deviceFilter = "llvmpipe";
+    options.lavapipeOnly = options.deviceFilter.empty() && renderTests;
     return options;
 }
 
