@@ -21,7 +21,7 @@ struct ContextOptions {
     bool synchronizationValidation = false;
     std::string
         deviceFilter; // substring of the device name; empty: lavapipe alone where installed (context.cpp), else the best device
-    bool lavapipeOnly = false; // with no deviceFilter: lavapipe even where the machine has a GPU (render tests)
+    bool lavapipeOnly = false;                   // with no deviceFilter: lavapipe even where the machine has a GPU (render tests)
     std::vector<std::string> instanceExtensions; // e.g. what GLFW needs for a surface
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };
