@@ -40,3 +40,12 @@ add_test(NAME Package.RuntimePackagesAreWhatObscuraRenderLoads
           -o ${package_work}/runtime-packages.png --width 64 --validation)
 set_tests_properties(Package.RuntimePackagesAreWhatObscuraRenderLoads PROPERTIES
   FIXTURES_REQUIRED obscura_installed ENVIRONMENT "${lavapipe_environment}")
+
+# examples/render-tests as a user's project: configured against the installed package, its ctest
+# runs one test per scene (-j2, -L, -I), reports the manifest's skip as skipped and a changed
+# image as a failing test.
+add_test(NAME Package.OutsideProjectsCtestRunsOneTestPerScene
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/outside_project_test.py ${installed}
+          ${CMAKE_SOURCE_DIR}/examples/render-tests ${package_work}/outside-project)
+set_tests_properties(Package.OutsideProjectsCtestRunsOneTestPerScene
+  PROPERTIES FIXTURES_REQUIRED obscura_installed ENVIRONMENT "${lavapipe_environment}")
