@@ -173,8 +173,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             VK_CHECK(create(instance_, &info, nullptr, &messenger_));
         }
 
-        // Where the loader saw every driver (the user's own driver choice, or no lavapipe
-        // manifest found), lavapipe is still asked for by name.
+        // lavapipeOnly where the loader saw every driver (the user's choice, no manifest found): by name.
         choosePhysicalDevice(options.lavapipeOnly && options.deviceFilter.empty() ? "llvmpipe" : options.deviceFilter);
 
         uint32_t familyCount = 0;

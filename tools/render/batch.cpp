@@ -268,17 +268,7 @@ void Batch::writeReports(int& exitCode) {
     results.interruptedBy = interruptedBy();
     results.outcomes = outcomes_;
     writeReportFiles(results, {args_.junit, args_.html, args_.results}, exitCode);
-    if (!args_.stats.empty()) {
-        try {
-            writeReportText(args_.stats, statsJson().dump(2) + "\n");
-        } catch (const IoError& e) {
-            std::fprintf(stderr, "obscura-render: I/O error: %s\n", e.what());
-            exitCode = worseExitCode(exitCode, kIoFailure);
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "obscura-render: error: %s\n", e.what());
-            exitCode = worseExitCode(exitCode, kDeviceFailure);
-        }
-    }
+    if (!args_.stats.empty()) writeGuarded([&] { writeReportText(args_.stats, statsJson().dump(2) + "\n"); }, exitCode);
 }
 
 nlohmann::json Batch::statsJson() const {

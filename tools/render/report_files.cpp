@@ -12,9 +12,7 @@ namespace obscura::render_tool {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-void guarded(const std::function<void()>& write, int& exitCode) {
+void writeGuarded(const std::function<void()>& write, int& exitCode) {
     try {
         write();
     } catch (const IoError& e) {
@@ -26,8 +24,6 @@ void guarded(const std::function<void()>& write, int& exitCode) {
     }
 }
 
-} // namespace
-
 void writeReportText(const std::string& file, const std::string& text) {
     const fs::path parent = fs::path(file).parent_path();
     std::error_code ec;
@@ -37,11 +33,11 @@ void writeReportText(const std::string& file, const std::string& text) {
 
 void writeReportFiles(const RunResults& results, const ReportFiles& files, int& exitCode) {
     if (!files.junit.empty())
-        guarded([&] { writeReportText(files.junit, junitXml(results.outcomes, results.context)); }, exitCode);
+        writeGuarded([&] { writeReportText(files.junit, junitXml(results.outcomes, results.context)); }, exitCode);
     if (!files.html.empty())
-        guarded([&] { writeHtmlReport(results.outcomes, results.context, htmlPagePath(files.html)); }, exitCode);
+        writeGuarded([&] { writeHtmlReport(results.outcomes, results.context, htmlPagePath(files.html)); }, exitCode);
     if (!files.results.empty())
-        guarded([&] { writeReportText(files.results, resultsJson(results, files.results).dump(2) + "\n"); }, exitCode);
+        writeGuarded([&] { writeReportText(files.results, resultsJson(results, files.results).dump(2) + "\n"); }, exitCode);
 }
 
 } // namespace obscura::render_tool
