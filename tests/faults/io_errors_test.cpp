@@ -128,7 +128,10 @@ TEST(IoErrors, ReportsAndStatsThatCannotBeWrittenAreIoErrors) {
     const std::string html = (dir / "plain" / "index.html").string();
     auto page = runCommand(render() + " " + scene() + " -o " + png + " --width 64 --height 64 --html " + html);
     EXPECT_EQ(page.exitCode, 5) << page.output;
-    EXPECT_TRUE(contains(page.output, "cannot write " + html + ": Not a directory")) << page.output;
+    // The page's images folder (html_report.h) is made first, beside the page: its path and the reason.
+    EXPECT_TRUE(
+        contains(page.output, "cannot create the folder " + (dir / "plain" / "index-images").string() + ": Not a directory"))
+        << page.output;
     const std::string stats = (dir / "plain" / "stats.json").string();
     auto st = runCommand(render() + " " + scene() + " -o " + png + " --width 64 --height 64 --stats " + stats);
     EXPECT_EQ(st.exitCode, 5) << st.output;
