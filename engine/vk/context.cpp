@@ -70,7 +70,8 @@ bool gpuDeviceNodePresent() {
 // The loader opens every installed driver at vkCreateInstance, each GPU driver with the
 // libraries it links (on the 2-core VM: Intel, Intel hasvk and radeon besides lavapipe, about
 // 20 ms of CPU and 6 MB of resident memory in a process that uses none of them). On a machine
-// without a GPU device node, with no device asked for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
+// without a GPU device node (or with one, when ContextOptions::lavapipeOnly asks for lavapipe), with no device asked
+// for by name, only lavapipe's manifest is offered to the loader (VK_DRIVER_FILES,
 // with Mesa's device-select layer off: one driver leaves nothing to select), for the creation
 // of the instance alone; the variables are restored after it. A device asked for by name
 // (ContextOptions::deviceFilter: obscura-render --device, OBSCURA_DEVICE) or a driver choice
@@ -78,7 +79,7 @@ bool gpuDeviceNodePresent() {
 class LavapipeOnlyForInstanceCreation {
 public:
     explicit LavapipeOnlyForInstanceCreation(const ContextOptions& options) {
-        if (!options.deviceFilter.empty() || gpuDeviceNodePresent()) return;
+        if (!options.deviceFilter.empty() || (gpuDeviceNodePresent() && !options.lavapipeOnly)) return;
         for (const char* v : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES"})
             if (std::getenv(v)) return;
         const std::optional<std::string> manifest = lavapipeManifest();
@@ -172,7 +173,8 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             VK_CHECK(create(instance_, &info, nullptr, &messenger_));
         }
 
-        choosePhysicalDevice(options.deviceFilter);
+        // lavapipeOnly where the loader saw every driver (the user's choice, no manifest found): by name.
+        choosePhysicalDevice(options.lavapipeOnly && options.deviceFilter.empty() ? "llvmpipe" : options.deviceFilter);
 
         uint32_t familyCount = 0;
         vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, nullptr);
@@ -251,6 +253,24 @@ void VulkanContext::release() {
     }
 }
 
+namespace {
+
+VkPhysicalDeviceDriverProperties driverProperties(VkPhysicalDevice device) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties2.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(device, &properties2);
+    return driver;
+}
+
+} // namespace
+
+std::string VulkanContext::driverDescription() const {
+    const VkPhysicalDeviceDriverProperties driver = driverProperties(physicalDevice_);
+    return std::string(driver.driverName) + ": " + driver.driverInfo + ", driver version " +
+           versionString(properties_.driverVersion);
+}
+
 std::string VulkanContext::describeDevice(const ContextOptions& options) {
     ContextOptions plain = options;
     plain.validation = false;
@@ -260,10 +280,7 @@ std::string VulkanContext::describeDevice(const ContextOptions& options) {
         VkPhysicalDevice device = VK_NULL_HANDLE;
         VkPhysicalDeviceProperties properties{};
         pickPhysicalDevice(instance, options.deviceFilter, device, properties);
-        VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-        VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-        properties2.pNext = &driver;
-        vkGetPhysicalDeviceProperties2(device, &properties2);
+        const VkPhysicalDeviceDriverProperties driver = driverProperties(device);
         vkDestroyInstance(instance, nullptr);
         // Mesa encodes its drivers' versions as Vulkan versions; other vendors use bits of their
         // own, so the raw number is given too.
