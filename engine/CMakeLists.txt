@@ -21,7 +21,8 @@ set_source_files_properties(util/version.cpp PROPERTIES
 # image/: image files (stb_image decodes, PNG written by libspng, HDR) and their comparison (the
 # render-test metric); the stb implementation
 # lives here, and scene/ decodes glTF images with it.
-add_library(obscura_image STATIC image/image_io.cpp image/png_encoder.cpp image/image_compare.cpp image/mip_chain.cpp)
+add_library(obscura_image STATIC image/image_io.cpp image/png_encoder.cpp image/image_compare.cpp image/mip_chain.cpp
+  image/srgb.cpp)
 target_include_directories(obscura_image SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(obscura_image PUBLIC obscura_util PRIVATE PkgConfig::SPNG)
 
@@ -59,7 +60,12 @@ add_custom_command(OUTPUT ${OBSCURA_EMBEDDED_SCHEMAS}
   DEPENDS ${OBSCURA_EXTENSION_SCHEMAS} ${CMAKE_SOURCE_DIR}/cmake/EmbedSchemas.cmake
   COMMENT "Embedding the extensions' JSON Schemas"
   VERBATIM)
+# A kind of generated map is a file in scene/maps/ and one in render/maps/ (with its line in
+# scene/generated_maps.def): the folders are globbed, so a new kind needs no line here.
+file(GLOB OBSCURA_SCENE_MAP_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/maps/*.cpp)
 add_library(obscura_scene STATIC
+  scene/generated_map.cpp
+  ${OBSCURA_SCENE_MAP_KINDS}
   scene/extension_schema.cpp
   ${OBSCURA_EMBEDDED_SCHEMAS}
   scene/accessor_reader.cpp
@@ -80,6 +86,8 @@ target_link_libraries(obscura_scene
 # render/ (with raytrace/): executes a scene's render plan on a device. The CPU twins the tests
 # compare it with are a library of their own, tools/cpu_reference, which it does not link.
 # shaders/ is on its include path for shaders/shader_interface.h, shared with the GLSL.
+# render/maps/: the map passes, and each kind's compute pass in a file of its own.
+file(GLOB OBSCURA_RENDER_MAPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/maps/*.cpp)
 add_library(obscura_render STATIC
   render/camera.cpp
   render/render_plan.cpp
@@ -91,18 +99,8 @@ add_library(obscura_render STATIC
   render/normal_matrix.cpp
   render/scene_resources.cpp
   render/frame_renderer.cpp
-  render/maps/map_kinds.cpp
-  render/maps/environment_maps.cpp
-  render/maps/phong_map.cpp
-  render/maps/contour_stripes.cpp
-  render/maps/shading_table.cpp
-  render/maps/image_based_light.cpp
+  ${OBSCURA_RENDER_MAPS}
   render/background_pass.cpp
-  render/maps/environment_source.cpp
-  render/maps/map_passes.cpp
-  render/maps/mip_downsampler.cpp
-  render/maps/cube_faces.cpp
-  render/maps/scene_cube_pass.cpp
   raytrace/bvh.cpp
   raytrace/ray_scene.cpp
   raytrace/ray_traced_cube.cpp)

@@ -147,8 +147,8 @@ void checkCombination(const scene::Scene& scene, const scene::Material& m, int m
 // lobe: on 1 x 1 faces the seamless filter blends six values, and roughness 1 came out 4 % off
 // there (tests/lighting/pbr_accuracy_test.cpp).
 int specularLevelsOf(const scene::Scene& scene) {
-    const auto settings = scene.environment ? scene.environment->imageBasedLight : scene::ImageBasedLightSettings{};
-    const int full = int(mipLevelCount(uint32_t(settings.specularSize), uint32_t(settings.specularSize)));
+    const auto size = uint32_t(scene::generatedMapSettings(scene.environment, GeneratedMap::SpecularEnvironment).size);
+    const int full = int(mipLevelCount(size, size));
     return std::max(full - 2, 1);
 }
 
@@ -196,74 +196,50 @@ MaterialFeatures featuresOf(const scene::Scene& scene, const scene::Material& m,
         const auto& src = m.texgen->source;
         const MapKind* built = builtMapKindOf(src);
         f.effectCube = src.kind == scene::TextureSourceKind::Cube || (built && built->shape == MapKind::Shape::Cube);
-        f.rayTraced = src.kind == scene::TextureSourceKind::Generated && src.generated == GeneratedMap::RayTraced;
+        f.rayTraced = src.kind == scene::TextureSourceKind::RayTraced;
     }
     return f;
 }
 
+// A map of `kind` for `material`, planned once, from the settings the scene gives the kind
+// (scene/generated_map.h) and what its MapKind says; a kind filtered from another plans that one
+// first. A texgen source's kind needs its object in OBSCURA_environment; the pbr mode's have
+// defaults.
 void requestMap(RenderPlan& plan, const scene::Scene& scene, GeneratedMap kind, int material, const std::string& where) {
-    if (!scene.environment)
-        throw InputError(scene.source.string() + ": " + where + " uses the generated map \"" + scene::toString(kind) +
-                         "\", but the scene has no OBSCURA_environment");
-    const auto& env = *scene.environment;
     for (auto& m : plan.maps)
         if (m.kind == kind) {
             if (std::find(m.materials.begin(), m.materials.end(), material) == m.materials.end()) m.materials.push_back(material);
             return;
         }
+    const scene::GeneratedMapScene& named = scene::sceneKindOf(kind);
+    const std::string uses = scene.source.string() + ": " + where + " uses the generated map \"" + named.name + "\", but ";
+    if (named.use == scene::MapUse::Texgen && !scene.environment) throw InputError(uses + "the scene has no OBSCURA_environment");
+    const scene::GeneratedMapSettings settings = scene::generatedMapSettings(scene.environment, kind);
+    if (!settings.requested) throw InputError(uses + "extensions.OBSCURA_environment has no \"" + named.environmentField + "\"");
+    const MapKind& built = mapKindOf(kind);
+    if (built.input) requestMap(plan, scene, *built.input, material, where);
+    const scene::EnvironmentExtension env = scene.environment ? *scene.environment : scene::EnvironmentExtension{};
     PlannedMap map;
     map.kind = kind;
-    map.samples = env.samples;
-    map.format = env.format;
-    auto missing = [&](const char* field) {
-        return InputError(scene.source.string() + ": " + where + " uses the generated map \"" + scene::toString(kind) +
-                          "\", but extensions.OBSCURA_environment has no \"" + field + "\"");
-    };
-    if (kind == GeneratedMap::RayTraced) return; // traced per pixel, no map (buildRenderPlan)
-    const MapKind& built = mapKindOf(kind);
-    const int size = env.*built.size;
-    if (!size) throw missing(built.environmentField);
-    map.size = uint32_t(size);
-    if (built.format) map.format = *built.format;
+    map.input = built.input;
+    map.size = uint32_t(settings.size);
+    map.samples = settings.samples ? settings.samples : env.samples;
+    map.format = built.format ? *built.format : env.format;
+    if (built.buildsEachLevel) map.levels = uint32_t(specularLevelsOf(scene));
     map.viewDependent = built.followsViewRotation;
     map.lightDependent = built.followsLight;
     map.materials.push_back(material);
     plan.maps.push_back(map);
 }
 
-// The pbr mode's image-based light (docs/scene-format.md, "pbr"): the environment as a
-// mipmapped cube, the GGX-prefiltered specular cube and the irradiance filtered from it, and the
-// split-sum table. From the scene's OBSCURA_environment.source, else the analytic sky.
+// The pbr mode's image-based light (docs/scene-format.md, "pbr"): every kind of MapUse::PbrLighting
+// (the environment as a mipmapped cube, the GGX-prefiltered specular cube and the irradiance
+// filtered from it, and the split-sum table). From the scene's OBSCURA_environment.source, else
+// the analytic sky.
 void requestImageBasedLight(RenderPlan& plan, const scene::Scene& scene, int material) {
-    const auto settings = scene.environment ? scene.environment->imageBasedLight : scene::ImageBasedLightSettings{};
-    const struct {
-        GeneratedMap kind;
-        int size, samples;
-        std::optional<GeneratedMap> input;
-    } maps[] = {
-        // The source cube is supersampled 4 x 4 a texel, so the sky's sun disc (2 degrees, a
-        // few texels wide) keeps its energy to a few percent.
-        {GeneratedMap::IblSource, settings.sourceSize, 4, std::nullopt},
-        {GeneratedMap::SpecularEnvironment, settings.specularSize, settings.samples, GeneratedMap::IblSource},
-        {GeneratedMap::Irradiance, settings.irradianceSize, settings.samples, GeneratedMap::IblSource},
-        {GeneratedMap::BrdfTable, settings.brdfTableSize, settings.brdfSamples, std::nullopt},
-    };
-    for (const auto& wanted : maps) {
-        auto it = std::find_if(plan.maps.begin(), plan.maps.end(), [&](const PlannedMap& m) { return m.kind == wanted.kind; });
-        if (it == plan.maps.end()) {
-            PlannedMap map;
-            map.kind = wanted.kind;
-            map.size = uint32_t(wanted.size);
-            map.samples = wanted.samples;
-            map.input = wanted.input;
-            if (wanted.kind == GeneratedMap::SpecularEnvironment) map.levels = uint32_t(specularLevelsOf(scene));
-            const MapKind& kind = mapKindOf(wanted.kind);
-            map.format = kind.format ? *kind.format : scene::MapFormat::RGBA16F;
-            plan.maps.push_back(map);
-            it = plan.maps.end() - 1;
-        }
-        it->materials.push_back(material);
-    }
+    for (size_t i = 0; i < scene::kGeneratedMapCount; ++i)
+        if (scene::sceneKindOf(GeneratedMap(i)).use == scene::MapUse::PbrLighting)
+            requestMap(plan, scene, GeneratedMap(i), material, "the pbr lighting mode");
 }
 
 void requestShadingTable(RenderPlan& plan, const scene::Scene& scene, const scene::TextureShadingExtension& ts, int material) {
@@ -417,8 +393,7 @@ std::string RenderPlan::describe() const {
     for (const auto& m : maps) {
         out << "  " << m.name() << "  " << m.size << (mapKindOf(m.kind).shape == MapKind::Shape::Row ? "x1" : "") << " "
             << scene::toString(m.format) << ", "
-            << (mapKindOf(m.kind).samplesEnvironment || mapKindOf(m.kind).shape == MapKind::Shape::Row ||
-                        m.kind == GeneratedMap::SphereMap || m.kind == GeneratedMap::PhongMap
+            << (mapKindOf(m.kind).samplesEnvironment || scene::sceneKindOf(m.kind).use == scene::MapUse::Texgen
                     ? std::to_string(m.samples) + "x" + std::to_string(m.samples) + " samples"
                     : std::to_string(m.samples) + " importance samples a texel")
             << (m.viewDependent ? ", view-dependent" : "") << (m.lightDependent ? ", light-dependent" : "")

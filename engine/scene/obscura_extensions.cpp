@@ -37,15 +37,6 @@ constexpr EnumName<TexgenMode> kTexgenModeNames[] = {{TexgenMode::None, "NONE"},
                                                      {TexgenMode::NormalMap, "NORMAL_MAP"}};
 constexpr EnumName<Combine> kCombineNames[] = {
     {Combine::Modulate, "MODULATE"}, {Combine::Replace, "REPLACE"}, {Combine::Decal, "DECAL"}, {Combine::Add, "ADD"}};
-constexpr EnumName<GeneratedMap> kGeneratedMapNames[] = {{GeneratedMap::SphereMap, "sphereMap"},
-                                                         {GeneratedMap::CubeMap, "cubeMap"},
-                                                         {GeneratedMap::PhongMap, "phongMap"},
-                                                         {GeneratedMap::ContourStripes, "stripes"},
-                                                         {GeneratedMap::RayTraced, "rayTraced"}};
-constexpr EnumName<GeneratedMap> kImageBasedLightMapNames[] = {{GeneratedMap::IblSource, "iblSource"},
-                                                               {GeneratedMap::SpecularEnvironment, "specularEnvironment"},
-                                                               {GeneratedMap::Irradiance, "irradiance"},
-                                                               {GeneratedMap::BrdfTable, "brdfTable"}};
 constexpr EnumName<MapFormat> kMapFormatNames[] = {
     {MapFormat::RGBA8, "rgba8"}, {MapFormat::RGBA16F, "rgba16f"}, {MapFormat::RGBA32F, "rgba32f"}};
 constexpr EnumName<EyePlaneSpace> kEyePlaneSpaceNames[] = {{EyePlaneSpace::Eye, "eye"}, {EyePlaneSpace::World, "world"}};
@@ -79,19 +70,22 @@ E parseName(const json& j, const std::string& path, const EnumName<E> (&names)[N
 
 Combine parseCombine(const json& j, const std::string& path) { return parseName(j, path, kCombineNames); }
 
-int mapSize(const json& parent) { return parent.contains("size") ? integer(parent["size"]) : 256; }
-
 } // namespace
 
 const char* toString(TexgenMode mode) { return nameOf(kTexgenModeNames, mode); }
 const char* toString(Combine combine) { return nameOf(kCombineNames, combine); }
-const char* toString(GeneratedMap map) {
-    return map >= GeneratedMap::IblSource ? nameOf(kImageBasedLightMapNames, map) : nameOf(kGeneratedMapNames, map);
-}
 const char* toString(MapFormat format) { return nameOf(kMapFormatNames, format); }
 const char* toString(EnvironmentSourceKind kind) { return nameOf(kEnvironmentSourceNames, kind); }
 
-std::optional<GeneratedMap> generatedMapFromString(const std::string& name) { return valueOf(kGeneratedMapNames, name); }
+GeneratedMapSettings generatedMapSettings(const std::optional<EnvironmentExtension>& environment, GeneratedMap kind) {
+    return environment ? environment->map(kind) : defaultGeneratedMapSettings()[size_t(kind)];
+}
+
+void sampleGeneratedMap(TexgenExtension& texgen, GeneratedMap kind) {
+    texgen.source.kind = TextureSourceKind::Generated;
+    texgen.source.generated = kind;
+    for (int c = 0; c < 4; ++c) texgen.coords[size_t(c)].mode = sceneKindOf(kind).texgenModes[size_t(c)];
+}
 
 TexgenExtension parseTexgen(const json& j, const std::string& path) {
     validateExtension(j, "OBSCURA_texgen", path); // every error of the object at once
@@ -121,9 +115,13 @@ TexgenExtension parseTexgen(const json& j, const std::string& path) {
         ext.source.kind = TextureSourceKind::Cube;
         for (int i = 0; i < 6; ++i) ext.source.faces[i] = integer(t["faces"][i]);
         if (t.contains("sampler")) ext.source.cubeSampler = integer(t["sampler"]);
-    } else {
+    } else if (j["generated"] == "rayTraced") {
+        ext.source.kind = TextureSourceKind::RayTraced;
+    } else if (auto kind = generatedMapFromString(j["generated"].get<std::string>())) {
         ext.source.kind = TextureSourceKind::Generated;
-        ext.source.generated = parseName(j["generated"], path + ".generated", kGeneratedMapNames);
+        ext.source.generated = *kind;
+    } else { // the schema and the table of kinds (scene/generated_maps.def) differ
+        throw InputError(path + ".generated: " + j["generated"].dump() + " is not a name its JSON Schema allows");
     }
     if (j.contains("combine")) ext.combine = parseCombine(j["combine"], path + ".combine");
     if (j.contains("cubeSpace")) ext.cubeSpace = parseName(j["cubeSpace"], path + ".cubeSpace", kCubeSpaceNames);
@@ -176,33 +174,8 @@ EnvironmentExtension parseEnvironment(const json& j, const std::string& path) {
             env.uniformRadiance = rgb(src["uniform"]);
         }
     }
-    if (j.contains("sphereMap")) env.sphereMapSize = mapSize(j["sphereMap"]);
-    if (j.contains("cubeMap")) env.cubeMapSize = mapSize(j["cubeMap"]);
-    if (j.contains("phongMap")) {
-        const json& p = j["phongMap"];
-        env.phongMapSize = mapSize(p);
-        if (p.contains("shininess")) env.phongShininess = float(number(p["shininess"]));
-        if (p.contains("specular")) env.phongSpecular = rgb(p["specular"]);
-    }
-    if (j.contains("stripes")) {
-        const json& s = j["stripes"];
-        env.contourStripesSize = mapSize(s);
-        if (s.contains("width")) env.contourStripesWidth = float(number(s["width"]));
-    }
     if (j.contains("samples")) env.samples = integer(j["samples"]);
-    if (j.contains("imageBasedLight")) {
-        const json& ibl = j["imageBasedLight"];
-        auto& s = env.imageBasedLight;
-        auto field = [&](const char* key, int& out) {
-            if (ibl.contains(key)) out = integer(ibl[key]);
-        };
-        field("sourceSize", s.sourceSize);
-        field("specularSize", s.specularSize);
-        field("irradianceSize", s.irradianceSize);
-        field("brdfTableSize", s.brdfTableSize);
-        field("samples", s.samples);
-        field("brdfSamples", s.brdfSamples);
-    }
+    env.maps = readGeneratedMapSettings(j); // each kind reads its own (scene/maps/)
     if (j.contains("format")) env.format = parseName(j["format"], path + ".format", kMapFormatNames);
     if (j.contains("background")) {
         const json& b = j["background"];

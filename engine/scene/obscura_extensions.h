@@ -8,10 +8,10 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json_fwd.hpp>
 
-namespace obscura::scene {
+#include "scene/generated_map.h"
+#include "scene/texgen_mode.h"
 
-enum class TexgenMode { None, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
-const char* toString(TexgenMode mode);
+namespace obscura::scene {
 
 enum class EyePlaneSpace { Eye, World };
 // The space of cube lookups: "world" takes the coordinates from eye to world first
@@ -25,33 +25,18 @@ struct TexgenCoordinate {
     glm::dvec4 plane{0}; // GL's defaults: s (1,0,0,0), t (0,1,0,0), r and q (0,0,0,0)
 };
 
-enum class TextureSourceKind { Texture2D, Cube, Generated };
-
-// The names of the maps the compute passes build (OBSCURA_environment). RayTraced is no map:
-// the texel is the scene's colour along the reflected ray, traced per pixel.
-// The maps built by compute passes. The first five are what OBSCURA_texgen's "generated" names
-// (RayTraced is traced per pixel, no map); the image-based light's four serve the pbr lighting
-// mode and are not named in scenes.
-enum class GeneratedMap {
-    SphereMap,
-    CubeMap,
-    PhongMap,
-    ContourStripes,
-    RayTraced,
-    IblSource,           // the environment as a mipmapped cube, what the next two are filtered from
-    SpecularEnvironment, // GGX-prefiltered, one mip level per roughness step
-    Irradiance,          // the diffuse irradiance E / pi
-    BrdfTable,           // the split-sum scale and bias over (N.V, roughness)
-};
-const char* toString(GeneratedMap map);
-std::optional<GeneratedMap> generatedMapFromString(const std::string& name);
+// Where a texgen'd texture comes from: a glTF texture, six glTF images, a map a compute pass
+// builds (scene/generated_map.h), or no texture at all: the scene's colour along the reflected
+// ray, traced per pixel (OBSCURA_texgen generated "rayTraced").
+enum class TextureSourceKind { Texture2D, Cube, Generated, RayTraced };
 
 struct TextureSource {
     TextureSourceKind kind = TextureSourceKind::Texture2D;
-    int texture = -1;           // Texture2D: glTF texture index
-    std::array<int, 6> faces{}; // Cube: glTF image indices +X -X +Y -Y +Z -Z
-    int cubeSampler = -1;       // Cube: optional glTF sampler
-    GeneratedMap generated = GeneratedMap::SphereMap;
+    int texture = -1;                                 // Texture2D: glTF texture index
+    std::array<int, 6> faces{};                       // Cube: glTF image indices +X -X +Y -Y +Z -Z
+    int cubeSampler = -1;                             // Cube: optional glTF sampler
+    GeneratedMap generated = GeneratedMap::SphereMap; // Generated only
+    bool generatedKind(GeneratedMap kind) const { return this->kind == TextureSourceKind::Generated && generated == kind; }
 };
 
 struct TexgenExtension {
@@ -99,17 +84,6 @@ struct Background {
 Background parseBackgroundOption(const std::string& text, const std::string& what);
 std::string describe(const Background& background);
 
-// The maps of the `pbr` lighting mode's image-based light (docs/scene-format.md, "pbr"):
-// OBSCURA_environment.imageBasedLight, the defaults where a scene gives none.
-struct ImageBasedLightSettings {
-    int sourceSize = 128;    // the environment cube the others are filtered from (mipmapped)
-    int specularSize = 128;  // the GGX-prefiltered cube, one mip level per roughness step
-    int irradianceSize = 32; // the diffuse irradiance cube
-    int brdfTableSize = 64;  // the split-sum table over (N.V, roughness)
-    int samples = 64;        // importance samples per texel of the specular and irradiance maps
-    int brdfSamples = 256;   // importance samples per texel of the BRDF table
-};
-
 struct EnvironmentExtension {
     // false where the scene gives no "source" (the parser sets it); needed only by sphereMap,
     // cubeMap and an "environment" background.
@@ -119,19 +93,21 @@ struct EnvironmentExtension {
     std::array<int, 6> cubeFaces{};
     int sceneNode = -1;
     glm::vec3 uniformRadiance{1.0f}; // Uniform: the same linear radiance in every direction
-    // Present only when the scene asks for the map; 0 otherwise.
-    int sphereMapSize = 0;
-    int cubeMapSize = 0;
-    int phongMapSize = 0;
-    float phongShininess = 32.0f;
-    glm::vec3 phongSpecular{1.0f};
-    int contourStripesSize = 0;
-    float contourStripesWidth = 0.5f;
-    int samples = 1; // k: k*k supersamples per texel
+    int samples = 1;                 // k: k*k supersamples per texel of the maps whose kind gives no samples of its own
     MapFormat format = MapFormat::RGBA16F;
     std::optional<Background> background; // absent: the defaults of the colour mode (render_plan.h)
-    ImageBasedLightSettings imageBasedLight;
+    // Each kind of generated map's settings (scene/generated_map.h), indexed by GeneratedMap.
+    std::array<GeneratedMapSettings, kGeneratedMapCount> maps = defaultGeneratedMapSettings();
+    const GeneratedMapSettings& map(GeneratedMap kind) const { return maps[size_t(kind)]; }
+    GeneratedMapSettings& map(GeneratedMap kind) { return maps[size_t(kind)]; }
+    // A scene made in code asks for a map as its "sphereMap": {"size": N} would.
+    void request(GeneratedMap kind, int size) { map(kind).requested = true, map(kind).size = size; }
 };
+// A kind's settings in the scene: its OBSCURA_environment's, else the kind's defaults.
+GeneratedMapSettings generatedMapSettings(const std::optional<EnvironmentExtension>& environment, GeneratedMap kind);
+// `texgen` made to sample the generated map `kind` as GL would: its source, and the coordinates'
+// modes its kind gives (GeneratedMapScene::texgenModes; planes unchanged).
+void sampleGeneratedMap(TexgenExtension& texgen, GeneratedMap kind);
 const char* toString(EnvironmentSourceKind kind);
 
 // Parsers. `path` is the JSON path of the object, e.g. "materials[2].extensions.OBSCURA_texgen",

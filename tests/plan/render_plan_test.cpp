@@ -95,7 +95,7 @@ TEST(RenderPlan, UnusedMaterialsAndMapsCostNothing) {
     unused.texgen = tg;
     s.materials.push_back(unused); // referenced by no primitive
     s.environment = scene::EnvironmentExtension{};
-    s.environment->sphereMapSize = 64;
+    s.environment->request(scene::GeneratedMap::SphereMap, 64);
     const RenderPlan plan = buildRenderPlan(s, {});
     EXPECT_EQ(plan.findMap(scene::GeneratedMap::SphereMap), nullptr) << plan.describe();
     EXPECT_EQ(plan.pipelineOf(int(s.materials.size()) - 1), -1);

@@ -2,6 +2,7 @@
 # tests/bench can check it without a device.
 add_library(obscura_bench_metrics STATIC metrics.cpp)
 target_include_directories(obscura_bench_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(obscura_bench_metrics PUBLIC obscura_image) # image/srgb.h
 
 add_executable(obscura-bench main.cpp bench_common.cpp accuracy.cpp perf.cpp goals.cpp)
 target_link_libraries(obscura-bench PRIVATE obscura_engine obscura_cpu_reference obscura_bench_metrics CLI11::CLI11)

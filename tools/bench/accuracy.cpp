@@ -18,6 +18,7 @@
 #include "pbr_reference.h"
 #include "reflection_methods.h"
 #include "scene/gltf_loader.h"
+#include "scene/maps/image_based_light.h"
 
 namespace obscura::bench {
 namespace {
@@ -96,19 +97,13 @@ scene::Scene mirrorSphereScene(bool cube, int size, int k, MapFormat format, int
     scene::Material m;
     m.unlit = true;
     scene::TexgenExtension tg;
-    if (cube) {
-        for (int c = 0; c < 3; ++c) tg.coords[size_t(c)].mode = TexgenMode::ReflectionMap;
-    } else {
-        tg.coords[0].mode = tg.coords[1].mode = TexgenMode::SphereMap;
-    }
-    tg.source.kind = scene::TextureSourceKind::Generated;
-    tg.source.generated = cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
+    scene::sampleGeneratedMap(tg, cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap);
     tg.combine = scene::Combine::Replace;
     m.texgen = tg;
     scene::Scene s = singleMeshScene(scene::uvSphere(1.0f, slices, slices / 2), m, {0.8f, 1.0f, 3.2f}, {0, 0, 0}, 0.75f);
     scene::EnvironmentExtension env;
     env.sourceKind = scene::EnvironmentSourceKind::ProceduralSky;
-    (cube ? env.cubeMapSize : env.sphereMapSize) = size;
+    env.request(cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap, size);
     env.samples = k;
     env.format = format;
     s.environment = env;
@@ -349,7 +344,7 @@ scene::Scene pbrSpheresScene(const scene::ImageBasedLightSettings& settings) {
     s.boundsMax = glm::vec3(3, 1, 1);
     scene::EnvironmentExtension env;
     env.sourceKind = scene::EnvironmentSourceKind::ProceduralSky;
-    env.imageBasedLight = settings;
+    scene::setImageBasedLight(env, settings);
     s.environment = env;
     return s;
 }
@@ -580,7 +575,7 @@ void runAccuracySuite(const Config& config, VulkanContext& ctx, ShaderCompiler& 
                 m.metallic = 1.0f;
                 m.roughness = 0.0f;
                 m.baseColorFactor = glm::vec4(1.0f);
-                s.environment->cubeMapSize = 0;
+                s.environment->map(scene::GeneratedMap::CubeMap).requested = false;
                 return s;
             },
             pbr, render, ref, ErrorSpace::Display, true);

@@ -8,11 +8,6 @@
 
 namespace obscura::bench {
 
-double srgbEncode(double v) {
-    v = std::clamp(std::isfinite(v) ? v : 1.0, 0.0, 1.0);
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
-
 ErrorStats compareImages(const std::vector<float>& image, const std::vector<double>& reference, const std::vector<uint8_t>& mask,
                          uint32_t width, uint32_t height, ErrorSpace space) {
     ErrorStats s;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "image/srgb.h" // srgbEncode
+
 namespace obscura::bench {
 
 // Display: both sides clamped to [0, 1] and sRGB-encoded, as the 8-bit PNG would hold them (the
@@ -18,8 +20,6 @@ struct ErrorStats {
     double over3 = 0;    // ... more than 3/255
     uint64_t pixels = 0; // pixels compared
 };
-
-double srgbEncode(double linear); // clamps to [0, 1] first
 
 // image: RGBA floats, row 0 first (FrameRenderer::readFloat); reference: RGB doubles; mask: one byte a
 // pixel, nonzero = compare. Pixels outside the mask are ignored; an empty mask compares none.

@@ -236,14 +236,11 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             scene::Material mat;
             mat.unlit = true;
             scene::TexgenExtension tg;
-            for (int i = 0; i < (m.cube ? 3 : 2); ++i)
-                tg.coords[size_t(i)].mode = m.cube ? TexgenMode::ReflectionMap : TexgenMode::SphereMap;
-            tg.source.kind = scene::TextureSourceKind::Generated;
-            tg.source.generated = m.cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap;
+            scene::sampleGeneratedMap(tg, m.cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap);
             mat.texgen = tg;
             scene::Scene s = singleMeshScene(scene::uvSphere(1, 64, 32), mat, {0, 0, 3}, {0, 0, 0}, 0.8f);
             scene::EnvironmentExtension env;
-            (m.cube ? env.cubeMapSize : env.sphereMapSize) = m.size;
+            env.request(m.cube ? scene::GeneratedMap::CubeMap : scene::GeneratedMap::SphereMap, m.size);
             env.samples = m.k;
             env.format = MapFormat::RGBA16F;
             s.environment = env;
@@ -281,13 +278,11 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
             std::string name;
             std::function<void(scene::Scene&, scene::Material&)> apply;
         };
-        // A generated map of size 256 (its size field in the environment named by its MapKind).
-        auto texgenGenerated = [](scene::Scene& s, scene::Material& m, scene::GeneratedMap map, TexgenMode mode, int coords) {
-            (*s.environment).*mapKindOf(map).size = 256;
+        // A generated map of size 256, looked up by the texgen its kind gives (scene/generated_map.h).
+        auto texgenGenerated = [](scene::Scene& s, scene::Material& m, scene::GeneratedMap map) {
+            s.environment->request(map, 256);
             scene::TexgenExtension tg;
-            for (int i = 0; i < coords; ++i) tg.coords[size_t(i)].mode = mode;
-            tg.source.kind = scene::TextureSourceKind::Generated;
-            tg.source.generated = map;
+            scene::sampleGeneratedMap(tg, map);
             m.texgen = tg;
         };
         std::vector<Effect> effects = {
@@ -305,20 +300,14 @@ void runPerfSuite(const Config& c, VulkanContext& ctx, ShaderCompiler& compiler,
                  m.texgen = tg;
              }},
             {"sphere map (generated 256)",
-             [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(s, m, scene::GeneratedMap::SphereMap, TexgenMode::SphereMap, 2);
-             }},
+             [&](scene::Scene& s, scene::Material& m) { texgenGenerated(s, m, scene::GeneratedMap::SphereMap); }},
             {"cube reflection (generated 256)",
-             [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(s, m, scene::GeneratedMap::CubeMap, TexgenMode::ReflectionMap, 3);
-             }},
+             [&](scene::Scene& s, scene::Material& m) { texgenGenerated(s, m, scene::GeneratedMap::CubeMap); }},
             {"phong map (generated 256)",
-             [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(s, m, scene::GeneratedMap::PhongMap, TexgenMode::SphereMap, 2);
-             }},
+             [&](scene::Scene& s, scene::Material& m) { texgenGenerated(s, m, scene::GeneratedMap::PhongMap); }},
             {"contour stripes (generated 256)",
              [&](scene::Scene& s, scene::Material& m) {
-                 texgenGenerated(s, m, scene::GeneratedMap::ContourStripes, TexgenMode::ObjectLinear, 1);
+                 texgenGenerated(s, m, scene::GeneratedMap::ContourStripes);
                  m.texgen->coords[0].plane = {0, 8, 0, 0};
              }},
             {"bump (height 256)",

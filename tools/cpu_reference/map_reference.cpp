@@ -2,8 +2,59 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "render/maps/map_kind.h"
+#include "render/maps/map_passes.h"
 
 namespace obscura::reference {
+
+const MapReference& mapReferenceOf(scene::GeneratedMap kind) {
+    switch (kind) {
+#define OBSCURA_GENERATED_MAP(Id)                                                                                                \
+    case scene::GeneratedMap::Id:                                                                                                \
+        return k##Id##Reference;
+#include "scene/generated_maps.def"
+#undef OBSCURA_GENERATED_MAP
+    }
+    return kSphereMapReference; // not reached: the switch names every kind
+}
+
+MapTexels mapTexelsOf(const scene::Scene& scene, scene::GeneratedMap kind) {
+    MapTexels t;
+    t.settings = scene::generatedMapSettings(scene.environment, kind);
+    if (t.settings.size > 0) t.size = t.settings.size;
+    const scene::EnvironmentExtension env = scene.environment ? *scene.environment : scene::EnvironmentExtension{};
+    t.samples = std::max(t.settings.samples ? t.settings.samples : env.samples, 1);
+    t.format = mapKindOf(kind).format.value_or(env.format);
+    t.sun = glm::dvec3(skySunDirection(scene));
+    return t;
+}
+
+scene::Image mapImage(int width, int height, scene::MapFormat format, const std::function<glm::dvec3(int i, int j)>& texel) {
+    scene::Image img;
+    img.width = uint32_t(width);
+    img.height = uint32_t(height);
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const glm::dvec3 c = texel(i, j);
+            if (format == scene::MapFormat::RGBA8) {
+                for (int k = 0; k < 3; ++k) img.rgba8.push_back(uint8_t(std::lround(255.0 * std::clamp(c[k], 0.0, 1.0))));
+                img.rgba8.push_back(255);
+            } else {
+                for (int k = 0; k < 3; ++k) img.rgba32f.push_back(float(c[k]));
+                img.rgba32f.push_back(1.0f);
+            }
+        }
+    return img;
+}
+
+void requireProceduralSky(const scene::Scene& scene, scene::GeneratedMap kind) {
+    const auto source = scene.environment ? scene.environment->sourceKind : scene::EnvironmentSourceKind::ProceduralSky;
+    if (source != scene::EnvironmentSourceKind::ProceduralSky)
+        throw std::invalid_argument(std::string("reference: ") + scene.source.string() + ": the " + scene::toString(kind) +
+                                    " of a non-procedural environment source has no CPU twin here");
+}
 
 glm::dvec3 skyColor(glm::dvec3 d, glm::dvec3 sun) {
     const glm::dvec3 zenith(0.10, 0.30, 0.80), horizon(0.70, 0.80, 0.95), ground(0.30, 0.25, 0.20);

@@ -6,31 +6,25 @@
 
 namespace obscura::raytrace {
 
+namespace {
 scene::GeneratedMap generatedMap(ReflectionMethod method) {
-    switch (method) {
-    case ReflectionMethod::SphereMap: return scene::GeneratedMap::SphereMap;
-    case ReflectionMethod::CubeMap: return scene::GeneratedMap::CubeMap;
-    case ReflectionMethod::RayTraced: return scene::GeneratedMap::RayTraced;
-    }
-    return scene::GeneratedMap::RayTraced;
+    return method == ReflectionMethod::SphereMap ? scene::GeneratedMap::SphereMap : scene::GeneratedMap::CubeMap;
 }
+} // namespace
 
-const char* toString(ReflectionMethod method) { return scene::toString(generatedMap(method)); }
+const char* toString(ReflectionMethod method) {
+    return method == ReflectionMethod::RayTraced ? "rayTraced" : scene::toString(generatedMap(method));
+}
 
 scene::Scene withReflectionMethod(const scene::Scene& scene, int material, ReflectionMethod method) {
     scene::Scene out = scene;
     scene::Material& m = out.materials.at(size_t(material));
     scene::TexgenExtension tg;
     tg.combine = scene::Combine::Replace;
-    tg.source.kind = scene::TextureSourceKind::Generated;
-    tg.source.generated = generatedMap(method);
-    switch (method) {
-    case ReflectionMethod::SphereMap: tg.coords[0].mode = tg.coords[1].mode = scene::TexgenMode::SphereMap; break;
-    case ReflectionMethod::CubeMap:
-        tg.coords[0].mode = tg.coords[1].mode = tg.coords[2].mode = scene::TexgenMode::ReflectionMap;
-        break;
-    case ReflectionMethod::RayTraced: break;
-    }
+    if (method == ReflectionMethod::RayTraced)
+        tg.source.kind = scene::TextureSourceKind::RayTraced;
+    else
+        scene::sampleGeneratedMap(tg, generatedMap(method));
     m.texgen = tg;
     return out;
 }
@@ -52,10 +46,9 @@ scene::Scene singleMirrorScene(const scene::Scene& scene, float surroundingsScal
         bool reflects = false;
         for (const auto& p : prims) {
             const auto& tg = scene::materialOf(scene, p.material).texgen;
-            reflects |=
-                tg && tg->source.kind == scene::TextureSourceKind::Generated &&
-                (tg->source.generated == scene::GeneratedMap::SphereMap || tg->source.generated == scene::GeneratedMap::CubeMap ||
-                 tg->source.generated == scene::GeneratedMap::RayTraced);
+            reflects |= tg && (tg->source.generatedKind(scene::GeneratedMap::SphereMap) ||
+                               tg->source.generatedKind(scene::GeneratedMap::CubeMap) ||
+                               tg->source.kind == scene::TextureSourceKind::RayTraced);
         }
         if (reflects) continue;
         scene::MeshInstance scaled = inst;

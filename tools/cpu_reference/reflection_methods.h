@@ -11,8 +11,7 @@
 namespace obscura::raytrace {
 
 enum class ReflectionMethod { SphereMap, CubeMap, RayTraced };
-// The generated map each method reflects with; its name is the method's name.
-scene::GeneratedMap generatedMap(ReflectionMethod method);
+// The method's name: its generated map's ("sphereMap", "cubeMap"), or "rayTraced".
 const char* toString(ReflectionMethod method);
 
 // `scene` with material `material`'s OBSCURA_texgen set to reflect by `method`: SPHERE_MAP (s, t)

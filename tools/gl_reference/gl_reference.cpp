@@ -13,19 +13,12 @@
 #include "fixed_function_state.h"
 #include "gl_textures.h"
 #include "osmesa_context.h"
+#include "map_reference.h"
 #include "render/maps/map_kind.h"
 #include "texture_shading.h"
 
 namespace obscura::gl_reference {
 namespace {
-
-// The size the scene asks for a generated map (the stand-in's size): the field its MapKind names.
-uint32_t generatedMapSize(const scene::Scene& s, scene::GeneratedMap map) {
-    int size = 0;
-    if (s.environment && map != scene::GeneratedMap::RayTraced)
-        if (const MapKind& kind = mapKindOf(map); kind.size) size = (*s.environment).*kind.size;
-    return size > 0 ? uint32_t(size) : 256u;
-}
 
 // KHR_texture_transform's 3x3 on (u, v, 1) as GL's texture matrix on (s, t, r, q).
 glm::mat4 textureMatrixOf(const glm::mat3& uv) {
@@ -91,9 +84,10 @@ struct FixedFunctionGl::Impl {
             for (size_t f = 0; f < 6; ++f) faces[f] = &scene.images[size_t(src.faces[f])];
             return makeCube(faces, src.cubeSampler >= 0 ? scene.samplers[size_t(src.cubeSampler)] : defaultCubeSampler(), srgb());
         }
+        case scene::TextureSourceKind::RayTraced: return rayTracedStandIn();
         case scene::TextureSourceKind::Generated: break;
         }
-        const bool cube = src.generated == scene::GeneratedMap::CubeMap;
+        const bool cube = mapKindOf(src.generated).shape == MapKind::Shape::Cube;
         const auto given = options.generatedMaps.find(src.generated);
         if (given != options.generatedMaps.end()) {
             const MapImages& m = given->second;
@@ -109,16 +103,23 @@ struct FixedFunctionGl::Impl {
             throw std::invalid_argument(std::string("gl_reference: ") + scene.source.string() + " samples the generated map \"" +
                                         scene::toString(src.generated) +
                                         "\", which GL does not have (give its image in Options::generatedMaps)");
-        // As Obscura samples its generated maps (engine/render/maps/map_passes.cpp): mipmapped,
-        // trilinear, clamped (the stripes repeat along s), in the scene's map format (the
-        // stripes always RGBA8).
-        const uint32_t size = generatedMapSize(scene, src.generated);
-        const scene::Sampler trilinearClamp{9729, 9987, 33071, 33071};
+        // As Obscura samples its generated maps: in the kind's shape, size, format and sampler
+        // (reference::MapReference), with no texels computed.
+        const reference::MapTexels t = reference::mapTexelsOf(scene, src.generated);
+        const scene::Sampler sampler = reference::mapReferenceOf(src.generated).glSampler;
+        const auto size = uint32_t(t.size);
+        if (cube) return makeStandInCube(size, sampler, t.format);
+        const bool row = mapKindOf(src.generated).shape == MapKind::Shape::Row;
+        return makeStandIn2D(size, row ? 1 : size, sampler, t.format);
+    }
+
+    // GL cannot trace a reflection per pixel: for timing, a 256 x 256 texture in its place.
+    GlTexture rayTracedStandIn() {
+        if (options.missingMap == MissingMap::Refuse)
+            throw std::invalid_argument(std::string("gl_reference: ") + scene.source.string() +
+                                        " traces its reflections per pixel (\"rayTraced\"), which GL cannot");
         const scene::MapFormat format = scene.environment ? scene.environment->format : scene::MapFormat::RGBA16F;
-        if (cube) return makeStandInCube(size, trilinearClamp, format);
-        if (src.generated == scene::GeneratedMap::ContourStripes)
-            return makeStandIn2D(size, 1, scene::Sampler{9729, 9987, 10497, 10497}, scene::MapFormat::RGBA8);
-        return makeStandIn2D(size, size, trilinearClamp, format);
+        return makeStandIn2D(256, 256, reference::MapReference{}.glSampler, format);
     }
 
     void uploadTextures() {

@@ -1,7 +1,7 @@
 #pragma once
-// The maps Obscura builds with compute passes, computed on the CPU instead, by the
-// double-precision twins of the map shaders (tools/cpu_reference/map_reference.h), in the
-// texel format the scene asks for: what FixedFunctionGl needs (Options::generatedMaps) to draw
+// The maps Obscura builds with compute passes, computed on the CPU instead, by each kind's
+// double-precision twin of its shader (reference::mapReferenceOf, tools/cpu_reference/maps/), in
+// the texel format the scene asks for: what FixedFunctionGl needs (Options::generatedMaps) to draw
 // a scene that samples a generated map, as a GL program would upload a map it made itself.
 #include <map>
 

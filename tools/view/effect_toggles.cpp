@@ -15,22 +15,15 @@ bool anyMaterial(const scene::Scene& s, bool (*test)(const scene::Material&)) {
 }
 
 bool usesGeneratedEnvironment(const scene::Material& m) {
-    return m.texgen && m.texgen->source.kind == TextureSourceKind::Generated &&
-           (m.texgen->source.generated == GeneratedMap::SphereMap || m.texgen->source.generated == GeneratedMap::CubeMap);
+    return m.texgen &&
+           (m.texgen->source.generatedKind(GeneratedMap::SphereMap) || m.texgen->source.generatedKind(GeneratedMap::CubeMap));
 }
 
 // Sphere map <-> cube map for one material: the texgen modes change with the map, as a GL
 // program changes glTexGen when it switches GL_SPHERE_MAP for GL_REFLECTION_MAP.
 void switchEnvironmentMap(scene::TexgenExtension& tg) {
-    if (tg.source.generated == GeneratedMap::SphereMap) {
-        tg.source.generated = GeneratedMap::CubeMap;
-        for (int c = 0; c < 3; ++c) tg.coords[c].mode = TexgenMode::ReflectionMap;
-        tg.coords[3].mode = TexgenMode::None;
-    } else {
-        tg.source.generated = GeneratedMap::SphereMap;
-        tg.coords[0].mode = tg.coords[1].mode = TexgenMode::SphereMap;
-        tg.coords[2].mode = tg.coords[3].mode = TexgenMode::None;
-    }
+    const bool sphere = tg.source.generated == GeneratedMap::SphereMap;
+    scene::sampleGeneratedMap(tg, sphere ? GeneratedMap::CubeMap : GeneratedMap::SphereMap);
 }
 
 } // namespace
@@ -46,8 +39,8 @@ EffectToggles::EffectToggles(const scene::Scene& s) {
         toggles_.push_back({Effect::TextureShading, 'X', "texture shading (OBSCURA_texture_shading)"});
         toggles_.push_back({Effect::ShadingEvaluation, 'V', "texture shading evaluated per vertex/pixel"});
     }
-    if (s.environment && s.environment->sphereMapSize > 0 && s.environment->cubeMapSize > 0 &&
-        anyMaterial(s, usesGeneratedEnvironment))
+    if (s.environment && s.environment->map(GeneratedMap::SphereMap).requested &&
+        s.environment->map(GeneratedMap::CubeMap).requested && anyMaterial(s, usesGeneratedEnvironment))
         toggles_.push_back({Effect::EnvironmentMap, 'E', "environment: sphere map <-> cube map"});
     toggles_.push_back({Effect::Msaa, 'M', "MSAA 4x"});
     // Lit materials (or the glTF default material, which is lit) light per pixel or as GL does.

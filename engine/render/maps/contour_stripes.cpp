@@ -2,24 +2,22 @@
 // (shaders/contour_stripes.comp; CPU reference reference::contourStripeTexel).
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
+#include "scene/maps/contour_stripes.h"
 
 namespace obscura {
 namespace {
 
 uint32_t writeContourStripesParams(const MapBuildInputs& in, void* out) {
     gpu::ContourStripesParams p{};
-    if (in.environment) p.stripeWidth = glm::vec4(in.environment->contourStripesWidth, 0.0f, 0.0f, 0.0f);
-    p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
+    p.stripeWidth = glm::vec4(in.settings->as<scene::ContourStripesSettings>().width, 0.0f, 0.0f, 0.0f);
+    p.sizes = glm::ivec4(int(in.size), in.samples, 0, 0);
     return copyParams(p, out);
 }
 
 } // namespace
 
 const MapKind kContourStripesKind = {
-    .name = "stripes",
     .shader = "contour_stripes.comp",
-    .environmentField = "stripes",
-    .size = &scene::EnvironmentExtension::contourStripesSize,
     .format = scene::MapFormat::RGBA8, // black and white: 8 bits are exact
     .shape = MapKind::Shape::Row,
     .wrapU = VK_SAMPLER_ADDRESS_MODE_REPEAT, // contours repeat along s

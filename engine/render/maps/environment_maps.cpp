@@ -11,17 +11,14 @@ uint32_t writeEnvironmentParams(const MapBuildInputs& in, void* out) {
     gpu::EnvironmentMapParams p{};
     for (int c = 0; c < 3; ++c) p.eyeToWorld[c] = glm::vec4(in.eyeToWorld[c], 0.0f);
     p.sunDirection = glm::vec4(in.sunDirection, 0.0f);
-    p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
+    p.sizes = glm::ivec4(int(in.size), in.samples, 0, 0);
     return copyParams(p, out);
 }
 
 } // namespace
 
 const MapKind kSphereMapKind = {
-    .name = "sphereMap",
     .shader = "sphere_map.comp",
-    .environmentField = "sphereMap",
-    .size = &scene::EnvironmentExtension::sphereMapSize,
     .shape = MapKind::Shape::Square,
     .samplesEnvironment = true,
     .followsViewRotation = true, // a sphere map is built for the camera's rotation, as in GL
@@ -29,10 +26,7 @@ const MapKind kSphereMapKind = {
 };
 
 const MapKind kCubeMapKind = {
-    .name = "cubeMap",
     .shader = "cube_map.comp",
-    .environmentField = "cubeMap",
-    .size = &scene::EnvironmentExtension::cubeMapSize,
     .shape = MapKind::Shape::Cube,
     .samplesEnvironment = true,
     .writeParams = writeEnvironmentParams, // world-fixed: eyeToWorld unused
@@ -42,7 +36,6 @@ const MapKind kCubeMapKind = {
 // the mip pass), which ibl_specular.comp and ibl_irradiance.comp read at the level of each
 // sample's solid angle. Always RGBA16F: the sky's sun (10) does not fit an 8-bit texel.
 const MapKind kIblSourceKind = {
-    .name = "iblSource",
     .shader = "cube_map.comp",
     .format = scene::MapFormat::RGBA16F,
     .shape = MapKind::Shape::Cube,

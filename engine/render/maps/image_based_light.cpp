@@ -16,34 +16,31 @@ uint32_t writeImageBasedLightParams(const MapBuildInputs& in, void* out) {
     // Level i of m holds roughness i / (m - 1); a one-level map holds roughness 0.
     const float roughness = levels > 1 ? float(in.level) / float(levels - 1) : 0.0f;
     p.roughnessSource = glm::vec4(roughness, float(in.inputSize), 0.0f, 0.0f);
-    p.sizes = glm::ivec4(int(std::max(in.plan.size >> in.level, 1u)), in.plan.samples, int(in.level), levels);
+    p.sizes = glm::ivec4(int(std::max(in.size >> in.level, 1u)), in.samples, int(in.level), levels);
     return copyParams(p, out);
 }
 
 } // namespace
 
 const MapKind kSpecularEnvironmentKind = {
-    .name = "specularEnvironment",
     .shader = "ibl_specular.comp",
     .format = scene::MapFormat::RGBA16F,
     .shape = MapKind::Shape::Cube,
-    .samplesInput = true,
+    .input = scene::GeneratedMap::IblSource,
     .buildsEachLevel = true, // level i: roughness i / (levels - 1)
     .writeParams = writeImageBasedLightParams,
 };
 
 const MapKind kIrradianceKind = {
-    .name = "irradiance",
     .shader = "ibl_irradiance.comp",
     .format = scene::MapFormat::RGBA16F,
     .shape = MapKind::Shape::Cube,
     .mipmapped = false,
-    .samplesInput = true,
+    .input = scene::GeneratedMap::IblSource,
     .writeParams = writeImageBasedLightParams,
 };
 
 const MapKind kBrdfTableKind = {
-    .name = "brdfTable",
     .shader = "brdf_table.comp",
     .format = scene::MapFormat::RGBA16F,
     .shape = MapKind::Shape::Square,

@@ -1,30 +1,21 @@
-// The table of map kinds: the one place that lists them.
+// The render layer's loop over the table of kinds (scene/generated_maps.def).
 #include "render/maps/map_kind.h"
-
-#include "util/error.h"
 
 namespace obscura {
 
 const MapKind& mapKindOf(scene::GeneratedMap kind) {
     switch (kind) {
-    case scene::GeneratedMap::SphereMap: return kSphereMapKind;
-    case scene::GeneratedMap::CubeMap: return kCubeMapKind;
-    case scene::GeneratedMap::PhongMap: return kPhongMapKind;
-    case scene::GeneratedMap::ContourStripes: return kContourStripesKind;
-    case scene::GeneratedMap::IblSource: return kIblSourceKind;
-    case scene::GeneratedMap::SpecularEnvironment: return kSpecularEnvironmentKind;
-    case scene::GeneratedMap::Irradiance: return kIrradianceKind;
-    case scene::GeneratedMap::BrdfTable: return kBrdfTableKind;
-    case scene::GeneratedMap::RayTraced: break; // traced per pixel: no map
+#define OBSCURA_GENERATED_MAP(Id)                                                                                                \
+    case scene::GeneratedMap::Id:                                                                                                \
+        return k##Id##Kind;
+#include "scene/generated_maps.def"
+#undef OBSCURA_GENERATED_MAP
     }
-    throw DeviceError(std::string("no map kind for \"") + scene::toString(kind) + "\"");
+    return kSphereMapKind; // not reached: the switch names every kind
 }
 
 const MapKind* builtMapKindOf(const scene::TextureSource& source) {
-    if (source.kind != scene::TextureSourceKind::Generated || source.generated == scene::GeneratedMap::RayTraced) return nullptr;
-    return &mapKindOf(source.generated);
+    return source.kind == scene::TextureSourceKind::Generated ? &mapKindOf(source.generated) : nullptr;
 }
-
-const MapKind& shadingTableKind() { return kShadingTableKind; }
 
 } // namespace obscura

@@ -52,12 +52,16 @@ public:
     void dump(const std::filesystem::path& dir, ColorMode color);
 
 private:
-    struct BuiltMap;
-    void recordEachLevel(VkCommandBuffer cmd, BuiltMap& map, MapBuildInputs inputs);
+    struct MapBuild; // one map or table: its request, image, pipeline and what it was last built from
+    void createImage(ShaderCompiler& compiler, MapBuild& map);
+    void findInput(MapBuild& map) const;
+    void writeDescriptorSets(GpuScene& gpuScene, MapBuild& map);
+    std::vector<uint32_t> compileShader(ShaderCompiler& compiler, const MapBuild& map) const;
+    void recordEachLevel(VkCommandBuffer cmd, MapBuild& map, MapBuildInputs inputs);
     VulkanContext& ctx_;
     CommandRunner& runner_;
     const scene::Scene& scene_;
-    std::vector<std::unique_ptr<BuiltMap>> maps_;
+    std::vector<std::unique_ptr<MapBuild>> maps_;
     std::unique_ptr<MipDownsampler> downsampler_; // after maps_: its views go before the images
     Unique<VkDescriptorSetLayout> setLayout_;
     Unique<VkPipelineLayout> pipelineLayout_;
@@ -69,5 +73,8 @@ private:
 // The direction of the analytic sky's sun: the reverse of the first directional light's
 // direction, else normalize(0.4, 0.6, -0.7) (docs/scene-format.md).
 glm::vec3 skySunDirection(const scene::Scene& scene);
+// The unit direction from the eye towards the first light, in eye space (directional: towards
+// it; no light: the headlight (0, 0, 1)): what the Phong map is built for.
+glm::dvec3 eyeLightDirection(const ViewSetup& view, const std::vector<scene::Light>& lights);
 
 } // namespace obscura

@@ -2,6 +2,7 @@
 // reference reference::phongMapTexel).
 #include "render/gpu_types.h"
 #include "render/maps/map_kind.h"
+#include "scene/maps/phong_map.h"
 
 namespace obscura {
 namespace {
@@ -10,18 +11,16 @@ uint32_t writePhongMapParams(const MapBuildInputs& in, void* out) {
     gpu::PhongMapParams p{};
     for (int c = 0; c < 3; ++c) p.eyeToWorld[c] = glm::vec4(in.eyeToWorld[c], 0.0f);
     p.lightDirection = glm::vec4(in.lightDirection, 0.0f);
-    if (in.environment) p.specularShininess = glm::vec4(in.environment->phongSpecular, in.environment->phongShininess);
-    p.sizes = glm::ivec4(int(in.plan.size), in.plan.samples, 0, 0);
+    const auto& own = in.settings->as<scene::PhongMapSettings>();
+    p.specularShininess = glm::vec4(own.specular, own.shininess);
+    p.sizes = glm::ivec4(int(in.size), in.samples, 0, 0);
     return copyParams(p, out);
 }
 
 } // namespace
 
 const MapKind kPhongMapKind = {
-    .name = "phongMap",
     .shader = "phong_map.comp",
-    .environmentField = "phongMap",
-    .size = &scene::EnvironmentExtension::phongMapSize,
     .shape = MapKind::Shape::Square,
     .followsViewRotation = true,
     .followsLight = true,

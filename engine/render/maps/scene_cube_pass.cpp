@@ -45,7 +45,9 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
     if (!found)
         throw InputError(scene.source.string() + ": extensions.OBSCURA_environment.source.scene.node: node " +
                          std::to_string(node_) + " has no mesh in the default scene (its position is the cube's centre)");
-    size_ = uint32_t(env.cubeMapSize ? env.cubeMapSize : env.sphereMapSize ? env.sphereMapSize : 256);
+    const auto& cube = env.map(scene::GeneratedMap::CubeMap);
+    const auto& sphere = env.map(scene::GeneratedMap::SphereMap);
+    size_ = uint32_t(cube.requested ? cube.size : sphere.requested ? sphere.size : 256);
     const double diagonal = glm::length(glm::dvec3(scene.boundsMax - scene.boundsMin));
     znear_ = float(std::max(diagonal * 1e-3, 1e-4));
     sun_ = skySunDirection(scene);

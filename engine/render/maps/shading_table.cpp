@@ -18,14 +18,13 @@ uint32_t writeShadingTableParams(const MapBuildInputs& in, void* out) {
         p.diffuse = glm::vec4(in.table->diffuse, 0.0f);
         p.specularShininess = glm::vec4(in.table->specular, in.table->shininess);
     }
-    p.sizes = glm::ivec4(int(in.plan.size), 1, 0, 0);
+    p.sizes = glm::ivec4(int(in.size), 1, 0, 0);
     return copyParams(p, out);
 }
 
 } // namespace
 
 const MapKind kShadingTableKind = {
-    .name = "shadingTable",
     .shader = "shading_table.comp",
     .shape = MapKind::Shape::Square,
     .mipmapped = false, // looked up at exact (s, t)
