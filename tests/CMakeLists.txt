@@ -84,6 +84,9 @@ endforeach()
 # The C++ tree follows .clang-format (tools/dev/format.sh formats it).
 find_program(CLANG_FORMAT_EXECUTABLE clang-format REQUIRED)
 add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_SOURCE_DIR}/tools/dev/format.sh --check)
+# No function in engine/ or tools/ over 80 lines (the allowance file names what is left to split).
+add_test(NAME Format.NoFunctionOver80Lines
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/runners/check-function-length.py ${CMAKE_SOURCE_DIR})
 
 # Every mutant of tests/runners/mutants.txt still applies (its line occurs once) and its test filters
 # select tests, so the mutation run (tests/runners/mutate.sh) cannot rot silently.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -164,6 +165,109 @@ std::vector<std::string> exactlyOneOf(const json& node) {
     return names;
 }
 
+// valijson reports each failure again at every enclosing property, item and condition.
+bool repeatsAnInnerError(const std::string& d) {
+    return startsWith(d, "Failed to validate against schema associated with property") ||
+           startsWith(d, "Failed to validate item #") || startsWith(d, "Failed to validate against additional properties") ||
+           startsWith(d, "Failed to validate against a conditional schema") ||
+           startsWith(d, "Failed to validate against dependent schema") ||
+           startsWith(d, "Failed to validate against child schema #");
+}
+
+// Where an error is: its JSON path, the value there (null where the path leaves the value) and
+// the steps from the object checked.
+struct ErrorPlace {
+    std::string where;
+    const json* value = nullptr;
+    std::vector<std::string> steps;
+};
+
+// valijson's context: "<root>", then "[key]" or "[index]" per step.
+ErrorPlace placeOf(const std::vector<std::string>& context, const json& value, const std::string& path) {
+    ErrorPlace place{path, &value, {}};
+    for (size_t i = 1; i < context.size(); ++i) {
+        const std::string& c = context[i];
+        const std::string step = c.size() >= 2 ? c.substr(1, c.size() - 2) : c;
+        place.steps.push_back(step);
+        const json* v = place.value;
+        if (v && v->is_array()) {
+            place.where += "[" + step + "]";
+            const size_t index = std::stoul(step);
+            place.value = index < v->size() ? &(*v)[index] : nullptr;
+        } else {
+            place.where += "." + step;
+            place.value = v && v->is_object() && v->contains(step) ? &(*v)[step] : nullptr;
+        }
+    }
+    return place;
+}
+
+// A missing required property; none where a oneOf's own error says it.
+std::optional<std::string> missingPropertyMessage(const std::string& d, const ErrorPlace& at, const json* node) {
+    const std::string name = quotedName(d);
+    const auto alternatives = node ? exactlyOneOf(*node) : std::vector<std::string>{};
+    if (std::find(alternatives.begin(), alternatives.end(), name) != alternatives.end()) return std::nullopt;
+    const json* v = at.value;
+    // "if": {"required": ["background"], ...}, "then": {"required": ["source"]}: name the field that needs it.
+    if (node && v && node->contains("if") && node->contains("then")) {
+        const json required = (*node)["then"].value("required", json::array());
+        const json given = (*node)["if"].value("required", json::array());
+        if (std::find(required.begin(), required.end(), name) != required.end() && given.size() == 1 &&
+            v->contains(given[0].get<std::string>())) {
+            const std::string key = given[0].get<std::string>();
+            return at.where + "." + key + ": " + (*v)[key].dump() + " needs \"" + name + "\" beside it, but " + at.where +
+                   " has no \"" + name + "\"";
+        }
+    }
+    return at.where + ": missing \"" + name + "\"";
+}
+
+// "dependencies": {"sphereMap": ["source"]}: name the field that needs it.
+std::string missingDependencyMessage(const std::string& d, const ErrorPlace& at, const json* node) {
+    const std::string needed = quotedName(d);
+    std::string needing;
+    if (node && node->contains("dependencies"))
+        for (const auto& [key, list] : (*node)["dependencies"].items())
+            if (at.value && at.value->contains(key) && list.is_array() &&
+                std::find(list.begin(), list.end(), needed) != list.end())
+                needing = key;
+    return (needing.empty() ? at.where : at.where + "." + needing) + ": needs \"" + needed + "\" beside it, but " + at.where +
+           " has no \"" + needed + "\"";
+}
+
+std::string oneOfMessage(const std::string& d, const ErrorPlace& at, const json* node) {
+    const auto alternatives = node ? exactlyOneOf(*node) : std::vector<std::string>{};
+    if (alternatives.empty() || !at.value)
+        return at.where + ": " + (node ? ruleOf(*node, false) : d) + (at.value ? ", got " + at.value->dump() : "");
+    int given = 0;
+    for (const auto& a : alternatives) given += at.value->contains(a) ? 1 : 0;
+    std::vector<std::string> quoted;
+    for (const auto& a : alternatives) quoted.push_back("\"" + a + "\"");
+    return at.where + ": expected exactly one of " + joinNames(quoted) + ", got " + std::to_string(given);
+}
+
+// A type, enum, range or count: the rule the schema gives, and the value (shortened).
+std::string ruleMessage(const std::string& d, const ErrorPlace& at, const json* node) {
+    const json* v = at.value;
+    const bool typeError = startsWith(d, "Value type not permitted") || (node && node->contains("enum") && v && !v->is_string());
+    std::string rule = node ? ruleOf(*node, typeError) : d;
+    std::string got = v ? v->dump() : "";
+    if (got.size() > 60) got = got.substr(0, 57) + "...";
+    return at.where + ": " + rule + (v ? ", got " + got : "");
+}
+
+// One error in the words of the schema's rule; none where another error says it.
+std::optional<std::string> messageOf(const std::string& d, const ErrorPlace& at, const json* node) {
+    if (startsWith(d, "Object contains a property that could not be validated"))
+        return at.where + "." + quotedName(d) + ": unknown field";
+    if (startsWith(d, "Missing required property")) return missingPropertyMessage(d, at, node);
+    if (startsWith(d, "Missing dependency")) return missingDependencyMessage(d, at, node);
+    if (startsWith(d, "Failed to validate against any child schemas allowed by oneOf") ||
+        startsWith(d, "Failed to validate against exactly one child schema"))
+        return oneOfMessage(d, at, node);
+    return ruleMessage(d, at, node);
+}
+
 } // namespace
 
 void validateExtension(const json& value, const std::string& extension, const std::string& path) {
@@ -177,84 +281,10 @@ void validateExtension(const json& value, const std::string& extension, const st
     std::set<std::string> seen;
     valijson::ValidationResults::Error error;
     while (results.popError(error)) {
-        const std::string& d = error.description;
-        // valijson reports each failure again at every enclosing property, item and condition.
-        if (startsWith(d, "Failed to validate against schema associated with property") ||
-            startsWith(d, "Failed to validate item #") || startsWith(d, "Failed to validate against additional properties") ||
-            startsWith(d, "Failed to validate against a conditional schema") ||
-            startsWith(d, "Failed to validate against dependent schema") ||
-            startsWith(d, "Failed to validate against child schema #"))
-            continue;
-        // The context: "<root>", then "[key]" or "[index]" per step.
-        std::vector<std::string> steps;
-        std::string where = path;
-        const json* v = &value;
-        for (size_t i = 1; i < error.context.size(); ++i) {
-            const std::string& c = error.context[i];
-            const std::string step = c.size() >= 2 ? c.substr(1, c.size() - 2) : c;
-            steps.push_back(step);
-            if (v && v->is_array()) {
-                where += "[" + step + "]";
-                const size_t index = std::stoul(step);
-                v = index < v->size() ? &(*v)[index] : nullptr;
-            } else {
-                where += "." + step;
-                v = v && v->is_object() && v->contains(step) ? &(*v)[step] : nullptr;
-            }
-        }
-        const json* node = schemaAt(compiled.document, value, steps);
-        std::string message;
-        if (startsWith(d, "Object contains a property that could not be validated")) {
-            message = where + "." + quotedName(d) + ": unknown field";
-        } else if (startsWith(d, "Missing required property")) {
-            const std::string name = quotedName(d);
-            const auto alternatives = node ? exactlyOneOf(*node) : std::vector<std::string>{};
-            if (std::find(alternatives.begin(), alternatives.end(), name) != alternatives.end())
-                continue; // the oneOf's own error below says it
-            message = where + ": missing \"" + name + "\"";
-            // "if": {"required": ["background"], ...}, "then": {"required": ["source"]}: name the field that needs it.
-            if (node && v && node->contains("if") && node->contains("then")) {
-                const json& then = (*node)["then"];
-                const json required = then.value("required", json::array());
-                const json given = (*node)["if"].value("required", json::array());
-                if (std::find(required.begin(), required.end(), name) != required.end() && given.size() == 1 &&
-                    v->contains(given[0].get<std::string>())) {
-                    const std::string key = given[0].get<std::string>();
-                    message = where + "." + key + ": " + (*v)[key].dump() + " needs \"" + name + "\" beside it, but " + where +
-                              " has no \"" + name + "\"";
-                }
-            }
-        } else if (startsWith(d, "Missing dependency")) {
-            // "dependencies": {"sphereMap": ["source"]}: name the field that needs it.
-            const std::string needed = quotedName(d);
-            std::string needing;
-            if (node && node->contains("dependencies"))
-                for (const auto& [key, list] : (*node)["dependencies"].items())
-                    if (v && v->contains(key) && list.is_array() && std::find(list.begin(), list.end(), needed) != list.end())
-                        needing = key;
-            message = (needing.empty() ? where : where + "." + needing) + ": needs \"" + needed + "\" beside it, but " + where +
-                      " has no \"" + needed + "\"";
-        } else if (startsWith(d, "Failed to validate against any child schemas allowed by oneOf") ||
-                   startsWith(d, "Failed to validate against exactly one child schema")) {
-            const auto alternatives = node ? exactlyOneOf(*node) : std::vector<std::string>{};
-            if (!alternatives.empty() && v) {
-                int given = 0;
-                for (const auto& a : alternatives) given += v->contains(a) ? 1 : 0;
-                std::vector<std::string> quoted;
-                for (const auto& a : alternatives) quoted.push_back("\"" + a + "\"");
-                message = where + ": expected exactly one of " + joinNames(quoted) + ", got " + std::to_string(given);
-            } else {
-                message = where + ": " + (node ? ruleOf(*node, false) : d) + (v ? ", got " + v->dump() : "");
-            }
-        } else {
-            const bool typeError =
-                startsWith(d, "Value type not permitted") || (node && node->contains("enum") && v && !v->is_string());
-            std::string rule = node ? ruleOf(*node, typeError) : d;
-            std::string got = v ? v->dump() : "";
-            if (got.size() > 60) got = got.substr(0, 57) + "...";
-            message = where + ": " + rule + (v ? ", got " + got : "");
-        }
-        if (seen.insert(message).second) messages.push_back(message);
+        if (repeatsAnInnerError(error.description)) continue;
+        const ErrorPlace at = placeOf(error.context, value, path);
+        const auto message = messageOf(error.description, at, schemaAt(compiled.document, value, at.steps));
+        if (message && seen.insert(*message).second) messages.push_back(*message);
     }
     if (messages.empty()) messages.push_back(path + ": does not match its JSON Schema");
     if (messages.size() == 1) throw InputError(messages[0]);

@@ -8,7 +8,8 @@ namespace obscura::scene {
 const GeneratedMapScene& sceneKindOf(GeneratedMap kind) {
     switch (kind) {
 #define OBSCURA_GENERATED_MAP(Id)                                                                                                \
-    case GeneratedMap::Id: return k##Id##Scene;
+    case GeneratedMap::Id:                                                                                                       \
+        return k##Id##Scene;
 #include "scene/generated_maps.def"
 #undef OBSCURA_GENERATED_MAP
     }

@@ -457,9 +457,17 @@ struct Loader {
         }
     }
 
-    Primitive loadPrimitive(const tinygltf::Primitive& p, const std::string& where) {
-        Primitive out;
-        if (p.material >= 0) out.material = checkIndex(p.material, model.materials.size(), where + ".material", "material");
+    // One attribute's floats, `comps` a vertex, finite and as many vertices as POSITION's `n`.
+    std::vector<float> readAttribute(int accessor, int comps, size_t n, const std::string& path) {
+        auto v = readAccessorFloats(model, accessor, comps, file + ": " + path);
+        if (v.size() / size_t(comps) != n) fail(path, "count differs from POSITION's");
+        checkFinite(v.data(), v.size(), path);
+        return v;
+    }
+
+    // POSITION and the optional NORMAL, TEXCOORD_0, COLOR_0 and TANGENT into out.vertices; every
+    // accessor charged to the budget before any is read. Returns NORMAL's accessor (-1: none).
+    int readVertices(const tinygltf::Primitive& p, const std::string& where, Primitive& out) {
         auto attribute = [&](const char* name) -> int {
             auto it = p.attributes.find(name);
             return it == p.attributes.end() ? -1 : it->second;
@@ -479,39 +487,33 @@ struct Loader {
 
         const int normal = attribute("NORMAL");
         if (normal >= 0) {
-            auto v = readAccessorFloats(model, normal, 3, file + ": " + apath + "NORMAL");
-            if (v.size() != pos.size()) fail(apath + "NORMAL", "count differs from POSITION's");
-            checkFinite(v.data(), v.size(), apath + "NORMAL");
+            auto v = readAttribute(normal, 3, n, apath + "NORMAL");
             for (size_t i = 0; i < n; ++i) out.vertices[i].normal = {v[i * 3], v[i * 3 + 1], v[i * 3 + 2]};
         }
-        const int uv = attribute("TEXCOORD_0");
-        if (uv >= 0) {
-            auto v = readAccessorFloats(model, uv, 2, file + ": " + apath + "TEXCOORD_0");
-            if (v.size() / 2 != n) fail(apath + "TEXCOORD_0", "count differs from POSITION's");
-            checkFinite(v.data(), v.size(), apath + "TEXCOORD_0");
+        if (const int uv = attribute("TEXCOORD_0"); uv >= 0) {
+            auto v = readAttribute(uv, 2, n, apath + "TEXCOORD_0");
             for (size_t i = 0; i < n; ++i) out.vertices[i].uv0 = {v[i * 2], v[i * 2 + 1]};
             out.hasTexcoords = true;
         }
-        const int color = attribute("COLOR_0");
-        if (color >= 0) {
+        if (const int color = attribute("COLOR_0"); color >= 0) {
             const int comps = accessorComponents(model, color, file + ": " + apath + "COLOR_0");
             if (comps != 3 && comps != 4) fail(apath + "COLOR_0", "must be VEC3 or VEC4");
-            auto v = readAccessorFloats(model, color, comps, file + ": " + apath + "COLOR_0");
-            if (v.size() / comps != n) fail(apath + "COLOR_0", "count differs from POSITION's");
-            checkFinite(v.data(), v.size(), apath + "COLOR_0");
+            auto v = readAttribute(color, comps, n, apath + "COLOR_0");
             for (size_t i = 0; i < n; ++i)
                 out.vertices[i].color = {v[i * comps], v[i * comps + 1], v[i * comps + 2], comps == 4 ? v[i * comps + 3] : 1.0f};
             out.hasVertexColors = true;
         }
-        const int tangent = attribute("TANGENT");
-        if (tangent >= 0) {
-            auto v = readAccessorFloats(model, tangent, 4, file + ": " + apath + "TANGENT");
-            if (v.size() / 4 != n) fail(apath + "TANGENT", "count differs from POSITION's");
-            checkFinite(v.data(), v.size(), apath + "TANGENT");
+        if (const int tangent = attribute("TANGENT"); tangent >= 0) {
+            auto v = readAttribute(tangent, 4, n, apath + "TANGENT");
             for (size_t i = 0; i < n; ++i) out.vertices[i].tangent = {v[i * 4], v[i * 4 + 1], v[i * 4 + 2], v[i * 4 + 3]};
             out.hasTangents = true;
         }
+        return normal;
+    }
 
+    // The indices (or 0 .. n-1 without them), each below the vertex count, as a triangle list.
+    void readIndices(const tinygltf::Primitive& p, const std::string& where, Primitive& out) {
+        const size_t n = out.vertices.size();
         std::vector<uint32_t> indices;
         if (p.indices >= 0) {
             indices = readAccessorIndices(model, p.indices, file + ": " + where + ".indices");
@@ -525,8 +527,13 @@ struct Loader {
         // A strip or fan of k indices becomes 3 (k - 2) list indices.
         if (p.mode != 4) charge(uint64_t(indices.size()) * 3 * sizeof(uint32_t), where + ".indices");
         out.indices = triangulate(indices, p.mode);
+    }
 
-        if (normal < 0) {
+    // Flat normals where the file gives none, zero-length ones repaired, tangents where a bump or
+    // normal texture needs them and the file gives none, and the bounds.
+    void completeGeometry(const std::string& where, bool hasNormals, Primitive& out) {
+        const std::string apath = where + ".attributes.";
+        if (!hasNormals) {
             charge(uint64_t(out.indices.size()) * sizeof(Vertex), apath + "NORMAL (flat normals unshare the vertices)");
             makeFlatNormals(out);
         } else if (size_t fixed = repairZeroNormals(out)) {
@@ -542,6 +549,14 @@ struct Loader {
             out.boundsMin = glm::min(out.boundsMin, v.position);
             out.boundsMax = glm::max(out.boundsMax, v.position);
         }
+    }
+
+    Primitive loadPrimitive(const tinygltf::Primitive& p, const std::string& where) {
+        Primitive out;
+        if (p.material >= 0) out.material = checkIndex(p.material, model.materials.size(), where + ".material", "material");
+        const int normal = readVertices(p, where, out);
+        readIndices(p, where, out);
+        completeGeometry(where, normal >= 0, out);
         return out;
     }
 

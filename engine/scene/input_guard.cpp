@@ -185,6 +185,49 @@ fs::path InputGuard::resolveUri(const std::string& uri, const std::string& where
     return real;
 }
 
+namespace {
+
+// Buffer views against their buffers' declared lengths (tinygltf makes buffers exactly that
+// long). tinygltf hands an image's buffer view to the decoder without this check.
+void checkBufferViews(const json& doc, const std::string& name) {
+    auto nonNegative = [&](const json& v, const std::string& where) -> uint64_t {
+        if (!v.is_number_integer() || v.get<int64_t>() < 0)
+            throw InputError(name + ": " + where + ": expected a non-negative integer, got " + v.dump());
+        return v.get<uint64_t>();
+    };
+    std::vector<uint64_t> bufferLengths;
+    if (doc.contains("buffers"))
+        for (size_t i = 0; i < doc["buffers"].size(); ++i) {
+            const json& b = doc["buffers"][i];
+            const std::string where = "buffers[" + std::to_string(i) + "].byteLength";
+            if (!b.contains("byteLength")) throw InputError(name + ": " + where + ": missing");
+            bufferLengths.push_back(nonNegative(b["byteLength"], where));
+        }
+    if (doc.contains("bufferViews")) {
+        const json& views = doc["bufferViews"];
+        if (!views.is_array()) throw InputError(name + ": bufferViews: expected an array");
+        for (size_t i = 0; i < views.size(); ++i) {
+            const std::string where = "bufferViews[" + std::to_string(i) + "]";
+            const json& v = views[i];
+            if (!v.is_object() || !v.contains("buffer") || !v.contains("byteLength"))
+                throw InputError(name + ": " + where + ": expected an object with \"buffer\" and \"byteLength\"");
+            const uint64_t buffer = nonNegative(v["buffer"], where + ".buffer");
+            if (buffer >= bufferLengths.size())
+                throw InputError(name + ": " + where + ".buffer: buffer " + std::to_string(buffer) +
+                                 " does not exist (there are " + std::to_string(bufferLengths.size()) + ")");
+            const uint64_t offset = v.contains("byteOffset") ? nonNegative(v["byteOffset"], where + ".byteOffset") : 0;
+            const uint64_t length = nonNegative(v["byteLength"], where + ".byteLength");
+            if (length == 0) throw InputError(name + ": " + where + ".byteLength: must be at least 1");
+            if (offset > bufferLengths[buffer] || length > bufferLengths[buffer] - offset)
+                throw InputError(name + ": " + where + " (offset " + std::to_string(offset) + ", length " +
+                                 std::to_string(length) + ") runs past the end of buffers[" + std::to_string(buffer) + "] (" +
+                                 std::to_string(bufferLengths[buffer]) + " bytes)");
+        }
+    }
+}
+
+} // namespace
+
 json InputGuard::checkDocument(const std::string& text) const {
     const int depth = nestingDepth(text, maxJsonDepth);
     if (depth > maxJsonDepth) throw InputError(name + ": JSON nested deeper than " + std::to_string(maxJsonDepth) + " levels");
@@ -235,42 +278,7 @@ json InputGuard::checkDocument(const std::string& text) const {
     checkList("buffers", false);
     checkList("images", true);
 
-    // Buffer views against their buffers' declared lengths (tinygltf makes buffers exactly
-    // that long). tinygltf hands an image's buffer view to the decoder without this check.
-    auto nonNegative = [&](const json& v, const std::string& where) -> uint64_t {
-        if (!v.is_number_integer() || v.get<int64_t>() < 0)
-            throw InputError(name + ": " + where + ": expected a non-negative integer, got " + v.dump());
-        return v.get<uint64_t>();
-    };
-    std::vector<uint64_t> bufferLengths;
-    if (doc.contains("buffers"))
-        for (size_t i = 0; i < doc["buffers"].size(); ++i) {
-            const json& b = doc["buffers"][i];
-            const std::string where = "buffers[" + std::to_string(i) + "].byteLength";
-            if (!b.contains("byteLength")) throw InputError(name + ": " + where + ": missing");
-            bufferLengths.push_back(nonNegative(b["byteLength"], where));
-        }
-    if (doc.contains("bufferViews")) {
-        const json& views = doc["bufferViews"];
-        if (!views.is_array()) throw InputError(name + ": bufferViews: expected an array");
-        for (size_t i = 0; i < views.size(); ++i) {
-            const std::string where = "bufferViews[" + std::to_string(i) + "]";
-            const json& v = views[i];
-            if (!v.is_object() || !v.contains("buffer") || !v.contains("byteLength"))
-                throw InputError(name + ": " + where + ": expected an object with \"buffer\" and \"byteLength\"");
-            const uint64_t buffer = nonNegative(v["buffer"], where + ".buffer");
-            if (buffer >= bufferLengths.size())
-                throw InputError(name + ": " + where + ".buffer: buffer " + std::to_string(buffer) +
-                                 " does not exist (there are " + std::to_string(bufferLengths.size()) + ")");
-            const uint64_t offset = v.contains("byteOffset") ? nonNegative(v["byteOffset"], where + ".byteOffset") : 0;
-            const uint64_t length = nonNegative(v["byteLength"], where + ".byteLength");
-            if (length == 0) throw InputError(name + ": " + where + ".byteLength: must be at least 1");
-            if (offset > bufferLengths[buffer] || length > bufferLengths[buffer] - offset)
-                throw InputError(name + ": " + where + " (offset " + std::to_string(offset) + ", length " +
-                                 std::to_string(length) + ") runs past the end of buffers[" + std::to_string(buffer) + "] (" +
-                                 std::to_string(bufferLengths[buffer]) + " bytes)");
-        }
-    }
+    checkBufferViews(doc, name);
     return doc;
 }
 

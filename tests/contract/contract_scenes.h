@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.h"
+#include "image/srgb.h"
 #include "support/image_compare.h"
 
 namespace obscura::test {
@@ -102,11 +103,6 @@ inline glm::dvec3 pixelDirection(const glm::dmat3& camera, double yfov, uint32_t
     const double t = std::tan(yfov / 2), aspect = double(width) / double(height);
     const glm::dvec3 eye((2.0 * (x + 0.5) / width - 1.0) * t * aspect, (1.0 - 2.0 * (y + 0.5) / height) * t, -1.0);
     return glm::normalize(camera * eye);
-}
-
-inline double srgbEncode(double linear) {
-    linear = std::clamp(linear, 0.0, 1.0);
-    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
 } // namespace obscura::test

@@ -8,6 +8,7 @@ obscura_add_gtest(render_tests
   image_compare_test.cpp
   light_kinds_test.cpp
   mip_chain_test.cpp
+  srgb_test.cpp
   normal_matrix_test.cpp)
 add_dependencies(render_tests obscura-render)
 find_package(ZLIB REQUIRED) # crc32 for the PNG chunk check

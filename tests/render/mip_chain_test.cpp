@@ -11,13 +11,14 @@
 #include <gtest/gtest.h>
 
 #include "image/mip_chain.h"
+#include "image/srgb.h"
 #include "support/box_filter.h"
 
 namespace obscura::test {
 namespace {
 
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-double linearToSrgb(double l) { return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055; }
+double srgbToLinear(double c) { return srgbDecode(c); }
+double linearToSrgb(double l) { return srgbEncode(l); }
 
 // A deterministic image with every byte value in use and sharp steps (a hash of x, y, c, layer).
 std::vector<uint8_t> pattern(uint32_t w, uint32_t h, uint32_t layers) {

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "image/srgb.h"
 #include "raytrace/ray_scene.h"
 #include "raytrace/ray_traced_cube.h"
 #include "render/maps/map_passes.h"
@@ -71,17 +72,13 @@ RoomScene roomScene(glm::vec3 mirrorAt, int cubeSize = 96) {
     return r;
 }
 
-float toSrgb(float linear) {
-    linear = std::clamp(linear, 0.0f, 1.0f);
-    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
-
 Rgba8Image faceImage(SceneResources& resources, int face) {
     SceneCubePass* cube = resources.sceneCube();
     const auto texels = resources.maps()->readTexels(cube->image(), uint32_t(face));
     Rgba8Image img{cube->size(), cube->size(), std::vector<uint8_t>(texels.size())};
     for (size_t i = 0; i < texels.size(); ++i)
-        img.pixels[i] = uint8_t(std::lround((i % 4 == 3 ? std::clamp(texels[i], 0.0f, 1.0f) : toSrgb(texels[i])) * 255.0f));
+        img.pixels[i] =
+            uint8_t(std::lround((i % 4 == 3 ? std::clamp(texels[i], 0.0f, 1.0f) : float(srgbEncode(texels[i]))) * 255.0f));
     return img;
 }
 

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.h"
+#include "image/srgb.h"
 #include "support/image_compare.h"
 #include "support/run_command.h"
 #include "xvfb_display.h"
@@ -73,14 +74,8 @@ protected:
     // image: each destination pixel centre maps to source coordinate (x + 0.5) * sw / dw,
     // sampled bilinearly (clamp to edge) on the decoded linear values, then encoded.
     static Rgba8Image upscaledLinear(const Rgba8Image& image, uint32_t width, uint32_t height) {
-        auto decode = [](uint8_t v) {
-            const double c = v / 255.0;
-            return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-        };
-        auto encode = [](double v) {
-            v = std::clamp(v, 0.0, 1.0);
-            return uint8_t(std::lround(255.0 * (v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055)));
-        };
+        auto decode = [](uint8_t v) { return srgbDecode(v / 255.0); };
+        auto encode = [](double v) { return uint8_t(std::lround(255.0 * srgbEncode(v))); };
         Rgba8Image out{width, height, std::vector<uint8_t>(size_t(width) * height * 4)};
         for (uint32_t y = 0; y < height; ++y)
             for (uint32_t x = 0; x < width; ++x) {

@@ -43,6 +43,8 @@ public:
 private:
     void createFramebuffers();
     void waitForFrame();
+    void recordCapture(const Image& source, VkImage image, VkExtent2D extent);
+    void submitFrame(uint32_t index);
 
     VulkanContext& ctx_;
     VkSurfaceKHR surface_;

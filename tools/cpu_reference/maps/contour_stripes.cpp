@@ -8,8 +8,8 @@ namespace {
 std::vector<scene::Image> contourStripesImages(const scene::Scene& scene, const ViewSetup&) {
     const MapTexels t = mapTexelsOf(scene, scene::GeneratedMap::ContourStripes);
     const double width = t.settings.as<scene::ContourStripesSettings>().width;
-    return {mapImage(t.size, 1, t.format,
-                     [&](int i, int) { return glm::dvec3(contourStripeTexel(i, t.size, t.samples, width)); })};
+    return {
+        mapImage(t.size, 1, t.format, [&](int i, int) { return glm::dvec3(contourStripeTexel(i, t.size, t.samples, width)); })};
 }
 
 } // namespace
