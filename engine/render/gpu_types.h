@@ -20,9 +20,7 @@ using GpuMaterialData = gpu::MaterialData;
 using GpuDrawData = gpu::DrawData;
 
 static_assert(sizeof(GpuDrawData) <= 128, "push constants must fit the 128-byte minimum");
-static_assert(sizeof(gpu::EnvironmentMapParams) <= 128 && sizeof(gpu::PhongMapParams) <= 128 &&
-                  sizeof(gpu::ShadingTableParams) <= 128 && sizeof(gpu::ContourStripesParams) <= 128,
-              "push constants must fit the 128-byte minimum");
+// Each map kind's push constants are checked where it writes them (render/maps/map_kind.h copyParams).
 
 // One element of the instance-rate vertex buffer (mesh.vert's inInstance*): the instance's
 // transform before the draw's modelView (EXT_mesh_gpu_instancing; identity for ordinary

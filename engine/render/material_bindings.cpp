@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <string>
 
 #include "render/maps/map_kind.h"
@@ -55,20 +56,29 @@ bool samplesTexgenTexture(const RenderPlan& plan, const scene::Material& m, int 
 
 } // namespace
 
-MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene, const RenderPlan& plan, GpuScene& gpuScene)
+// What each sampled binding of one material's set shows: what the material samples there, else
+// the placeholder (lavapipe reads every descriptor).
+class MaterialBindings::SampledImages {
+public:
+    explicit SampledImages(GpuScene& gpuScene) : placeholder_{gpuScene.placeholder().view, gpuScene.placeholderSampler()} {}
+    void set(uint32_t binding, VkImageView view, VkSampler sampler) { images_[binding] = {view, sampler}; }
+    std::pair<VkImageView, VkSampler> of(uint32_t binding) const {
+        const auto it = images_.find(binding);
+        return it == images_.end() ? placeholder_ : it->second;
+    }
+
+private:
+    std::pair<VkImageView, VkSampler> placeholder_;
+    std::map<uint32_t, std::pair<VkImageView, VkSampler>> images_;
+};
+
+MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene, const RenderPlan& plan, GpuScene& gpuScene,
+                                   const MapPasses* maps)
     : ctx_(ctx), scene_(scene), plan_(plan) {
     const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    layout_ = createDescriptorSetLayout(ctx, {{BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf},
-                                              {BINDING_BASE_COLOR_TEXTURE, kSampled, vf},
-                                              {BINDING_EFFECT_TEXTURE, kSampled, vf},
-                                              {BINDING_DETAIL_TEXTURE, kSampled, vf},
-                                              {BINDING_SHADING_TABLE, kSampled, vf},
-                                              {BINDING_METALLIC_ROUGHNESS_TEXTURE, kSampled, vf},
-                                              {BINDING_OCCLUSION_TEXTURE, kSampled, vf},
-                                              {BINDING_EMISSIVE_TEXTURE, kSampled, vf},
-                                              {BINDING_SPECULAR_ENVIRONMENT, kSampled, vf},
-                                              {BINDING_IRRADIANCE, kSampled, vf},
-                                              {BINDING_BRDF_TABLE, kSampled, vf}});
+    std::vector<DescriptorBinding> bindings{{BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf}};
+    for (uint32_t binding : kSampledBindings) bindings.push_back({binding, kSampled, vf});
+    layout_ = createDescriptorSetLayout(ctx, bindings);
     const uint32_t materialSlots = uint32_t(scene.materials.size() + 1);
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.limits().minUniformBufferOffsetAlignment, 16);
     stride_ = (sizeof(GpuMaterialData) + align - 1) / align * align;
@@ -76,76 +86,68 @@ MaterialBindings::MaterialBindings(VulkanContext& ctx, const scene::Scene& scene
     sets_.resize(materialSlots);
     for (int material = -1; material < int(scene.materials.size()); ++material) {
         if (plan.pipelineOf(material) < 0) continue; // not drawn: no descriptor set
-        const scene::Material& m = scene::materialOf(scene, material);
         sets_[size_t(material + 1)] = allocateDescriptorSet(
             ctx, layout_, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {kSampled, uint32_t(std::size(kSampledBindings))}});
         setsAllocated_++;
         const VkDescriptorSet set = sets_[size_t(material + 1)];
-        for (uint32_t binding : kSampledBindings)
-            writeImageDescriptor(ctx, set, binding, kSampled, gpuScene.placeholder().view, gpuScene.placeholderSampler(),
-                                 kReadOnly);
         writeBufferDescriptor(ctx, set, BINDING_MATERIAL_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer_.buffer,
                               stride_ * VkDeviceSize(material + 1), sizeof(GpuMaterialData));
-        if (m.baseColorTexture) {
-            const scene::Texture& t = scene.textures[size_t(m.baseColorTexture.texture)];
-            writeImageDescriptor(ctx, set, BINDING_BASE_COLOR_TEXTURE, kSampled, gpuScene.texture2D(t.image, true).view,
-                                 gpuScene.sampler(t.sampler), kReadOnly);
-        }
-        const PlannedPipeline& pipeline = plan.pipelines[size_t(plan.pipelineOf(material))];
-        auto bindTexture = [&](uint32_t binding, const scene::TextureRef& ref, bool srgb) {
-            const scene::Texture& t = scene.textures[size_t(ref.texture)];
-            writeImageDescriptor(ctx, set, binding, kSampled, gpuScene.texture2D(t.image, srgb).view, gpuScene.sampler(t.sampler),
-                                 kReadOnly);
-        };
-        if (pipeline.features.metallicRoughnessTexture)
-            bindTexture(BINDING_METALLIC_ROUGHNESS_TEXTURE, m.metallicRoughnessTexture, false);
-        if (pipeline.features.occlusionTexture) bindTexture(BINDING_OCCLUSION_TEXTURE, m.occlusionTexture, false);
-        if (pipeline.features.emissiveTexture) bindTexture(BINDING_EMISSIVE_TEXTURE, m.emissiveTexture, true);
-        if (m.bump) {
-            const scene::Texture& t = scene.textures[size_t(m.bump->heightTexture)];
-            writeImageDescriptor(ctx, set, BINDING_DETAIL_TEXTURE, kSampled, gpuScene.texture2D(t.image, false).view,
-                                 gpuScene.sampler(t.sampler), kReadOnly);
-        } else if (m.normalTexture) {
-            const scene::Texture& t = scene.textures[size_t(m.normalTexture.texture)];
-            writeImageDescriptor(ctx, set, BINDING_DETAIL_TEXTURE, kSampled, gpuScene.texture2D(t.image, false).view,
-                                 gpuScene.sampler(t.sampler), kReadOnly);
-        }
-        if (!samplesTexgenTexture(plan, m, material)) continue;
-        const auto& src = m.texgen->source;
-        if (src.kind == scene::TextureSourceKind::Texture2D) {
-            const scene::Texture& t = scene.textures[size_t(src.texture)];
-            writeImageDescriptor(ctx, set, BINDING_EFFECT_TEXTURE, kSampled, gpuScene.texture2D(t.image, true).view,
-                                 gpuScene.sampler(t.sampler), kReadOnly);
-        } else if (src.kind == scene::TextureSourceKind::Cube) {
-            const std::string where = "materials[" + std::to_string(material) + "].extensions.OBSCURA_texgen";
-            writeImageDescriptor(ctx, set, BINDING_EFFECT_TEXTURE, kSampled, gpuScene.cubeTexture(src.faces, true, where).view,
-                                 src.cubeSampler >= 0 ? gpuScene.sampler(src.cubeSampler) : gpuScene.cubeSampler(), kReadOnly);
+        SampledImages images(gpuScene);
+        sceneTexturesOf(material, gpuScene, images);
+        if (maps) generatedMapsOf(material, *maps, images);
+        for (uint32_t binding : kSampledBindings) {
+            const auto& [view, sampler] = images.of(binding);
+            writeImageDescriptor(ctx, set, binding, kSampled, view, sampler, kReadOnly);
         }
     }
 }
 
-void MaterialBindings::bindGeneratedMaps(const MapPasses& maps) {
-    for (int material = -1; material < int(scene_.materials.size()); ++material) {
-        const VkDescriptorSet set = sets_[size_t(material + 1)];
-        if (set == VK_NULL_HANDLE) continue;
-        if (const int table = plan_.shadingTableOf(material); table >= 0)
-            writeImageDescriptor(ctx_, set, BINDING_SHADING_TABLE, kSampled, maps.shadingTableImage(table).view,
-                                 maps.shadingTableSampler(table), kReadOnly);
-        if (plan_.pipelines[size_t(plan_.pipelineOf(material))].features.pbr) {
-            const std::pair<uint32_t, GeneratedMap> imageBasedLight[] = {
-                {BINDING_SPECULAR_ENVIRONMENT, GeneratedMap::SpecularEnvironment},
-                {BINDING_IRRADIANCE, GeneratedMap::Irradiance},
-                {BINDING_BRDF_TABLE, GeneratedMap::BrdfTable}};
-            for (const auto& [binding, kind] : imageBasedLight)
-                writeImageDescriptor(ctx_, set, binding, kSampled, maps.image(kind).view, maps.sampler(kind), kReadOnly);
-        }
-        const scene::Material& m = scene::materialOf(scene_, material);
-        if (!samplesTexgenTexture(plan_, m, material)) continue;
-        const auto& src = m.texgen->source;
-        if (builtMapKindOf(src)) // a ray-traced source is traced per pixel: no map
-            writeImageDescriptor(ctx_, set, BINDING_EFFECT_TEXTURE, kSampled, maps.image(src.generated).view,
-                                 maps.sampler(src.generated), kReadOnly);
+// The scene's textures the material samples: base colour, metallic-roughness, occlusion and
+// emissive where its pipeline reads them, the bump's height or the normal texture, and the
+// texgen texture or cube.
+void MaterialBindings::sceneTexturesOf(int material, GpuScene& gpuScene, SampledImages& images) const {
+    const scene::Material& m = scene::materialOf(scene_, material);
+    auto texture = [&](uint32_t binding, int index, bool srgb) {
+        const scene::Texture& t = scene_.textures[size_t(index)];
+        images.set(binding, gpuScene.texture2D(t.image, srgb).view, gpuScene.sampler(t.sampler));
+    };
+    if (m.baseColorTexture) texture(BINDING_BASE_COLOR_TEXTURE, m.baseColorTexture.texture, true);
+    const PlannedPipeline& pipeline = plan_.pipelines[size_t(plan_.pipelineOf(material))];
+    if (pipeline.features.metallicRoughnessTexture)
+        texture(BINDING_METALLIC_ROUGHNESS_TEXTURE, m.metallicRoughnessTexture.texture, false);
+    if (pipeline.features.occlusionTexture) texture(BINDING_OCCLUSION_TEXTURE, m.occlusionTexture.texture, false);
+    if (pipeline.features.emissiveTexture) texture(BINDING_EMISSIVE_TEXTURE, m.emissiveTexture.texture, true);
+    if (m.bump)
+        texture(BINDING_DETAIL_TEXTURE, m.bump->heightTexture, false);
+    else if (m.normalTexture)
+        texture(BINDING_DETAIL_TEXTURE, m.normalTexture.texture, false);
+    if (!samplesTexgenTexture(plan_, m, material)) return;
+    const auto& src = m.texgen->source;
+    if (src.kind == scene::TextureSourceKind::Texture2D) {
+        texture(BINDING_EFFECT_TEXTURE, src.texture, true);
+    } else if (src.kind == scene::TextureSourceKind::Cube) {
+        const std::string where = "materials[" + std::to_string(material) + "].extensions.OBSCURA_texgen";
+        images.set(BINDING_EFFECT_TEXTURE, gpuScene.cubeTexture(src.faces, true, where).view,
+                   src.cubeSampler >= 0 ? gpuScene.sampler(src.cubeSampler) : gpuScene.cubeSampler());
     }
+}
+
+// What compute passes build for the material: its texture-shading table, the pbr mode's
+// image-based light, and the generated map its texgen samples.
+void MaterialBindings::generatedMapsOf(int material, const MapPasses& maps, SampledImages& images) const {
+    if (const int table = plan_.shadingTableOf(material); table >= 0)
+        images.set(BINDING_SHADING_TABLE, maps.shadingTableImage(table).view, maps.shadingTableSampler(table));
+    if (plan_.pipelines[size_t(plan_.pipelineOf(material))].features.pbr) {
+        const std::pair<uint32_t, GeneratedMap> imageBasedLight[] = {
+            {BINDING_SPECULAR_ENVIRONMENT, GeneratedMap::SpecularEnvironment},
+            {BINDING_IRRADIANCE, GeneratedMap::Irradiance},
+            {BINDING_BRDF_TABLE, GeneratedMap::BrdfTable}};
+        for (const auto& [binding, kind] : imageBasedLight) images.set(binding, maps.image(kind).view, maps.sampler(kind));
+    }
+    const scene::Material& m = scene::materialOf(scene_, material);
+    if (!samplesTexgenTexture(plan_, m, material)) return;
+    const auto& src = m.texgen->source;
+    if (builtMapKindOf(src)) images.set(BINDING_EFFECT_TEXTURE, maps.image(src.generated).view, maps.sampler(src.generated));
 }
 
 void MaterialBindings::update(const ViewSetup& view) {

@@ -19,12 +19,11 @@ class MapPasses;
 
 class MaterialBindings {
 public:
-    // Writes every binding but the generated maps and shading tables (placeholders until
-    // bindGeneratedMaps): those are built after this, from a scene cube drawn with these sets.
-    MaterialBindings(VulkanContext& ctx, const scene::Scene& scene, const RenderPlan& plan, GpuScene& gpuScene);
-
-    // The generated maps and shading tables the materials sample; before the first frame.
-    void bindGeneratedMaps(const MapPasses& maps);
+    // Writes every binding of every drawn material once: its scene textures, the maps and tables
+    // `maps` builds for it (null where the plan has none), the placeholder for what it does not
+    // sample. The maps' images exist before this; they are built later, before the first frame.
+    MaterialBindings(VulkanContext& ctx, const scene::Scene& scene, const RenderPlan& plan, GpuScene& gpuScene,
+                     const MapPasses* maps);
     // The material uniforms for a frame seen through `view`.
     void update(const ViewSetup& view);
 
@@ -34,6 +33,9 @@ public:
     uint32_t setsAllocated() const { return setsAllocated_; }
 
 private:
+    class SampledImages;
+    void sceneTexturesOf(int material, GpuScene& gpuScene, SampledImages& images) const;
+    void generatedMapsOf(int material, const MapPasses& maps, SampledImages& images) const;
     VulkanContext& ctx_;
     const scene::Scene& scene_;
     const RenderPlan& plan_;

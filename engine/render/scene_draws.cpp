@@ -31,11 +31,11 @@ FrameUniforms::FrameUniforms(VulkanContext& ctx, VkDescriptorSetLayout frameLayo
 void FrameUniforms::write(const GpuFrameData& data) { std::memcpy(buffer_.mapped, &data, sizeof(data)); }
 
 SceneDraws::SceneDraws(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
-                       GpuScene& gpuScene, const raytrace::RayScene* rayScene)
+                       GpuScene& gpuScene, const raytrace::RayScene* rayScene, const MapPasses* maps)
     : ctx_(ctx), compiler_(compiler), scene_(scene), plan_(plan), gpuScene_(gpuScene), rayScene_(rayScene),
       frameLayout_(createDescriptorSetLayout(ctx, {{BINDING_FRAME_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                                     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}})),
-      materials_(ctx, scene, plan, gpuScene) {
+      materials_(ctx, scene, plan, gpuScene, maps) {
     std::vector<VkDescriptorSetLayout> sets{frameLayout_, materials_.layout()};
     if (rayScene_) sets.push_back(rayScene_->layout()); // set 2: the BVH (shaders/raytrace.glsl)
     pipelineLayout_ = createPipelineLayout(ctx_, sets, sizeof(GpuDrawData), VK_SHADER_STAGE_VERTEX_BIT);

@@ -74,8 +74,9 @@ private:
 
 class SceneDraws {
 public:
+    // `maps`: what the materials sample that compute passes build (null: the plan has none).
     SceneDraws(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene, const RenderPlan& plan,
-               GpuScene& gpuScene, const raytrace::RayScene* rayScene);
+               GpuScene& gpuScene, const raytrace::RayScene* rayScene, const MapPasses* maps);
 
     MeshPipelines createPipelines(const DrawTargetFormat& format);
     FrameUniforms createFrameUniforms() const { return FrameUniforms(ctx_, frameLayout_); }

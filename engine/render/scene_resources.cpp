@@ -23,15 +23,17 @@ SceneResources::SceneResources(VulkanContext& ctx, ShaderCompiler& compiler, con
     gpuScene_ = std::make_unique<GpuScene>(ctx, runner_, scene, plan_.options.color);
     if (plan_.rayTracing)
         rayScene_ = std::make_unique<raytrace::RayScene>(ctx, scene, VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT);
-    draws_ = std::make_unique<SceneDraws>(ctx, compiler, scene, plan_, *gpuScene_, rayScene_.get());
     uploadMs_ = msSince(start);
-    // The scene cube is drawn with the draws, the maps are built from the cube, and the
-    // materials sample the maps: in this order.
-    if (plan_.sceneEnvironment) sceneCube_ = std::make_unique<SceneCubePass>(ctx, compiler, *draws_, scene);
-    if (!plan_.maps.empty() || !plan_.shadingTables.empty()) {
+    // In one direction, each made once with what it needs: the scene cube's image, the maps
+    // (sampling it), the draws with their material bindings (sampling the maps), then the
+    // cube's own draws. The cube and the maps are built later, by recordMapBuilds.
+    if (plan_.sceneEnvironment) sceneCube_ = std::make_unique<SceneCubePass>(ctx, compiler, scene);
+    if (!plan_.maps.empty() || !plan_.shadingTables.empty())
         maps_ = std::make_unique<MapPasses>(ctx, compiler, runner_, *gpuScene_, scene, plan_, sceneCube_.get());
-        draws_->materials().bindGeneratedMaps(*maps_);
-    }
+    const auto drawsStart = Clock::now();
+    draws_ = std::make_unique<SceneDraws>(ctx, compiler, scene, plan_, *gpuScene_, rayScene_.get(), maps_.get());
+    uploadMs_ += msSince(drawsStart); // the upload: the scene on the device and its draws
+    if (sceneCube_) sceneCube_->drawWith(*draws_);
 }
 
 SceneResources::~SceneResources() { vkDeviceWaitIdle(ctx_.device()); }

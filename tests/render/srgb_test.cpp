@@ -14,8 +14,8 @@ namespace {
 TEST(Srgb, EncodesThePublishedValues) {
     EXPECT_DOUBLE_EQ(srgbEncode(0.0), 0.0);
     EXPECT_DOUBLE_EQ(srgbEncode(1.0), 1.0);
-    EXPECT_NEAR(srgbEncode(0.0031308), 0.04045, 1e-6);   // where the linear segment meets the curve
-    EXPECT_NEAR(srgbEncode(0.001), 0.01292, 1e-12);      // the linear segment: 12.92 x
+    EXPECT_NEAR(srgbEncode(0.0031308), 0.04045, 1e-6); // where the linear segment meets the curve
+    EXPECT_NEAR(srgbEncode(0.001), 0.01292, 1e-12);    // the linear segment: 12.92 x
     EXPECT_NEAR(srgbEncode(0.5), 0.7353569830524495, 1e-12);
     EXPECT_EQ(std::lround(255.0 * srgbEncode(0.5)), 188);
     EXPECT_EQ(std::lround(255.0 * srgbEncode(0.2158605)), 128);

@@ -31,8 +31,7 @@ ViewSetup SceneCubePass::faceView(glm::dvec3 origin, int face, float znear) {
     return v;
 }
 
-SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, SceneDraws& draws, const scene::Scene& scene)
-    : draws_(draws) {
+SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene) {
     const auto& env = *scene.environment;
     node_ = env.sceneNode;
     bool found = false;
@@ -84,7 +83,10 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
     skySet_ = allocateDescriptorSet(ctx, skyLayout_, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
+}
 
+void SceneCubePass::drawWith(SceneDraws& draws) {
+    draws_ = &draws;
     pipelines_ = draws.createPipelines({kCubeFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, /*mirroredView=*/true});
     for (auto& frame : faceFrames_) frame = draws.createFrameUniforms();
 }
@@ -148,7 +150,7 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
         rendering.pColorAttachments = &color;
         rendering.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &rendering);
-        draws_.record(cmd, faceView(origin_, f, znear_), faceFrames_[size_t(f)].set(), pipelines_, {size_, size_}, filter);
+        draws_->record(cmd, faceView(origin_, f, znear_), faceFrames_[size_t(f)].set(), pipelines_, {size_, size_}, filter);
         vkCmdEndRendering(cmd);
     }
     transitionImage(cmd, cube_,

@@ -24,9 +24,13 @@ namespace obscura {
 
 class SceneCubePass {
 public:
+    // The cube's image (what the maps built from the scene sample) and its sky pass; it draws
+    // the scene once drawWith has given it the draws.
+    SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene);
     // Draws the scene through `draws` (which must outlive this pass) with pipelines of its own
-    // for the cube's format.
-    SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, SceneDraws& draws, const scene::Scene& scene);
+    // for the cube's format. The draws' materials sample maps built from this cube (those that
+    // sample the environment are left out of its faces), so the draws come after the cube.
+    void drawWith(SceneDraws& draws);
 
     // Records the six faces when stale (one timed pass "build sceneCube"); returns whether it did.
     bool record(VkCommandBuffer cmd, const std::vector<scene::Light>& lights, GpuTimer& timer, uint32_t& interval,
@@ -45,7 +49,7 @@ public:
     static ViewSetup faceView(glm::dvec3 origin, int face, float znear);
 
 private:
-    const SceneDraws& draws_;
+    const SceneDraws* draws_ = nullptr;
     int node_ = -1;
     glm::dvec3 origin_{0};
     uint32_t size_ = 256;
