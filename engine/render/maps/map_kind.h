@@ -27,7 +27,7 @@ struct MapBuildInputs {
     glm::vec3 sunDirection{0};                             // world, unit: the analytic sky's sun
     glm::vec3 lightDirection{0};                           // eye, unit: towards the first light
     uint32_t level = 0, levels = 1;                        // the mip level built (kinds built a level at a time)
-    uint32_t inputSize = 0;                                // the face size of the map it samples (samplesInput)
+    uint32_t inputSize = 0;                                // the face size of the map it is filtered from (MapKind::input)
 };
 
 constexpr uint32_t kMaxMapParamsBytes = 128; // the guaranteed push-constant minimum
