@@ -21,6 +21,7 @@ struct ContextOptions {
     bool synchronizationValidation = false;
     std::string
         deviceFilter; // substring of the device name; empty: lavapipe alone where installed (context.cpp), else the best device
+    bool lavapipeOnly = false;                   // with no deviceFilter: lavapipe even where the machine has a GPU (render tests)
     std::vector<std::string> instanceExtensions; // e.g. what GLFW needs for a surface
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };
@@ -40,6 +41,9 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
     std::string deviceName() const { return properties_.deviceName; }
+    // "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6), driver version 22.3.6": the driver's name and
+    // information (VkPhysicalDeviceDriverProperties) and its version, as --version gives them.
+    std::string driverDescription() const;
     bool timestampsSupported() const { return timestampsSupported_; }
     bool validationEnabled() const { return validation_; }
 
