@@ -12,9 +12,8 @@ set_tests_properties(Package.InstallsIntoAPrefix PROPERTIES FIXTURES_SETUP obscu
 
 # find_package(Obscura 0.1) from a project outside the tree: the version, an imported target for
 # every installed program, the render-test function; a version of another minor is refused.
-string(REPLACE ";" "," programs "${OBSCURA_PACKAGE_PROGRAMS}") # a list through the command line
 set(find_package_args -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -DCMAKE_PREFIX_PATH=${installed}
-    -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${installed}/${CMAKE_INSTALL_BINDIR})
+    -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_BIN_DIR=${installed}/${CMAKE_INSTALL_BINDIR})
 add_test(NAME Package.FindPackageGivesTheProgramsAndTheFunction
   COMMAND ${CMAKE_COMMAND} ${find_package_args} -B ${package_work}/find-package -DWANTED_VERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 math(EXPR next_minor "${PROJECT_VERSION_MINOR} + 1")
@@ -27,7 +26,7 @@ set(moved ${package_work}/moved-prefix)
 add_test(NAME Package.FindPackageFollowsAMovedPrefix
   COMMAND bash -c "rm -rf '${moved}' && cp -a '${installed}' '${moved}' && \"$0\" \"$@\"" ${CMAKE_COMMAND}
           -S ${CMAKE_CURRENT_SOURCE_DIR}/find-package -B ${package_work}/find-package-moved -DCMAKE_PREFIX_PATH=${moved}
-          -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_PROGRAMS=${programs} -DEXPECTED_BIN_DIR=${moved}/${CMAKE_INSTALL_BINDIR}
+          -DEXPECTED_VERSION=${PROJECT_VERSION} -DEXPECTED_BIN_DIR=${moved}/${CMAKE_INSTALL_BINDIR}
           -DWANTED_VERSION=${PROJECT_VERSION})
 set_tests_properties(Package.FindPackageGivesTheProgramsAndTheFunction Package.FindPackageRefusesAnotherMinorVersion
   Package.FindPackageFollowsAMovedPrefix PROPERTIES FIXTURES_REQUIRED obscura_installed)
@@ -47,5 +46,10 @@ set_tests_properties(Package.RuntimePackagesAreWhatObscuraRenderLoads PROPERTIES
 add_test(NAME Package.OutsideProjectsCtestRunsOneTestPerScene
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/outside_project_test.py ${installed}
           ${CMAKE_SOURCE_DIR}/examples/render-tests ${package_work}/outside-project)
-set_tests_properties(Package.OutsideProjectsCtestRunsOneTestPerScene
+# The example CI workflow's own commands (examples/render-tests/github-actions.yml): two shards
+# on two "runners", the merge on a third.
+add_test(NAME Package.CiExampleRunsTheWorkflowsCommands
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_example_test.py ${CMAKE_SOURCE_DIR}/examples/render-tests
+          ${installed}/${CMAKE_INSTALL_BINDIR} ${package_work}/ci-example)
+set_tests_properties(Package.OutsideProjectsCtestRunsOneTestPerScene Package.CiExampleRunsTheWorkflowsCommands
   PROPERTIES FIXTURES_REQUIRED obscura_installed ENVIRONMENT "${lavapipe_environment}")

@@ -9,8 +9,8 @@ ctest as a user would:
   - the whole suite with -j2: every scene passes except the one the manifest skips, which ctest
     reports as skipped; each rendered image has the manifest's size (its defaults, a scene's own);
   - -L texgen runs only the scenes labelled texgen; -I 2,2 only the second test of -N's list;
-  - with one expected image replaced by another scene's, that scene is a failing ctest test
-    and the others still pass.
+  - with one scene changed to draw another picture, it is a failing ctest test and the others
+    still pass.
 Exit status: 0 when every step behaves so, 1 otherwise (each difference is printed).
 """
 import os
@@ -21,19 +21,14 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+from checks import check, finish, paths_and_fresh_work_dir
+
 SUITE = "render-tests-example"  # the manifest's name
 PASSING = ["texgen/sphere.gltf", "bump/tiles.gltf"]
 SKIPPED = "shading.gltf"
 LABELLED_TEXGEN = ["texgen/sphere.gltf"]
 SIZES = {"texgen/sphere.gltf": (64, 64), "bump/tiles.gltf": (64, 48)}  # the manifest's defaults, tiles' own height
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
 
 
 def run(command, **kwargs):
@@ -60,11 +55,7 @@ def png_size(path):
 
 
 def main():
-    if len(sys.argv) != 4:
-        print(__doc__, file=sys.stderr)
-        return 2
-    prefix, example, work = (os.path.abspath(a) for a in sys.argv[1:])
-    shutil.rmtree(work, ignore_errors=True)
+    prefix, example, work = paths_and_fresh_work_dir(__doc__, 3)
     project = os.path.join(work, "project")
     build = os.path.join(work, "build")
     shutil.copytree(example, project)
@@ -97,17 +88,16 @@ def main():
     check(len(names) == 3 and list(outcomes) == names[1:2],
           f"ctest -I 2,2 runs the second of {names}: {outcomes}")
 
-    # A rendering that changed: the texgen scene's expected image is now the bump scene's.
-    broken, source = PASSING[0], PASSING[1]
-    shutil.copyfile(os.path.join(project, "suite", os.path.splitext(source)[0] + ".expected.png"),
-                    os.path.join(project, "suite", os.path.splitext(broken)[0] + ".expected.png"))
+    # A rendering that changed: the texgen scene now draws the skipped scene's sphere (the same
+    # size as its expected image, another picture).
+    broken = PASSING[0]
+    shutil.copyfile(os.path.join(project, "suite", SKIPPED), os.path.join(project, "suite", broken))
     status, outcomes = ctest(build, os.path.join(work, "changed.xml"), "-j2")
-    expected = {name(broken): "failed", name(source): "passed", name(SKIPPED): "skipped"}
+    expected = {name(broken): "failed", name(PASSING[1]): "passed", name(SKIPPED): "skipped"}
     check(status != 0 and outcomes == expected,
           f"a changed image fails its test alone: exit {status}, {outcomes}")
 
-    print(f"outside_project_test: {len(failures)} problems")
-    return 1 if failures else 0
+    return finish("outside_project_test")
 
 
 if __name__ == "__main__":
