@@ -31,8 +31,7 @@ ViewSetup SceneCubePass::faceView(glm::dvec3 origin, int face, float znear) {
     return v;
 }
 
-SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, SceneDraws& draws, const scene::Scene& scene)
-    : draws_(draws) {
+SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, const scene::Scene& scene) {
     const auto& env = *scene.environment;
     node_ = env.sceneNode;
     bool found = false;
@@ -45,7 +44,9 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
     if (!found)
         throw InputError(scene.source.string() + ": extensions.OBSCURA_environment.source.scene.node: node " +
                          std::to_string(node_) + " has no mesh in the default scene (its position is the cube's centre)");
-    size_ = uint32_t(env.cubeMapSize ? env.cubeMapSize : env.sphereMapSize ? env.sphereMapSize : 256);
+    const auto& cube = env.map(scene::GeneratedMap::CubeMap);
+    const auto& sphere = env.map(scene::GeneratedMap::SphereMap);
+    size_ = uint32_t(cube.requested ? cube.size : sphere.requested ? sphere.size : 256);
     const double diagonal = glm::length(glm::dvec3(scene.boundsMax - scene.boundsMin));
     znear_ = float(std::max(diagonal * 1e-3, 1e-4));
     sun_ = skySunDirection(scene);
@@ -82,7 +83,10 @@ SceneCubePass::SceneCubePass(VulkanContext& ctx, ShaderCompiler& compiler, Scene
     skySet_ = allocateDescriptorSet(ctx, skyLayout_, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
     writeImageDescriptor(ctx, skySet_, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, storageView_, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
+}
 
+void SceneCubePass::drawWith(SceneDraws& draws) {
+    draws_ = &draws;
     pipelines_ = draws.createPipelines({kCubeFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, /*mirroredView=*/true});
     for (auto& frame : faceFrames_) frame = draws.createFrameUniforms();
 }
@@ -146,7 +150,7 @@ bool SceneCubePass::record(VkCommandBuffer cmd, const std::vector<scene::Light>&
         rendering.pColorAttachments = &color;
         rendering.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &rendering);
-        draws_.record(cmd, faceView(origin_, f, znear_), faceFrames_[size_t(f)].set(), pipelines_, {size_, size_}, filter);
+        draws_->record(cmd, faceView(origin_, f, znear_), faceFrames_[size_t(f)].set(), pipelines_, {size_, size_}, filter);
         vkCmdEndRendering(cmd);
     }
     transitionImage(cmd, cube_,
